@@ -1,0 +1,6 @@
+# Project code builds with every warning as an error (issue 2). Third-party headers are included as
+# SYSTEM so their warnings stay theirs.
+function(sketchform_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror -Wshadow -Wconversion
+                                           -Wno-sign-conversion)
+endfunction()

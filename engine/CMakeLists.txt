@@ -1,0 +1,38 @@
+# Engine modules: each is its own static library, so an include that crosses the module table in
+# DESIGN.md fails to link instead of passing review.
+#
+#   sf_core      Result<T>                                   (header only)
+#   sf_geometry  polylines, functions, ray queries, Mesh     uses glm
+#   sf_generate  lathe, sweep, cross sections, topology      uses geometry
+#   sf_scene     Document, components, transforms           uses generate
+#   sf_io        project files (cereal), OBJ export          uses scene
+
+add_library(sf_core INTERFACE)
+target_include_directories(sf_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+function(sketchform_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(sf_${name} STATIC ${M_SOURCES})
+  target_link_libraries(sf_${name} PUBLIC sf_core ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
+  sketchform_warnings(sf_${name})
+endfunction()
+
+sketchform_module(geometry
+  SOURCES src/geometry/polyline.cpp src/geometry/function.cpp src/geometry/segment_bvh.cpp
+          src/geometry/mesh.cpp
+  DEPS glm::glm)
+
+sketchform_module(generate
+  SOURCES src/generate/common.cpp src/generate/rings.cpp src/generate/topology.cpp src/generate/lathe.cpp
+          src/generate/sweep.cpp
+  DEPS sf_geometry)
+
+sketchform_module(scene
+  SOURCES src/scene/document.cpp
+  DEPS sf_generate)
+
+find_package(cereal REQUIRED)
+sketchform_module(io
+  SOURCES src/io/atomic_file.cpp src/io/project.cpp src/io/obj.cpp
+  DEPS sf_scene
+  PRIVATE_DEPS cereal::cereal)

@@ -1,0 +1,77 @@
+// sketchform/generate/rings.hpp: the two passes every generator is split into (DESIGN.md).
+//
+//   1. The per-ring pass (sequential, cheap, per generator): walks the curves and produces RingFrames:
+//      one centre and two axis vectors per ring, plus which cross-section shapes it blends.
+//   2. The per-vertex pass (shared, parallel): expands every ring into pointsPerRing points,
+//      P(i, j) = centre_i + axisA_i * s_ij.x + axisB_i * s_ij.y, where s_ij is point j of ring i's
+//      (blended) section shape, then computes smooth normals from the grid of positions. Every vertex is
+//      independent given the rings, which is what a compute shader needs; the structs below are plain
+//      data that map to std430 buffers.
+#pragma once
+
+#include <sketchform/core/result.hpp>
+#include <sketchform/geometry/mesh.hpp>
+#include <sketchform/geometry/polyline.hpp>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace sf {
+
+// One ring. Axis vectors carry the ring's size: a circle of radius r has |axisA| = |axisB| = r.
+struct RingFrame {
+    glm::vec3 centre{0};
+    float u = 0;  // proportion of the generating curve's arc length (becomes the UV u)
+    glm::vec3 axisA{0};
+    float sectionBlend = 0;  // 0: section sectionA, 1: section sectionB
+    glm::vec3 axisB{0};
+    std::uint32_t sectionA = 0;
+    glm::vec3 tangent{1, 0, 0};  // unit direction the rings advance in (used where a ring collapses)
+    std::uint32_t sectionB = 0;
+};
+static_assert(sizeof(RingFrame) == 64, "RingFrame mirrors a std430 struct of four vec4s");
+
+// The shapes rings are made of: `count` shapes of pointsPerRing points each, in one array
+// (shape k, point j at k * pointsPerRing + j). Shape points are in the ring's (A, B) plane,
+// counter-clockwise, at distance <= 1 from the ring centre.
+struct SectionTable {
+    std::uint32_t pointsPerRing = 0;
+    std::vector<glm::vec2> points;
+    [[nodiscard]] std::uint32_t count() const {
+        return pointsPerRing == 0 ? 0 : static_cast<std::uint32_t>(points.size() / pointsPerRing);
+    }
+};
+
+// Everything the per-vertex pass needs.
+struct RingSet {
+    std::vector<RingFrame> rings;
+    SectionTable sections;
+    // Winding: true when quads must be (i,j),(i,j+1),(i+1,j+1),(i+1,j) to face outward, false for
+    // (i,j),(i+1,j),(i+1,j+1),(i,j+1). Decided by the per-ring pass from the curves (see lathe.cpp,
+    // sweep.cpp); the per-vertex pass uses it for the sign of the normals.
+    bool flipWinding = false;
+    bool capStart = false;
+    bool capEnd = false;
+};
+
+// The unit circle as a section table entry: point j at angle 2*pi*j/n, counter-clockwise from +A.
+void appendCircleSection(SectionTable& table);
+
+// Appends a drawn cross section, resampled to the table's pointsPerRing in canonical form, centred on
+// its centroid and scaled to unit outer radius. Fails for a shape that is not closed, has < 3 points,
+// non-finite points, or no area.
+[[nodiscard]] Result<void> appendDrawnSection(SectionTable& table, const Polyline& shape);
+
+// Fills ring.sectionA/B/blend for a ring at proportion u from sorted keys: `positions` are the keys'
+// positions in increasing order, key k is section k (+ `firstKey`) of the table.
+void assignSections(RingFrame& ring, const std::vector<float>& positions, std::uint32_t firstKey);
+
+// The per-vertex pass. Writes positions, normals and UVs into `out` (reusing its storage) and attaches
+// the shared topology for (rings, pointsPerRing, winding, caps). Preconditions: >= 2 rings, sections
+// valid for every ring's indices.
+void expandRings(const RingSet& set, Mesh& out);
+
+}  // namespace sf

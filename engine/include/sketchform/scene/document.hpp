@@ -1,0 +1,98 @@
+// sketchform/scene/document.hpp: the Document, the only state Sketchform saves (DESIGN.md). Everything
+// else (meshes, GPU buffers, bounds) is derived from it and cached by the revisions below.
+//
+// Components are addressed by a stable id (never reused within a document), not by index, so a parent
+// link or a selection survives deletions and reordering. Every edit goes through a Document method and
+// bumps both the document's revision and the edited component's revision; derived data records the
+// revision it was built from and is current while they are equal.
+#pragma once
+
+#include <sketchform/core/result.hpp>
+#include <sketchform/generate/params.hpp>
+#include <sketchform/geometry/mesh.hpp>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sf {
+
+using ComponentId = std::uint64_t;
+inline constexpr ComponentId kNoComponent = 0;
+
+enum class ComponentKind : std::uint8_t { Lathe, Sweep };
+[[nodiscard]] const char* toString(ComponentKind kind);
+
+// Local transform, applied as scale, then rotation (X, then Y, then Z, degrees), then translation.
+struct Transform {
+    glm::vec3 translate{0.0f};
+    glm::vec3 rotateDegrees{0.0f};
+    glm::vec3 scale{1.0f};
+    [[nodiscard]] glm::mat4 matrix() const;
+    bool operator==(const Transform&) const = default;
+};
+
+struct Component {
+    ComponentId id = kNoComponent;  // assigned by Document::add
+    std::string name;
+    ComponentKind kind = ComponentKind::Lathe;
+    LatheParams lathe;  // used when kind == Lathe
+    SweepParams sweep;  // used when kind == Sweep
+    Transform transform;
+    ComponentId parent = kNoComponent;   // a child's world transform is parent world * own
+    glm::vec3 colour{0.8f, 0.8f, 0.8f};  // linear RGB, 0..1
+    bool visible = true;
+    std::uint64_t revision = 0;  // bumped by every edit of this component
+    bool operator==(const Component&) const = default;
+};
+
+// Checks a component's own fields (name, colour, transform: finite, scale non-zero) and its generator
+// inputs; the message starts with the component's name.
+[[nodiscard]] Result<void> validateComponent(const Component& component);
+
+// Generates the component's mesh in its local frame (lathe or sweep by kind).
+[[nodiscard]] Result<void> generateComponent(const Component& component, Mesh& out);
+
+class Document {
+public:
+    // Adds a component and returns its new id (its `id` and `revision` fields are overwritten). Fails if
+    // the parent does not exist.
+    Result<ComponentId> add(Component component);
+
+    // Replaces a component's contents, keeping its id. Fails for an unknown id or a parent that would
+    // make a cycle.
+    Result<void> update(ComponentId id, Component component);
+
+    // Removes a component; its children are re-parented to its parent, keeping their world placement
+    // only approximately (their local transform is not changed). Fails for an unknown id.
+    Result<void> remove(ComponentId id);
+
+    // Sets the parent (kNoComponent for none). Fails for unknown ids or a cycle.
+    Result<void> setParent(ComponentId child, ComponentId parent);
+
+    [[nodiscard]] const Component* find(ComponentId id) const;
+    [[nodiscard]] const std::vector<Component>& components() const { return components_; }
+    [[nodiscard]] std::size_t size() const { return components_.size(); }
+
+    // The component's world matrix: parent's world * own transform. Precondition: id exists.
+    [[nodiscard]] glm::mat4 worldMatrix(ComponentId id) const;
+
+    [[nodiscard]] std::uint64_t revision() const { return revision_; }
+
+    // For loaders: rebuilds a document from saved components, keeping their ids. Fails on duplicate or
+    // zero ids, unknown parents or cycles.
+    [[nodiscard]] static Result<Document> fromComponents(std::vector<Component> components);
+
+private:
+    Component* findMutable(ComponentId id);
+    bool wouldCycle(ComponentId child, ComponentId parent) const;
+
+    std::vector<Component> components_;
+    ComponentId nextId_ = 1;
+    std::uint64_t revision_ = 0;
+};
+
+}  // namespace sf

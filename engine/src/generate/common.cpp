@@ -1,0 +1,71 @@
+#include "common.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace sf::detail {
+
+Result<void> validateCommon(float sampleLength, int pointsPerRing,
+                            const std::vector<CrossSectionKey>& crossSections) {
+    if (!std::isfinite(sampleLength) || !(sampleLength > 0.0f)) {
+        return fail("sample length must be a positive number (it is ", sampleLength, ")");
+    }
+    if (pointsPerRing < kMinPointsPerRing || pointsPerRing > kMaxPointsPerRing) {
+        return fail("points per ring must be between ", kMinPointsPerRing, " and ", kMaxPointsPerRing,
+                    " (it is ", pointsPerRing, ")");
+    }
+    for (std::size_t k = 0; k < crossSections.size(); ++k) {
+        const CrossSectionKey& key = crossSections[k];
+        if (!std::isfinite(key.position) || key.position < 0.0f || key.position > 1.0f) {
+            return fail("cross section ", k, " is keyed at ", key.position,
+                        "; positions run from 0 (start) to 1 (end)");
+        }
+        SectionTable probe{3, {}};
+        if (Result<void> ok = appendDrawnSection(probe, key.shape); !ok) {
+            return fail("cross section ", k, ": ", ok.error().message);
+        }
+    }
+    return {};
+}
+
+Result<void> checkVertexBudget(std::size_t rings, int pointsPerRing, const char* curve, float sampleLength) {
+    const double vertices = static_cast<double>(rings) * pointsPerRing;
+    if (vertices > static_cast<double>(kMaxVerticesPerComponent)) {
+        return fail("sample length ", sampleLength, " along the ", curve, " would make ", rings, " rings of ",
+                    pointsPerRing, " points (", static_cast<long long>(vertices),
+                    " vertices), more than the ", kMaxVerticesPerComponent,
+                    " a component may have; increase the sample length");
+    }
+    return {};
+}
+
+Result<void> buildSections(RingSet& set, int pointsPerRing,
+                           const std::vector<CrossSectionKey>& crossSections) {
+    set.sections.pointsPerRing = static_cast<std::uint32_t>(pointsPerRing);
+    set.sections.points.clear();
+    if (crossSections.empty()) {
+        appendCircleSection(set.sections);
+        for (RingFrame& r : set.rings) r.sectionA = r.sectionB = 0, r.sectionBlend = 0.0f;
+        return {};
+    }
+    // Keys may arrive in drawing order; the blend needs them by position (stable: equal positions keep
+    // their order and make a hard switch).
+    std::vector<std::size_t> order(crossSections.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return crossSections[a].position < crossSections[b].position;
+    });
+    std::vector<float> positions;
+    positions.reserve(order.size());
+    for (std::size_t k : order) {
+        if (Result<void> ok = appendDrawnSection(set.sections, crossSections[k].shape); !ok) {
+            return fail("cross section ", k, ": ", ok.error().message);
+        }
+        positions.push_back(crossSections[k].position);
+    }
+    for (RingFrame& r : set.rings) assignSections(r, positions, 0);
+    return {};
+}
+
+}  // namespace sf::detail

@@ -1,0 +1,24 @@
+// Internal to sf_generate: checks and steps the lathe and the sweep share.
+#pragma once
+
+#include <sketchform/generate/params.hpp>
+#include <sketchform/generate/rings.hpp>
+
+#include <vector>
+
+namespace sf::detail {
+
+// sampleLength > 0 and finite; pointsPerRing within its limits; every cross-section key valid.
+[[nodiscard]] Result<void> validateCommon(float sampleLength, int pointsPerRing,
+                                          const std::vector<CrossSectionKey>& crossSections);
+
+// rings x pointsPerRing within kMaxVerticesPerComponent; `curve` names the sampled curve.
+[[nodiscard]] Result<void> checkVertexBudget(std::size_t rings, int pointsPerRing, const char* curve,
+                                             float sampleLength);
+
+// Fills set.sections (a circle, or the drawn keys sorted by position) and assigns each ring's sections
+// from its u. Preconditions: validateCommon passed; set.rings has its u values.
+[[nodiscard]] Result<void> buildSections(RingSet& set, int pointsPerRing,
+                                         const std::vector<CrossSectionKey>& crossSections);
+
+}  // namespace sf::detail

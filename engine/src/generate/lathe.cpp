@@ -1,0 +1,116 @@
+// The lathe (paper, Model Generation): rings from a revolved profile, moved and tilted by drawn offset
+// functions. See lathe.hpp for the contract.
+#include <sketchform/generate/lathe.hpp>
+#include <sketchform/geometry/function.hpp>
+
+#include "common.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <optional>
+
+namespace sf {
+
+Result<void> validateLathe(const LatheParams& params) {
+    if (Result<void> ok = validateCurve(params.profile, "profile"); !ok) return ok;
+    if (Result<void> ok =
+            detail::validateCommon(params.sampleLength, params.pointsPerRing, params.crossSections);
+        !ok) {
+        return ok;
+    }
+    if (!std::isfinite(params.lean) || std::abs(params.lean) > 1000.0f) {
+        return fail("lean must be a finite number between -1000 and 1000 (it is ", params.lean, ")");
+    }
+    for (const auto& [curve, name] :
+         {std::pair{&params.yOffset, "y offset"}, {&params.zOffset, "z offset"}}) {
+        if (curve->empty()) continue;
+        if (Result<PiecewiseFunction> f = PiecewiseFunction::create(*curve); !f) {
+            return fail(name, ": ", f.error().message);
+        }
+    }
+    return detail::checkVertexBudget(sampleCountForSpacing(params.profile, params.sampleLength),
+                                     params.pointsPerRing, "profile", params.sampleLength);
+}
+
+Result<RingSet> latheRings(const LatheParams& params) {
+    if (Result<void> ok = validateLathe(params); !ok) return ok.error();
+    std::optional<PiecewiseFunction> fy, fz;
+    if (!params.yOffset.empty()) fy = std::move(PiecewiseFunction::create(params.yOffset).value());
+    if (!params.zOffset.empty()) fz = std::move(PiecewiseFunction::create(params.zOffset).value());
+
+    Polyline samples = resampleBySpacing(params.profile, params.sampleLength);
+    // A closed profile (a torus) repeats its first sample at the end so the tube closes on itself; the
+    // ring grid has no wrap across rings, so the seam has duplicate vertices and the caps make no sense.
+    const bool closedProfile = params.profile.closed;
+    if (closedProfile) samples.points.push_back(samples.points.front());
+    const std::size_t count = samples.size();
+
+    RingSet set;
+    set.rings.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const glm::vec2 s = samples.points[i];
+        const float r = std::abs(s.y);
+        const float x = s.x;
+        // The tilt angles: see lathe.hpp for why atan(lean * slope).
+        const float alpha = fy ? std::atan(params.lean * fy->slope(x)) : 0.0f;
+        const float beta = fz ? std::atan(params.lean * fz->slope(x)) : 0.0f;
+        const float ca = std::cos(alpha), sa = std::sin(alpha);
+        const float cb = std::cos(beta), sb = std::sin(beta);
+        // Ring basis M = Rz(alpha) * Ry(-beta) applied to the unrotated ring's (y, z) axes: the ring's
+        // axial direction (1, 0, 0) goes to (cb ca, cb sa, sb), tilting towards +y with a rising y offset
+        // and towards +z with a rising z offset.
+        RingFrame& ring = set.rings[i];
+        ring.centre = glm::vec3(x, fy ? fy->evaluate(x) : 0.0f, fz ? fz->evaluate(x) : 0.0f);
+        ring.axisA = r * glm::vec3(-sa, ca, 0.0f);
+        ring.axisB = r * glm::vec3(-sb * ca, -sb * sa, cb);
+        ring.tangent = glm::vec3(cb * ca, cb * sa, sb);  // replaced below by the direction rings advance in
+        ring.u = count > 1 ? static_cast<float>(i) / static_cast<float>(count - 1) : 0.0f;
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+        const glm::vec3 d =
+            set.rings[std::min(i + 1, count - 1)].centre - set.rings[i == 0 ? 0 : i - 1].centre;
+        const float len = glm::length(d);
+        if (len > 0.0f) set.rings[i].tangent = d / len;
+    }
+
+    // Winding: normals must point away from the region the profile encloses with the axis. The sign of
+    // that region's area in the (x, |y|) half plane (the profile, closed back along the axis) tells
+    // which way the profile runs round it; a profile running +x above the axis encloses it clockwise.
+    double area = 0.0;
+    auto addEdge = [&area](glm::dvec2 a, glm::dvec2 b) { area += a.x * b.y - b.x * a.y; };
+    for (std::size_t i = 0; i + 1 < count; ++i) {
+        addEdge({samples.points[i].x, std::abs(samples.points[i].y)},
+                {samples.points[i + 1].x, std::abs(samples.points[i + 1].y)});
+    }
+    if (!closedProfile) {
+        const glm::dvec2 last(samples.points.back().x, std::abs(samples.points.back().y));
+        const glm::dvec2 first(samples.points.front().x, std::abs(samples.points.front().y));
+        addEdge(last, {last.x, 0.0});
+        addEdge({last.x, 0.0}, {first.x, 0.0});
+        addEdge({first.x, 0.0}, first);
+    }
+    set.flipWinding = area < 0.0;
+    set.capStart = params.capStart && !closedProfile;
+    set.capEnd = params.capEnd && !closedProfile;
+
+    if (Result<void> ok = detail::buildSections(set, params.pointsPerRing, params.crossSections); !ok) {
+        return ok.error();
+    }
+    return set;
+}
+
+Result<void> generateLathe(const LatheParams& params, Mesh& out) {
+    Result<RingSet> set = latheRings(params);
+    if (!set) return set.error();
+    expandRings(*set, out);
+    return {};
+}
+
+Result<Mesh> generateLathe(const LatheParams& params) {
+    Mesh mesh;
+    if (Result<void> ok = generateLathe(params, mesh); !ok) return ok.error();
+    return mesh;
+}
+
+}  // namespace sf

@@ -1,0 +1,3 @@
+sketchform_test(scene_tests
+  SOURCES document_test.cpp
+  LIBS sf_scene)
