@@ -2,5 +2,8 @@
 # SYSTEM so their warnings stay theirs.
 function(sketchform_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror -Wshadow -Wconversion
-                                           -Wno-sign-conversion)
+                                           -Wno-sign-conversion
+                                           # sqrt never needs to set errno here, and the errno path
+                                           # keeps the generators' loops from vectorizing.
+                                           -fno-math-errno)
 endfunction()

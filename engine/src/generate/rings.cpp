@@ -130,32 +130,122 @@ void triangulatePolygon(const std::vector<glm::vec2>& shape, const std::vector<s
     }
 }
 
-void ringNormals(const RingSet& set, std::size_t i, const glm::vec3* positions, glm::vec3* normals) {
+// Built for AVX2 as well as the baseline where the compiler supports picking at load time: the loops
+// below are the hot path of every regeneration, and 8-wide lanes nearly double them without asking
+// users for -march=native builds. (Not under sanitizers, whose runtime dislikes ifunc resolvers.)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#define SF_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define SF_VECTOR_CLONES
+#endif
+
+// Below this squared length a cross product is rounding noise, not a direction: the ring has collapsed
+// (its points coincide) or two rings coincide. Absolute, in model units to the fourth power; a ring of
+// radius 1e-3 with 4096 points still gives ~1e-18.
+constexpr float kCollapsedNormal2 = 1e-24f;
+
+// One ring's positions as separate x, y, z arrays. The per-vertex loops read structure-of-arrays
+// copies because the compiler cannot vectorize the stride-3 gathers of xyz triples, and these loops are
+// the whole cost of a regeneration; the Mesh itself keeps xyz triples for upload and export.
+struct RingSoa {
+    float* x;
+    float* y;
+    float* z;
+};
+
+// Normals of points 1 .. n-2 of one ring from central differences over the grid: the tangent across
+// rings (next - prev) crossed with the tangent around the ring (point j+1 - point j-1). This equals
+// the average of the four adjacent faces' normals up to scale, and every vertex is independent of the
+// others' results: it is the loop a compute shader runs. `out` is xyz triples. Returns how many
+// vertices had a collapsed (near-zero) cross product, so the caller fixes those up outside this loop;
+// an integer count, unlike a float minimum, vectorizes without -ffast-math.
+SF_VECTOR_CLONES
+int ringNormalsInterior(RingSoa prev, RingSoa here, RingSoa next, float* __restrict out, std::size_t n,
+                        float sign) {
+    int collapsed = 0;
+    const float* __restrict px = prev.x;
+    const float* __restrict py = prev.y;
+    const float* __restrict pz = prev.z;
+    const float* __restrict hx = here.x;
+    const float* __restrict hy = here.y;
+    const float* __restrict hz = here.z;
+    const float* __restrict nx = next.x;
+    const float* __restrict ny = next.y;
+    const float* __restrict nz = next.z;
+    for (std::size_t j = 1; j + 1 < n; ++j) {
+        const float dix = nx[j] - px[j], diy = ny[j] - py[j], diz = nz[j] - pz[j];
+        const float djx = hx[j + 1] - hx[j - 1], djy = hy[j + 1] - hy[j - 1], djz = hz[j + 1] - hz[j - 1];
+        const float cx = (diy * djz - diz * djy) * sign;
+        const float cy = (diz * djx - dix * djz) * sign;
+        const float cz = (dix * djy - diy * djx) * sign;
+        const float len2 = cx * cx + cy * cy + cz * cz;
+        collapsed += len2 <= kCollapsedNormal2 ? 1 : 0;
+        const float inv = 1.0f / std::sqrt(len2 + 1e-36f);
+        out[3 * j] = cx * inv;
+        out[3 * j + 1] = cy * inv;
+        out[3 * j + 2] = cz * inv;
+    }
+    return collapsed;
+}
+
+void ringNormals(const RingSet& set, std::size_t i, RingSoa prev, RingSoa here, RingSoa next,
+                 const glm::vec3* positions, glm::vec3* normals) {
     const std::size_t n = set.sections.pointsPerRing;
-    const std::size_t last = set.rings.size() - 1;
-    const glm::vec3* prev = positions + (i == 0 ? 0 : i - 1) * n;
-    const glm::vec3* next = positions + (i == last ? last : i + 1) * n;
-    const glm::vec3* here = positions + i * n;
     glm::vec3* out = normals + i * n;
     const float sign = set.flipWinding ? -1.0f : 1.0f;
-    // Central differences over the grid: the tangent across rings times the tangent around the ring.
-    // Equivalent to averaging the four adjacent faces' normals, and every vertex is independent of the
-    // others' results, so this loop is what the compute shader runs.
+    int collapsed = ringNormalsInterior(prev, here, next, &out[0].x, n, sign);
+    auto at = [](RingSoa r, std::size_t j) { return glm::vec3(r.x[j], r.y[j], r.z[j]); };
     auto normalAt = [&](std::size_t j, std::size_t jPrev, std::size_t jNext) {
-        const glm::vec3 di = next[j] - prev[j];
-        const glm::vec3 dj = here[jNext] - here[jPrev];
-        const glm::vec3 c = glm::cross(di, dj) * sign;
+        const glm::vec3 c = glm::cross(at(next, j) - at(prev, j), at(here, jNext) - at(here, jPrev)) * sign;
         const float len2 = glm::dot(c, c);
-        const float scale = glm::dot(di, di) * glm::dot(dj, dj);
-        if (len2 > 1e-12f * scale && len2 > 1e-36f) {
-            out[j] = c * (1.0f / std::sqrt(len2));
-        } else {
-            out[j] = collapsedNormal(set, i);
-        }
+        collapsed += len2 <= kCollapsedNormal2 ? 1 : 0;
+        out[j] = c * (1.0f / std::sqrt(len2 + 1e-36f));
     };
     normalAt(0, n - 1, 1);
-    for (std::size_t j = 1; j + 1 < n; ++j) normalAt(j, j - 1, j + 1);
     normalAt(n - 1, n - 2, 0);
+    if (collapsed == 0) return;
+    const glm::vec3* ring = positions + i * n;
+    for (std::size_t j = 0; j < n; ++j) {
+        const glm::vec3 c = glm::cross(at(next, j) - at(prev, j), ring[(j + 1) % n] - ring[(j + n - 1) % n]);
+        if (glm::dot(c, c) <= kCollapsedNormal2) out[j] = collapsedNormal(set, i);
+    }
+}
+
+// Points of one ring: centre + axisA * s.x + axisB * s.y, blending section shapes a and b (given as
+// separate x and y arrays) by the ring's sectionBlend. Written both as xyz triples (the mesh) and
+// into `soa` for the normals pass.
+SF_VECTOR_CLONES
+void ringPositions(const RingFrame& r, const float* __restrict sax, const float* __restrict say,
+                   const float* __restrict sbx, const float* __restrict sby, float* __restrict out,
+                   RingSoa soa, std::size_t n) {
+    const float cx = r.centre.x, cy = r.centre.y, cz = r.centre.z;
+    const float ax = r.axisA.x, ay = r.axisA.y, az = r.axisA.z;
+    const float bx = r.axisB.x, by = r.axisB.y, bz = r.axisB.z;
+    const float t = r.sectionBlend;
+    float* __restrict xs = soa.x;
+    float* __restrict ys = soa.y;
+    float* __restrict zs = soa.z;
+    for (std::size_t j = 0; j < n; ++j) {
+        const float sx = sax[j] + (sbx[j] - sax[j]) * t;
+        const float sy = say[j] + (sby[j] - say[j]) * t;
+        const float px = cx + ax * sx + bx * sy;
+        const float py = cy + ay * sx + by * sy;
+        const float pz = cz + az * sx + bz * sy;
+        xs[j] = px;
+        ys[j] = py;
+        zs[j] = pz;
+        out[3 * j] = px;
+        out[3 * j + 1] = py;
+        out[3 * j + 2] = pz;
+    }
+}
+
+// UVs of one ring, (u, j / n) pairs, as out[k] = row[k] + uMask[k] * u over the 2n floats: one
+// contiguous loop with no interleaving, which vectorizes where the (u, v) pair loop does not.
+SF_VECTOR_CLONES
+void ringUvs(float u, const float* __restrict row, const float* __restrict uMask, float* __restrict out,
+             std::size_t twoN) {
+    for (std::size_t k = 0; k < twoN; ++k) out[k] = row[k] + uMask[k] * u;
 }
 
 }  // namespace
@@ -172,28 +262,46 @@ void expandRings(const RingSet& set, Mesh& out) {
     glm::vec3* normals = out.normals.data();
     glm::vec2* uvs = out.uvs.data();
     const glm::vec2* sections = set.sections.points.data();
-    const float invN = 1.0f / static_cast<float>(n);
+
+    // Scratch, per thread so parallel regeneration never shares it: the sections as x and y arrays,
+    // and the last three rings' positions as x, y, z arrays (ring i lives in slot i % 3).
+    thread_local std::vector<float> scratch;
+    const std::size_t sectionFloats = set.sections.points.size();
+    scratch.resize(2 * sectionFloats + 9 * static_cast<std::size_t>(n) + 4 * static_cast<std::size_t>(n));
+    float* sectionX = scratch.data();
+    float* sectionY = sectionX + sectionFloats;
+    for (std::size_t k = 0; k < sectionFloats; ++k) {
+        sectionX[k] = sections[k].x;
+        sectionY[k] = sections[k].y;
+    }
+    float* slots = sectionY + sectionFloats;
+    float* uvRow = slots + 9 * static_cast<std::size_t>(n);
+    float* uvMask = uvRow + 2 * static_cast<std::size_t>(n);
+    for (std::uint32_t j = 0; j < n; ++j) {
+        uvRow[2 * j] = 0.0f;
+        uvRow[2 * j + 1] = static_cast<float>(j) / static_cast<float>(n);
+        uvMask[2 * j] = 1.0f;
+        uvMask[2 * j + 1] = 0.0f;
+    }
+    auto slot = [&](std::size_t ring) {
+        float* base = slots + (ring % 3) * 3 * n;
+        return RingSoa{base, base + n, base + 2 * n};
+    };
 
     for (std::size_t i = 0; i < ringCount; ++i) {
         const RingFrame& r = set.rings[i];
-        const glm::vec2* a = sections + static_cast<std::size_t>(r.sectionA) * n;
-        const glm::vec2* b = sections + static_cast<std::size_t>(r.sectionB) * n;
-        glm::vec3* p = positions + i * n;
-        glm::vec2* uv = uvs + i * n;
-        if (r.sectionA == r.sectionB || r.sectionBlend == 0.0f) {
-            for (std::uint32_t j = 0; j < n; ++j) p[j] = r.centre + r.axisA * a[j].x + r.axisB * a[j].y;
-        } else {
-            const float t = r.sectionBlend;
-            for (std::uint32_t j = 0; j < n; ++j) {
-                const glm::vec2 s = a[j] + (b[j] - a[j]) * t;
-                p[j] = r.centre + r.axisA * s.x + r.axisB * s.y;
-            }
+        const std::size_t a = static_cast<std::size_t>(r.sectionA) * n;
+        const std::size_t b = static_cast<std::size_t>(r.sectionB) * n;
+        ringPositions(r, sectionX + a, sectionY + a, sectionX + b, sectionY + b, &positions[i * n].x, slot(i),
+                      n);
+        ringUvs(r.u, uvRow, uvMask, &uvs[i * n].x, 2 * static_cast<std::size_t>(n));
+        // Normals lag one ring behind positions: ring i-1 needs rings i-2 (or itself, at the start) and i.
+        if (i >= 1) {
+            ringNormals(set, i - 1, slot(i == 1 ? 0 : i - 2), slot(i - 1), slot(i), positions, normals);
         }
-        for (std::uint32_t j = 0; j < n; ++j) uv[j] = glm::vec2(r.u, static_cast<float>(j) * invN);
-        // Normals lag one ring behind positions so the three rings they read are still in cache.
-        if (i >= 1) ringNormals(set, i - 1, positions, normals);
     }
-    ringNormals(set, ringCount - 1, positions, normals);
+    ringNormals(set, ringCount - 1, slot(ringCount - 2), slot(ringCount - 1), slot(ringCount - 1), positions,
+                normals);
 
     out.topology =
         sharedTopology({static_cast<std::uint32_t>(ringCount), n, set.flipWinding, set.capStart, set.capEnd});

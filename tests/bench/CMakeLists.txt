@@ -1,0 +1,9 @@
+# Google Benchmark executables: run by hand (see README, "Speed"), never as timed tests. A smoke test
+# runs each once with a tiny time budget so a benchmark that crashes or fails to build is caught.
+find_package(benchmark REQUIRED)
+add_executable(generate_bench generate_bench.cpp)
+target_link_libraries(generate_bench PRIVATE sf_generate benchmark::benchmark)
+target_include_directories(generate_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+sketchform_warnings(generate_bench)
+add_test(NAME generate_bench_runs
+         COMMAND generate_bench --benchmark_min_time=0.001 --benchmark_filter=/64)

@@ -1,0 +1,98 @@
+// Generator throughput, in vertices per second (the figures: lathe >= 300 M/s on one core for
+// 2000 x 256 with normals; sweep >= 100 M/s for a 400-segment outline at 200 x 64). Run:
+//   build/release/tests/bench/generate_bench
+// Each iteration regenerates into the same Mesh, as per-frame regeneration does, so the figure is the
+// steady state (no allocation); the *Cold variants start from an empty mesh every time.
+#include <sketchform/generate/lathe.hpp>
+#include <sketchform/generate/sweep.hpp>
+
+#include "generate/shapes.hpp"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using namespace sf;
+
+LatheParams latheOf(int profilePoints, int pointsPerRing) {
+    LatheParams p;
+    // A profile sampled so that it yields exactly `profilePoints` rings: 4 units long, spacing 4/(n-1).
+    p.profile = test::wavyProfile(3, 400);
+    const float length = arcLength(p.profile);
+    p.sampleLength = length / static_cast<float>(profilePoints - 1);
+    p.pointsPerRing = pointsPerRing;
+    p.capStart = p.capEnd = true;
+    return p;
+}
+
+void setCounters(benchmark::State& state, std::size_t vertices) {
+    state.counters["vertices"] = static_cast<double>(vertices);
+    state.counters["vertices/s"] =
+        benchmark::Counter(static_cast<double>(vertices), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_Lathe(benchmark::State& state) {
+    const LatheParams p = latheOf(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+    Mesh mesh;
+    if (!generateLathe(p, mesh)) state.SkipWithError("lathe failed");
+    for (auto _ : state) {
+        Result<void> ok = generateLathe(p, mesh);
+        benchmark::DoNotOptimize(ok);
+        benchmark::DoNotOptimize(mesh.positions.data());
+    }
+    setCounters(state, mesh.vertexCount());
+}
+BENCHMARK(BM_Lathe)->Args({200, 64})->Args({2000, 256})->Unit(benchmark::kMicrosecond);
+
+void BM_LatheOffsetsLeanSections(benchmark::State& state) {
+    LatheParams p = latheOf(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+    p.yOffset = test::gentleOffset(1);
+    p.zOffset = test::gentleOffset(2);
+    p.lean = 0.8f;
+    p.crossSections = {{0.0f, test::blob(1)}, {0.5f, test::star(5)}, {1.0f, test::blob(2)}};
+    Mesh mesh;
+    if (!generateLathe(p, mesh)) state.SkipWithError("lathe failed");
+    for (auto _ : state) {
+        Result<void> ok = generateLathe(p, mesh);
+        benchmark::DoNotOptimize(ok);
+        benchmark::DoNotOptimize(mesh.positions.data());
+    }
+    setCounters(state, mesh.vertexCount());
+}
+BENCHMARK(BM_LatheOffsetsLeanSections)->Args({200, 64})->Args({2000, 256})->Unit(benchmark::kMicrosecond);
+
+void BM_LatheCold(benchmark::State& state) {
+    const LatheParams p = latheOf(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+    std::size_t vertices = 0;
+    for (auto _ : state) {
+        Result<Mesh> mesh = generateLathe(p);
+        vertices = mesh ? mesh->vertexCount() : 0;
+        benchmark::DoNotOptimize(mesh);
+    }
+    setCounters(state, vertices);
+}
+BENCHMARK(BM_LatheCold)->Args({200, 64})->Args({2000, 256})->Unit(benchmark::kMicrosecond);
+
+void BM_Sweep(benchmark::State& state) {
+    // A 400-segment fish outline with an automatic central curve, sampled into `rings` rings.
+    SweepParams p;
+    p.bounding = test::fishOutline(2, 400);
+    p.pointsPerRing = static_cast<int>(state.range(1));
+    Result<Polyline> centre = autoCentralCurve(p.bounding);
+    const float length = centre ? arcLength(*centre) : 1.0f;
+    p.sampleLength = length / static_cast<float>(state.range(0) - 1);
+    Mesh mesh;
+    if (!generateSweep(p, mesh)) state.SkipWithError("sweep failed");
+    for (auto _ : state) {
+        Result<void> ok = generateSweep(p, mesh);
+        benchmark::DoNotOptimize(ok);
+        benchmark::DoNotOptimize(mesh.positions.data());
+    }
+    setCounters(state, mesh.vertexCount());
+    state.counters["rings"] = static_cast<double>(mesh.topology ? mesh.topology->rings : 0);
+}
+BENCHMARK(BM_Sweep)->Args({200, 64})->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
