@@ -28,10 +28,8 @@ Polyline subPolyline(const Polyline& line, const std::vector<double>& cumulative
     return out;
 }
 
-}  // namespace
-
-Result<Polyline> autoCentralCurve(const Polyline& bounding) {
-    if (Result<void> ok = validateCurve(bounding, "bounding curve", 3); !ok) return ok.error();
+// The fold, for an outline that has passed validateCurve.
+Polyline foldedCentre(const Polyline& bounding) {
     // Ray tests treat the outline as closed (sweep.hpp), and so does the fold: the two halves meet at
     // the start point and at the fold.
     Polyline outline = bounding;
@@ -42,6 +40,13 @@ Result<Polyline> autoCentralCurve(const Polyline& bounding) {
     std::reverse(second.points.begin(), second.points.end());
     const std::size_t count = std::max<std::size_t>({first.size(), second.size(), 32});
     return interpolate(first, second, 0.5f, count);
+}
+
+}  // namespace
+
+Result<Polyline> autoCentralCurve(const Polyline& bounding) {
+    if (Result<void> ok = validateCurve(bounding, "bounding curve", 3); !ok) return ok.error();
+    return foldedCentre(bounding);
 }
 
 Result<void> validateSweep(const SweepParams& params) {
@@ -71,12 +76,7 @@ Result<void> validateSweep(const SweepParams& params) {
 
 Result<RingSet> sweepRings(const SweepParams& params) {
     if (Result<void> ok = validateSweep(params); !ok) return ok.error();
-    Polyline central = params.central;
-    if (central.empty()) {
-        Result<Polyline> generated = autoCentralCurve(params.bounding);
-        if (!generated) return generated.error();
-        central = std::move(*generated);
-    }
+    Polyline central = params.central.empty() ? foldedCentre(params.bounding) : params.central;
     central.closed = false;  // a centre line is a path with two ends, however it was drawn
     const Polyline samples = resampleBySpacing(central, params.sampleLength);
     Polyline outline = params.bounding;

@@ -34,8 +34,16 @@ std::vector<double> cumulativeLengths(const Polyline& line) {
 }
 
 float arcLength(const Polyline& line) {
-    const std::vector<double> cumulative = cumulativeLengths(line);
-    return cumulative.empty() ? 0.0f : static_cast<float>(cumulative.back());
+    // The same sums as cumulativeLengths(), in the same order (so the two agree to the bit), without
+    // allocating: validation and budget checks call this on every regeneration.
+    const std::size_t n = line.size();
+    double total = 0.0;
+    for (std::size_t i = 1; i < n; ++i) {
+        total += static_cast<double>(glm::distance(line.points[i - 1], line.points[i]));
+    }
+    if (line.closed && n >= 2)
+        total += static_cast<double>(glm::distance(line.points[n - 1], line.points[0]));
+    return static_cast<float>(total);
 }
 
 Result<void> validateCurve(const Polyline& line, const char* what, std::size_t minPoints) {

@@ -32,7 +32,7 @@ float intersect(glm::vec2 o, glm::vec2 d, glm::vec2 a, glm::vec2 b, float maxS) 
 }
 
 // Slab test of the ray against a box; returns the entry distance or a negative value for a miss.
-float enterBox(glm::vec2 o, glm::vec2 invD, glm::vec2 lo, glm::vec2 hi, float maxS) {
+inline float enterBox(glm::vec2 o, glm::vec2 invD, glm::vec2 lo, glm::vec2 hi, float maxS) {
     const glm::vec2 t0 = (lo - o) * invD;
     const glm::vec2 t1 = (hi - o) * invD;
     const glm::vec2 tmin = glm::min(t0, t1);
@@ -98,12 +98,21 @@ std::optional<RayHit> SegmentBvh::raycast(glm::vec2 origin, glm::vec2 direction,
     float best = maxDistance;
     std::uint32_t bestSegment = 0;
     bool found = false;
-    std::uint32_t stack[64];
+    // Each stack entry carries the distance at which the ray enters its box, so a node is tested once
+    // (when its parent pushes it) and skipped on pop if a nearer hit was found since.
+    struct Pending {
+        std::uint32_t node;
+        float enter;
+    };
+    Pending stack[64];
     std::uint32_t top = 0;
-    stack[top++] = 0;
+    const float rootEnter = enterBox(origin, invD, nodes_[0].lo, nodes_[0].hi, best);
+    if (rootEnter < 0.0f) return std::nullopt;
+    stack[top++] = {0, rootEnter};
     while (top > 0) {
-        const Node& n = nodes_[stack[--top]];
-        if (enterBox(origin, invD, n.lo, n.hi, best) < 0.0f) continue;
+        const Pending p = stack[--top];
+        if (p.enter > best) continue;
+        const Node& n = nodes_[p.node];
         if (n.count > 0) {
             for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
                 const float s = intersect(origin, direction, segments_[i].a, segments_[i].b, best);
@@ -115,13 +124,20 @@ std::optional<RayHit> SegmentBvh::raycast(glm::vec2 origin, glm::vec2 direction,
             }
             continue;
         }
-        // Visit the nearer child first so `best` shrinks early and prunes the other.
-        std::uint32_t nearChild = n.first, farChild = n.first + 1;
-        const float dNear = enterBox(origin, invD, nodes_[nearChild].lo, nodes_[nearChild].hi, best);
-        const float dFar = enterBox(origin, invD, nodes_[farChild].lo, nodes_[farChild].hi, best);
-        if (dFar >= 0.0f && (dNear < 0.0f || dFar < dNear)) std::swap(nearChild, farChild);
-        stack[top++] = farChild;  // depth <= log2(n / kLeafSize) + 1, far below 64 for any curve
-        stack[top++] = nearChild;
+        // Visit the nearer child first so `best` shrinks early and prunes the other. Depth is at most
+        // log2(n / kLeafSize) + 1, far below 64 for any curve kMaxCurvePoints allows.
+        const std::uint32_t left = n.first, right = n.first + 1;
+        const float dl = enterBox(origin, invD, nodes_[left].lo, nodes_[left].hi, best);
+        const float dr = enterBox(origin, invD, nodes_[right].lo, nodes_[right].hi, best);
+        if (dl >= 0.0f && dr >= 0.0f) {
+            const bool leftFirst = dl <= dr;
+            stack[top++] = leftFirst ? Pending{right, dr} : Pending{left, dl};
+            stack[top++] = leftFirst ? Pending{left, dl} : Pending{right, dr};
+        } else if (dl >= 0.0f) {
+            stack[top++] = {left, dl};
+        } else if (dr >= 0.0f) {
+            stack[top++] = {right, dr};
+        }
     }
     if (!found) return std::nullopt;
     return RayHit{best, origin + direction * best, bestSegment};
