@@ -87,6 +87,28 @@ TEST(Lathe, ProfileThatDoublesBackInXMakesACup) {
     EXPECT_LT(innerPoint.y * innerNormal.y + innerPoint.z * innerNormal.z, 0.0f);
 }
 
+TEST(Lathe, ClosedProfileMakesATorusWhoseLastRingMeetsTheFirst) {
+    LatheParams p;
+    p.profile = test::blob(4, {0, 3}, 1.0f, 48);
+    p.sampleLength = 0.2f;
+    p.pointsPerRing = 20;
+    p.capStart = p.capEnd = true;  // meaningless for a torus: ignored
+    Result<Mesh> mesh = generateLathe(p);
+    ASSERT_TRUE(mesh) << mesh.error().message;
+    const std::size_t rings = sampleCountForSpacing(p.profile, p.sampleLength) + 1;
+    EXPECT_TRUE(test::checkMeshProperties(*mesh, {rings, 20, false, false}));
+    for (std::size_t j = 0; j < 20; ++j) {
+        EXPECT_EQ(mesh->positions[j], mesh->positions[(rings - 1) * 20 + j]);
+    }
+    // Normals face away from the tube's core circle (radius 3 around the axis).
+    for (std::size_t v = 0; v < mesh->vertexCount(); v += 7) {
+        const glm::vec3 p3 = mesh->positions[v];
+        const float r = std::hypot(p3.y, p3.z);
+        const glm::vec3 core = glm::vec3(0.0f, p3.y / r * 3.0f, p3.z / r * 3.0f);
+        EXPECT_GT(glm::dot(mesh->normals[v], p3 - core), 0.0f) << "vertex " << v;
+    }
+}
+
 TEST(Lathe, SampleLengthSetsRingSpacingAlongTheArc) {
     LatheParams p;
     p.profile.points = {{0.0f, 1.0f}, {3.0f, 1.0f}, {3.0f, 2.0f}};  // arc length 4

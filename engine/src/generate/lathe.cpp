@@ -29,8 +29,10 @@ Result<void> validateLathe(const LatheParams& params) {
             return fail(name, ": ", f.error().message);
         }
     }
-    return detail::checkVertexBudget(sampleCountForSpacing(params.profile, params.sampleLength),
-                                     params.pointsPerRing, "profile", params.sampleLength);
+    // A closed profile repeats its first ring at the end (see latheRings).
+    const std::size_t rings =
+        sampleCountForSpacing(params.profile, params.sampleLength) + (params.profile.closed ? 1 : 0);
+    return detail::checkVertexBudget(rings, params.pointsPerRing, "profile", params.sampleLength);
 }
 
 Result<RingSet> latheRings(const LatheParams& params) {
