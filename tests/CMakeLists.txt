@@ -20,6 +20,7 @@ function(sketchform_test name)
                        PROPERTIES ENVIRONMENT "SKETCHFORM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 
+add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(generate)
 add_subdirectory(scene)

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cassert>
+#include <charconv>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -25,7 +26,13 @@ template <class... Parts>
 [[nodiscard]] Error fail(Parts&&... parts) {
     std::string message;
     auto append = [&message](const auto& part) {
-        if constexpr (std::is_arithmetic_v<std::decay_t<decltype(part)>>) {
+        using Part = std::decay_t<decltype(part)>;
+        if constexpr (std::is_floating_point_v<Part>) {
+            // Shortest form that reads back the same ("0.1", "1e-07", "nan"), not to_string's "0.100000".
+            char buffer[32];
+            const auto end = std::to_chars(buffer, buffer + sizeof buffer, part).ptr;
+            message.append(buffer, end);
+        } else if constexpr (std::is_arithmetic_v<Part>) {
             message += std::to_string(part);
         } else {
             message += part;

@@ -1,0 +1,3 @@
+sketchform_test(core_tests
+  SOURCES result_test.cpp
+  LIBS sf_core)
