@@ -77,6 +77,18 @@ TEST(SegmentBvh, AgreesWithBruteForceOnRandomRays) {
             ++hits;
             EXPECT_FLOAT_EQ(fast->distance, slow->distance) << "ray " << k;
         }
+        // The line query gives both directions' answers in one traversal.
+        const SegmentBvh::LineHits line = bvh.linecast(o, d);
+        const auto back = bvh.raycastBruteForce(o, -d);
+        ASSERT_EQ(line.forward.has_value(), slow.has_value()) << "ray " << k;
+        ASSERT_EQ(line.backward.has_value(), back.has_value()) << "ray " << k;
+        if (slow) {
+            EXPECT_NEAR(line.forward->distance, slow->distance, 1e-5f) << "ray " << k;
+        }
+        if (back) {
+            EXPECT_NEAR(line.backward->distance, back->distance, 1e-5f) << "ray " << k;
+            EXPECT_NEAR(glm::distance(line.backward->point, back->point), 0.0f, 1e-4f);
+        }
     }
     EXPECT_GT(hits, 1000);
 }

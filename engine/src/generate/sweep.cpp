@@ -93,8 +93,9 @@ Result<RingSet> sweepRings(const SweepParams& params) {
         if (!(len > 0.0f)) continue;  // coincident samples: no direction to cast across
         t /= len;
         const glm::vec2 left(-t.y, t.x);
-        const auto hitLeft = bvh.raycast(p, left);
-        const auto hitRight = bvh.raycast(p, -left);
+        const SegmentBvh::LineHits hits = bvh.linecast(p, left);
+        const std::optional<RayHit>& hitLeft = hits.forward;
+        const std::optional<RayHit>& hitRight = hits.backward;
         // A sample whose rays do not both land has no width to measure: it makes no ring, and its
         // neighbours are joined (sweep.hpp). Inventing a width from neighbours would put geometry where
         // the artist drew none.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace sf {
 
@@ -40,6 +41,31 @@ inline float enterBox(glm::vec2 o, glm::vec2 invD, glm::vec2 lo, glm::vec2 hi, f
     const float enter = std::max(std::max(tmin.x, tmin.y), 0.0f);
     const float exit = std::min(std::min(tmax.x, tmax.y), maxS);
     return enter <= exit ? enter : -1.0f;
+}
+
+// The line o + s d against segment ab: s of the crossing (any sign), or NaN for none.
+inline float intersectLine(glm::vec2 o, glm::vec2 d, glm::vec2 a, glm::vec2 b) {
+    const glm::vec2 e = b - a;
+    const float denom = cross(d, e);
+    if (std::abs(denom) <= 1e-12f * glm::length(e)) return std::numeric_limits<float>::quiet_NaN();
+    const glm::vec2 ao = a - o;
+    const float u = cross(ao, d) / denom;
+    constexpr float kEps = 1e-6f;
+    if (u < -kEps || u > 1.0f + kEps) return std::numeric_limits<float>::quiet_NaN();
+    return cross(ao, e) / denom;
+}
+
+// The parameter interval [enter, exit] over which the line o + s d is inside a box (any sign of s),
+// clipped to [-maxBack, maxForward]; empty (enter > exit) for a miss.
+inline bool lineOverlapsBox(glm::vec2 o, glm::vec2 invD, glm::vec2 lo, glm::vec2 hi, float maxBack,
+                            float maxForward) {
+    const glm::vec2 t0 = (lo - o) * invD;
+    const glm::vec2 t1 = (hi - o) * invD;
+    const glm::vec2 tmin = glm::min(t0, t1);
+    const glm::vec2 tmax = glm::max(t0, t1);
+    const float enter = std::max(std::max(tmin.x, tmin.y), -maxBack);
+    const float exit = std::min(std::min(tmax.x, tmax.y), maxForward);
+    return enter <= exit;
 }
 
 }  // namespace
@@ -141,6 +167,44 @@ std::optional<RayHit> SegmentBvh::raycast(glm::vec2 origin, glm::vec2 direction,
     }
     if (!found) return std::nullopt;
     return RayHit{best, origin + direction * best, bestSegment};
+}
+
+SegmentBvh::LineHits SegmentBvh::linecast(glm::vec2 origin, glm::vec2 direction) const {
+    LineHits hits;
+    if (nodes_.empty()) return hits;
+    auto reciprocal = [](float d) { return std::abs(d) > 1e-30f ? 1.0f / d : std::copysign(1e30f, d); };
+    const glm::vec2 invD(reciprocal(direction.x), reciprocal(direction.y));
+    float bestForward = 3.0e38f, bestBack = 3.0e38f;
+    std::uint32_t forwardSegment = 0, backSegment = 0;
+    bool foundForward = false, foundBack = false;
+    std::uint32_t stack[64];
+    std::uint32_t top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const Node& n = nodes_[stack[--top]];
+        if (!lineOverlapsBox(origin, invD, n.lo, n.hi, bestBack, bestForward)) continue;
+        if (n.count == 0) {
+            stack[top++] = n.first + 1;
+            stack[top++] = n.first;
+            continue;
+        }
+        for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
+            const float s = intersectLine(origin, direction, segments_[i].a, segments_[i].b);
+            if (s >= 0.0f && (!foundForward || s < bestForward)) {
+                bestForward = s;
+                forwardSegment = segments_[i].index;
+                foundForward = true;
+            }
+            if (s <= 0.0f && (!foundBack || -s < bestBack)) {
+                bestBack = -s;
+                backSegment = segments_[i].index;
+                foundBack = true;
+            }
+        }
+    }
+    if (foundForward) hits.forward = RayHit{bestForward, origin + direction * bestForward, forwardSegment};
+    if (foundBack) hits.backward = RayHit{bestBack, origin - direction * bestBack, backSegment};
+    return hits;
 }
 
 std::optional<RayHit> SegmentBvh::raycastBruteForce(glm::vec2 origin, glm::vec2 direction,

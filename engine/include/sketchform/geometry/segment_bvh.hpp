@@ -34,6 +34,16 @@ public:
     [[nodiscard]] std::optional<RayHit> raycast(glm::vec2 origin, glm::vec2 direction,
                                                 float maxDistance = 3.0e38f) const;
 
+    // Both nearest hits of the line origin + s * direction at once: `forward` for s >= 0 (as raycast
+    // would give) and `backward` for s <= 0 (distance measured along -direction). One traversal serves
+    // both, which is what the sweep asks at every sample; a box is skipped once it lies beyond both
+    // current bests.
+    struct LineHits {
+        std::optional<RayHit> forward;
+        std::optional<RayHit> backward;
+    };
+    [[nodiscard]] LineHits linecast(glm::vec2 origin, glm::vec2 direction) const;
+
     // Reference answer by testing every segment, O(n): for tests and benchmarks.
     [[nodiscard]] std::optional<RayHit> raycastBruteForce(glm::vec2 origin, glm::vec2 direction,
                                                           float maxDistance = 3.0e38f) const;
