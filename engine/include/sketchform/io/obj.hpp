@@ -5,6 +5,15 @@
 // ring writes pointsPerRing + 1 texture coordinates so the UV seam at v = 1 is not folded back to 0.
 // Components whose generation fails are skipped and reported in `ObjExportReport::errors`. Written
 // atomically (io/atomic_file.hpp).
+//
+// Details an importer or a test can rely on:
+// - Hidden components (visible == false) are left out; their visible children are still written.
+// - Object names are the component's name with whitespace, control characters and '#' replaced by
+//   '_' ("component_<id>" for an empty name); names are not made unique.
+// - Per object: rings * pointsPerRing `v` and `vn` lines (one smooth normal per vertex), then one more
+//   `vn` per cap (its flat, outward normal), rings * (pointsPerRing + 1) `vt` lines, and one `f` line
+//   per quad and per cap as `f v/vt/vn ...` with 1-based indices counted across the whole file.
+// - Faces are counter-clockwise seen from outside, also under a mirroring (negative-scale) transform.
 #pragma once
 
 #include <sketchform/core/result.hpp>
@@ -23,8 +32,12 @@ struct ObjExportReport {
     std::vector<std::string> errors;  // "name: message" for each component that could not be generated
 };
 
-// The OBJ text for a document.
+// The OBJ text for a document. `report`, when given, is overwritten with what was written and with the
+// components that failed. Numbers are written in the shortest form that reads back as the same float.
 [[nodiscard]] std::string writeObj(const Document& document, ObjExportReport* report = nullptr);
+
+// writeObj, then writeFileAtomically(path) without a backup. Fails only when the file cannot be written;
+// components that could not be generated are listed in the report's errors.
 
 [[nodiscard]] Result<ObjExportReport> exportObj(const Document& document, const std::filesystem::path& path);
 

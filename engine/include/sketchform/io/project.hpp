@@ -6,6 +6,20 @@
 // numbers, or comes from a newer version returns an error naming what is wrong (and where, when the
 // parser can say); it never crashes, and it never touches a Document the caller already has: the
 // result is a new Document or an error.
+//
+// Fields: "format" and "version" are required, and each component needs "id" (>= 1) and "kind"
+// ("lathe" or "sweep"); every other field may be left out and gets its default from the parameter
+// structs. Unknown members are ignored. Floats round-trip bit-exactly (saved as the shortest decimal
+// that reads back to the same float). Component revisions are not saved: loaded components start a new
+// edit history.
+//
+// Loading also refuses: text that is not UTF-8 or holds a NUL byte, NaN/Infinity (not JSON), nesting
+// deeper than 32 levels, numbers over 1000 characters or a zero with a large exponent (both would
+// reach undefined behaviour in rapidjson 1.1.0), more than kMaxComponents components or
+// kMaxCurvePoints points per curve or cross sections per list, curve coordinates beyond kMaxCoordinate,
+// duplicate ids, unknown parents, parent cycles, and components that fail validateComponent. Messages
+// read "<source>: components[3].lathe.profile.points[2][0]: expected a number", or for the file as a
+// whole "<source> is not valid JSON (line 4, column 2: ...)".
 #pragma once
 
 #include <sketchform/core/result.hpp>
@@ -21,16 +35,17 @@ inline constexpr int kProjectVersion = 1;
 inline constexpr std::size_t kMaxProjectBytes = std::size_t{256} << 20;  // 256 MiB
 inline constexpr std::size_t kMaxComponents = 100000;
 
-// Serialises to the JSON text of a project file.
+// Serialises to the JSON text of a project file. Returns an empty string only if memory runs out.
 [[nodiscard]] std::string serializeProject(const Document& document);
 
 // Parses JSON text. `source` names the text in error messages (a path, or "input").
 [[nodiscard]] Result<Document> parseProject(std::string_view text, std::string_view source = "input");
 
 // Saves atomically, keeping the previous file as `path`.bak. Fails (and writes nothing) for a document
-// that does not validate.
+// that does not validate, or with a component name that is not valid UTF-8 (it could not be loaded).
 [[nodiscard]] Result<void> saveProject(const Document& document, const std::filesystem::path& path);
 
+// readFile (at most kMaxProjectBytes), then parseProject with the path as the source.
 [[nodiscard]] Result<Document> loadProject(const std::filesystem::path& path);
 
 }  // namespace sf

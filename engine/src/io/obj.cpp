@@ -1,0 +1,273 @@
+// Wavefront OBJ export (see io/obj.hpp for what is written). Numbers go through std::to_chars, which
+// prints the shortest text that reads back as the same float: exact, and several times faster than
+// iostreams or printf for meshes of millions of vertices.
+#include <sketchform/io/atomic_file.hpp>
+#include <sketchform/io/obj.hpp>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+#include <glm/vec4.hpp>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cstdint>
+#include <new>
+
+namespace sf {
+namespace {
+
+// Each line is formatted into a stack buffer and appended once: appending character by character to
+// the (large) output string costs more than the number formatting itself.
+class Line {
+public:
+    explicit Line(const char* tag) {
+        while (*tag != '\0') put(*tag++);
+    }
+    Line& number(float value) {
+        put(' ');
+        end_ = std::to_chars(end_, text_ + kCapacity, value).ptr;
+        return *this;
+    }
+    // One face corner, " v/vt/vn".
+    Line& corner(std::size_t v, std::size_t vt, std::size_t vn) {
+        put(' ');
+        end_ = std::to_chars(end_, text_ + kCapacity, v).ptr;
+        put('/');
+        end_ = std::to_chars(end_, text_ + kCapacity, vt).ptr;
+        put('/');
+        end_ = std::to_chars(end_, text_ + kCapacity, vn).ptr;
+        return *this;
+    }
+    void appendTo(std::string& out) {
+        put('\n');
+        out.append(text_, end_);
+    }
+
+private:
+    // A float needs at most 15 characters and an index 20, so a line of 3 floats or 4 corners never
+    // reaches the end; the check only keeps a mistake from writing past it.
+    void put(char c) {
+        if (end_ != text_ + kCapacity) *end_++ = c;
+    }
+    static constexpr std::size_t kCapacity = 256;
+    char text_[kCapacity];
+    char* end_ = text_;
+};
+
+void appendLine(std::string& out, const char* tag, float a, float b) {
+    Line(tag).number(a).number(b).appendTo(out);
+}
+
+void appendLine(std::string& out, const char* tag, const glm::vec3& v) {
+    Line(tag).number(v.x).number(v.y).number(v.z).appendTo(out);
+}
+
+// OBJ statements end at a newline and names end at whitespace, and '#' starts a comment, so those
+// bytes become '_' (Blender would otherwise cut the name or misread the next line). Other bytes,
+// UTF-8 included, pass through.
+std::string objectName(const Component& component) {
+    std::string name = component.name;
+    for (char& c : name) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte <= 0x20 || byte == 0x7f || c == '#') c = '_';
+    }
+    if (name.empty()) name = "component_" + std::to_string(component.id);
+    return name;
+}
+
+// Outward normal of a polygon by Newell's method, which stays well defined for the non-planar rings a
+// lean or a drawn cross section can make.
+glm::vec3 polygonNormal(const std::vector<glm::vec3>& points) {
+    glm::vec3 n{0.0f};
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const glm::vec3& a = points[i];
+        const glm::vec3& b = points[(i + 1) % points.size()];
+        n.x += (a.y - b.y) * (a.z + b.z);
+        n.y += (a.z - b.z) * (a.x + b.x);
+        n.z += (a.x - b.x) * (a.y + b.y);
+    }
+    const float length = glm::length(n);
+    return length > 0.0f ? n / length : n;
+}
+
+struct Offsets {
+    std::size_t v = 1;  // OBJ indices are 1-based and global across objects
+    std::size_t vt = 1;
+    std::size_t vn = 1;
+};
+
+// Appends one component's object; false (with `error` set) if its mesh is not in the documented layout.
+bool appendObject(std::string& out, const Component& component, const Mesh& mesh, const glm::mat4& world,
+                  Offsets& offsets, std::string& error) {
+    const MeshTopology& topology = *mesh.topology;
+    const std::size_t perRing = topology.pointsPerRing;
+    const std::size_t rings = topology.rings;
+    const std::size_t count = rings * perRing;
+    if (perRing < 3 || mesh.positions.size() != count || mesh.normals.size() != count ||
+        mesh.uvs.size() != count || topology.quads.size() % 4 != 0) {
+        error = "its mesh does not have rings x points-per-ring vertices with normals and UVs";
+        return false;
+    }
+    for (std::uint32_t index : topology.quads) {
+        if (index >= count) {
+            error = "its mesh has a face index out of range";
+            return false;
+        }
+    }
+
+    const glm::mat3 linear(world);
+    const glm::mat3 normalMatrix = glm::transpose(glm::inverse(linear));
+    // A mirroring transform (an odd number of negative scales) turns counter-clockwise faces clockwise;
+    // reversing them keeps the outside outside.
+    const bool mirrored = glm::determinant(linear) < 0.0f;
+
+    out += "o ";
+    out += objectName(component);
+    out += '\n';
+    std::vector<glm::vec3> worldPositions(count);
+    for (std::size_t k = 0; k < count; ++k) {
+        worldPositions[k] = glm::vec3(world * glm::vec4(mesh.positions[k], 1.0f));
+        appendLine(out, "v", worldPositions[k]);
+    }
+    // One extra column per ring at v = 1: the mesh shares its seam vertices, but a texture must not wrap
+    // from v = 1 back to 0 across the last quad of each ring.
+    for (std::size_t i = 0; i < rings; ++i) {
+        const float u = mesh.uvs[i * perRing].x;
+        for (std::size_t j = 0; j < perRing; ++j) appendLine(out, "vt", u, mesh.uvs[i * perRing + j].y);
+        appendLine(out, "vt", u, 1.0f);
+    }
+    for (std::size_t k = 0; k < count; ++k) {
+        glm::vec3 n = normalMatrix * mesh.normals[k];
+        const float length = glm::length(n);
+        if (length > 0.0f) n /= length;
+        appendLine(out, "vn", n);
+    }
+
+    auto texCoordOf = [perRing](std::size_t vertex, bool seam) {
+        const std::size_t ring = vertex / perRing;
+        const std::size_t j = vertex % perRing;
+        return ring * (perRing + 1) + (seam && j == 0 ? perRing : j);
+    };
+    for (std::size_t q = 0; q < topology.quads.size(); q += 4) {
+        std::array<std::size_t, 4> corners{};
+        bool hasLast = false;
+        bool hasFirst = false;
+        for (std::size_t c = 0; c < 4; ++c) {
+            corners[c] = topology.quads[q + c];
+            hasLast = hasLast || corners[c] % perRing == perRing - 1;
+            hasFirst = hasFirst || corners[c] % perRing == 0;
+        }
+        const bool seam = hasLast && hasFirst;  // the quad that closes the ring (j = n-1 to j = 0)
+        Line face("f");
+        for (std::size_t c = 0; c < 4; ++c) {
+            const std::size_t vertex = corners[mirrored ? 3 - c : c];
+            face.corner(offsets.v + vertex, offsets.vt + texCoordOf(vertex, seam), offsets.vn + vertex);
+        }
+        face.appendTo(out);
+    }
+
+    // Caps get one flat normal each: the ring's smooth normals point sideways, along the side surface, and
+    // would shade a flat cap like a dome.
+    std::size_t capNormals = 0;
+    for (const std::vector<std::uint32_t>* loop : {&topology.capStartLoop, &topology.capEndLoop}) {
+        if (loop->empty()) continue;
+        std::vector<std::uint32_t> order(loop->begin(), loop->end());
+        if (mirrored) std::reverse(order.begin(), order.end());
+        std::vector<glm::vec3> polygon;
+        polygon.reserve(order.size());
+        for (std::uint32_t vertex : order) {
+            if (vertex >= count) {
+                error = "its mesh has a cap index out of range";
+                return false;
+            }
+            polygon.push_back(worldPositions[vertex]);
+        }
+        const glm::vec3 n = polygonNormal(polygon);
+        appendLine(out, "vn", n);
+        // A cap has pointsPerRing corners, too many for one Line.
+        out += 'f';
+        for (std::uint32_t vertex : order) {
+            out += ' ';
+            const std::size_t corner[3] = {offsets.v + vertex, offsets.vt + texCoordOf(vertex, false),
+                                           offsets.vn + count + capNormals};
+            for (std::size_t part = 0; part < 3; ++part) {
+                if (part > 0) out += '/';
+                char digits[24];
+                out.append(digits, std::to_chars(digits, digits + sizeof digits, corner[part]).ptr);
+            }
+        }
+        out += '\n';
+        ++capNormals;
+    }
+
+    offsets.v += count;
+    offsets.vt += rings * (perRing + 1);
+    offsets.vn += count + capNormals;
+    return true;
+}
+
+// generateComponent's and validateComponent's messages may already start with the component's name;
+// the report's "name: message" form should not say it twice.
+std::string reportLine(const Component& component, const std::string& message) {
+    if (!component.name.empty() && message.starts_with(component.name + ":")) return message;
+    const std::string name =
+        component.name.empty() ? "component " + std::to_string(component.id) : component.name;
+    return name + ": " + message;
+}
+
+}  // namespace
+
+std::string writeObj(const Document& document, ObjExportReport* report) {
+    ObjExportReport local;
+    ObjExportReport& r = report ? *report : local;
+    r = ObjExportReport{};
+
+    std::string out = "# Sketchform OBJ export\n";
+    Offsets offsets;
+    Mesh mesh;
+    for (const Component& component : document.components()) {
+        if (!component.visible) continue;
+        try {
+            mesh = Mesh{};
+            if (auto generated = generateComponent(component, mesh); !generated) {
+                r.errors.push_back(reportLine(component, generated.error().message));
+                continue;
+            }
+            if (!mesh.topology || mesh.empty()) {
+                r.errors.push_back(reportLine(component, "it generated an empty mesh"));
+                continue;
+            }
+            // A mesh that turns out malformed half way is cut off again, so it leaves no partial object.
+            const std::size_t before = out.size();
+            out.reserve(before + mesh.vertexCount() * 96);
+            std::string error;
+            if (!appendObject(out, component, mesh, document.worldMatrix(component.id), offsets, error)) {
+                out.resize(before);
+                r.errors.push_back(reportLine(component, error));
+                continue;
+            }
+            ++r.objects;
+            r.vertices += mesh.vertexCount();
+            r.faces += mesh.faceCount();
+        } catch (const std::bad_alloc&) {
+            r.errors.push_back(reportLine(component, "out of memory while exporting it"));
+        }
+    }
+    return out;
+}
+
+Result<ObjExportReport> exportObj(const Document& document, const std::filesystem::path& path) {
+    ObjExportReport report;
+    std::string text;
+    try {
+        text = writeObj(document, &report);
+    } catch (const std::bad_alloc&) {
+        return fail("cannot export ", path.string(), ": out of memory");
+    }
+    if (auto written = writeFileAtomically(path, text); !written) return written.error();
+    return report;
+}
+
+}  // namespace sf

@@ -1,0 +1,839 @@
+// .sketchform project files: cereal's JSON archives over Debian's rapidjson 1.1.0.
+//
+// Reading untrusted JSON with that stack needs care, and the choices below each answer a way it fails:
+// - rapidjson's default parser recurses once per nesting level, so "[[[[..." overflows the stack. The
+//   iterative parser (kParseIterativeFlag) keeps its stack on the heap; a depth limit in the pre-pass
+//   turns absurd nesting into a message rather than a large allocation.
+// - cereal's archive parses in its constructor and ignores the parse result; the next access then
+//   trips a rapidjson assertion with no position. So the text is first checked by a SAX pass (no DOM,
+//   same flags) that reports line and column, and the archive only ever sees valid JSON.
+// - cereal defines RAPIDJSON_ASSERT to throw cereal::RapidJSONException, which is how a wrong type
+//   (a string where a number belongs) surfaces. Every read below is wrapped so that exception becomes
+//   "<path>: expected a number", and nothing leaves this file as an exception.
+// - cereal enables NaN/Infinity literals by default; they are not JSON, and no valid project holds
+//   them, so the parse flags below leave them out. kParseFullPrecisionFlag makes number parsing
+//   correctly rounded, which exact float round trips depend on. Strings must be valid UTF-8: names
+//   end up in the editor's UI and in other exporters' files.
+// - some numbers ("0e300", a 66-digit integer with e308) send rapidjson 1.1.0's strtod into undefined
+//   behaviour; a lexical scan refuses them before either parser runs (checkNumbers).
+//
+//
+// RAPIDJSON_ASSERT is defined here, before any include, rather than left to cereal's json.hpp: its
+// definition only applies if no rapidjson header came first, and clang-format once sorted rapidjson's
+// headers above cereal's. rapidjson then fell back to assert(), which aborts in debug builds and checks
+// nothing in release ones, so reading a string from `true` dereferenced a null pointer (the fuzzer
+// found it). The definition is cereal's own; should a rapidjson header that uses it be included before
+// cereal's, ::cereal::RapidJSONException is not declared yet and the build fails, not the program.
+#define RAPIDJSON_ASSERT(x)                                                              \
+    if (!(x)) {                                                                          \
+        throw ::cereal::RapidJSONException("rapidjson internal assertion failure: " #x); \
+    }
+#define RAPIDJSON_PARSE_DEFAULT_FLAGS \
+    kParseIterativeFlag | kParseFullPrecisionFlag | kParseValidateEncodingFlag
+
+#include <cereal/archives/json.hpp>
+
+#include <rapidjson/error/en.h>
+#include <rapidjson/memorystream.h>
+#include <rapidjson/reader.h>
+
+#include <sketchform/io/atomic_file.hpp>
+#include <sketchform/io/project.hpp>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <new>
+#include <sstream>
+#include <streambuf>
+#include <unordered_map>
+
+namespace sf {
+namespace {
+
+constexpr const char* kFormatName = "sketchform";
+
+// The deepest valid project nests 9 levels (root, components, a component, lathe, crossSections, a key,
+// shape, points, a point); anything far deeper is not a project.
+constexpr int kMaxNesting = 32;
+
+// ---------------------------------------------------------------------------------------------------
+// Writing
+
+// Floats are stored as the double that is closest to their shortest decimal form (0.1f is written as
+// 0.1, not 0.10000000149011612), when that double converts back to the same float; otherwise as the
+// float's exact double value. Either way, reading (correctly rounded parse, then a cast to float)
+// gives back the same bits.
+double storedValue(float value) {
+    char text[32];
+    const auto printed = std::to_chars(text, text + sizeof text, value);
+    double shortest = 0.0;
+    const auto parsed = std::from_chars(text, printed.ptr, shortest);
+    if (printed.ec == std::errc{} && parsed.ec == std::errc{} && static_cast<float>(shortest) == value &&
+        std::signbit(shortest) == std::signbit(value)) {
+        return shortest;
+    }
+    return static_cast<double>(value);
+}
+
+using Out = cereal::JSONOutputArchive;
+
+void writeNumbers(Out& ar, const char* name, std::initializer_list<float> values) {
+    ar.setNextName(name);
+    ar.startNode();
+    ar.makeArray();
+    for (float v : values) ar(storedValue(v));
+    ar.finishNode();
+}
+
+void writeVec3(Out& ar, const char* name, const glm::vec3& v) {
+    writeNumbers(ar, name, {v.x, v.y, v.z});
+}
+
+void writePolyline(Out& ar, const char* name, const Polyline& line) {
+    ar.setNextName(name);
+    ar.startNode();
+    ar.setNextName("points");
+    ar.startNode();
+    ar.makeArray();
+    for (const glm::vec2& p : line.points) writeNumbers(ar, nullptr, {p.x, p.y});
+    ar.finishNode();
+    ar(cereal::make_nvp("closed", line.closed));
+    ar.finishNode();
+}
+
+void writeCrossSections(Out& ar, const std::vector<CrossSectionKey>& keys) {
+    ar.setNextName("crossSections");
+    ar.startNode();
+    ar.makeArray();
+    for (const CrossSectionKey& key : keys) {
+        ar.startNode();
+        ar(cereal::make_nvp("position", storedValue(key.position)));
+        writePolyline(ar, "shape", key.shape);
+        ar.finishNode();
+    }
+    ar.finishNode();
+}
+
+void writeLathe(Out& ar, const LatheParams& p) {
+    ar.setNextName("lathe");
+    ar.startNode();
+    writePolyline(ar, "profile", p.profile);
+    ar(cereal::make_nvp("sampleLength", storedValue(p.sampleLength)));
+    ar(cereal::make_nvp("pointsPerRing", p.pointsPerRing));
+    writePolyline(ar, "yOffset", p.yOffset);
+    writePolyline(ar, "zOffset", p.zOffset);
+    ar(cereal::make_nvp("lean", storedValue(p.lean)));
+    ar(cereal::make_nvp("capStart", p.capStart));
+    ar(cereal::make_nvp("capEnd", p.capEnd));
+    writeCrossSections(ar, p.crossSections);
+    ar.finishNode();
+}
+
+void writeSweep(Out& ar, const SweepParams& p) {
+    ar.setNextName("sweep");
+    ar.startNode();
+    writePolyline(ar, "bounding", p.bounding);
+    writePolyline(ar, "central", p.central);
+    ar(cereal::make_nvp("sampleLength", storedValue(p.sampleLength)));
+    ar(cereal::make_nvp("pointsPerRing", p.pointsPerRing));
+    ar(cereal::make_nvp("capStart", p.capStart));
+    ar(cereal::make_nvp("capEnd", p.capEnd));
+    writeCrossSections(ar, p.crossSections);
+    ar.finishNode();
+}
+
+const char* kindName(ComponentKind kind) {
+    return kind == ComponentKind::Sweep ? "sweep" : "lathe";
+}
+
+void writeComponent(Out& ar, const Component& c) {
+    ar.startNode();
+    ar(cereal::make_nvp("id", static_cast<std::uint64_t>(c.id)));
+    ar(cereal::make_nvp("name", c.name));
+    ar(cereal::make_nvp("kind", std::string(kindName(c.kind))));
+    ar(cereal::make_nvp("parent", static_cast<std::uint64_t>(c.parent)));
+    ar(cereal::make_nvp("visible", c.visible));
+    writeVec3(ar, "colour", c.colour);
+    ar.setNextName("transform");
+    ar.startNode();
+    writeVec3(ar, "translate", c.transform.translate);
+    writeVec3(ar, "rotateDegrees", c.transform.rotateDegrees);
+    writeVec3(ar, "scale", c.transform.scale);
+    ar.finishNode();
+    // The inactive kind's parameters are kept when they hold anything, so switching a component's kind
+    // in the editor and back survives a save; untouched defaults are left out to keep files readable.
+    if (c.kind == ComponentKind::Lathe || c.lathe != LatheParams{}) writeLathe(ar, c.lathe);
+    if (c.kind == ComponentKind::Sweep || c.sweep != SweepParams{}) writeSweep(ar, c.sweep);
+    ar.finishNode();
+}
+
+std::string serialize(const Document& document) {
+    std::ostringstream stream;
+    {
+        // The archive writes its closing brace when destroyed, hence the scope. Decimal places must not
+        // be limited: rapidjson truncates beyond the limit (1e-20 would become 0.0). Indent 2 keeps curves
+        // (four lines per point) from drifting far to the right.
+        constexpr int kAllDecimals = rapidjson::Writer<rapidjson::OStreamWrapper>::kDefaultMaxDecimalPlaces;
+        Out ar(stream, Out::Options(kAllDecimals, Out::Options::IndentChar::space, 2));
+        ar(cereal::make_nvp("format", std::string(kFormatName)));
+        ar(cereal::make_nvp("version", kProjectVersion));
+        ar.setNextName("components");
+        ar.startNode();
+        ar.makeArray();
+        for (const Component& c : document.components()) writeComponent(ar, c);
+        ar.finishNode();
+    }
+    stream << '\n';
+    return std::move(stream).str();
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Reading
+
+// A shortened, printable quote of a string from the file, so a megabyte-long "kind" does not become a
+// megabyte-long message.
+std::string quotedExcerpt(std::string_view text) {
+    constexpr std::size_t kShown = 40;
+    std::string out = "\"";
+    for (char c : text.substr(0, kShown)) out += static_cast<unsigned char>(c) < 0x20 ? '?' : c;
+    out += text.size() > kShown ? "...\"" : "\"";
+    return out;
+}
+
+std::string numberText(double value) {
+    char text[32];
+    const auto printed = std::to_chars(text, text + sizeof text, value);
+    return std::string(text, printed.ptr);
+}
+
+// Thrown inside this file only: `where` is the JSON path ("components[3].lathe.profile"), empty for
+// problems with the file as a whole, in which case `what` continues the sentence "<source> ...".
+struct LoadError {
+    std::string where;
+    std::string what;
+};
+
+// The SAX pre-pass: validates the syntax (with position) and limits nesting before any DOM exists.
+struct PrePass : rapidjson::BaseReaderHandler<rapidjson::UTF8<>, PrePass> {
+    int depth = 0;
+    bool tooDeep = false;
+    bool sawRoot = false;
+    bool rootIsObject = false;
+
+    void noteRoot(bool isObject) {
+        if (!sawRoot) rootIsObject = isObject;
+        sawRoot = true;
+    }
+    bool open(bool isObject) {
+        noteRoot(isObject);
+        if (++depth > kMaxNesting) tooDeep = true;
+        return !tooDeep;
+    }
+    bool Default() {
+        noteRoot(false);
+        return true;
+    }
+    bool StartObject() { return open(true); }
+    bool StartArray() { return open(false); }
+    bool EndObject(rapidjson::SizeType) {
+        --depth;
+        return true;
+    }
+    bool EndArray(rapidjson::SizeType) {
+        --depth;
+        return true;
+    }
+};
+
+std::string lineAndColumn(std::string_view text, std::size_t offset) {
+    offset = std::min(offset, text.size());
+    const std::string_view before = text.substr(0, offset);
+    const std::size_t line = 1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
+    const std::size_t lastNewline = before.rfind('\n');
+    const std::size_t column = lastNewline == std::string_view::npos ? offset + 1 : offset - lastNewline;
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+// Numbers that Debian's rapidjson 1.1.0 cannot parse safely, refused before it sees them. Each rule
+// answers an input the fuzzer found (see tests/fuzz/regressions):
+// - a zero written with a large exponent or many decimal places ("0e300", "-0.000...0") reaches
+//   StrtodDiyFp with a zero significand, whose Normalize() calls __builtin_clzll(0): undefined
+//   behaviour. Only decimal exponents beyond +-22 leave rapidjson's fast path, and each fraction digit
+//   lowers the exponent by one, so the (conservative) rule is |exponent| + fraction digits > 22.
+// - a number whose magnitude is outside a double's range: ParseNumber compares only the written
+//   exponent with its limits, not the digits around the decimal point, so "666...6e308" (66 digits)
+//   and "0.000...1" (329 leading zeros) reach StrtodDiyFp with a decimal exponent beyond its table of
+//   cached powers of ten, which it indexes out of bounds (or, below, after a signed overflow). Numbers
+//   of order 10^309 or more cannot be a double; those of order 10^-325 or less are below half the
+//   smallest denormal (~4.9e-324) and would read as 0, so refusing them loses nothing that a double can
+//   hold. With the leading digit's order in -324..308, rapidjson's exponent stays inside the table.
+// - digits that begin with 18446744073709551615 (2^64 - 1) and go on: StrtodDiyFp reads 20 digits into
+//   a uint64, then rounds up on the 21st, which wraps the significand to zero and reaches the same
+//   __builtin_clzll(0). No double needs those digits (it has 17 significant ones), so they are refused.
+// - very long numbers: the exponent arithmetic in ParseNumber (exp + expFrac) is a plain int, which a
+//   number with hundreds of millions of fraction digits would overflow. No real number needs more
+//   than a few dozen characters.
+constexpr std::size_t kMaxNumberLength = 1000;
+constexpr long kMaxDecimalOrder = 308;
+constexpr long kMinDecimalOrder = -324;
+
+// The end of the number starting at `start`, read the way rapidjson's ParseNumber reads it: a minus,
+// "0" or digits, an optional fraction, an optional exponent. What follows is the next token, which
+// rapidjson either parses as one (and this scan checks it too) or rejects before reading further.
+std::size_t numberEnd(std::string_view text, std::size_t start) {
+    std::size_t at = start;
+    auto isDigit = [&text](std::size_t i) { return i < text.size() && text[i] >= '0' && text[i] <= '9'; };
+    auto digits = [&] {
+        while (isDigit(at)) ++at;
+    };
+    if (at < text.size() && text[at] == '-') ++at;
+    if (at < text.size() && text[at] == '0') {
+        ++at;
+    } else {
+        digits();
+    }
+    if (at < text.size() && text[at] == '.') {
+        ++at;
+        digits();
+    }
+    if (at < text.size() && (text[at] == 'e' || text[at] == 'E')) {
+        ++at;
+        if (at < text.size() && (text[at] == '+' || text[at] == '-')) ++at;
+        digits();
+    }
+    return at;
+}
+
+void checkNumber(std::string_view text, std::size_t start, std::string_view token) {
+    auto refuse = [&](const std::string& why) {
+        throw LoadError{
+            "", "has a number Sketchform cannot read at " + lineAndColumn(text, start) + " (" + why + ")"};
+    };
+    if (token.size() > kMaxNumberLength) {
+        refuse("it is " + std::to_string(token.size()) + " characters long, more than " +
+               std::to_string(kMaxNumberLength));
+    }
+    const std::size_t e = std::min(token.find_first_of("eE"), token.size());
+    const std::string_view mantissa = token.substr(0, e);
+    long exponent = 0;  // clamped: anything beyond the limits is refused whatever its exact value
+    bool negativeExponent = false;
+    for (char c : token.substr(std::min(e + 1, token.size()))) {
+        if (c == '-') negativeExponent = true;
+        if (c >= '0' && c <= '9') exponent = std::min<long>(exponent * 10 + (c - '0'), 100000);
+    }
+    if (negativeExponent) exponent = -exponent;
+
+    const std::size_t point = std::min(mantissa.find('.'), mantissa.size());
+    const std::size_t firstDigit = mantissa.find_first_not_of("-0.");
+    if (firstDigit == std::string_view::npos) {
+        const long fractionDigits = static_cast<long>(mantissa.size() - std::min(point + 1, mantissa.size()));
+        if (std::labs(exponent) + fractionDigits > 22) {
+            refuse("a zero with a large exponent or many decimal places; write it as 0");
+        }
+        return;
+    }
+    std::string significant;
+    for (char c : mantissa.substr(firstDigit)) {
+        if (c >= '0' && c <= '9') significant += c;
+    }
+    significant.erase(significant.find_last_not_of('0') + 1);
+    if (significant.size() > 20 && significant.starts_with("18446744073709551615")) {
+        refuse("its digits start with 18446744073709551615 and go on; round it to 17 significant digits");
+    }
+    // The power of ten of the leading digit: 123.4 -> 2, 0.05 -> -2, then the exponent on top.
+    const long order = firstDigit < point ? static_cast<long>(point - firstDigit) - 1 + exponent
+                                          : -static_cast<long>(firstDigit - point) + exponent;
+    if (order > kMaxDecimalOrder) refuse("it is too large for a 64-bit float");
+    if (order < kMinDecimalOrder) refuse("it is too small for a 64-bit float; write it as 0");
+}
+
+void checkNumbers(std::string_view text) {
+    bool inString = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            if (c == '\\') {
+                ++i;
+            } else if (c == '"') {
+                inString = false;
+            }
+            continue;
+        }
+        if (c == '"') {
+            inString = true;
+            continue;
+        }
+        if (c != '-' && (c < '0' || c > '9')) continue;
+        const std::size_t end = numberEnd(text, i);
+        checkNumber(text, i, text.substr(i, end - i));
+        i = end - 1;
+    }
+}
+
+void checkSyntax(std::string_view text) {
+    // rapidjson treats a NUL byte as the end of input, so "{...}\0junk" would pass as one document.
+    if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+        throw LoadError{"", "is not a text file (it holds a NUL byte at " + lineAndColumn(text, nul) + ")"};
+    }
+    checkNumbers(text);
+    PrePass handler;
+    rapidjson::MemoryStream stream(text.data(), text.size());
+    rapidjson::Reader reader;
+    const rapidjson::ParseResult result = reader.Parse<rapidjson::kParseDefaultFlags>(stream, handler);
+    if (handler.tooDeep) {
+        throw LoadError{"", "is not a Sketchform project (it nests more than " + std::to_string(kMaxNesting) +
+                                " levels deep at " + lineAndColumn(text, result.Offset()) + ")"};
+    }
+    if (result.IsError()) {
+        throw LoadError{"", std::string("is not valid JSON (") + lineAndColumn(text, result.Offset()) + ": " +
+                                rapidjson::GetParseError_En(result.Code()) + ")"};
+    }
+    if (!handler.rootIsObject) {
+        throw LoadError{"", "is not a Sketchform project (its top level is not a JSON object)"};
+    }
+}
+
+// An istream over the caller's text without copying it (a project can be hundreds of megabytes). The
+// get area is never written to: std::streambuf only writes through it on putback, which rapidjson's
+// stream wrapper does not use.
+class ViewBuffer : public std::streambuf {
+public:
+    explicit ViewBuffer(std::string_view text) {
+        char* begin = const_cast<char*>(text.data());
+        setg(begin, begin, begin + text.size());
+    }
+};
+
+using In = cereal::JSONInputArchive;
+
+// Walks the archive by name, keeping the JSON path of the value being read for error messages.
+// Optional members that are absent leave the destination untouched, so it keeps the default from the
+// parameter struct: older and hand-written files load with sensible values.
+class Reader {
+public:
+    explicit Reader(In& archive) : ar_(archive) {}
+
+    // Appends ".name" (or "[index]") to the path for its lifetime.
+    class Scope {
+    public:
+        Scope(Reader& reader, const char* name) : reader_(reader), size_(reader.path_.size()) {
+            if (!reader_.path_.empty()) reader_.path_ += '.';
+            reader_.path_ += name;
+        }
+        Scope(Reader& reader, std::size_t index) : reader_(reader), size_(reader.path_.size()) {
+            reader_.path_ += '[' + std::to_string(index) + ']';
+        }
+        Scope(const Scope&) = delete;
+        Scope& operator=(const Scope&) = delete;
+        ~Scope() { reader_.path_.resize(size_); }
+
+    private:
+        Reader& reader_;
+        std::size_t size_;
+    };
+
+    [[noreturn]] void error(std::string what) const { throw LoadError{path_, std::move(what)}; }
+
+    // Enters the member `name` (nullptr: the current array element) as an object or an array. Returns
+    // false when it is absent and not required. The caller's Scope names it.
+    bool enter(const char* name, bool array, bool required) {
+        ar_.setNextName(name);
+        try {
+            ar_.startNode();
+        } catch (const cereal::RapidJSONException&) {
+            error(array ? "expected an array" : "expected an object");
+        } catch (const cereal::Exception&) {
+            if (required) error("is missing");
+            return false;
+        }
+        if (isArray() != array) error(array ? "expected an array" : "expected an object");
+        return true;
+    }
+    void leave() { ar_.finishNode(); }
+
+    // Number of elements of the array just entered.
+    std::size_t arraySize(std::size_t limit, const char* what) {
+        cereal::size_type size = 0;
+        ar_.loadSize(size);
+        if (size > limit) {
+            error("has " + std::to_string(size) + " " + what + ", more than the limit of " +
+                  std::to_string(limit));
+        }
+        return static_cast<std::size_t>(size);
+    }
+
+    // Reads a member (or, with a null name, the current array element) of type bool, std::string,
+    // double, std::int64_t or std::uint64_t. Returns false when it is absent and not required.
+    template <class T>
+    bool value(const char* name, T& out, bool required = false) {
+        ar_.setNextName(name);
+        try {
+            ar_.loadValue(out);
+        } catch (const cereal::RapidJSONException&) {
+            error(expected<T>());
+        } catch (const cereal::Exception&) {
+            if (required) error("is missing");
+            return false;
+        }
+        return true;
+    }
+
+    // A number stored in a float: anything a float cannot hold is refused here rather than becoming
+    // infinity (or undefined behaviour) in the cast.
+    float toFloat(double number) const {
+        if (!(std::fabs(number) <= static_cast<double>(std::numeric_limits<float>::max()))) {
+            error(numberText(number) + " is too large for a 32-bit float");
+        }
+        return static_cast<float>(number);
+    }
+
+    void field(const char* name, float& out) {
+        Scope scope(*this, name);
+        double number = 0.0;
+        if (value(name, number)) out = toFloat(number);
+    }
+    void field(const char* name, bool& out) {
+        Scope scope(*this, name);
+        value(name, out);
+    }
+    void field(const char* name, int& out) {
+        Scope scope(*this, name);
+        std::int64_t number = 0;
+        if (!value(name, number)) return;
+        if (number < std::numeric_limits<int>::min() || number > std::numeric_limits<int>::max()) {
+            error(std::to_string(number) + " is out of range");
+        }
+        out = static_cast<int>(number);
+    }
+
+    // The elements of the array just entered, which must be exactly N numbers: a point [x, y], a vector
+    // [x, y, z]. `maxMagnitude` > 0 limits each coordinate (curves use kMaxCoordinate).
+    template <std::size_t N>
+    std::array<float, N> numbers(float maxMagnitude) {
+        std::array<float, N> out{};
+        if (arraySize(std::numeric_limits<std::size_t>::max(), "numbers") != N) {
+            error(N == 2 ? "expected [x, y], an array of 2 numbers"
+                         : "expected [x, y, z], an array of 3 numbers");
+        }
+        for (std::size_t k = 0; k < N; ++k) {
+            Scope scope(*this, k);
+            double number = 0.0;
+            value(nullptr, number, true);
+            out[k] = toFloat(number);
+            if (maxMagnitude > 0.0f && std::fabs(out[k]) > maxMagnitude) {
+                error(numberText(number) + " is beyond the coordinate limit of " + numberText(maxMagnitude));
+            }
+        }
+        leave();
+        return out;
+    }
+
+    void field(const char* name, glm::vec3& out) {
+        Scope scope(*this, name);
+        if (!enter(name, true, false)) return;
+        const auto v = numbers<3>(0.0f);
+        out = glm::vec3(v[0], v[1], v[2]);
+    }
+
+    void field(const char* name, Polyline& out) {
+        Scope scope(*this, name);
+        if (!enter(name, false, false)) return;
+        {
+            Scope points(*this, "points");
+            if (enter("points", true, false)) {
+                out.points.resize(arraySize(kMaxCurvePoints, "points"));
+                for (std::size_t i = 0; i < out.points.size(); ++i) {
+                    Scope element(*this, i);
+                    enter(nullptr, true, true);
+                    const auto p = numbers<2>(kMaxCoordinate);
+                    out.points[i] = glm::vec2(p[0], p[1]);
+                }
+                leave();
+            }
+        }
+        field("closed", out.closed);
+        leave();
+    }
+
+    void field(const char* name, std::vector<CrossSectionKey>& out) {
+        Scope scope(*this, name);
+        if (!enter(name, true, false)) return;
+        // No more keys than a curve has points: each key is a drawn curve, and the limit only has to stop
+        // absurd files before they allocate.
+        out.resize(arraySize(kMaxCurvePoints, "cross sections"));
+        for (std::size_t i = 0; i < out.size(); ++i) {
+            Scope element(*this, i);
+            enter(nullptr, false, true);
+            field("position", out[i].position);
+            field("shape", out[i].shape);
+            leave();
+        }
+        leave();
+    }
+
+    [[nodiscard]] const std::string& path() const { return path_; }
+
+private:
+    template <class T>
+    static const char* expected() {
+        if constexpr (std::is_same_v<T, bool>) return "expected true or false";
+        if constexpr (std::is_same_v<T, std::string>) return "expected a string";
+        if constexpr (std::is_same_v<T, std::uint64_t>) return "expected a whole number >= 0";
+        if constexpr (std::is_same_v<T, std::int64_t>) return "expected a whole number";
+        return "expected a number";
+    }
+
+    // After startNode(): whether the node just entered is an array. A non-empty object has a named first
+    // member; an array or an empty object has none, and only an array has a size.
+    bool isArray() {
+        if (ar_.getNodeName() != nullptr) return false;
+        try {
+            cereal::size_type size = 0;
+            ar_.loadSize(size);
+            return true;
+        } catch (const cereal::RapidJSONException&) {
+            return false;
+        }
+    }
+
+    In& ar_;
+    std::string path_;
+};
+
+void readLathe(Reader& r, LatheParams& p) {
+    Reader::Scope scope(r, "lathe");
+    if (!r.enter("lathe", false, false)) return;
+    r.field("profile", p.profile);
+    r.field("sampleLength", p.sampleLength);
+    r.field("pointsPerRing", p.pointsPerRing);
+    r.field("yOffset", p.yOffset);
+    r.field("zOffset", p.zOffset);
+    r.field("lean", p.lean);
+    r.field("capStart", p.capStart);
+    r.field("capEnd", p.capEnd);
+    r.field("crossSections", p.crossSections);
+    r.leave();
+}
+
+void readSweep(Reader& r, SweepParams& p) {
+    Reader::Scope scope(r, "sweep");
+    if (!r.enter("sweep", false, false)) return;
+    r.field("bounding", p.bounding);
+    r.field("central", p.central);
+    r.field("sampleLength", p.sampleLength);
+    r.field("pointsPerRing", p.pointsPerRing);
+    r.field("capStart", p.capStart);
+    r.field("capEnd", p.capEnd);
+    r.field("crossSections", p.crossSections);
+    r.leave();
+}
+
+Component readComponent(Reader& r) {
+    Component c;
+    r.enter(nullptr, false, true);
+    {
+        Reader::Scope scope(r, "id");
+        r.value("id", c.id, true);
+        if (c.id == kNoComponent) r.error("0 is not a valid id (ids start at 1)");
+    }
+    {
+        Reader::Scope scope(r, "name");
+        r.value("name", c.name);
+    }
+    {
+        Reader::Scope scope(r, "kind");
+        std::string kind;
+        r.value("kind", kind, true);
+        if (kind == "lathe") {
+            c.kind = ComponentKind::Lathe;
+        } else if (kind == "sweep") {
+            c.kind = ComponentKind::Sweep;
+        } else {
+            r.error("unknown kind " + quotedExcerpt(kind) + " (expected \"lathe\" or \"sweep\")");
+        }
+    }
+    {
+        Reader::Scope scope(r, "parent");
+        r.value("parent", c.parent);
+    }
+    r.field("visible", c.visible);
+    r.field("colour", c.colour);
+    {
+        Reader::Scope scope(r, "transform");
+        if (r.enter("transform", false, false)) {
+            r.field("translate", c.transform.translate);
+            r.field("rotateDegrees", c.transform.rotateDegrees);
+            r.field("scale", c.transform.scale);
+            r.leave();
+        }
+    }
+    readLathe(r, c.lathe);
+    readSweep(r, c.sweep);
+    r.leave();
+    return c;
+}
+
+// Ids and parents are checked here, with paths, although Document::fromComponents checks them too:
+// "components[7].parent: 12 is not the id of any component" is what someone fixing a file needs.
+void checkHierarchy(const std::vector<Component>& components) {
+    std::unordered_map<ComponentId, std::size_t> indexOf;
+    indexOf.reserve(components.size());
+    for (std::size_t i = 0; i < components.size(); ++i) {
+        const auto [it, inserted] = indexOf.emplace(components[i].id, i);
+        if (!inserted) {
+            throw LoadError{"components[" + std::to_string(i) + "].id",
+                            "id " + std::to_string(components[i].id) + " is also used by components[" +
+                                std::to_string(it->second) + "]"};
+        }
+    }
+    for (std::size_t i = 0; i < components.size(); ++i) {
+        const ComponentId parent = components[i].parent;
+        if (parent != kNoComponent && !indexOf.contains(parent)) {
+            throw LoadError{"components[" + std::to_string(i) + "].parent",
+                            std::to_string(parent) + " is not the id of any component"};
+        }
+    }
+    // Colouring walk: each component is visited once, so a long chain costs O(n), not O(n * depth).
+    enum class Mark : std::uint8_t { Unvisited, OnPath, Done };
+    std::vector<Mark> marks(components.size(), Mark::Unvisited);
+    std::vector<std::size_t> chain;
+    for (std::size_t start = 0; start < components.size(); ++start) {
+        chain.clear();
+        std::size_t at = start;
+        for (;;) {
+            if (marks[at] == Mark::Done) break;
+            if (marks[at] == Mark::OnPath) {
+                throw LoadError{"components[" + std::to_string(at) + "].parent",
+                                "the parent links form a cycle (a component would be its own ancestor)"};
+            }
+            marks[at] = Mark::OnPath;
+            chain.push_back(at);
+            if (components[at].parent == kNoComponent) break;
+            at = indexOf.at(components[at].parent);
+        }
+        for (std::size_t visited : chain) marks[visited] = Mark::Done;
+    }
+}
+
+std::vector<Component> readProject(std::string_view text) {
+    checkSyntax(text);
+    ViewBuffer buffer(text);
+    std::istream stream(&buffer);
+    In archive(stream);
+    Reader r(archive);
+
+    std::string format;
+    {
+        Reader::Scope scope(r, "format");
+        if (!r.value("format", format)) {
+            throw LoadError{"", "is not a Sketchform project (it has no \"format\" field)"};
+        }
+    }
+    if (format != kFormatName) {
+        throw LoadError{"", "is not a Sketchform project (its format is " + quotedExcerpt(format) + ")"};
+    }
+    std::int64_t version = 0;
+    {
+        Reader::Scope scope(r, "version");
+        if (!r.value("version", version)) {
+            throw LoadError{"", "is not a Sketchform project (it has no \"version\" field)"};
+        }
+        if (version < 1) r.error(std::to_string(version) + " is not a valid format version");
+    }
+    if (version > kProjectVersion) {
+        throw LoadError{"", "was written by a newer Sketchform (format version " + std::to_string(version) +
+                                "; this build reads up to " + std::to_string(kProjectVersion) + ")"};
+    }
+
+    std::vector<Component> components;
+    Reader::Scope scope(r, "components");
+    if (r.enter("components", true, false)) {
+        components.resize(r.arraySize(kMaxComponents, "components"));
+        for (std::size_t i = 0; i < components.size(); ++i) {
+            Reader::Scope element(r, i);
+            components[i] = readComponent(r);
+            if (auto valid = validateComponent(components[i]); !valid) r.error(valid.error().message);
+        }
+        r.leave();
+    }
+    checkHierarchy(components);
+    return components;
+}
+
+std::string describe(std::string_view source, const LoadError& e) {
+    std::string message(source);
+    message += e.where.empty() ? " " : ": " + e.where + ": ";
+    message += e.what;
+    return message;
+}
+
+bool isValidUtf8(std::string_view text) {
+    rapidjson::MemoryStream stream(text.data(), text.size());
+    while (stream.Tell() < text.size()) {
+        unsigned codepoint = 0;
+        if (!rapidjson::UTF8<>::Decode(stream, &codepoint)) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+std::string serializeProject(const Document& document) {
+    try {
+        return serialize(document);
+    } catch (...) {
+        // Only allocation can fail here; an empty text is refused by saveProject and by parseProject.
+        return {};
+    }
+}
+
+Result<Document> parseProject(std::string_view text, std::string_view source) {
+    try {
+        std::vector<Component> components = readProject(text);
+        auto document = Document::fromComponents(std::move(components));
+        if (!document) return fail(source, ": ", document.error().message);
+        return std::move(document).value();
+    } catch (const LoadError& e) {
+        return Error{describe(source, e)};
+    } catch (const std::bad_alloc&) {
+        return fail(source, " is too large to load (out of memory)");
+    } catch (const std::exception& e) {
+        // Not expected: the pre-pass and the Reader turn every known failure into a LoadError. This keeps
+        // the promise that no exception leaves the module if cereal finds a new way to fail.
+        return fail(source, " could not be read: ", e.what());
+    } catch (...) {
+        return fail(source, " could not be read");
+    }
+}
+
+Result<void> saveProject(const Document& document, const std::filesystem::path& path) {
+    for (const Component& c : document.components()) {
+        if (auto valid = validateComponent(c); !valid) {
+            return fail("cannot save ", path.string(), ": ", valid.error().message);
+        }
+        // The loader refuses invalid UTF-8, so saving it would make a file that cannot be opened again.
+        if (!isValidUtf8(c.name)) {
+            return fail("cannot save ", path.string(), ": the name of component ", c.id,
+                        " is not valid UTF-8");
+        }
+    }
+    std::string text;
+    try {
+        text = serialize(document);
+    } catch (...) {
+        return fail("cannot save ", path.string(), ": out of memory");
+    }
+    return writeFileAtomically(path, text, true);
+}
+
+Result<Document> loadProject(const std::filesystem::path& path) {
+    auto text = readFile(path, kMaxProjectBytes);
+    if (!text) return text.error();
+    return parseProject(*text, path.string());
+}
+
+}  // namespace sf

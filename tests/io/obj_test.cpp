@@ -1,0 +1,287 @@
+#include <sketchform/io/obj.hpp>
+
+#include "io/io_fixtures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <sstream>
+
+namespace sf {
+namespace {
+
+using test::ScratchDir;
+
+// Just enough of an OBJ reader to check what the exporter writes: every index is resolved and checked
+// against what has been declared so far, as an importer would.
+struct ParsedObj {
+    struct Corner {
+        std::size_t v, vt, vn;  // 0-based
+    };
+    struct Object {
+        std::string name;
+        std::vector<std::vector<Corner>> faces;
+    };
+    std::vector<glm::vec3> v;
+    std::vector<glm::vec2> vt;
+    std::vector<glm::vec3> vn;
+    std::vector<Object> objects;
+    std::vector<std::string> problems;
+};
+
+ParsedObj parseObj(const std::string& text) {
+    ParsedObj out;
+    std::istringstream lines(text);
+    std::string line;
+    while (std::getline(lines, line)) {
+        std::istringstream in(line);
+        std::string tag;
+        in >> tag;
+        if (tag.empty() || tag[0] == '#') continue;
+        if (tag == "o") {
+            out.objects.push_back({});
+            in >> out.objects.back().name;
+        } else if (tag == "v" || tag == "vn") {
+            glm::vec3 p;
+            in >> p.x >> p.y >> p.z;
+            (tag == "v" ? out.v : out.vn).push_back(p);
+        } else if (tag == "vt") {
+            glm::vec2 t;
+            in >> t.x >> t.y;
+            out.vt.push_back(t);
+        } else if (tag == "f") {
+            if (out.objects.empty()) out.problems.push_back("face before any object");
+            std::vector<ParsedObj::Corner> face;
+            std::string corner;
+            while (in >> corner) {
+                std::size_t a = 0, b = 0, c = 0;
+                if (std::sscanf(corner.c_str(), "%zu/%zu/%zu", &a, &b, &c) != 3 || a == 0 || b == 0 ||
+                    c == 0 || a > out.v.size() || b > out.vt.size() || c > out.vn.size()) {
+                    out.problems.push_back("bad corner " + corner);
+                    continue;
+                }
+                face.push_back({a - 1, b - 1, c - 1});
+            }
+            if (!out.objects.empty()) out.objects.back().faces.push_back(std::move(face));
+        } else {
+            out.problems.push_back("unexpected line: " + line);
+        }
+        if (in.fail() && !in.eof()) out.problems.push_back("unreadable line: " + line);
+    }
+    return out;
+}
+
+Mesh meshOf(const Component& c) {
+    Mesh mesh;
+    const auto generated = generateComponent(c, mesh);
+    EXPECT_TRUE(generated.ok()) << generated.error().message;
+    return mesh;
+}
+
+glm::vec3 newellNormal(const ParsedObj& obj, const std::vector<ParsedObj::Corner>& face) {
+    glm::vec3 n{0.0f};
+    for (std::size_t i = 0; i < face.size(); ++i) {
+        const glm::vec3 a = obj.v[face[i].v];
+        const glm::vec3 b = obj.v[face[(i + 1) % face.size()].v];
+        n += glm::vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+    }
+    return n;
+}
+
+TEST(ObjExport, WritesCountsThatMatchTheMesh) {
+    Document doc;
+    const Component lathe = test::cappedLathe("Vase", 8);
+    ASSERT_TRUE(doc.add(lathe).ok());
+    const Mesh mesh = meshOf(lathe);
+    ASSERT_TRUE(mesh.topology);
+    const std::size_t rings = mesh.topology->rings;
+
+    ObjExportReport report;
+    const ParsedObj obj = parseObj(writeObj(doc, &report));
+    EXPECT_TRUE(obj.problems.empty()) << obj.problems.front();
+    EXPECT_TRUE(report.errors.empty());
+    EXPECT_EQ(report.objects, 1u);
+    EXPECT_EQ(report.vertices, mesh.vertexCount());
+    EXPECT_EQ(report.faces, mesh.faceCount());
+
+    EXPECT_EQ(obj.v.size(), rings * 8);
+    EXPECT_EQ(obj.vt.size(), rings * 9) << "each ring has one extra texture coordinate for the seam";
+    EXPECT_EQ(obj.vn.size(), rings * 8 + 2) << "one normal per vertex and one per cap";
+    ASSERT_EQ(obj.objects.size(), 1u);
+    EXPECT_EQ(obj.objects[0].name, "Vase");
+    EXPECT_EQ(obj.objects[0].faces.size(), (rings - 1) * 8 + 2);
+}
+
+TEST(ObjExport, KeepsQuadsAndCapsAsNGons) {
+    Document doc;
+    ASSERT_TRUE(doc.add(test::cappedLathe("Vase", 12)).ok());
+    const ParsedObj obj = parseObj(writeObj(doc));
+    ASSERT_EQ(obj.objects.size(), 1u);
+    std::map<std::size_t, std::size_t> bySize;
+    for (const auto& face : obj.objects[0].faces) ++bySize[face.size()];
+    ASSERT_EQ(bySize.size(), 2u);
+    EXPECT_GT(bySize[4], 0u);
+    EXPECT_EQ(bySize[12], 2u);
+}
+
+TEST(ObjExport, FacesAreWoundCounterClockwiseFromOutside) {
+    for (const glm::vec3 scale :
+         {glm::vec3(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f), glm::vec3(2.0f, -1.0f, -3.0f)}) {
+        Document doc;
+        Component c = test::cappedLathe();
+        c.transform.scale = scale;
+        c.transform.rotateDegrees = {30.0f, 0.0f, 45.0f};
+        ASSERT_TRUE(doc.add(c).ok());
+        const ParsedObj obj = parseObj(writeObj(doc));
+        ASSERT_EQ(obj.objects.size(), 1u);
+        for (const auto& face : obj.objects[0].faces) {
+            glm::vec3 vertexNormals{0.0f};
+            for (const auto& corner : face) {
+                EXPECT_NEAR(glm::length(obj.vn[corner.vn]), 1.0f, 1e-4f);
+                vertexNormals += obj.vn[corner.vn];
+            }
+            EXPECT_GT(glm::dot(newellNormal(obj, face), vertexNormals), 0.0f)
+                << "a face is wound against its normals with scale " << scale.x << " " << scale.y << " "
+                << scale.z;
+        }
+    }
+}
+
+TEST(ObjExport, AppliesWorldTransforms) {
+    Document doc;
+    Component parent = test::cappedLathe("Parent");
+    parent.transform.translate = {10.0f, 0.0f, 0.0f};
+    const ComponentId parentId = doc.add(parent).value();
+    Component child = test::cappedLathe("Child");
+    child.transform.translate = {0.0f, 5.0f, 0.0f};
+    child.parent = parentId;
+    ASSERT_TRUE(doc.add(child).ok());
+
+    const Bounds local = computeBounds(meshOf(child));
+    const ParsedObj obj = parseObj(writeObj(doc));
+    ASSERT_EQ(obj.objects.size(), 2u);
+    // The child's vertices are the second half of the v list.
+    const std::size_t count = obj.v.size() / 2;
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (std::size_t k = count; k < obj.v.size(); ++k) {
+        lo = glm::min(lo, obj.v[k]);
+        hi = glm::max(hi, obj.v[k]);
+    }
+    const glm::vec3 shift(10.0f, 5.0f, 0.0f);
+    for (int axis = 0; axis < 3; ++axis) {
+        EXPECT_NEAR(lo[axis], local.lo[axis] + shift[axis], 1e-4f) << axis;
+        EXPECT_NEAR(hi[axis], local.hi[axis] + shift[axis], 1e-4f) << axis;
+    }
+}
+
+TEST(ObjExport, SeamQuadsUseTheExtraTextureColumn) {
+    Document doc;
+    ASSERT_TRUE(doc.add(test::cappedLathe("Vase", 8)).ok());
+    const ParsedObj obj = parseObj(writeObj(doc));
+    ASSERT_EQ(obj.objects.size(), 1u);
+    std::size_t seamQuads = 0;
+    for (const auto& face : obj.objects[0].faces) {
+        if (face.size() != 4) continue;
+        float lo = 1.0f, hi = 0.0f;
+        for (const auto& corner : face) {
+            lo = std::min(lo, obj.vt[corner.vt].y);
+            hi = std::max(hi, obj.vt[corner.vt].y);
+        }
+        EXPECT_LE(hi - lo, 1.0f / 8.0f + 1e-5f) << "a quad's texture spans more than one column";
+        if (hi == 1.0f) ++seamQuads;
+    }
+    EXPECT_EQ(seamQuads, meshOf(doc.components()[0]).topology->rings - 1)
+        << "one seam quad between two rings";
+}
+
+TEST(ObjExport, SkipsHiddenComponentsAndReportsFailedOnes) {
+    Document doc;
+    Component hidden = test::cappedLathe("Hidden");
+    hidden.visible = false;
+    ASSERT_TRUE(doc.add(hidden).ok());
+    Component broken = test::cappedLathe("Broken");
+    broken.lathe.profile.points.resize(1);
+    ASSERT_TRUE(doc.add(broken).ok());
+    ASSERT_TRUE(doc.add(test::cappedLathe("Shown")).ok());
+
+    ObjExportReport report;
+    const ParsedObj obj = parseObj(writeObj(doc, &report));
+    ASSERT_EQ(obj.objects.size(), 1u);
+    EXPECT_EQ(obj.objects[0].name, "Shown");
+    EXPECT_EQ(report.objects, 1u);
+    ASSERT_EQ(report.errors.size(), 1u);
+    EXPECT_EQ(report.errors[0].rfind("Broken: ", 0), 0u) << report.errors[0];
+    EXPECT_EQ(report.errors[0].find("Broken: Broken"), std::string::npos) << report.errors[0];
+}
+
+TEST(ObjExport, SanitisesObjectNames) {
+    Document doc;
+    ASSERT_TRUE(doc.add(test::cappedLathe("my vase\nf 1 2 3 #x")).ok());
+    ASSERT_TRUE(doc.add(test::cappedLathe("")).ok());
+    const ParsedObj obj = parseObj(writeObj(doc));
+    EXPECT_TRUE(obj.problems.empty()) << obj.problems.front();
+    ASSERT_EQ(obj.objects.size(), 2u);
+    EXPECT_EQ(obj.objects[0].name, "my_vase_f_1_2_3__x");
+    EXPECT_EQ(obj.objects[1].name, "component_2");
+}
+
+TEST(ObjExport, ExportWritesTheFileAtomically) {
+    ScratchDir dir;
+    Document doc;
+    ASSERT_TRUE(doc.add(test::cappedLathe()).ok());
+    auto report = exportObj(doc, dir / "out.obj");
+    ASSERT_TRUE(report.ok()) << report.error().message;
+    EXPECT_EQ(report->objects, 1u);
+    EXPECT_EQ(test::slurp(dir / "out.obj"), writeObj(doc));
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.obj"});
+
+    auto failed = exportObj(doc, dir / "missing" / "out.obj");
+    ASSERT_FALSE(failed.ok());
+    EXPECT_NE(failed.error().message.find("No such file or directory"), std::string::npos);
+}
+
+// Blender 3.4's OBJ importer must see the same faces: quads stay quads, each cap one n-gon.
+TEST(ObjExport, BlenderImportsQuadsAndCaps) {
+    if (std::system("command -v blender >/dev/null 2>&1") != 0) {
+        GTEST_SKIP() << "Blender is not installed (no `blender` on PATH), so the import check cannot run";
+    }
+    ScratchDir dir;
+    Document doc;
+    ASSERT_TRUE(doc.add(test::cappedLathe("Vase", 16)).ok());
+    ASSERT_TRUE(exportObj(doc, dir / "vase.obj").ok());
+    const Mesh mesh = meshOf(doc.components()[0]);
+
+    const std::string script = std::string(SKETCHFORM_SOURCE_DIR) + "/tests/io/blender_face_counts.py";
+    const std::string command = "blender -b --factory-startup --python '" + script + "' -- '" +
+                                (dir / "vase.obj").string() + "' > '" + (dir / "blender.log").string() +
+                                "' 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << test::slurp(dir / "blender.log");
+    const std::string log = test::slurp(dir / "blender.log");
+    const std::size_t at = log.find("SKETCHFORM_FACES ");
+    ASSERT_NE(at, std::string::npos) << log;
+
+    // "SKETCHFORM_FACES objects=1 4:240 16:2"
+    std::istringstream in(log.substr(at + std::string("SKETCHFORM_FACES ").size()));
+    std::string field;
+    std::map<std::size_t, std::size_t> bySize;
+    std::size_t objects = 0;
+    in >> field;
+    ASSERT_EQ(std::sscanf(field.c_str(), "objects=%zu", &objects), 1) << log;
+    while (in >> field && field.find(':') != std::string::npos) {
+        std::size_t size = 0, count = 0;
+        ASSERT_EQ(std::sscanf(field.c_str(), "%zu:%zu", &size, &count), 2) << field;
+        bySize[size] = count;
+    }
+    EXPECT_EQ(objects, 1u);
+    EXPECT_EQ(bySize[4], mesh.topology->quadCount());
+    EXPECT_EQ(bySize[16], 2u);
+    EXPECT_EQ(bySize.size(), 2u) << "Blender saw faces that are neither quads nor caps:\n" << log;
+}
+
+}  // namespace
+}  // namespace sf
