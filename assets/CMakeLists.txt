@@ -1,0 +1,6 @@
+# sketchform_make_assets: writes the example projects of this folder from code (see README.md).
+# Added from editor/CMakeLists.txt; built with everything else so it cannot rot, run only on demand.
+add_executable(sketchform_make_assets make_assets.cpp)
+target_link_libraries(sketchform_make_assets PRIVATE sf_io)
+target_compile_definitions(sketchform_make_assets PRIVATE SKETCHFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+sketchform_warnings(sketchform_make_assets)

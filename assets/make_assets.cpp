@@ -1,0 +1,435 @@
+// Writes the example projects in assets/ through the public C++ API, so every curve in them comes from
+// a formula here instead of hand-edited JSON, and re-running this after a format change remakes them.
+//
+//   sketchform_make_assets [OUTPUT_DIR]     (default: <source dir>/assets)
+//
+// Curves are centripetal Catmull-Rom splines through a few control points, or closed-form shapes. The
+// centripetal form (Barry and Goldman's pyramid with knots spaced by the square root of the chord) is
+// used because uniform Catmull-Rom makes cusps and little loops where control points are unevenly
+// spaced, and those would show up as kinks in a lathe's silhouette. Sample lengths are derived from a
+// target ring count, so each component has a few thousand vertices whatever the curve's length.
+#include <sketchform/generate/sweep.hpp>
+#include <sketchform/io/project.hpp>
+#include <sketchform/scene/document.hpp>
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <numbers>
+#include <string>
+#include <system_error>
+#include <vector>
+
+namespace sf {
+namespace {
+
+namespace fs = std::filesystem;
+using Points = std::vector<glm::dvec2>;
+constexpr double kPi = std::numbers::pi;
+
+// One centripetal Catmull-Rom segment between p1 and p2, at local parameter s in [0, 1].
+glm::dvec2 catmullRom(glm::dvec2 p0, glm::dvec2 p1, glm::dvec2 p2, glm::dvec2 p3, double s) {
+    auto knot = [](double t, glm::dvec2 a, glm::dvec2 b) {
+        // Coincident control points would give a zero knot interval; a tiny floor keeps the division
+        // finite and the curve still passes through both points.
+        return t + std::max(std::sqrt(glm::length(b - a)), 1e-9);
+    };
+    const double t0 = 0.0;
+    const double t1 = knot(t0, p0, p1);
+    const double t2 = knot(t1, p1, p2);
+    const double t3 = knot(t2, p2, p3);
+    const double t = t1 + (t2 - t1) * s;
+    const glm::dvec2 a1 = ((t1 - t) * p0 + (t - t0) * p1) / (t1 - t0);
+    const glm::dvec2 a2 = ((t2 - t) * p1 + (t - t1) * p2) / (t2 - t1);
+    const glm::dvec2 a3 = ((t3 - t) * p2 + (t - t2) * p3) / (t3 - t2);
+    const glm::dvec2 b1 = ((t2 - t) * a1 + (t - t0) * a2) / (t2 - t0);
+    const glm::dvec2 b2 = ((t3 - t) * a2 + (t - t1) * a3) / (t3 - t1);
+    return ((t2 - t) * b1 + (t - t1) * b2) / (t2 - t1);
+}
+
+glm::vec2 toFloat(glm::dvec2 p) {
+    return {static_cast<float>(p.x), static_cast<float>(p.y)};
+}
+
+// An open spline through every control point, `perSegment` samples per span, ending exactly on the
+// last control point. The ends continue straight (mirrored phantom points), so a profile leaves its
+// first and last points along the direction the artist aimed it.
+Polyline openSpline(const Points& c, int perSegment) {
+    Polyline line;
+    const std::size_t n = c.size();
+    auto at = [&c, n](std::ptrdiff_t i) {
+        if (i < 0) return 2.0 * c[0] - c[1];
+        if (i >= static_cast<std::ptrdiff_t>(n)) return 2.0 * c[n - 1] - c[n - 2];
+        return c[static_cast<std::size_t>(i)];
+    };
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        const auto k = static_cast<std::ptrdiff_t>(i);
+        for (int j = 0; j < perSegment; ++j) {
+            line.points.push_back(toFloat(
+                catmullRom(at(k - 1), at(k), at(k + 1), at(k + 2), static_cast<double>(j) / perSegment)));
+        }
+    }
+    line.points.push_back(toFloat(c.back()));
+    return line;
+}
+
+// A closed spline starting at c[0] (so a sweep outline begins at the tip it is drawn from).
+Polyline closedSpline(const Points& c, int perSegment) {
+    Polyline line;
+    line.closed = true;
+    const std::size_t n = c.size();
+    auto at = [&c, n](std::size_t i) { return c[i % n]; };
+    for (std::size_t i = 0; i < n; ++i) {
+        for (int j = 0; j < perSegment; ++j) {
+            line.points.push_back(toFloat(
+                catmullRom(at(i + n - 1), at(i), at(i + 1), at(i + 2), static_cast<double>(j) / perSegment)));
+        }
+    }
+    return line;
+}
+
+// A closed curve r(theta) sampled counter-clockwise from theta = 0.
+Polyline polarShape(int count, const std::function<glm::dvec2(double)>& pointAt) {
+    Polyline line;
+    line.closed = true;
+    for (int i = 0; i < count; ++i) {
+        line.points.push_back(toFloat(pointAt(2.0 * kPi * i / count)));
+    }
+    return line;
+}
+
+Polyline circle(int count) {
+    return polarShape(count, [](double a) { return glm::dvec2(std::cos(a), std::sin(a)); });
+}
+
+// |x|^4 + |y|^4 = 1: a square with rounded corners, smooth everywhere.
+Polyline roundedSquare(int count) {
+    return polarShape(count, [](double a) {
+        const double c = std::cos(a);
+        const double s = std::sin(a);
+        return glm::dvec2(std::copysign(std::sqrt(std::fabs(c)), c),
+                          std::copysign(std::sqrt(std::fabs(s)), s));
+    });
+}
+
+Polyline lobes(int count, int lobeCount, double depth) {
+    return polarShape(count, [lobeCount, depth](double a) {
+        const double r = 1.0 + depth * std::cos(lobeCount * a);
+        return glm::dvec2(r * std::cos(a), r * std::sin(a));
+    });
+}
+
+Polyline ellipse(int count, double depthRatio) {
+    return polarShape(count,
+                      [depthRatio](double a) { return glm::dvec2(std::cos(a), depthRatio * std::sin(a)); });
+}
+
+// An open curve through point(t) for t = 0..1, both ends included.
+Polyline openCurve(int count, const std::function<glm::dvec2(double)>& point) {
+    Polyline line;
+    for (int i = 0; i < count; ++i) {
+        line.points.push_back(toFloat(point(static_cast<double>(i) / (count - 1))));
+    }
+    return line;
+}
+
+// A drawn function y = f(x) as the stroke an artist would make left to right.
+Polyline functionStroke(double x0, double x1, int count, const std::function<double(double)>& f) {
+    Polyline line;
+    for (int i = 0; i < count; ++i) {
+        const double x = x0 + (x1 - x0) * i / (count - 1);
+        line.points.push_back(toFloat({x, f(x)}));
+    }
+    return line;
+}
+
+double length(const Polyline& line) {
+    double total = 0.0;
+    const std::size_t n = line.points.size();
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        total += glm::length(glm::dvec2(line.points[i + 1] - line.points[i]));
+    }
+    if (line.closed && n > 1) {
+        total += glm::length(glm::dvec2(line.points[0] - line.points[n - 1]));
+    }
+    return total;
+}
+
+// The sample length that gives an open curve `rings` rings (resampleBySpacing keeps both ends).
+float spacingFor(const Polyline& curve, int rings) {
+    return static_cast<float>(length(curve) / (rings - 1));
+}
+
+Component lathe(std::string name, Polyline profile, int rings, int pointsPerRing, glm::vec3 colour) {
+    Component c;
+    c.name = std::move(name);
+    c.kind = ComponentKind::Lathe;
+    c.lathe.sampleLength = spacingFor(profile, rings);
+    c.lathe.profile = std::move(profile);
+    c.lathe.pointsPerRing = pointsPerRing;
+    c.colour = colour;
+    return c;
+}
+
+// The lathe axis is model x; a quarter turn about z stands a lathe up along world +y.
+constexpr glm::vec3 kStandUp{0.0f, 0.0f, 90.0f};
+
+Result<Document> vase() {
+    Component c = lathe("Vase",
+                        openSpline({{0.0, 1.1},
+                                    {0.5, 1.5},
+                                    {1.5, 1.95},
+                                    {2.7, 1.85},
+                                    {3.7, 1.25},
+                                    {4.5, 0.78},
+                                    {5.2, 0.74},
+                                    {5.8, 0.95},
+                                    {6.2, 1.22}},
+                                   14),
+                        72, 48, {0.16f, 0.42f, 0.58f});
+    c.lathe.capStart = true;  // the foot; the mouth stays open
+    c.transform.rotateDegrees = kStandUp;
+    Document doc;
+    if (auto id = doc.add(std::move(c)); !id) return id.error();
+    return doc;
+}
+
+Result<Document> leanBottle() {
+    constexpr double kLength = 8.0;
+    Component c = lathe("Lean bottle",
+                        openSpline({{0.0, 1.3},
+                                    {0.5, 1.5},
+                                    {2.0, 1.55},
+                                    {3.6, 1.45},
+                                    {4.6, 1.15},
+                                    {5.4, 0.62},
+                                    {6.4, 0.45},
+                                    {7.4, 0.45},
+                                    {7.75, 0.58},
+                                    {kLength, 0.5}},
+                                   12),
+                        64, 64, {0.30f, 0.62f, 0.38f});
+    // The neck bends over in y and wobbles in z; the strokes run a little past both ends of the profile
+    // so no ring sits on the flat extension. lean = 1 keeps each ring square to the bent axis.
+    c.lathe.yOffset = functionStroke(-0.2, kLength + 0.2, 90, [](double x) {
+        const double t = std::clamp(x / kLength, 0.0, 1.0);
+        return 1.4 * t * t * t;
+    });
+    // sin squared: the wobble leaves the foot and reaches the lip with zero slope, so the foot ring
+    // stays level and the bottle stands.
+    c.lathe.zOffset = functionStroke(-0.2, kLength + 0.2, 90, [](double x) {
+        const double s = std::sin(kPi * std::clamp(x / kLength, 0.0, 1.0));
+        return 0.5 * s * s;
+    });
+    c.lathe.lean = 1.0f;
+    c.lathe.capStart = true;
+    c.lathe.crossSections = {
+        {0.1f, circle(96)},
+        {0.5f, roundedSquare(128)},
+        {0.9f, lobes(160, 5, 0.22)},
+    };
+    c.transform.rotateDegrees = kStandUp;
+    Document doc;
+    if (auto id = doc.add(std::move(c)); !id) return id.error();
+    return doc;
+}
+
+// A side-view fish outline drawn counter-clockwise from the nose: belly to the tail, up the tail's
+// trailing edge, back along the top. Starting at the nose puts the fold that makes the automatic
+// central curve near the middle of the tail (sweep.hpp).
+Polyline fishOutline() {
+    return closedSpline({{0.0, 0.0},
+                         {0.45, -0.55},
+                         {1.3, -0.98},
+                         {2.5, -1.1},
+                         {3.7, -0.85},
+                         {4.7, -0.42},
+                         {5.45, -0.24},
+                         {6.15, -0.62},
+                         {6.85, -1.12},
+                         {6.9, 0.0},
+                         {6.85, 1.12},
+                         {6.15, 0.62},
+                         {5.45, 0.24},
+                         {4.7, 0.5},
+                         {3.6, 1.02},
+                         {2.4, 1.24},
+                         {1.25, 1.05},
+                         {0.45, 0.58}},
+                        8);
+}
+
+Result<Document> fish() {
+    Component c;
+    c.name = "Fish";
+    c.kind = ComponentKind::Sweep;
+    c.sweep.bounding = fishOutline();
+    // The central curve stays empty so the generator folds the outline; it is only built here to pick
+    // a sample length that gives the ring count wanted.
+    Result<Polyline> central = autoCentralCurve(c.sweep.bounding);
+    if (!central) return central.error();
+    c.sweep.sampleLength = spacingFor(*central, 120);
+    c.sweep.pointsPerRing = 40;
+    c.sweep.capStart = true;
+    c.sweep.capEnd = true;
+    c.sweep.crossSections = {{0.5f, ellipse(96, 0.45)}};  // a fish is narrower than it is tall
+    c.colour = {0.95f, 0.52f, 0.16f};
+    Document doc;
+    if (auto id = doc.add(std::move(c)); !id) return id.error();
+    return doc;
+}
+
+// A mushroom cap's profile along the stem axis: from the gills near the stem out to the rim (moving
+// backwards in x, which lathes allow), round the rim and over the dome to a point on the axis.
+Polyline capProfile() {
+    return openSpline({{0.18, 0.34},
+                       {0.02, 0.9},
+                       {-0.1, 1.5},
+                       {0.0, 1.74},
+                       {0.25, 1.8},
+                       {0.6, 1.6},
+                       {0.95, 1.12},
+                       {1.16, 0.56},
+                       {1.22, 0.0}},
+                      10);
+}
+
+Polyline stemProfile() {
+    return openSpline({{0.0, 0.5}, {0.3, 0.56}, {0.9, 0.47}, {1.6, 0.4}, {2.2, 0.38}}, 12);
+}
+
+Result<Document> defaultScene() {
+    Document doc;
+
+    // A low quarter ellipse from the rim (x = 0, radius 4) up to the top, ending on the axis so the
+    // mound has no hole.
+    Component ground = lathe("Mossy mound",
+                             openCurve(64,
+                                       [](double t) {
+                                           const double phi = t * kPi / 2.0;
+                                           return glm::dvec2(0.45 * std::sin(phi), 4.0 * std::cos(phi));
+                                       }),
+                             40, 64, {0.32f, 0.50f, 0.22f});
+    ground.lathe.capStart = true;
+    ground.transform.rotateDegrees = kStandUp;
+    if (auto id = doc.add(std::move(ground)); !id) return id.error();
+
+    Component stem = lathe("Stem", stemProfile(), 48, 40, {0.93f, 0.88f, 0.76f});
+    stem.lathe.capStart = true;
+    stem.lathe.capEnd = true;
+    stem.transform.translate = {0.3f, 0.3f, 0.0f};
+    stem.transform.rotateDegrees = kStandUp;
+    Result<ComponentId> stemId = doc.add(std::move(stem));
+    if (!stemId) return stemId.error();
+
+    // The cap is the stem's child: in the stem's frame x runs up the stem, so moving it 2 units along x
+    // seats it on top, and it follows the stem wherever the stem is moved.
+    Component cap = lathe("Cap", capProfile(), 64, 64, {0.80f, 0.13f, 0.10f});
+    cap.lathe.capStart = true;
+    cap.transform.translate = {2.0f, 0.0f, 0.0f};
+    cap.transform.rotateDegrees = {0.0f, 0.0f, -6.0f};
+    cap.parent = *stemId;
+    if (auto id = doc.add(std::move(cap)); !id) return id.error();
+
+    Component smallStem = lathe("Little stem", stemProfile(), 48, 40, {0.93f, 0.88f, 0.76f});
+    smallStem.lathe.capStart = true;
+    smallStem.lathe.capEnd = true;
+    smallStem.transform.translate = {-1.7f, 0.3f, 1.1f};
+    smallStem.transform.rotateDegrees = {0.0f, 0.0f, 102.0f};  // leaning away from the big one
+    smallStem.transform.scale = glm::vec3(0.55f);
+    Result<ComponentId> smallStemId = doc.add(std::move(smallStem));
+    if (!smallStemId) return smallStemId.error();
+
+    Component smallCap = lathe("Little cap", capProfile(), 64, 64, {0.86f, 0.46f, 0.16f});
+    smallCap.lathe.capStart = true;
+    smallCap.transform.translate = {2.0f, 0.0f, 0.0f};
+    smallCap.parent = *smallStemId;
+    if (auto id = doc.add(std::move(smallCap)); !id) return id.error();
+
+    Component leaf;
+    leaf.name = "Leaf";
+    leaf.kind = ComponentKind::Sweep;
+    {
+        // Drawn from the tip at the origin: lower edge out to the other tip, upper edge back.
+        Points outline;
+        constexpr int kHalf = 10;
+        for (int i = 0; i < kHalf; ++i) {
+            const double t = static_cast<double>(i) / kHalf;
+            outline.push_back({2.4 * t, -0.55 * std::pow(std::sin(kPi * t), 0.9)});
+        }
+        for (int i = 0; i < kHalf; ++i) {
+            const double t = 1.0 - static_cast<double>(i) / kHalf;
+            outline.push_back({2.4 * t, 0.5 * std::pow(std::sin(kPi * t), 0.9)});
+        }
+        leaf.sweep.bounding = closedSpline(outline, 6);
+    }
+    Result<Polyline> leafCentral = autoCentralCurve(leaf.sweep.bounding);
+    if (!leafCentral) return leafCentral.error();
+    leaf.sweep.sampleLength = spacingFor(*leafCentral, 80);
+    leaf.sweep.pointsPerRing = 32;
+    leaf.sweep.capStart = true;
+    leaf.sweep.capEnd = true;
+    leaf.sweep.crossSections = {{0.5f, ellipse(64, 0.12)}};
+    leaf.colour = {0.62f, 0.80f, 0.20f};  // a fresh leaf, lighter than the moss it lies on
+    // Rotating the side view's y onto -z lays the leaf on the ground, its thin depth pointing up.
+    // The last few degrees about z dip its far tip to follow the mound's slope.
+    leaf.transform.translate = {1.0f, 0.47f, 1.3f};
+    leaf.transform.rotateDegrees = {-90.0f, 35.0f, -5.0f};
+    leaf.transform.scale = glm::vec3(1.3f);
+    if (auto id = doc.add(std::move(leaf)); !id) return id.error();
+
+    return doc;
+}
+
+struct Asset {
+    const char* file;
+    Result<Document> (*make)();
+};
+
+}  // namespace
+}  // namespace sf
+
+int main(int argc, char** argv) {
+    namespace fs = std::filesystem;
+    if (argc > 2 || (argc == 2 && argv[1][0] == '-')) {
+        std::fprintf(stderr, "usage: sketchform_make_assets [OUTPUT_DIR]   (default: %s/assets)\n",
+                     SKETCHFORM_SOURCE_DIR);
+        return 2;
+    }
+    const fs::path dir = argc == 2 ? fs::path(argv[1]) : fs::path(SKETCHFORM_SOURCE_DIR) / "assets";
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+
+    const sf::Asset assets[] = {
+        {"vase.sketchform", sf::vase},
+        {"lean_bottle.sketchform", sf::leanBottle},
+        {"fish.sketchform", sf::fish},
+        {"default.sketchform", sf::defaultScene},
+    };
+    int code = 0;
+    for (const sf::Asset& asset : assets) {
+        const fs::path path = dir / asset.file;
+        sf::Result<sf::Document> doc = asset.make();
+        if (!doc) {
+            std::fprintf(stderr, "sketchform_make_assets: %s: %s\n", asset.file, doc.error().message.c_str());
+            code = 1;
+            continue;
+        }
+        if (sf::Result<void> saved = sf::saveProject(*doc, path); !saved) {
+            std::fprintf(stderr, "sketchform_make_assets: %s\n", saved.error().message.c_str());
+            code = 1;
+            continue;
+        }
+        // saveProject keeps the previous file as a backup for users; for generated assets the source of
+        // truth is this program, and a stray .bak would only end up committed.
+        fs::remove(fs::path(path.string() + ".bak"), ec);
+        std::printf("wrote %s (%zu component%s)\n", path.string().c_str(), doc->size(),
+                    doc->size() == 1 ? "" : "s");
+    }
+    return code;
+}

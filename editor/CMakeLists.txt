@@ -1,0 +1,21 @@
+# The one `sketchform` executable (DESIGN.md): main.cpp dispatches; cli/ holds the headless subcommands,
+# which link only the engine and never GLFW, Vulkan or ImGui. The editor's sources will sit beside cli/
+# and be the only ones that include a windowing library.
+
+# The command-line parser on its own, so tests/cli links and unit-tests it without the executable.
+add_library(sf_cli_args STATIC cli/args.cpp)
+target_include_directories(sf_cli_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sf_cli_args PUBLIC sf_core)
+sketchform_warnings(sf_cli_args)
+
+add_executable(sketchform main.cpp cli/commands.cpp)
+target_link_libraries(sketchform PRIVATE sf_cli_args sf_io)
+# The source dir is baked in so `sketchform` with no FILE finds assets/default.sketchform from any
+# working directory (see cli/commands.hpp, defaultScenePath).
+target_compile_definitions(sketchform PRIVATE SKETCHFORM_VERSION="${PROJECT_VERSION}"
+                                              SKETCHFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+sketchform_warnings(sketchform)
+
+# Builds the projects in assets/ from code (see assets/README.md). Part of the normal build so an API
+# change breaks it at once, and tests/cli checks that the committed files are what it makes.
+add_subdirectory(${PROJECT_SOURCE_DIR}/assets ${CMAKE_CURRENT_BINARY_DIR}/assets)

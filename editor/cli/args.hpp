@@ -1,0 +1,59 @@
+// editor/cli/args.hpp: the command line of the `sketchform` executable, parsed by hand (no dependency)
+// into a plain Invocation that main() dispatches on.
+//
+// Grammar:
+//   sketchform [FILE]                    open FILE, or the default scene when FILE is absent
+//   sketchform info FILE
+//   sketchform export FILE -o OUT.obj    (also --output OUT, --output=OUT, -oOUT)
+//   sketchform --help | -h | --version
+// Options may appear anywhere after the program name. `--` ends the options: every later argument is
+// positional, and a first positional after `--` is always a FILE, never a subcommand (the way to open a
+// file literally named "info").
+//
+// Telling a FILE from a mistyped subcommand: without `--`, a first positional made only of letters,
+// digits, '-' and '_' (no '.', no '/') is read as a subcommand name, so `sketchform inof x` is reported
+// as an unknown subcommand instead of a missing file "inof". A project file always has an extension or
+// a directory part; one that has neither can be named as ./name.
+//
+// --help and --version win over a missing or extra positional (`sketchform export --help` shows the
+// help), but not over an unknown option, which is reported where it appears.
+#pragma once
+
+#include <sketchform/core/result.hpp>
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace sf::cli {
+
+// Exit codes of every subcommand.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;  // a file could not be read or written, a component failed
+inline constexpr int kExitUsage = 2;    // the command line itself is wrong
+
+enum class Command : std::uint8_t {
+    Open,     // no subcommand: `sketchform [FILE]`
+    Info,     // `sketchform info FILE`
+    Export,   // `sketchform export FILE -o OUT`
+    Help,     // --help / -h
+    Version,  // --version
+};
+
+struct Invocation {
+    Command command = Command::Open;
+    std::string file;    // Open: empty means "the default scene"; Info and Export: never empty
+    std::string output;  // Export: never empty; empty for every other command
+    bool operator==(const Invocation&) const = default;
+};
+
+// Parses argv[1..argc) (the program name excluded). The error is one sentence naming the offending
+// argument; the caller prints it with a pointer to --help and exits with kExitUsage. Never throws for
+// any input, including empty strings and arguments that are only dashes.
+[[nodiscard]] Result<Invocation> parseArguments(std::span<const std::string_view> args);
+
+// The --help text, ending in a newline. `program` is the name to show (normally "sketchform").
+[[nodiscard]] std::string usageText(std::string_view program);
+
+}  // namespace sf::cli

@@ -1,0 +1,270 @@
+// The subcommands share three steps: load (or say why not), summarise (generate every component once,
+// in its local frame, and measure it in world space), export (sf::exportObj). `sketchform FILE` is
+// info followed by export, so both reuse one loaded Document instead of reading the file twice.
+#include "cli/commands.hpp"
+
+#include "cli/args.hpp"
+
+#include <sketchform/geometry/mesh.hpp>
+#include <sketchform/io/obj.hpp>
+#include <sketchform/io/project.hpp>
+#include <sketchform/scene/document.hpp>
+
+#include <glm/common.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#ifndef SKETCHFORM_SOURCE_DIR
+#error "SKETCHFORM_SOURCE_DIR must name the source tree (set by editor/CMakeLists.txt)"
+#endif
+
+namespace sf::cli {
+namespace fs = std::filesystem;
+namespace {
+
+// Component names come from files, so a newline or escape sequence in one must not be able to forge
+// extra lines or garble the terminal: print them quoted, with control characters escaped.
+std::string quotedName(const std::string& name) {
+    std::string out = "\"";
+    for (const char c : name) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (byte < 0x20 || byte == 0x7f) {
+            char escaped[8];
+            std::snprintf(escaped, sizeof escaped, "\\x%02x", static_cast<unsigned>(byte));
+            out += escaped;
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+
+std::string formatPoint(glm::vec3 p) {
+    // Values that round to zero print as 0.000, not -0.000, so a symmetric model reads symmetric.
+    auto clean = [](float v) { return std::fabs(v) < 0.0005f ? 0.0 : static_cast<double>(v); };
+    char text[96];
+    std::snprintf(text, sizeof text, "(%.3f, %.3f, %.3f)", clean(p.x), clean(p.y), clean(p.z));
+    return text;
+}
+
+std::string formatBounds(const Bounds& bounds) {
+    return bounds.empty ? std::string("empty") : formatPoint(bounds.lo) + " to " + formatPoint(bounds.hi);
+}
+
+void extend(Bounds& bounds, const Bounds& other) {
+    if (other.empty) {
+        return;
+    }
+    if (bounds.empty) {
+        bounds = other;
+        return;
+    }
+    bounds.lo = glm::min(bounds.lo, other.lo);
+    bounds.hi = glm::max(bounds.hi, other.hi);
+}
+
+// World bounds from the transformed vertices, not the transformed local box: a rotated box's corners
+// overstate the extent, and the figure is meant for checking where a model really is.
+Bounds worldBounds(const Mesh& mesh, const glm::mat4& world) {
+    Bounds bounds;
+    for (const glm::vec3& p : mesh.positions) {
+        const glm::vec3 w(world * glm::vec4(p, 1.0f));
+        if (bounds.empty) {
+            bounds.lo = bounds.hi = w;
+            bounds.empty = false;
+        } else {
+            bounds.lo = glm::min(bounds.lo, w);
+            bounds.hi = glm::max(bounds.hi, w);
+        }
+    }
+    return bounds;
+}
+
+// validateComponent() starts its message with the component's name; the row already shows it.
+std::string withoutNamePrefix(const std::string& message, const std::string& name) {
+    const std::string prefix = name + ": ";
+    return !name.empty() && message.starts_with(prefix) ? message.substr(prefix.size()) : message;
+}
+
+// The loader and the file writer usually name the path in their own message; say it once.
+std::string aboutFile(const char* action, const fs::path& file, const std::string& message) {
+    const std::string name = file.string();
+    return message.find(name) != std::string::npos ? message
+                                                   : std::string(action) + " '" + name + "': " + message;
+}
+
+std::string plural(std::size_t n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+Result<Document> load(const fs::path& file) {
+    std::error_code ec;
+    const fs::file_status status = fs::status(file, ec);
+    if (!fs::exists(status)) {
+        return fail("cannot open '", file.string(), "': no such file");
+    }
+    if (fs::is_directory(status)) {
+        return fail("cannot open '", file.string(), "': it is a directory, not a project file");
+    }
+    Result<Document> document = loadProject(file);
+    if (!document) {
+        return Error{aboutFile("cannot load", file, document.error().message)};
+    }
+    return document;
+}
+
+// Prints the info table; returns how many components failed to generate.
+std::size_t printSummary(const fs::path& file, const Document& document, std::ostream& out) {
+    const std::vector<Component>& components = document.components();
+    out << file.string() << ": " << plural(components.size(), "component", "components") << '\n';
+
+    std::size_t failed = 0;
+    std::size_t totalVertices = 0;
+    std::size_t totalFaces = 0;
+    Bounds total;
+    Mesh mesh;  // reused: generateComponent keeps its storage between components
+    for (const Component& component : components) {
+        out << "  [" << component.id << "] " << quotedName(component.name) << ' ' << toString(component.kind);
+        if (component.parent != kNoComponent) {
+            out << ", child of [" << component.parent << ']';
+        }
+        if (!component.visible) {
+            out << ", hidden";
+        }
+        out << ": ";
+
+        Result<void> generated = validateComponent(component);
+        if (generated) {
+            generated = generateComponent(component, mesh);
+        }
+        if (!generated) {
+            ++failed;
+            out << "error: " << withoutNamePrefix(generated.error().message, component.name) << '\n';
+            continue;
+        }
+        const Bounds bounds = worldBounds(mesh, document.worldMatrix(component.id));
+        totalVertices += mesh.vertexCount();
+        totalFaces += mesh.faceCount();
+        extend(total, bounds);
+        out << mesh.vertexCount() << " vertices, " << mesh.faceCount() << " faces, bounds "
+            << formatBounds(bounds) << '\n';
+    }
+
+    out << "total: " << plural(components.size(), "component", "components");
+    if (failed > 0) {
+        out << " (" << failed << " failed)";
+    }
+    out << ", " << totalVertices << " vertices, " << totalFaces << " faces, bounds " << formatBounds(total)
+        << '\n';
+    return failed;
+}
+
+int reportFailedComponents(std::size_t failed, std::size_t count, std::ostream& err) {
+    if (failed == 0) {
+        return kExitOk;
+    }
+    err << "sketchform: " << failed << " of " << plural(count, "component", "components")
+        << " failed to generate (see the errors above)\n";
+    return kExitFailure;
+}
+
+int exportDocument(const fs::path& input, const Document& document, const fs::path& output, std::ostream& out,
+                   std::ostream& err) {
+    std::error_code ec;
+    // Only an existing output can be the input; this keeps `export a.sketchform -o a.sketchform` from
+    // replacing a project with its OBJ.
+    if (fs::equivalent(input, output, ec)) {
+        err << "sketchform: refusing to write '" << output.string() << "': it is the input project\n";
+        return kExitUsage;
+    }
+    if (fs::is_directory(output, ec)) {
+        err << "sketchform: cannot write '" << output.string() << "': it is a directory\n";
+        return kExitFailure;
+    }
+    Result<ObjExportReport> report = exportObj(document, output);
+    if (!report) {
+        err << "sketchform: " << aboutFile("cannot write", output, report.error().message) << '\n';
+        return kExitFailure;
+    }
+    const std::size_t hidden =
+        static_cast<std::size_t>(std::count_if(document.components().begin(), document.components().end(),
+                                               [](const Component& c) { return !c.visible; }));
+    out << "wrote " << output.string() << ": " << plural(report->objects, "object", "objects") << ", "
+        << report->vertices << " vertices, " << report->faces << " faces";
+    if (hidden > 0) {
+        out << " (" << plural(hidden, "hidden component", "hidden components") << " left out)";
+    }
+    out << '\n';
+    for (const std::string& error : report->errors) {
+        err << "sketchform: skipped " << error << '\n';
+    }
+    return report->errors.empty() ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+fs::path defaultScenePath() {
+    const fs::path fromSource = fs::path(SKETCHFORM_SOURCE_DIR) / "assets" / "default.sketchform";
+    const fs::path fromWorkingDir = fs::path("assets") / "default.sketchform";
+    std::error_code ec;
+    if (fs::exists(fromSource, ec)) {
+        return fromSource;
+    }
+    if (fs::exists(fromWorkingDir, ec)) {
+        return fromWorkingDir;
+    }
+    return fromSource;
+}
+
+int runInfo(const fs::path& file, std::ostream& out, std::ostream& err) {
+    Result<Document> document = load(file);
+    if (!document) {
+        err << "sketchform: " << document.error().message << '\n';
+        return kExitFailure;
+    }
+    const std::size_t failed = printSummary(file, *document, out);
+    return reportFailedComponents(failed, document->size(), err);
+}
+
+int runExport(const fs::path& file, const fs::path& output, std::ostream& out, std::ostream& err) {
+    Result<Document> document = load(file);
+    if (!document) {
+        err << "sketchform: " << document.error().message << '\n';
+        return kExitFailure;
+    }
+    return exportDocument(file, *document, output, out, err);
+}
+
+int runOpen(const fs::path& file, std::ostream& out, std::ostream& err) {
+    fs::path project = file;
+    if (project.empty()) {
+        project = defaultScenePath();
+        out << "no FILE given: opening the default scene " << project.string() << '\n';
+    }
+    Result<Document> document = load(project);
+    if (!document) {
+        err << "sketchform: " << document.error().message << '\n';
+        return kExitFailure;
+    }
+    const std::size_t failed = printSummary(project, *document, out);
+    const int summaryCode = reportFailedComponents(failed, document->size(), err);
+
+    // Written beside the user, not beside the project: the project's folder may be read-only (an
+    // installed assets/ directory) and this mode is what the README's first command runs.
+    const fs::path output = fs::path(project.stem().string() + ".obj");
+    const int exportCode = exportDocument(project, *document, output, out, err);
+    return std::max(summaryCode, exportCode);
+}
+
+}  // namespace sf::cli

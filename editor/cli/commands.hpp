@@ -1,0 +1,35 @@
+// editor/cli/commands.hpp: the headless subcommands of `sketchform`. They read and write files and
+// print text; they never touch GLFW, Vulkan or a display, so they run on machines without one.
+//
+// Every function prints results to `out` and problems to `err` (each problem one line starting with
+// "sketchform: "), and returns the process exit code (kExitOk, kExitFailure or kExitUsage, see
+// args.hpp). None throws for bad files, unwritable paths or components that fail to generate.
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+
+namespace sf::cli {
+
+// `sketchform info FILE`: one line per component (id, quoted name, kind, parent, visibility, vertex
+// and face counts, world-space bounds, or the generation error), then a total line. Exit 1 when the file
+// cannot be loaded or any component fails to generate.
+int runInfo(const std::filesystem::path& file, std::ostream& out, std::ostream& err);
+
+// `sketchform export FILE -o OUT`: writes the visible components as OBJ (sf::exportObj, atomic) and
+// prints what was written. Components that fail to generate are skipped, named on `err`, and make the
+// exit code 1 although the file is written. Nothing is written when FILE cannot be loaded. Refuses
+// (exit 2) an output path that is the input file.
+int runExport(const std::filesystem::path& file, const std::filesystem::path& output, std::ostream& out,
+              std::ostream& err);
+
+// `sketchform [FILE]` until the editor exists: the info summary, then an export to <stem>.obj in the
+// current working directory. An empty `file` means the default scene (defaultScenePath()).
+int runOpen(const std::filesystem::path& file, std::ostream& out, std::ostream& err);
+
+// The default scene: <source dir>/assets/default.sketchform when that exists (the source dir is baked in
+// at build time), else ./assets/default.sketchform (a copied build run from a checkout). Returns the
+// first candidate that exists, or the source-dir one when neither does, so the error names it.
+[[nodiscard]] std::filesystem::path defaultScenePath();
+
+}  // namespace sf::cli

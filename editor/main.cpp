@@ -1,0 +1,66 @@
+// The one `sketchform` executable (DESIGN.md). Subcommands run headless from cli/; the no-subcommand
+// mode is where the ImGui editor will start. Until it exists that mode prints the project's summary and
+// exports it, which is what the README's first command shows.
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+
+#include <exception>
+#include <iostream>
+#include <new>
+#include <string_view>
+#include <vector>
+
+#ifndef SKETCHFORM_VERSION
+#error "SKETCHFORM_VERSION must be the CMake project version (set by editor/CMakeLists.txt)"
+#endif
+
+namespace {
+
+int run(int argc, char** argv) {
+    const std::vector<std::string_view> args(argv + (argc > 0 ? 1 : 0), argv + argc);
+    sf::Result<sf::cli::Invocation> invocation = sf::cli::parseArguments(args);
+    if (!invocation) {
+        std::cerr << "sketchform: " << invocation.error().message << "\n"
+                  << "Try 'sketchform --help' for the commands and options.\n";
+        return sf::cli::kExitUsage;
+    }
+    switch (invocation->command) {
+        case sf::cli::Command::Help:
+            std::cout << sf::cli::usageText("sketchform");
+            return sf::cli::kExitOk;
+        case sf::cli::Command::Version:
+            std::cout << "sketchform " << SKETCHFORM_VERSION << '\n';
+            return sf::cli::kExitOk;
+        case sf::cli::Command::Info:
+            return sf::cli::runInfo(invocation->file, std::cout, std::cerr);
+        case sf::cli::Command::Export:
+            return sf::cli::runExport(invocation->file, invocation->output, std::cout, std::cerr);
+        case sf::cli::Command::Open:
+            return sf::cli::runOpen(invocation->file, std::cout, std::cerr);
+    }
+    return sf::cli::kExitUsage;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    // The engine reports bad data through Result, so an exception here is out of memory or a library
+    // failure; it still ends as one line and an exit code, never an abort with a trace.
+    int code = sf::cli::kExitFailure;
+    try {
+        code = run(argc, argv);
+    } catch (const std::bad_alloc&) {
+        std::cerr << "sketchform: out of memory\n";
+        return sf::cli::kExitFailure;
+    } catch (const std::exception& e) {
+        std::cerr << "sketchform: internal error: " << e.what() << '\n';
+        return sf::cli::kExitFailure;
+    }
+    // A full disk or a closed pipe on stdout (`sketchform info x > /dev/full`) must not pass as success.
+    std::cout.flush();
+    if (!std::cout) {
+        std::cerr << "sketchform: could not write to standard output\n";
+        return sf::cli::kExitFailure;
+    }
+    return code;
+}
