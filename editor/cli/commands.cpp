@@ -205,7 +205,7 @@ int exportDocument(const fs::path& input, const Document& document, const fs::pa
     if (hidden > 0) {
         out << " (" << plural(hidden, "hidden component", "hidden components") << " left out)";
     }
-    out << '\n';
+    out << "; colours in " << report->materialLibrary.filename().string() << '\n';
     for (const std::string& error : report->errors) {
         err << "sketchform: skipped " << error << '\n';
     }

@@ -245,6 +245,10 @@ TEST(Cli, ExportWritesOneQuadObjectPerVisibleComponent) {
                                              std::to_string(stats.vertices) + " vertices, " +
                                              std::to_string(stats.faces) + " faces"))
             << result.out;
+        fs::path mtl = out;
+        mtl.replace_extension(".mtl");
+        EXPECT_TRUE(fs::exists(mtl)) << "the colours go beside the OBJ";
+        EXPECT_TRUE(contains(result.out, "; colours in " + mtl.filename().string())) << result.out;
     }
 }
 
@@ -257,6 +261,7 @@ TEST(Cli, OpeningAFileSummarisesItAndExportsStemObjInTheWorkingDirectory) {
     EXPECT_TRUE(contains(result.out, "\ntotal: ")) << result.out;
     EXPECT_TRUE(contains(result.out, "wrote vase.obj: 1 object")) << result.out;
     ASSERT_TRUE(fs::exists(scratch.path() / "vase.obj"));
+    EXPECT_TRUE(fs::exists(scratch.path() / "vase.mtl"));
     EXPECT_EQ(readObj(scratch.path() / "vase.obj").objects, 1u);
 }
 

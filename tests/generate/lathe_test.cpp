@@ -350,6 +350,11 @@ TEST(Lathe, RejectsBadInputWithAMessage) {
     p.crossSections.push_back({0.5f, Polyline{{{0, 0}, {1, 0}}, true}});
     cases.push_back({"two-point cross section", p, "cross section has 2 points"});
 
+    p = cylinderParams();
+    p.crossSections.assign(kMaxCrossSections + 1, {0.5f, test::blob(1)});
+    cases.push_back(
+        {"too many cross sections", p, "257 cross sections are keyed; a component may have at most 256"});
+
     for (const BadLathe& c : cases) {
         SCOPED_TRACE(c.name);
         Mesh untouched;

@@ -237,12 +237,39 @@ TEST(ObjExport, ExportWritesTheFileAtomically) {
     auto report = exportObj(doc, dir / "out.obj");
     ASSERT_TRUE(report.ok()) << report.error().message;
     EXPECT_EQ(report->objects, 1u);
-    EXPECT_EQ(test::slurp(dir / "out.obj"), writeObj(doc));
-    EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.obj"});
+    EXPECT_EQ(test::slurp(dir / "out.obj"), writeObj(doc, nullptr, "out.mtl"));
+    EXPECT_EQ(test::slurp(dir / "out.mtl"), writeMtl(doc));
+    EXPECT_EQ(report->materialLibrary, dir / "out.mtl");
+    EXPECT_EQ(dir.entries(), (std::vector<std::string>{"out.mtl", "out.obj"}));
 
     auto failed = exportObj(doc, dir / "missing" / "out.obj");
     ASSERT_FALSE(failed.ok());
     EXPECT_NE(failed.error().message.find("No such file or directory"), std::string::npos);
+
+    // The OBJ cannot be written (a directory is in the way) but its library could: nothing is left.
+    std::filesystem::create_directory(dir / "blocked.obj");
+    ASSERT_FALSE(exportObj(doc, dir / "blocked.obj").ok());
+    EXPECT_FALSE(std::filesystem::exists(dir / "blocked.mtl"));
+}
+
+TEST(ObjExport, EachComponentGetsAMaterialWithItsColour) {
+    Document doc;
+    Component red = test::cappedLathe("Red pot");
+    red.colour = {1.0f, 0.25f, 0.0f};
+    Component blue = test::cappedLathe("Blue pot");
+    blue.colour = {0.0f, 0.5f, 1.0f};
+    const ComponentId redId = *doc.add(red);
+    const ComponentId blueId = *doc.add(blue);
+    const std::string mtl = writeMtl(doc);
+    const std::string redName = "Red_pot_" + std::to_string(redId);
+    const std::string blueName = "Blue_pot_" + std::to_string(blueId);
+    EXPECT_NE(mtl.find("newmtl " + redName + "\nKd 1 0.25 0\n"), std::string::npos) << mtl;
+    EXPECT_NE(mtl.find("newmtl " + blueName + "\nKd 0 0.5 1\n"), std::string::npos) << mtl;
+    const std::string obj = writeObj(doc, nullptr, "pots.mtl");
+    EXPECT_EQ(obj.rfind("# Sketchform OBJ export\nmtllib pots.mtl\n", 0), 0u);
+    EXPECT_NE(obj.find("o Red_pot\nusemtl " + redName + "\n"), std::string::npos);
+    EXPECT_NE(obj.find("o Blue_pot\nusemtl " + blueName + "\n"), std::string::npos);
+    EXPECT_EQ(writeObj(doc).find("usemtl"), std::string::npos) << "no library, no materials";
 }
 
 // Blender 3.4's OBJ importer must see the same faces: quads stay quads, each cap one n-gon.
@@ -252,7 +279,9 @@ TEST(ObjExport, BlenderImportsQuadsAndCaps) {
     }
     ScratchDir dir;
     Document doc;
-    ASSERT_TRUE(doc.add(test::cappedLathe("Vase", 16)).ok());
+    Component vase = test::cappedLathe("Vase", 16);
+    vase.colour = {0.75f, 0.25f, 0.5f};
+    ASSERT_TRUE(doc.add(vase).ok());
     ASSERT_TRUE(exportObj(doc, dir / "vase.obj").ok());
     const Mesh mesh = meshOf(doc.components()[0]);
 
@@ -281,6 +310,9 @@ TEST(ObjExport, BlenderImportsQuadsAndCaps) {
     EXPECT_EQ(bySize[4], mesh.topology->quadCount());
     EXPECT_EQ(bySize[16], 2u);
     EXPECT_EQ(bySize.size(), 2u) << "Blender saw faces that are neither quads nor caps:\n" << log;
+    EXPECT_NE(log.find("SKETCHFORM_MATERIAL Vase_1 0.750 0.250 0.500"), std::string::npos)
+        << "Blender did not take the component's colour from the .mtl:\n"
+        << log;
 }
 
 }  // namespace

@@ -145,6 +145,37 @@ TEST(Document, ValidateComponentChecksOwnFieldsAndGeneratorInputs) {
     EXPECT_NE(validateComponent(c).error().message.find("bounding curve"), std::string::npos);
 }
 
+TEST(Document, LongNamesAreRefusedWithAShortMessage) {
+    Component c = lathe("");
+    c.name.assign(kMaxNameLength + 1, 'x');
+    Result<void> r = validateComponent(c);
+    ASSERT_FALSE(r);
+    EXPECT_LT(r.error().message.size(), 100u);
+    EXPECT_NE(r.error().message.find("name is longer than 256 bytes"), std::string::npos);
+    c.name.assign(kMaxNameLength, 'x');
+    EXPECT_TRUE(validateComponent(c));
+}
+
+TEST(Document, DeepHierarchiesStayFast) {
+    // A chain of 5000 parents: lookups are by id, so loading and placing it is O(n * depth) at worst,
+    // not O(n^2 * depth). (Correctness check; speed is for benchmarks, but a quadratic walk here would
+    // take minutes under the sanitizers.)
+    std::vector<Component> chain;
+    for (ComponentId id = 1; id <= 5000; ++id) {
+        Component c = lathe("link");
+        c.id = id;
+        c.parent = id - 1;
+        c.transform.translate = {1, 0, 0};
+        chain.push_back(c);
+    }
+    Result<Document> doc = Document::fromComponents(std::move(chain));
+    ASSERT_TRUE(doc) << doc.error().message;
+    EXPECT_NEAR((doc->worldMatrix(5000) * glm::vec4(0, 0, 0, 1)).x, 5000.0f, 1e-2f);
+    ASSERT_TRUE(doc->remove(2500));
+    EXPECT_EQ(doc->find(2501)->parent, 2499u);
+    EXPECT_EQ(doc->find(5000)->name, "link");
+}
+
 TEST(Document, GenerateComponentUsesItsKind) {
     Component c = lathe("a");
     Mesh mesh;

@@ -15,6 +15,10 @@ Result<void> validateCommon(float sampleLength, int pointsPerRing,
         return fail("points per ring must be between ", kMinPointsPerRing, " and ", kMaxPointsPerRing,
                     " (it is ", pointsPerRing, ")");
     }
+    if (crossSections.size() > kMaxCrossSections) {
+        return fail(crossSections.size(), " cross sections are keyed; a component may have at most ",
+                    kMaxCrossSections);
+    }
     for (std::size_t k = 0; k < crossSections.size(); ++k) {
         const CrossSectionKey& key = crossSections[k];
         if (!std::isfinite(key.position) || key.position < 0.0f || key.position > 1.0f) {

@@ -67,6 +67,13 @@ void appendLine(std::string& out, const char* tag, const glm::vec3& v) {
 // OBJ statements end at a newline and names end at whitespace, and '#' starts a comment, so those
 // bytes become '_' (Blender would otherwise cut the name or misread the next line). Other bytes,
 // UTF-8 included, pass through.
+std::string objectName(const Component& component);
+
+// One material per component, named after it and made unique by its id, holding its colour.
+std::string materialName(const Component& component) {
+    return objectName(component) + "_" + std::to_string(component.id);
+}
+
 std::string objectName(const Component& component) {
     std::string name = component.name;
     for (char& c : name) {
@@ -100,7 +107,7 @@ struct Offsets {
 
 // Appends one component's object; false (with `error` set) if its mesh is not in the documented layout.
 bool appendObject(std::string& out, const Component& component, const Mesh& mesh, const glm::mat4& world,
-                  Offsets& offsets, std::string& error) {
+                  bool withMaterial, Offsets& offsets, std::string& error) {
     const MeshTopology& topology = *mesh.topology;
     const std::size_t perRing = topology.pointsPerRing;
     const std::size_t rings = topology.rings;
@@ -125,6 +132,10 @@ bool appendObject(std::string& out, const Component& component, const Mesh& mesh
 
     out += "o ";
     out += objectName(component);
+    if (withMaterial) {
+        out += "\nusemtl ";
+        out += materialName(component);
+    }
     out += '\n';
     std::vector<glm::vec3> worldPositions(count);
     for (std::size_t k = 0; k < count; ++k) {
@@ -219,12 +230,30 @@ std::string reportLine(const Component& component, const std::string& message) {
 
 }  // namespace
 
-std::string writeObj(const Document& document, ObjExportReport* report) {
+std::string writeMtl(const Document& document) {
+    std::string out = "# Sketchform materials: one per component, its colour as the diffuse colour\n";
+    for (const Component& component : document.components()) {
+        if (!component.visible) continue;
+        out += "\nnewmtl ";
+        out += materialName(component);
+        out += '\n';
+        Line("Kd")
+            .number(component.colour.r)
+            .number(component.colour.g)
+            .number(component.colour.b)
+            .appendTo(out);
+        out += "Ka 0 0 0\nKs 0.2 0.2 0.2\nNs 40\nd 1\nillum 2\n";
+    }
+    return out;
+}
+
+std::string writeObj(const Document& document, ObjExportReport* report, const std::string& materialLibrary) {
     ObjExportReport local;
     ObjExportReport& r = report ? *report : local;
     r = ObjExportReport{};
 
     std::string out = "# Sketchform OBJ export\n";
+    if (!materialLibrary.empty()) out += "mtllib " + materialLibrary + "\n";
     Offsets offsets;
     Mesh mesh;
     for (const Component& component : document.components()) {
@@ -243,7 +272,8 @@ std::string writeObj(const Document& document, ObjExportReport* report) {
             const std::size_t before = out.size();
             out.reserve(before + mesh.vertexCount() * 96);
             std::string error;
-            if (!appendObject(out, component, mesh, document.worldMatrix(component.id), offsets, error)) {
+            if (!appendObject(out, component, mesh, document.worldMatrix(component.id),
+                              !materialLibrary.empty(), offsets, error)) {
                 out.resize(before);
                 r.errors.push_back(reportLine(component, error));
                 continue;
@@ -260,13 +290,26 @@ std::string writeObj(const Document& document, ObjExportReport* report) {
 
 Result<ObjExportReport> exportObj(const Document& document, const std::filesystem::path& path) {
     ObjExportReport report;
-    std::string text;
+    std::filesystem::path mtlPath = path;
+    mtlPath.replace_extension(".mtl");
+    if (mtlPath == path) mtlPath += ".mtl";  // an output named "x.mtl" keeps its materials in "x.mtl.mtl"
+    std::string text, materials;
     try {
-        text = writeObj(document, &report);
+        text = writeObj(document, &report, mtlPath.filename().string());
+        materials = writeMtl(document);
     } catch (const std::bad_alloc&) {
         return fail("cannot export ", path.string(), ": out of memory");
     }
-    if (auto written = writeFileAtomically(path, text); !written) return written.error();
+    // Materials first, so a written OBJ always finds its library; if the OBJ then cannot be written, a
+    // library this call created is removed again, so a failed export leaves nothing behind.
+    std::error_code ignored;
+    const bool mtlExisted = std::filesystem::exists(mtlPath, ignored);
+    if (auto written = writeFileAtomically(mtlPath, materials); !written) return written.error();
+    if (auto written = writeFileAtomically(path, text); !written) {
+        if (!mtlExisted) std::filesystem::remove(mtlPath, ignored);
+        return written.error();
+    }
+    report.materialLibrary = mtlPath;
     return report;
 }
 

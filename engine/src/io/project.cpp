@@ -564,7 +564,7 @@ public:
         if (!enter(name, true, false)) return;
         // No more keys than a curve has points: each key is a drawn curve, and the limit only has to stop
         // absurd files before they allocate.
-        out.resize(arraySize(kMaxCurvePoints, "cross sections"));
+        out.resize(arraySize(kMaxCrossSections, "cross sections"));
         for (std::size_t i = 0; i < out.size(); ++i) {
             Scope element(*this, i);
             enter(nullptr, false, true);

@@ -39,9 +39,11 @@ bool finite(glm::vec3 v) {
 }  // namespace
 
 Result<void> validateComponent(const Component& c) {
-    const std::string who = c.name.empty() ? std::string("unnamed component") : "component '" + c.name + "'";
+    // A pasted novel as a name must not become a novel-sized error message.
+    const std::string shown = c.name.size() > 40 ? c.name.substr(0, 37) + "..." : c.name;
+    const std::string who = c.name.empty() ? std::string("unnamed component") : "component '" + shown + "'";
     auto bad = [&who](const std::string& what) { return fail(who, ": ", what); };
-    if (c.name.size() > 256) return bad("name is longer than 256 characters");
+    if (c.name.size() > kMaxNameLength) return bad("name is longer than 256 bytes");
     const Transform& t = c.transform;
     if (!finite(t.translate) || !finite(t.rotateDegrees) || !finite(t.scale)) {
         return bad("transform has a value that is not a finite number");
@@ -69,15 +71,19 @@ Result<void> generateComponent(const Component& component, Mesh& out) {
 }
 
 Component* Document::findMutable(ComponentId id) {
-    auto it =
-        std::find_if(components_.begin(), components_.end(), [id](const Component& c) { return c.id == id; });
-    return it == components_.end() ? nullptr : &*it;
+    auto it = index_.find(id);
+    return it == index_.end() ? nullptr : &components_[it->second];
 }
 
 const Component* Document::find(ComponentId id) const {
-    auto it =
-        std::find_if(components_.begin(), components_.end(), [id](const Component& c) { return c.id == id; });
-    return it == components_.end() ? nullptr : &*it;
+    auto it = index_.find(id);
+    return it == index_.end() ? nullptr : &components_[it->second];
+}
+
+void Document::reindex() {
+    index_.clear();
+    index_.reserve(components_.size());
+    for (std::size_t i = 0; i < components_.size(); ++i) index_.emplace(components_[i].id, i);
 }
 
 bool Document::wouldCycle(ComponentId child, ComponentId parent) const {
@@ -98,6 +104,7 @@ Result<ComponentId> Document::add(Component component) {
     }
     component.id = nextId_++;
     component.revision = ++revision_;
+    index_.emplace(component.id, components_.size());
     components_.push_back(std::move(component));
     return components_.back().id;
 }
@@ -129,6 +136,7 @@ Result<void> Document::remove(ComponentId id) {
         }
     }
     components_.erase(components_.begin() + (existing - components_.data()));
+    reindex();
     return {};
 }
 
@@ -162,10 +170,26 @@ Result<Document> Document::fromComponents(std::vector<Component> components) {
         }
     }
     doc.components_ = std::move(components);
-    for (const Component& c : doc.components_) {
-        if (c.parent == c.id || doc.wouldCycle(c.id, c.parent)) {
-            return fail("component '", c.name, "' is its own ancestor (a parent cycle)");
+    doc.reindex();
+    // Cycle check in O(n): walk up from each component, marking the path; meeting the path again is a
+    // cycle, meeting a component already known to reach the root ends the walk.
+    enum class Walk : std::uint8_t { Unseen, OnPath, Rooted };
+    std::vector<Walk> state(doc.components_.size(), Walk::Unseen);
+    std::vector<std::size_t> path;
+    for (std::size_t start = 0; start < doc.components_.size(); ++start) {
+        path.clear();
+        std::size_t at = start;
+        while (state[at] == Walk::Unseen) {
+            state[at] = Walk::OnPath;
+            path.push_back(at);
+            const ComponentId parent = doc.components_[at].parent;
+            if (parent == kNoComponent) break;
+            at = doc.index_.at(parent);
         }
+        if (state[at] == Walk::OnPath && doc.components_[at].parent != kNoComponent) {
+            return fail("component '", doc.components_[at].name, "' is its own ancestor (a parent cycle)");
+        }
+        for (std::size_t i : path) state[i] = Walk::Rooted;
     }
     ComponentId maxId = 0;
     for (Component& c : doc.components_) {

@@ -19,6 +19,7 @@ namespace sf {
 inline constexpr int kMinPointsPerRing = 3;
 inline constexpr int kMaxPointsPerRing = 4096;
 inline constexpr std::size_t kMaxVerticesPerComponent = std::size_t{1} << 22;  // 4,194,304
+inline constexpr std::size_t kMaxCrossSections = 256;                          // keyed along one component
 
 // A secondary cross section keyed at `position` (proportion of the generating curve's arc length,
 // 0..1). `shape` is a closed curve drawn around any centre at any size: it is centred on its centroid

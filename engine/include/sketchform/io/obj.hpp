@@ -29,14 +29,22 @@ struct ObjExportReport {
     std::size_t objects = 0;
     std::size_t vertices = 0;
     std::size_t faces = 0;
-    std::vector<std::string> errors;  // "name: message" for each component that could not be generated
+    std::vector<std::string> errors;        // "name: message" for each component that could not be generated
+    std::filesystem::path materialLibrary;  // the .mtl file exportObj wrote beside the OBJ
 };
 
 // The OBJ text for a document. `report`, when given, is overwritten with what was written and with the
 // components that failed. Numbers are written in the shortest form that reads back as the same float.
-[[nodiscard]] std::string writeObj(const Document& document, ObjExportReport* report = nullptr);
+// With a `materialLibrary` file name, the text starts with `mtllib` and each object names its material
+// (`usemtl <object name>_<id>`), as written by writeMtl.
+[[nodiscard]] std::string writeObj(const Document& document, ObjExportReport* report = nullptr,
+                                   const std::string& materialLibrary = {});
 
-// writeObj, then writeFileAtomically(path) without a backup. Fails only when the file cannot be written;
+// The MTL text: one material per visible component, its colour as the diffuse colour (Kd).
+[[nodiscard]] std::string writeMtl(const Document& document);
+
+// writeMtl to `path` with the extension .mtl, then writeObj (naming that library) to `path`, both
+// atomically without a backup. Fails only when the file cannot be written;
 // components that could not be generated are listed in the report's errors.
 
 [[nodiscard]] Result<ObjExportReport> exportObj(const Document& document, const std::filesystem::path& path);

@@ -32,7 +32,9 @@
 namespace sf {
 
 inline constexpr int kProjectVersion = 1;
-inline constexpr std::size_t kMaxProjectBytes = std::size_t{256} << 20;  // 256 MiB
+// rapidjson's in-memory tree takes several times the text's size, so the cap on the text is what bounds
+// a load's memory. 64 MiB holds about a million curve points, far more than any drawn scene.
+inline constexpr std::size_t kMaxProjectBytes = std::size_t{64} << 20;  // 64 MiB
 inline constexpr std::size_t kMaxComponents = 100000;
 
 // Serialises to the JSON text of a project file. Returns an empty string only if memory runs out.

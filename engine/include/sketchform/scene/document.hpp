@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace sf {
@@ -49,11 +50,14 @@ struct Component {
     bool operator==(const Component&) const = default;
 };
 
-// Checks a component's own fields (name, colour, transform: finite, scale non-zero) and its generator
-// inputs; the message starts with the component's name.
+// Checks a component's own fields (a name of at most kMaxNameLength bytes; colour in 0..1; transform
+// finite, translation within 1e6, rotation within 1e5 degrees, |scale| in 1e-6..1e6) and its generator
+// inputs. The message starts with the component's name (shortened to 40 characters).
+inline constexpr std::size_t kMaxNameLength = 256;
 [[nodiscard]] Result<void> validateComponent(const Component& component);
 
-// Generates the component's mesh in its local frame (lathe or sweep by kind).
+// Generates the component's mesh in its local frame (lathe or sweep by kind). Checks only the generator
+// inputs (validateLathe / validateSweep), not the transform or colour: see validateComponent.
 [[nodiscard]] Result<void> generateComponent(const Component& component, Mesh& out);
 
 class Document {
@@ -73,11 +77,12 @@ public:
     // Sets the parent (kNoComponent for none). Fails for unknown ids or a cycle.
     Result<void> setParent(ComponentId child, ComponentId parent);
 
+    // O(1). Null for an unknown id.
     [[nodiscard]] const Component* find(ComponentId id) const;
     [[nodiscard]] const std::vector<Component>& components() const { return components_; }
     [[nodiscard]] std::size_t size() const { return components_.size(); }
 
-    // The component's world matrix: parent's world * own transform. Precondition: id exists.
+    // The component's world matrix: parent's world * own transform. O(depth). Precondition: id exists.
     [[nodiscard]] glm::mat4 worldMatrix(ComponentId id) const;
 
     [[nodiscard]] std::uint64_t revision() const { return revision_; }
@@ -89,8 +94,10 @@ public:
 private:
     Component* findMutable(ComponentId id);
     bool wouldCycle(ComponentId child, ComponentId parent) const;
+    void reindex();
 
     std::vector<Component> components_;
+    std::unordered_map<ComponentId, std::size_t> index_;  // id -> position in components_
     ComponentId nextId_ = 1;
     std::uint64_t revision_ = 0;
 };
