@@ -33,7 +33,7 @@ size = (hi - lo).length
 scene = bpy.context.scene
 scene.render.engine = "CYCLES"
 scene.cycles.device = "CPU"
-scene.cycles.samples = 64
+scene.cycles.samples = 128
 scene.cycles.use_denoising = False
 scene.render.resolution_x, scene.render.resolution_y = width, height
 scene.render.film_transparent = False
@@ -49,7 +49,7 @@ cam_data.lens = 50
 cam = bpy.data.objects.new("camera", cam_data)
 scene.collection.objects.link(cam)
 direction = Vector((1.0, -1.6, 0.9)).normalized()
-cam.location = centre + direction * size * 1.25
+cam.location = centre + direction * size * 1.7
 cam.rotation_euler = (centre - cam.location).to_track_quat("-Z", "Y").to_euler()
 scene.camera = cam
 

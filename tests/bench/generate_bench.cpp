@@ -5,6 +5,7 @@
 // steady state (no allocation); the *Cold variants start from an empty mesh every time.
 #include <sketchform/generate/lathe.hpp>
 #include <sketchform/generate/sweep.hpp>
+#include <sketchform/generate/topology.hpp>
 
 #include "generate/shapes.hpp"
 
@@ -72,6 +73,24 @@ void BM_LatheCold(benchmark::State& state) {
     setCounters(state, vertices);
 }
 BENCHMARK(BM_LatheCold)->Args({200, 64})->Args({2000, 256})->Unit(benchmark::kMicrosecond);
+
+// The lathe plus building its faces from scratch every time, as if no mesh of that shape had been made
+// before: what the first frame of a new shape costs (the quads and triangles are 40 bytes a vertex).
+void BM_LatheAndFreshFaces(benchmark::State& state) {
+    const LatheParams p = latheOf(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+    Mesh mesh;
+    if (!generateLathe(p, mesh)) state.SkipWithError("lathe failed");
+    const MeshTopology& t = *mesh.topology;
+    const TopologyKey key{t.rings, t.pointsPerRing, false, t.capStart, t.capEnd};
+    for (auto _ : state) {
+        Result<void> ok = generateLathe(p, mesh);
+        std::shared_ptr<const MeshTopology> faces = buildTopology(key);
+        benchmark::DoNotOptimize(ok);
+        benchmark::DoNotOptimize(faces->quads.data());
+    }
+    setCounters(state, mesh.vertexCount());
+}
+BENCHMARK(BM_LatheAndFreshFaces)->Args({200, 64})->Args({2000, 256})->Unit(benchmark::kMicrosecond);
 
 void BM_Sweep(benchmark::State& state) {
     // A 400-segment fish outline with an automatic central curve, sampled into `rings` rings.
