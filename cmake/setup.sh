@@ -23,10 +23,10 @@ case "${1:-}" in
       cmake --build --preset "$preset" -j "$jobs"
       ctest --preset "$preset" -j "$jobs"
     done
-    echo "== fuzz: a short libFuzzer run of the project loader over the kept corpus"
+    echo "== fuzz: a fixed-seed libFuzzer run of the project loader over the kept corpus"
     cmake --preset fuzz >/dev/null
     cmake --build --preset fuzz -j "$jobs"
-    bash tests/fuzz/run-fuzz.sh build/fuzz/tests/project_fuzz "${SKETCHFORM_FUZZ_SECONDS:-30}"
+    bash tests/fuzz/run-fuzz.sh build/fuzz/tests/fuzz/project_fuzz "${SKETCHFORM_FUZZ_SECONDS:-180}"
     echo "== all tests passed"
     ;;
   *)

@@ -14,4 +14,4 @@ sketchform_warnings(project_fuzz)
 
 # A short run as a test of the fuzz build: `ctest --preset fuzz` (or ctest in build/fuzz).
 add_test(NAME project_fuzz_short_run
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-fuzz.sh $<TARGET_FILE:project_fuzz> 30)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-fuzz.sh $<TARGET_FILE:project_fuzz> 180)
