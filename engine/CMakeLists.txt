@@ -6,6 +6,7 @@
 #   sf_generate  lathe, sweep, cross sections, topology      uses geometry
 #   sf_scene     Document, components, transforms           uses generate
 #   sf_io        project files (cereal), OBJ export          uses scene
+#   sf_anim      keyframes, easing, timeline, evaluation     uses scene
 
 add_library(sf_core INTERFACE)
 target_include_directories(sf_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -36,3 +37,8 @@ sketchform_module(io
   SOURCES src/io/atomic_file.cpp src/io/project.cpp src/io/obj.cpp
   DEPS sf_scene
   PRIVATE_DEPS cereal::cereal)
+
+sketchform_module(anim
+  SOURCES src/anim/easing.cpp src/anim/keyframes.cpp src/anim/interpolate.cpp src/anim/timeline.cpp
+          src/anim/evaluate.cpp
+  DEPS sf_scene)

@@ -1,0 +1,27 @@
+// sketchform/anim/evaluate.hpp: a component at a frame, from its base and its track of keys.
+//
+// Who may include: anim and the modules above it (eval, io, editor).
+#pragma once
+
+#include <sketchform/anim/keyframes.hpp>
+#include <sketchform/core/result.hpp>
+#include <sketchform/scene/document.hpp>
+
+namespace sf {
+
+// The component at `frame` (timeline frames, may be fractional): `base` with its inputs replaced by the
+// track's (withInputs; id, name, kind, parent and revision stay base's).
+//   - No keys: base, unchanged (a static component).
+//   - At or before the first key: the first key's inputs; at or after the last: the last key's.
+//   - At a key's frame: that key's inputs, exactly.
+//   - Between keys i and i+1: interpolateInputs (interpolate.hpp) at t = ease(keys[i].easing, u), with
+//     u = (frame - frame_i) / (frame_i+1 - frame_i).
+// With track.constantTopology, every result goes through the track's TopologyLock (interpolate.hpp),
+// at keys and outside them too, so the vertex count is the same at every frame.
+// Fails, never crashes, on a non-finite frame, a track that fails validateKeyOrder, a segment easing
+// that fails validateEasing, or a result that fails validateComponent (a NaN, a profile interpolated to
+// zero length...); the message starts with "frame <frame>: ". Cost: O(keys) for the checks plus the
+// interpolation of one segment (and, with constant topology, a pass over every key's curve sizes).
+[[nodiscard]] Result<Component> evaluateAt(const Component& base, const Track& track, float frame);
+
+}  // namespace sf
