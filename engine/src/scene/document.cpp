@@ -157,8 +157,14 @@ glm::mat4 Document::worldMatrix(ComponentId id) const {
     return m;
 }
 
-Result<Document> Document::fromComponents(std::vector<Component> components) {
+void Document::setTimeline(const Timeline& timeline) {
+    timeline_ = timeline;
+    ++revision_;
+}
+
+Result<Document> Document::fromComponents(std::vector<Component> components, const Timeline& timeline) {
     Document doc;
+    doc.timeline_ = timeline;
     std::unordered_set<ComponentId> ids;
     for (const Component& c : components) {
         if (c.id == kNoComponent) return fail("component '", c.name, "' has no id");

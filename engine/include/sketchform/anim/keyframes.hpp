@@ -14,6 +14,7 @@
 #include <sketchform/anim/easing.hpp>
 #include <sketchform/core/result.hpp>
 #include <sketchform/generate/params.hpp>
+#include <sketchform/scene/animation.hpp>
 #include <sketchform/scene/document.hpp>
 
 #include <glm/vec3.hpp>
@@ -23,43 +24,10 @@
 
 namespace sf {
 
-// What a key stores: the fields of Component that can animate. Not keyed: id, name, kind, parent and
-// revision (identity and structure, not inputs). Both generator structs are kept so a snapshot taken
-// from a Component gives it back unchanged, but only the one for the component's kind is interpolated;
-// the other is carried from the earlier key.
-struct ComponentInputs {
-    LatheParams lathe;
-    SweepParams sweep;
-    Transform transform;
-    glm::vec3 colour{0.8f, 0.8f, 0.8f};  // linear RGB, 0..1
-    bool visible = true;
-    bool operator==(const ComponentInputs&) const = default;
-};
-
 // The snapshot of a component's inputs, and a copy of `base` with its inputs replaced (identity,
 // structure and revision kept from base).
 [[nodiscard]] ComponentInputs inputsOf(const Component& component);
 [[nodiscard]] Component withInputs(const Component& base, const ComponentInputs& inputs);
-
-// Frames are in timeline frames (see timeline.hpp) and may be fractional. Limits keep float frames exact
-// for whole numbers (|frame| < 2^24) and a track from growing without bound.
-inline constexpr float kMaxFrame = 1.0e7f;
-inline constexpr std::size_t kMaxKeys = 100000;
-
-struct Key {
-    float frame = 0.0f;  // finite, |frame| <= kMaxFrame
-    ComponentInputs inputs;
-    Easing easing;  // of the segment from this key to the next; unused on the last key
-    bool operator==(const Key&) const = default;
-};
-
-struct Track {
-    std::vector<Key> keys;  // strictly increasing frames (validateKeyOrder); empty: the component is static
-    // Constant topology (needed for morph-target export): the vertex count, quad layout and caps stay
-    // those of the first key at every frame. See interpolate.hpp, "Constant topology", for the rule.
-    bool constantTopology = false;
-    bool operator==(const Track&) const = default;
-};
 
 // Checks the structure only, in O(keys): at most kMaxKeys keys, every frame finite and within kMaxFrame,
 // frames strictly increasing (a duplicate or out-of-order frame is named in the message). Cheap enough

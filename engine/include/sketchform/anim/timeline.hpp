@@ -9,21 +9,13 @@
 #pragma once
 
 #include <sketchform/core/result.hpp>
+#include <sketchform/scene/animation.hpp>
 
 #include <cstdint>
 
 namespace sf {
 
-struct Timeline {
-    float framesPerSecond = 24.0f;  // > 0 and <= kMaxFramesPerSecond
-    int startFrame = 1;             // |frame| <= kMaxTimelineFrame
-    int endFrame = 48;              // >= startFrame (equal: a one-frame timeline)
-    bool loop = true;               // after endFrame, playback wraps to startFrame
-    bool operator==(const Timeline&) const = default;
-};
-
-inline constexpr float kMaxFramesPerSecond = 1000.0f;
-inline constexpr int kMaxTimelineFrame = 10'000'000;  // the key frame limit, kMaxFrame
+// Timeline (the data) is in scene/animation.hpp.
 
 // Checks a timeline from a user or a file: finite frame rate in (0, kMaxFramesPerSecond], frames within
 // kMaxTimelineFrame, endFrame >= startFrame. The message names the field and its value.

@@ -10,6 +10,7 @@
 #include <sketchform/core/result.hpp>
 #include <sketchform/generate/params.hpp>
 #include <sketchform/geometry/mesh.hpp>
+#include <sketchform/scene/animation.hpp>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -27,15 +28,6 @@ inline constexpr ComponentId kNoComponent = 0;
 enum class ComponentKind : std::uint8_t { Lathe, Sweep };
 [[nodiscard]] const char* toString(ComponentKind kind);
 
-// Local transform, applied as scale, then rotation (X, then Y, then Z, degrees), then translation.
-struct Transform {
-    glm::vec3 translate{0.0f};
-    glm::vec3 rotateDegrees{0.0f};
-    glm::vec3 scale{1.0f};
-    [[nodiscard]] glm::mat4 matrix() const;
-    bool operator==(const Transform&) const = default;
-};
-
 struct Component {
     ComponentId id = kNoComponent;  // assigned by Document::add
     std::string name;
@@ -46,6 +38,7 @@ struct Component {
     ComponentId parent = kNoComponent;   // a child's world transform is parent world * own
     glm::vec3 colour{0.8f, 0.8f, 0.8f};  // linear RGB, 0..1
     bool visible = true;
+    Track track;                 // keys of the inputs above; empty: static (see anim/evaluate.hpp)
     std::uint64_t revision = 0;  // bumped by every edit of this component
     bool operator==(const Component&) const = default;
 };
@@ -87,9 +80,15 @@ public:
 
     [[nodiscard]] std::uint64_t revision() const { return revision_; }
 
+    // The frames that play (anim/timeline.hpp says how). Setting it bumps the revision; the caller
+    // validates it first (validateTimeline), as the loader and the editor do.
+    [[nodiscard]] const Timeline& timeline() const { return timeline_; }
+    void setTimeline(const Timeline& timeline);
+
     // For loaders: rebuilds a document from saved components, keeping their ids. Fails on duplicate or
     // zero ids, unknown parents or cycles.
-    [[nodiscard]] static Result<Document> fromComponents(std::vector<Component> components);
+    [[nodiscard]] static Result<Document> fromComponents(std::vector<Component> components,
+                                                         const Timeline& timeline = {});
 
 private:
     Component* findMutable(ComponentId id);
@@ -98,6 +97,7 @@ private:
 
     std::vector<Component> components_;
     std::unordered_map<ComponentId, std::size_t> index_;  // id -> position in components_
+    Timeline timeline_;
     ComponentId nextId_ = 1;
     std::uint64_t revision_ = 0;
 };
