@@ -73,7 +73,8 @@ inline constexpr std::size_t kMaxCurvePoints = std::size_t{1} << 20;
 // resampled to `count` points, then interpolated point by point: (1-t)*a + t*b. t is not clamped (easing
 // may overshoot). count = 0 means max(a.size(), b.size()). For closed curves, both are first put in
 // canonical form (canonicalizeClosed) so their points line up; the result is closed if both are.
-// Preconditions: both non-empty; a.closed == b.closed.
+// Preconditions: both non-empty; a.closed == b.closed (if they differ the result is open, and the
+// closed input is sampled around its loop as an open line would be).
 [[nodiscard]] Polyline interpolate(const Polyline& a, const Polyline& b, float t, std::size_t count = 0);
 
 // Signed area (shoelace), positive for counter-clockwise. Treats the line as closed.
