@@ -5,8 +5,8 @@
 #   sf_geometry  polylines, functions, ray queries, Mesh     uses glm
 #   sf_generate  lathe, sweep, cross sections, topology      uses geometry
 #   sf_scene     Document, components, transforms           uses generate
-#   sf_io        project files (cereal), OBJ export          uses scene
 #   sf_anim      keyframes, easing, timeline, evaluation     uses scene
+#   sf_io        project files (cereal), OBJ export          uses scene, anim
 
 add_library(sf_core INTERFACE)
 target_include_directories(sf_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -32,13 +32,13 @@ sketchform_module(scene
   SOURCES src/scene/document.cpp
   DEPS sf_generate)
 
-find_package(cereal REQUIRED)
-sketchform_module(io
-  SOURCES src/io/atomic_file.cpp src/io/project.cpp src/io/obj.cpp
-  DEPS sf_scene
-  PRIVATE_DEPS cereal::cereal)
-
 sketchform_module(anim
   SOURCES src/anim/easing.cpp src/anim/keyframes.cpp src/anim/interpolate.cpp src/anim/timeline.cpp
           src/anim/evaluate.cpp
   DEPS sf_scene)
+
+find_package(cereal REQUIRED)
+sketchform_module(io
+  SOURCES src/io/atomic_file.cpp src/io/project.cpp src/io/obj.cpp
+  DEPS sf_scene sf_anim
+  PRIVATE_DEPS cereal::cereal)

@@ -83,6 +83,60 @@ inline Document richDocument() {
     return doc;
 }
 
+// A document with every animation field the file stores: a lathe keyed three times (drawn easing, then
+// stepped) with constant topology, a sweep keyed twice with elastic easing and a kept but unused drawn
+// curve, and a timeline that differs from the default in every field.
+inline Document animatedDocument() {
+    Document doc;
+    Component lathe = cappedLathe("Pulse");
+    Key first;
+    first.frame = 1.0f;
+    first.inputs.lathe = lathe.lathe;
+    first.inputs.colour = {0.1f, 0.2f, 0.3f};
+    first.easing.kind = EasingKind::Drawn;
+    first.easing.drawn = line({{0.0f, 0.0f}, {0.3f, 1.4f}, {0.7f, 0.9f}, {1.0f, 1.0f}});
+    Key second = first;
+    second.frame = 12.5f;
+    second.inputs.lathe.profile = line({{0.0f, 0.7f}, {1.0f, 1.3f}, {2.0f, 0.6f}});
+    second.inputs.transform.rotateDegrees = {0.0f, 90.0f, 0.0f};
+    second.easing = Easing{.kind = EasingKind::Stepped, .drawn = {}};
+    Key third = second;
+    third.frame = 24.0f;
+    third.inputs.visible = false;
+    third.inputs.transform.scale = {1.0f, 1.0f / 3.0f, 2.0f};
+    lathe.track.keys = {first, second, third};
+    lathe.track.constantTopology = true;
+    const ComponentId parent = doc.add(lathe).value();
+
+    Component sweep;
+    sweep.name = "Tail";
+    sweep.kind = ComponentKind::Sweep;
+    sweep.sweep.bounding = line({{0.0f, 0.0f}, {2.0f, -0.5f}, {4.0f, 0.0f}, {2.0f, 0.5f}}, true);
+    sweep.sweep.sampleLength = 0.3f;
+    sweep.parent = parent;
+    Key start;
+    start.frame = -4.0f;
+    start.inputs.sweep = sweep.sweep;
+    start.easing.kind = EasingKind::Elastic;
+    start.easing.drawn = line({{5.0f, 2.0f}, {9.0f, 7.0f}});  // kept for switching back to Drawn
+    Key end = start;
+    end.frame = 30.25f;
+    end.inputs.sweep.bounding = line({{0.0f, 0.0f}, {3.0f, -0.8f}, {6.0f, 0.0f}, {3.0f, 0.8f}}, true);
+    end.inputs.sweep.crossSections = {{0.5f, circle(7)}};
+    end.inputs.transform.translate = {0.1f, -2.0f, 1e-7f};
+    end.easing.kind = EasingKind::Sine;
+    sweep.track.keys = {start, end};
+    (void)doc.add(sweep).value();
+
+    Timeline timeline;
+    timeline.framesPerSecond = 29.97f;
+    timeline.startFrame = -10;
+    timeline.endFrame = 240;
+    timeline.loop = false;
+    doc.setTimeline(timeline);
+    return doc;
+}
+
 // The saved part of a component: everything but the revision, which counts edits in one session.
 inline Component withoutRevision(Component c) {
     c.revision = 0;

@@ -369,6 +369,20 @@ TEST(ProjectFile, RejectsMalformedBytes) {
         << errorOf(withNul);
 }
 
+TEST(ProjectFile, RejectsANameEscapingALoneSurrogate) {
+    // Valid JSON text whose \u escape decodes to bytes that are not UTF-8: the name could not be saved
+    // and opened again, so it is refused on loading (found by the fuzzer's round trip).
+    auto named = [](const std::string& name) {
+        std::string text = latheJson();
+        return project(text.replace(text.find("\"Pot\""), 5, "\"" + name + "\""));
+    };
+    const std::string message = errorOf(named("a\\udc00b"));
+    EXPECT_NE(message.find("components[0].name: is not valid UTF-8"), std::string::npos) << message;
+    auto fine = parseProject(named("\\u00e9\\ud83d\\ude00"));
+    ASSERT_TRUE(fine.ok()) << "escaped BMP characters and surrogate pairs are fine: " << fine.error().message;
+    EXPECT_EQ(fine->components()[0].name, "\xC3\xA9\xF0\x9F\x98\x80");
+}
+
 TEST(ProjectFile, RejectsDeepNesting) {
     const std::string deep(200000, '[');
     EXPECT_EQ(errorOf(deep),
@@ -381,6 +395,134 @@ TEST(ProjectFile, IgnoresUnknownMembers) {
     auto loaded = parseProject(project(latheJson(R"("future": {"a": [1, 2, {"b": null}]})")));
     ASSERT_TRUE(loaded.ok()) << loaded.error().message;
     EXPECT_EQ(loaded->size(), 1u);
+}
+
+TEST(ProjectFile, RoundTripOfAnimatedComponentsAndTimelineIsExact) {
+    const Document original = test::animatedDocument();
+    ASSERT_EQ(original.components()[0].track.keys.size(), 3u);
+    ASSERT_EQ(original.components()[1].track.keys.size(), 2u);
+    const std::string text = serializeProject(original);
+    auto loaded = parseProject(text);
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    test::expectSameComponents(original, *loaded);
+    EXPECT_EQ(loaded->timeline(), original.timeline());
+    EXPECT_TRUE(loaded->components()[0].track.constantTopology);
+    EXPECT_EQ(loaded->components()[1].track.keys[0].easing.kind, EasingKind::Elastic);
+    EXPECT_NE(text.find(R"("kind": "stepped")"), std::string::npos) << "easing kinds are saved by name";
+    EXPECT_EQ(serializeProject(*loaded), text);
+}
+
+TEST(ProjectFile, LoadsAFileWithoutTrackOrTimelineWithDefaults) {
+    auto loaded = parseProject(project(latheJson()));
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    EXPECT_EQ(loaded->components()[0].track, Track{});
+    EXPECT_EQ(loaded->timeline(), Timeline{});
+}
+
+// Keeps the files saved before animation existed (and the committed assets) byte-identical.
+TEST(ProjectFile, WritesNoTrackOrTimelineForAStaticDocument) {
+    const std::string text = serializeProject(test::richDocument());
+    EXPECT_EQ(text.find("\"track\""), std::string::npos) << text;
+    EXPECT_EQ(text.find("\"timeline\""), std::string::npos) << text;
+}
+
+// A key of the lathe in latheJson at `frame`, with its own `extra` members appended to the key.
+std::string keyJson(const std::string& frame, const std::string& extra = "",
+                    const std::string& pointsPerRing = "8") {
+    return R"({"frame": )" + frame +
+           R"(, "inputs": {"lathe": {"profile": {"points": [[0, 0.5], [1, 1], [2, 0.5]]},
+        "sampleLength": 0.25, "pointsPerRing": )" +
+           pointsPerRing + "}}" + (extra.empty() ? "" : ", " + extra) + "}";
+}
+
+// Two components, the second with a track of the given keys: the message must name components[1].
+std::string animatedProject(const std::string& keys) {
+    return project(latheJson() + "," + latheJson(R"("track": {"keys": [)" + keys + "]}", "2"));
+}
+
+TEST(ProjectFile, LoadsAValidTrackAndTimelineWrittenByHand) {
+    auto loaded = parseProject(R"({"format": "sketchform", "version": 1, "components": [)" +
+                               latheJson(R"("track": {"keys": [)" + keyJson("1") + "," +
+                                         keyJson("5", R"("easing": {"kind": "sine"})") + "]}") +
+                               R"(], "timeline": {"framesPerSecond": 30, "endFrame": 90}})");
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    ASSERT_EQ(loaded->components()[0].track.keys.size(), 2u);
+    EXPECT_EQ(loaded->components()[0].track.keys[1].frame, 5.0f);
+    EXPECT_EQ(loaded->components()[0].track.keys[1].easing.kind, EasingKind::Sine);
+    EXPECT_EQ(loaded->timeline().framesPerSecond, 30.0f);
+    EXPECT_EQ(loaded->timeline().startFrame, Timeline{}.startFrame);
+    EXPECT_EQ(loaded->timeline().endFrame, 90);
+}
+
+TEST(ProjectFile, RejectsDuplicateKeyFrames) {
+    EXPECT_EQ(errorOf(animatedProject(keyJson("1") + "," + keyJson("5") + "," + keyJson("5"))),
+              "input: components[1].track.keys[2].frame: two keys are at frame 5; a frame can hold one key");
+    EXPECT_EQ(errorOf(animatedProject(keyJson("5") + "," + keyJson("1")))
+                  .rfind("input: components[1].track.keys[1].frame: key at frame 1 comes after", 0),
+              0u);
+}
+
+TEST(ProjectFile, RejectsAHugeOrMissingKeyFrame) {
+    const std::string huge = errorOf(animatedProject(keyJson("1") + "," + keyJson("1e30")));
+    EXPECT_EQ(huge.rfind("input: components[1].track.keys[1].frame: ", 0), 0u) << huge;
+    EXPECT_NE(huge.find("is outside the range"), std::string::npos) << huge;
+    EXPECT_EQ(errorOf(animatedProject(keyJson("1e39"))),
+              "input: components[1].track.keys[0].frame: 1e+39 is too large for a 32-bit float");
+    EXPECT_EQ(errorOf(animatedProject(R"({"easing": {"kind": "sine"}})")),
+              "input: components[1].track.keys[0].frame: is missing");
+}
+
+TEST(ProjectFile, RejectsAnUnknownEasingKindNamingIt) {
+    EXPECT_EQ(errorOf(animatedProject(keyJson("1", R"("easing": {"kind": "bouncy"})"))),
+              "input: components[1].track.keys[0].easing.kind: unknown easing kind \"bouncy\" (expected "
+              "\"linear\", \"sine\", \"elastic\", \"stepped\" or \"drawn\")");
+}
+
+TEST(ProjectFile, RejectsAFlatDrawnEasing) {
+    const std::string flat =
+        R"("easing": {"kind": "drawn", "drawn": {"points": [[0, 1], [0.5, 1], [1, 1]]}})";
+    const std::string message = errorOf(animatedProject(keyJson("1") + "," + keyJson("2", flat)));
+    EXPECT_EQ(message.rfind("input: components[1].track.keys[1].easing: key at frame 2: drawn easing", 0), 0u)
+        << message;
+}
+
+TEST(ProjectFile, RejectsAKeyWhoseInputsAreInvalid) {
+    const std::string message = errorOf(animatedProject(keyJson("1") + "," + keyJson("2", "", "1")));
+    EXPECT_EQ(message.rfind("input: components[1].track.keys[1].inputs: key at frame 2: ", 0), 0u) << message;
+    EXPECT_NE(message.find("Pot"), std::string::npos) << "the component is named: " << message;
+}
+
+TEST(ProjectFile, RejectsTooManyKeysBeforeReadingThem) {
+    std::string keys = "{}";
+    for (std::size_t i = 0; i < kMaxKeys; ++i) keys += ",{}";
+    EXPECT_EQ(errorOf(animatedProject(keys)),
+              "input: components[1].track.keys: has 100001 keys, more than the limit of 100000");
+}
+
+TEST(ProjectFile, RejectsAnInvalidTimelineNamingTheField) {
+    const std::string start = R"({"format": "sketchform", "version": 1, "timeline": )";
+    const std::string zeroRate = errorOf(start + R"({"framesPerSecond": 0}})");
+    EXPECT_EQ(zeroRate.rfind("input: timeline.framesPerSecond: frame rate must be more than 0", 0), 0u)
+        << zeroRate;
+    EXPECT_EQ(errorOf(start + R"({"startFrame": 10, "endFrame": 3}})"),
+              "input: timeline.endFrame: end frame 3 is before start frame 10; the timeline must end at or "
+              "after its start");
+    EXPECT_EQ(errorOf(start + R"({"startFrame": 20000000, "endFrame": 20000001}})")
+                  .rfind("input: timeline.startFrame: start frame 20000000 is outside", 0),
+              0u);
+    EXPECT_EQ(errorOf(start + R"({"loop": 1}})"), "input: timeline.loop: expected true or false");
+}
+
+TEST(ProjectFile, SaveRefusesAnInvalidTrackAndWritesNothing) {
+    ScratchDir dir;
+    Document doc = test::animatedDocument();
+    Component broken = doc.components()[0];
+    broken.track.keys[1].inputs.lathe.pointsPerRing = 1;
+    ASSERT_TRUE(doc.update(broken.id, broken).ok());
+    const auto result = saveProject(doc, dir / "scene.sketchform");
+    ASSERT_FALSE(result.ok());
+    EXPECT_NE(result.error().message.find("key at frame 12.5"), std::string::npos) << result.error().message;
+    EXPECT_TRUE(dir.entries().empty());
 }
 
 TEST(ProjectFile, SaveKeepsThePreviousFileAsBackup) {

@@ -37,6 +37,9 @@
 #include <rapidjson/memorystream.h>
 #include <rapidjson/reader.h>
 
+#include <sketchform/anim/easing.hpp>
+#include <sketchform/anim/keyframes.hpp>
+#include <sketchform/anim/timeline.hpp>
 #include <sketchform/io/atomic_file.hpp>
 #include <sketchform/io/project.hpp>
 
@@ -56,8 +59,8 @@ namespace {
 
 constexpr const char* kFormatName = "sketchform";
 
-// The deepest valid project nests 9 levels (root, components, a component, lathe, crossSections, a key,
-// shape, points, a point); anything far deeper is not a project.
+// The deepest valid project nests 13 levels (root, components, a component, track, keys, a key, inputs,
+// lathe, crossSections, a section, shape, points, a point); anything far deeper is not a project.
 constexpr int kMaxNesting = 32;
 
 // ---------------------------------------------------------------------------------------------------
@@ -150,12 +153,10 @@ const char* kindName(ComponentKind kind) {
     return kind == ComponentKind::Sweep ? "sweep" : "lathe";
 }
 
-void writeComponent(Out& ar, const Component& c) {
-    ar.startNode();
-    ar(cereal::make_nvp("id", static_cast<std::uint64_t>(c.id)));
-    ar(cereal::make_nvp("name", c.name));
-    ar(cereal::make_nvp("kind", std::string(kindName(c.kind))));
-    ar(cereal::make_nvp("parent", static_cast<std::uint64_t>(c.parent)));
+// The fields that a Component and a key's ComponentInputs share, under the same names, so a key's
+// "inputs" reads like a component without its identity. T is Component or ComponentInputs.
+template <class T>
+void writeInputFields(Out& ar, ComponentKind kind, const T& c) {
     ar(cereal::make_nvp("visible", c.visible));
     writeVec3(ar, "colour", c.colour);
     ar.setNextName("transform");
@@ -166,8 +167,46 @@ void writeComponent(Out& ar, const Component& c) {
     ar.finishNode();
     // The inactive kind's parameters are kept when they hold anything, so switching a component's kind
     // in the editor and back survives a save; untouched defaults are left out to keep files readable.
-    if (c.kind == ComponentKind::Lathe || c.lathe != LatheParams{}) writeLathe(ar, c.lathe);
-    if (c.kind == ComponentKind::Sweep || c.sweep != SweepParams{}) writeSweep(ar, c.sweep);
+    if (kind == ComponentKind::Lathe || c.lathe != LatheParams{}) writeLathe(ar, c.lathe);
+    if (kind == ComponentKind::Sweep || c.sweep != SweepParams{}) writeSweep(ar, c.sweep);
+}
+
+void writeKey(Out& ar, ComponentKind kind, const Key& key) {
+    ar.startNode();
+    ar(cereal::make_nvp("frame", storedValue(key.frame)));
+    ar.setNextName("easing");
+    ar.startNode();
+    ar(cereal::make_nvp("kind", std::string(toString(key.easing.kind))));
+    // Kept for every kind (switching back to Drawn restores it), left out while never drawn.
+    if (key.easing.drawn != Polyline{}) writePolyline(ar, "drawn", key.easing.drawn);
+    ar.finishNode();
+    ar.setNextName("inputs");
+    ar.startNode();
+    writeInputFields(ar, kind, key.inputs);
+    ar.finishNode();
+    ar.finishNode();
+}
+
+void writeComponent(Out& ar, const Component& c) {
+    ar.startNode();
+    ar(cereal::make_nvp("id", static_cast<std::uint64_t>(c.id)));
+    ar(cereal::make_nvp("name", c.name));
+    ar(cereal::make_nvp("kind", std::string(kindName(c.kind))));
+    ar(cereal::make_nvp("parent", static_cast<std::uint64_t>(c.parent)));
+    writeInputFields(ar, c.kind, c);
+    // Static components are written without a track, so files from before animation existed (and the
+    // committed assets) stay byte-identical when saved again.
+    if (c.track != Track{}) {
+        ar.setNextName("track");
+        ar.startNode();
+        ar.setNextName("keys");
+        ar.startNode();
+        ar.makeArray();
+        for (const Key& key : c.track.keys) writeKey(ar, c.kind, key);
+        ar.finishNode();
+        ar(cereal::make_nvp("constantTopology", c.track.constantTopology));
+        ar.finishNode();
+    }
     ar.finishNode();
 }
 
@@ -186,6 +225,16 @@ std::string serialize(const Document& document) {
         ar.makeArray();
         for (const Component& c : document.components()) writeComponent(ar, c);
         ar.finishNode();
+        // Left out at its default, like a static component's track (see writeComponent).
+        if (const Timeline& t = document.timeline(); t != Timeline{}) {
+            ar.setNextName("timeline");
+            ar.startNode();
+            ar(cereal::make_nvp("framesPerSecond", storedValue(t.framesPerSecond)));
+            ar(cereal::make_nvp("startFrame", t.startFrame));
+            ar(cereal::make_nvp("endFrame", t.endFrame));
+            ar(cereal::make_nvp("loop", t.loop));
+            ar.finishNode();
+        }
     }
     stream << '\n';
     return std::move(stream).str();
@@ -632,6 +681,86 @@ void readSweep(Reader& r, SweepParams& p) {
     r.leave();
 }
 
+// The fields a Component shares with a key's inputs (see writeInputFields). T is Component or
+// ComponentInputs.
+template <class T>
+void readInputFields(Reader& r, T& c) {
+    r.field("visible", c.visible);
+    r.field("colour", c.colour);
+    {
+        Reader::Scope scope(r, "transform");
+        if (r.enter("transform", false, false)) {
+            r.field("translate", c.transform.translate);
+            r.field("rotateDegrees", c.transform.rotateDegrees);
+            r.field("scale", c.transform.scale);
+            r.leave();
+        }
+    }
+    readLathe(r, c.lathe);
+    readSweep(r, c.sweep);
+}
+
+EasingKind readEasingKind(Reader& r) {
+    Reader::Scope scope(r, "kind");
+    std::string name;
+    if (!r.value("kind", name)) return EasingKind{};
+    constexpr std::array kKinds = {EasingKind::Linear, EasingKind::Sine, EasingKind::Elastic,
+                                   EasingKind::Stepped, EasingKind::Drawn};
+    for (EasingKind kind : kKinds) {
+        if (name == toString(kind)) return kind;
+    }
+    r.error("unknown easing kind " + quotedExcerpt(name) +
+            " (expected \"linear\", \"sine\", \"elastic\", \"stepped\" or \"drawn\")");
+}
+
+void readKey(Reader& r, Key& key) {
+    r.enter(nullptr, false, true);
+    {
+        // Required: a key without a frame would silently land on frame 0.
+        Reader::Scope scope(r, "frame");
+        double frame = 0.0;
+        r.value("frame", frame, true);
+        key.frame = r.toFloat(frame);
+    }
+    {
+        Reader::Scope scope(r, "easing");
+        if (r.enter("easing", false, false)) {
+            key.easing.kind = readEasingKind(r);
+            r.field("drawn", key.easing.drawn);
+            r.leave();
+        }
+    }
+    {
+        Reader::Scope scope(r, "inputs");
+        if (r.enter("inputs", false, false)) {
+            readInputFields(r, key.inputs);
+            r.leave();
+        }
+    }
+    r.leave();
+}
+
+// Structure only; the keys are checked against their component by checkTrack.
+void readTrack(Reader& r, Track& track) {
+    Reader::Scope scope(r, "track");
+    if (!r.enter("track", false, false)) return;
+    {
+        Reader::Scope keys(r, "keys");
+        if (r.enter("keys", true, false)) {
+            track.keys.resize(r.arraySize(kMaxKeys, "keys"));
+            for (std::size_t i = 0; i < track.keys.size(); ++i) {
+                Reader::Scope element(r, i);
+                readKey(r, track.keys[i]);
+            }
+            r.leave();
+        }
+    }
+    r.field("constantTopology", track.constantTopology);
+    r.leave();
+}
+
+bool isValidUtf8(std::string_view text);
+
 Component readComponent(Reader& r) {
     Component c;
     r.enter(nullptr, false, true);
@@ -643,6 +772,10 @@ Component readComponent(Reader& r) {
     {
         Reader::Scope scope(r, "name");
         r.value("name", c.name);
+        // The text is checked as UTF-8 before parsing, but a \u escape can still spell a lone surrogate
+        // (\udc00), which rapidjson 1.1.0 decodes into bytes that are not UTF-8. Such a name could not
+        // be saved and opened again (the libFuzzer round trip found it).
+        if (!isValidUtf8(c.name)) r.error("is not valid UTF-8 (a \\u escape of a lone surrogate?)");
     }
     {
         Reader::Scope scope(r, "kind");
@@ -660,21 +793,68 @@ Component readComponent(Reader& r) {
         Reader::Scope scope(r, "parent");
         r.value("parent", c.parent);
     }
-    r.field("visible", c.visible);
-    r.field("colour", c.colour);
-    {
-        Reader::Scope scope(r, "transform");
-        if (r.enter("transform", false, false)) {
-            r.field("translate", c.transform.translate);
-            r.field("rotateDegrees", c.transform.rotateDegrees);
-            r.field("scale", c.transform.scale);
-            r.leave();
-        }
-    }
-    readLathe(r, c.lathe);
-    readSweep(r, c.sweep);
+    readInputFields(r, c);
+    readTrack(r, c.track);
     r.leave();
     return c;
+}
+
+// Where a track that validateTrack refused goes wrong, for the message's path: the first key whose
+// frame fails validateKeyOrder against its predecessor's, else the first whose easing or inputs fail,
+// which is the order validateTrack checks in (so the place matches its message). Only frames are
+// copied into the probes, so this stays O(keys) plus the checks validateTrack made. Empty when the
+// problem belongs to the track as a whole.
+std::string placeOfTrackError(const Component& component) {
+    const std::vector<Key>& keys = component.track.keys;
+    const auto key = [](std::size_t i) { return "keys[" + std::to_string(i) + "]"; };
+    Track probe;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        probe.keys.resize(i > 0 ? 2 : 1);
+        if (i > 0) probe.keys.front().frame = keys[i - 1].frame;
+        probe.keys.back().frame = keys[i].frame;
+        if (!validateKeyOrder(probe)) return key(i) + ".frame";
+    }
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        if (!validateEasing(keys[i].easing)) return key(i) + ".easing";
+        if (!validateComponent(withInputs(component, keys[i].inputs))) return key(i) + ".inputs";
+    }
+    return {};
+}
+
+// After validateComponent: the track's keys apply to the component as it was read.
+void checkTrack(Reader& r, const Component& component) {
+    if (component.track.keys.empty()) return;
+    const Result<void> valid = validateTrack(component, component.track);
+    if (valid) return;
+    Reader::Scope scope(r, "track");
+    const std::string place = placeOfTrackError(component);
+    if (place.empty()) r.error(valid.error().message);
+    Reader::Scope at(r, place.c_str());
+    r.error(valid.error().message);
+}
+
+Timeline readTimeline(Reader& r) {
+    Timeline t;
+    Reader::Scope scope(r, "timeline");
+    if (!r.enter("timeline", false, false)) return t;
+    r.field("framesPerSecond", t.framesPerSecond);
+    r.field("startFrame", t.startFrame);
+    r.field("endFrame", t.endFrame);
+    r.field("loop", t.loop);
+    r.leave();
+    const Result<void> valid = validateTimeline(t);
+    if (valid) return t;
+    // The field to blame, found with validateTimeline itself (which checks the rate, then the start,
+    // then the end): a rate that fails alone, else a start that fails alone, else the end.
+    Timeline rate;
+    rate.framesPerSecond = t.framesPerSecond;
+    Timeline start;
+    start.startFrame = start.endFrame = t.startFrame;
+    const char* field = !validateTimeline(rate)    ? "framesPerSecond"
+                        : !validateTimeline(start) ? "startFrame"
+                                                   : "endFrame";
+    Reader::Scope at(r, field);
+    r.error(valid.error().message);
 }
 
 // Ids and parents are checked here, with paths, although Document::fromComponents checks them too:
@@ -719,7 +899,12 @@ void checkHierarchy(const std::vector<Component>& components) {
     }
 }
 
-std::vector<Component> readProject(std::string_view text) {
+struct Project {
+    std::vector<Component> components;
+    Timeline timeline;
+};
+
+Project readProject(std::string_view text) {
     checkSyntax(text);
     ViewBuffer buffer(text);
     std::istream stream(&buffer);
@@ -749,19 +934,24 @@ std::vector<Component> readProject(std::string_view text) {
                                 "; this build reads up to " + std::to_string(kProjectVersion) + ")"};
     }
 
-    std::vector<Component> components;
-    Reader::Scope scope(r, "components");
-    if (r.enter("components", true, false)) {
-        components.resize(r.arraySize(kMaxComponents, "components"));
-        for (std::size_t i = 0; i < components.size(); ++i) {
-            Reader::Scope element(r, i);
-            components[i] = readComponent(r);
-            if (auto valid = validateComponent(components[i]); !valid) r.error(valid.error().message);
+    Project project;
+    std::vector<Component>& components = project.components;
+    {
+        Reader::Scope scope(r, "components");
+        if (r.enter("components", true, false)) {
+            components.resize(r.arraySize(kMaxComponents, "components"));
+            for (std::size_t i = 0; i < components.size(); ++i) {
+                Reader::Scope element(r, i);
+                components[i] = readComponent(r);
+                if (auto valid = validateComponent(components[i]); !valid) r.error(valid.error().message);
+                checkTrack(r, components[i]);
+            }
+            r.leave();
         }
-        r.leave();
     }
     checkHierarchy(components);
-    return components;
+    project.timeline = readTimeline(r);
+    return project;
 }
 
 std::string describe(std::string_view source, const LoadError& e) {
@@ -793,8 +983,8 @@ std::string serializeProject(const Document& document) {
 
 Result<Document> parseProject(std::string_view text, std::string_view source) {
     try {
-        std::vector<Component> components = readProject(text);
-        auto document = Document::fromComponents(std::move(components));
+        Project project = readProject(text);
+        auto document = Document::fromComponents(std::move(project.components), project.timeline);
         if (!document) return fail(source, ": ", document.error().message);
         return std::move(document).value();
     } catch (const LoadError& e) {
@@ -815,11 +1005,17 @@ Result<void> saveProject(const Document& document, const std::filesystem::path& 
         if (auto valid = validateComponent(c); !valid) {
             return fail("cannot save ", path.string(), ": ", valid.error().message);
         }
+        if (auto valid = validateTrack(c, c.track); !valid) {
+            return fail("cannot save ", path.string(), ": ", c.name, ": ", valid.error().message);
+        }
         // The loader refuses invalid UTF-8, so saving it would make a file that cannot be opened again.
         if (!isValidUtf8(c.name)) {
             return fail("cannot save ", path.string(), ": the name of component ", c.id,
                         " is not valid UTF-8");
         }
+    }
+    if (auto valid = validateTimeline(document.timeline()); !valid) {
+        return fail("cannot save ", path.string(), ": timeline: ", valid.error().message);
     }
     std::string text;
     try {

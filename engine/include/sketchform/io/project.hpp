@@ -1,7 +1,8 @@
 // sketchform/io/project.hpp: .sketchform project files.
 //
-// Format: JSON written by cereal, an object with "format": "sketchform", a "version" (kProjectVersion)
-// and the document's components with all their generator inputs. Loading accepts any version up to
+// Format: JSON written by cereal, an object with "format": "sketchform", a "version" (kProjectVersion),
+// the document's components with all their generator inputs and, for animated documents, each
+// component's "track" and the document's "timeline". Loading accepts any version up to
 // kProjectVersion. Loading a file that is not JSON, is truncated, has wrong types, absurd sizes or
 // numbers, or comes from a newer version returns an error naming what is wrong (and where, when the
 // parser can say); it never crashes, and it never touches a Document the caller already has: the
@@ -12,6 +13,20 @@
 // structs. Unknown members are ignored. Floats round-trip bit-exactly (saved as the shortest decimal
 // that reads back to the same float). Component revisions are not saved: loaded components start a new
 // edit history.
+//
+// Animation (scene/animation.hpp): a component's "track" is {"keys": [...], "constantTopology": bool};
+// a key is {"frame": number (required), "easing": {"kind": "linear" | "sine" | "elastic" | "stepped" |
+// "drawn", "drawn": polyline}, "inputs": {...}}, where "inputs" holds the same members, with the same
+// rules and defaults, as a component's "visible", "colour", "transform", "lathe" and "sweep". The
+// document's "timeline" is {"framesPerSecond", "startFrame", "endFrame", "loop"}. Both are optional and
+// are written only when they differ from their defaults (no keys; Timeline{}), so a static document
+// is saved exactly as before they existed. That is why kProjectVersion is still 1: older files load
+// with no keys and the default timeline, and older readers, which ignore unknown members, load a newer
+// file's static scene. Loading checks every track with validateTrack and the timeline with
+// validateTimeline, naming the place: "components[2].track.keys[1].frame: two keys are at frame 5...",
+// "components[0].track.keys[0].easing: ...", "components[0].track.keys[3].inputs: ...",
+// "timeline.framesPerSecond: ...". An unknown easing kind is an error naming it, and a track with more
+// than kMaxKeys keys is refused before its keys are allocated.
 //
 // Loading also refuses: text that is not UTF-8 or holds a NUL byte, NaN/Infinity (not JSON), nesting
 // deeper than 32 levels, numbers over 1000 characters or a zero with a large exponent (both would
@@ -44,7 +59,8 @@ inline constexpr std::size_t kMaxComponents = 100000;
 [[nodiscard]] Result<Document> parseProject(std::string_view text, std::string_view source = "input");
 
 // Saves atomically, keeping the previous file as `path`.bak. Fails (and writes nothing) for a document
-// that does not validate, or with a component name that is not valid UTF-8 (it could not be loaded).
+// that does not validate (validateComponent, validateTrack, validateTimeline), or with a component name that
+// is not valid UTF-8 (it could not be loaded).
 [[nodiscard]] Result<void> saveProject(const Document& document, const std::filesystem::path& path);
 
 // readFile (at most kMaxProjectBytes), then parseProject with the path as the source.
