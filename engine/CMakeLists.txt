@@ -7,6 +7,7 @@
 #   sf_scene     Document, components, transforms           uses generate
 #   sf_anim      keyframes, easing, timeline, evaluation     uses scene
 #   sf_io        project files (cereal), OBJ export          uses scene, anim
+#   sf_eval      per-frame evaluation, dirty tracking, mesh cache  uses anim, scene
 
 add_library(sf_core INTERFACE)
 target_include_directories(sf_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -42,3 +43,9 @@ sketchform_module(io
   SOURCES src/io/atomic_file.cpp src/io/project.cpp src/io/obj.cpp
   DEPS sf_scene sf_anim
   PRIVATE_DEPS cereal::cereal)
+
+find_package(Threads REQUIRED)
+sketchform_module(eval
+  SOURCES src/eval/evaluator.cpp
+  DEPS sf_anim sf_scene)
+target_link_libraries(sf_eval PRIVATE Threads::Threads)

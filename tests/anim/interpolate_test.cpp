@@ -34,6 +34,18 @@ TEST(Interpolate, NumbersLerpInT) {
     EXPECT_EQ(m.colour, glm::vec3(0.25f, 0.125f, 0));
 }
 
+TEST(Interpolate, EqualGeneratorInputsComeBackExactlyWhileTheTransformMoves) {
+    ComponentInputs a = latheInputs(), b = latheInputs();
+    a.lathe.profile.points = {{0, 1}, {0.7f, 1.3f}, {1.9f, 0.4f}, {3, 1}};  // resampling would move these
+    b.lathe = a.lathe;
+    b.transform.translate = {5, 0, 0};
+    for (float t : {0.1f, 0.37f, 0.5f, 0.93f}) {
+        const ComponentInputs m = interpolateInputs(ComponentKind::Lathe, a, b, t);
+        EXPECT_EQ(m.lathe, a.lathe) << "t = " << t;
+        EXPECT_FLOAT_EQ(m.transform.translate.x, 5.0f * t);
+    }
+}
+
 TEST(Interpolate, OvershootExtrapolatesShapeButNotResolutionOrColour) {
     ComponentInputs a = latheInputs(), b = latheInputs();
     a.lathe.lean = 0.0f;

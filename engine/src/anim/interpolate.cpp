@@ -91,7 +91,15 @@ int lerpPointsPerRing(int a, int b, float t) {
     return static_cast<int>(std::lround((1.0 - u) * a + u * b));
 }
 
+// Equal keys interpolate to themselves, exactly: resampling a curve against itself gives it back only up
+// to rounding, and the evaluator's dirty check compares inputs exactly, so a key pair that only moves or
+// recolours a component would otherwise regenerate it every frame. Under a topology lock the curves
+// must still be resampled; t = 0 makes that result the same at every frame of the segment.
 LatheParams lerpLathe(const LatheParams& a, const LatheParams& b, float t, const TopologyLock* lock) {
+    if (a == b) {
+        if (!lock) return a;
+        t = 0.0f;
+    }
     LatheParams out;
     out.profile = lerpCurve(a.profile, b.profile, t, lock ? lock->profilePoints : 0);
     out.sampleLength = lerpSampleLength(a.sampleLength, b.sampleLength, t);
@@ -107,6 +115,10 @@ LatheParams lerpLathe(const LatheParams& a, const LatheParams& b, float t, const
 }
 
 SweepParams lerpSweep(const SweepParams& a, const SweepParams& b, float t, const TopologyLock* lock) {
+    if (a == b) {  // see lerpLathe
+        if (!lock) return a;
+        t = 0.0f;
+    }
     SweepParams out;
     out.bounding = lerpCurve(a.bounding, b.bounding, t, lock ? lock->boundingPoints : 0);
     out.central = lerpCentral(a, b, t, lock ? lock->centralPoints : 0);

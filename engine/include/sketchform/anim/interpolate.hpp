@@ -27,7 +27,10 @@
 //                 while t < 0.5 and b's is used from t >= 0.5.
 //
 // t == 0 gives a and t == 1 gives b exactly (no resampling), so a hold segment (Stepped easing) gives
-// its first key's inputs bit for bit at every frame and a dirty check sees nothing change.
+// its first key's inputs bit for bit at every frame and a dirty check sees nothing change. Likewise,
+// when a's and b's generator structs are equal, the result's is that struct exactly at every t (under
+// a topology lock: the same resampled struct at every t), so keys that only move or recolour a
+// component never make it regenerate.
 //
 // Only the generator struct of `kind` is interpolated; the other one (unused by the component) is a's.
 //

@@ -1,0 +1,101 @@
+// sketchform/eval/evaluator.hpp: per-frame evaluation of a Document with dirty tracking and a mesh cache
+// (issue 3, "Per-frame evaluation with dirty tracking"; STYLE.md, "Change tracking by revision").
+//
+// Who may include: eval and the modules above it (io, editor, cli, bench).
+//
+// Ownership: the Document owns every component and its animation; the Evaluator owns only derived data,
+// one cache entry per ComponentId: the generator inputs its mesh was built from (kind plus the LatheParams
+// or SweepParams of that kind), the Mesh itself, and the last error. World placement is not cached here:
+// it stays the Document's (Document::worldMatrix), so a component that only moves costs nothing.
+//
+// Dirty rule: evaluate() evaluates every component at the frame (evaluateAt, anim/evaluate.hpp) and
+// regenerates a component only when its evaluated generator inputs differ from those of its last
+// generation attempt. Transform, colour and visibility are not generator inputs and never make a
+// component dirty. Inputs are compared exactly with operator== rather than by hash or revision:
+//   - a revision cannot see animation (the same revision gives different inputs at different frames);
+//   - a hash has collisions, which would silently show a stale mesh;
+//   - comparing is O(curve points), far cheaper than regenerating (O(rings x pointsPerRing)), and an
+//     unchanged frame must evaluate the inputs anyway.
+// The cost is one copy of the inputs per component (curves included).
+//
+// Constant segments: between two keys whose generator inputs are equal, interpolation returns those
+// inputs exactly (anim/interpolate.hpp), so a key pair that only moves or recolours a component does not
+// regenerate it. Transform, colour and visibility are not the Evaluator's to cache: callers read them
+// from evaluateAt at `frame`.
+//
+// When data is current: after evaluate(doc, frame) returns, mesh(id) is the mesh of component id at that
+// frame, for every component of doc that is not in error, until the next evaluate() call (which may
+// overwrite it in place, reusing its storage) or the Evaluator's destruction. A component in error keeps
+// its last good mesh (from an earlier frame or edit; null if it never generated) and error(id) says why.
+// A failed attempt is not retried until the inputs change again. Components no longer in doc are dropped
+// from the cache at each evaluate(). The Evaluator is tied to no Document: evaluating a different one
+// treats matching ids as the same component, so use one Evaluator per Document.
+//
+// Threads: with threads > 1, dirty components are regenerated on up to `threads` std::thread workers
+// that take indices from an atomic counter. Each mesh depends only on its own inputs, so results are
+// byte-identical to the serial path. The threads are spawned and joined on every call that has more than
+// one dirty component (tens of microseconds per call); a persistent pool is future work. evaluate() is
+// not itself thread-safe: one caller at a time, and no mesh() reads while it runs.
+#pragma once
+
+#include <sketchform/generate/params.hpp>
+#include <sketchform/geometry/mesh.hpp>
+#include <sketchform/scene/document.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <unordered_map>
+
+namespace sf {
+
+// Counters of one evaluate() call. Every component of the document is counted in exactly one of
+// regenerated, reused and failed, so they sum to doc.size().
+struct FrameStats {
+    std::size_t regenerated = 0;        // generated this call, successfully
+    std::size_t reused = 0;             // inputs unchanged since its mesh was built: no work
+    std::size_t failed = 0;             // in error after this call (evaluation or generation failed)
+    std::size_t verticesGenerated = 0;  // sum of vertexCount() of the meshes regenerated this call
+    double seconds = 0.0;               // wall time of the whole call (std::chrono::steady_clock)
+};
+
+class Evaluator {
+public:
+    // Evaluates every component of `doc` at `frame` and regenerates the dirty ones (see above). Never
+    // fails as a whole: per-component errors are kept and counted. threads == 0 is treated as 1.
+    FrameStats evaluate(const Document& doc, float frame, unsigned threads = 1);
+
+    // The cached mesh in the component's local frame; null if the component never generated (or is not
+    // in the cache). Valid until the next evaluate() or the Evaluator's destruction.
+    [[nodiscard]] const Mesh* mesh(ComponentId id) const;
+
+    // The error of the component's last evaluation or generation; null if it succeeded (or the component
+    // is not in the cache). Valid until the next evaluate().
+    [[nodiscard]] const std::string* error(ComponentId id) const;
+
+    // Number of components in the cache.
+    [[nodiscard]] std::size_t size() const { return cache_.size(); }
+
+    // Drops every cached mesh; the next evaluate() regenerates everything.
+    void clear() { cache_.clear(); }
+
+private:
+    // The generator inputs: only the params of `kind` are kept and compared.
+    struct GeneratorInputs {
+        ComponentKind kind = ComponentKind::Lathe;
+        LatheParams lathe;  // kind == Lathe
+        SweepParams sweep;  // kind == Sweep
+        bool operator==(const GeneratorInputs&) const = default;
+    };
+    struct Entry {
+        std::optional<GeneratorInputs> attempted;  // inputs of the last generation attempt
+        Mesh mesh;                                 // the last good mesh
+        bool hasMesh = false;
+        std::optional<std::string> evaluationError;  // evaluateAt failed at the last frame
+        std::optional<std::string> generationError;  // generating `attempted` failed
+    };
+
+    std::unordered_map<ComponentId, Entry> cache_;
+};
+
+}  // namespace sf

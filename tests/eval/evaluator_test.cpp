@@ -1,0 +1,257 @@
+#include <sketchform/anim/keyframes.hpp>
+#include <sketchform/eval/evaluator.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+namespace sf {
+namespace {
+
+Component lathe(float radius) {
+    Component c;
+    c.name = "lathe";
+    c.kind = ComponentKind::Lathe;
+    c.lathe.profile.points = {{0, radius}, {1, radius * 1.5f}, {2, radius}};
+    c.lathe.sampleLength = 0.25f;
+    c.lathe.pointsPerRing = 8;
+    return c;
+}
+
+Component sweep(float height) {
+    Component c;
+    c.name = "sweep";
+    c.kind = ComponentKind::Sweep;
+    c.sweep.bounding = Polyline{{{0, 0}, {2, -height}, {4, 0}, {2, height}}, true};
+    c.sweep.central = Polyline{{{0.5f, 0}, {3.5f, 0}}, false};
+    c.sweep.sampleLength = 0.25f;
+    c.sweep.pointsPerRing = 8;
+    return c;
+}
+
+Key keyAt(float frame, const Component& c, EasingKind easing = EasingKind::Linear) {
+    return Key{frame, inputsOf(c), Easing{easing, {}}};
+}
+
+// Two keys at frames 1 and 11 whose profiles differ (the radius grows).
+void animateProfile(Component& c, EasingKind easing = EasingKind::Linear) {
+    Component end = c;
+    if (c.kind == ComponentKind::Lathe) {
+        for (glm::vec2& p : end.lathe.profile.points) p.y *= 2.0f;
+    } else {
+        for (glm::vec2& p : end.sweep.bounding.points) p.y *= 1.5f;
+    }
+    c.track.keys = {keyAt(1, c, easing), keyAt(11, end)};
+}
+
+std::vector<ComponentId> addStatic(Document& doc, int count) {
+    std::vector<ComponentId> ids;
+    for (int i = 0; i < count; ++i) {
+        const float size = 1.0f + 0.1f * static_cast<float>(i);
+        Result<ComponentId> id = doc.add(i % 3 == 2 ? sweep(size) : lathe(size));
+        EXPECT_TRUE(id.ok());
+        ids.push_back(*id);
+    }
+    return ids;
+}
+
+TEST(Evaluator, AStaticSceneRegeneratesEverythingOnTheFirstFrameAndNothingAfter) {
+    Document doc;
+    const std::vector<ComponentId> ids = addStatic(doc, 21);
+    Evaluator eval;
+    FrameStats first = eval.evaluate(doc, 1);
+    EXPECT_EQ(first.regenerated, 21u);
+    EXPECT_EQ(first.reused, 0u);
+    EXPECT_EQ(first.failed, 0u);
+    for (ComponentId id : ids) {
+        ASSERT_NE(eval.mesh(id), nullptr);
+        EXPECT_FALSE(eval.mesh(id)->empty());
+        EXPECT_EQ(eval.error(id), nullptr);
+    }
+    for (float frame = 2; frame <= 5; ++frame) {
+        FrameStats stats = eval.evaluate(doc, frame);
+        EXPECT_EQ(stats.regenerated, 0u) << frame;
+        EXPECT_EQ(stats.reused, 21u) << frame;
+        EXPECT_EQ(stats.verticesGenerated, 0u) << frame;
+    }
+}
+
+TEST(Evaluator, OneComponentWithChangingProfileRegeneratesExactlyOnePerFrameBetweenItsKeys) {
+    Document doc;
+    addStatic(doc, 20);
+    Component animated = lathe(1.0f);
+    animateProfile(animated);
+    const ComponentId id = *doc.add(animated);
+    Evaluator eval;
+    EXPECT_EQ(eval.evaluate(doc, 1).regenerated, 21u);
+    for (float frame = 2; frame <= 11; frame += 0.5f) {
+        FrameStats stats = eval.evaluate(doc, frame);
+        EXPECT_EQ(stats.regenerated, 1u) << frame;
+        EXPECT_EQ(stats.reused, 20u) << frame;
+        EXPECT_EQ(stats.verticesGenerated, eval.mesh(id)->vertexCount()) << frame;
+    }
+    EXPECT_EQ(eval.evaluate(doc, 12).regenerated, 0u);  // after the last key: held
+}
+
+TEST(Evaluator, ASteppedSegmentRegeneratesNothingAcrossItsFramesAfterTheFirst) {
+    Document doc;
+    addStatic(doc, 20);
+    Component held = lathe(1.0f);
+    animateProfile(held, EasingKind::Stepped);
+    ASSERT_TRUE(doc.add(held).ok());
+    Evaluator eval;
+    EXPECT_EQ(eval.evaluate(doc, 1).regenerated, 21u);
+    for (float frame = 1.5f; frame < 11; frame += 0.5f) {
+        EXPECT_EQ(eval.evaluate(doc, frame).regenerated, 0u) << frame;
+    }
+    EXPECT_EQ(eval.evaluate(doc, 11).regenerated, 1u);  // the segment ends at the second key
+}
+
+TEST(Evaluator, AComponentWhoseKeysChangeOnlyTransformAndColourIsNeverRegenerated) {
+    Document doc;
+    Component moving = sweep(1.0f);
+    Component end = moving;
+    end.transform.translate = {5, 1, 0};
+    end.transform.rotateDegrees = {0, 90, 0};
+    end.colour = {0.1f, 0.2f, 0.9f};
+    end.visible = false;
+    moving.track.keys = {keyAt(1, moving), keyAt(11, end)};
+    const ComponentId id = *doc.add(moving);
+    Evaluator eval;
+    EXPECT_EQ(eval.evaluate(doc, 1).regenerated, 1u);
+    const Mesh* mesh = eval.mesh(id);
+    for (float frame = 1.25f; frame <= 12; frame += 0.75f) {
+        FrameStats stats = eval.evaluate(doc, frame);
+        EXPECT_EQ(stats.regenerated, 0u) << frame;
+        EXPECT_EQ(stats.reused, 1u) << frame;
+    }
+    EXPECT_EQ(eval.mesh(id), mesh);
+}
+
+TEST(Evaluator, EditingOneComponentRegeneratesExactlyThatOne) {
+    Document doc;
+    addStatic(doc, 20);
+    Component c = lathe(1.0f);
+    c.lathe.yOffset = Polyline{{{0, 0}, {2, 0.5f}}, false};
+    const ComponentId id = *doc.add(c);
+    Evaluator eval;
+    EXPECT_EQ(eval.evaluate(doc, 1).regenerated, 21u);
+    const std::vector<glm::vec3> before = eval.mesh(id)->positions;
+    Component edited = *doc.find(id);
+    edited.lathe.lean = 1.0f;
+    ASSERT_TRUE(doc.update(id, edited).ok());
+    FrameStats stats = eval.evaluate(doc, 1);
+    EXPECT_EQ(stats.regenerated, 1u);
+    EXPECT_EQ(stats.reused, 20u);
+    EXPECT_NE(eval.mesh(id)->positions, before);
+    // A revision bump alone (same inputs) regenerates nothing.
+    ASSERT_TRUE(doc.update(id, *doc.find(id)).ok());
+    EXPECT_EQ(eval.evaluate(doc, 1).regenerated, 0u);
+}
+
+TEST(Evaluator, RemovingAComponentDropsItFromTheCache) {
+    Document doc;
+    const std::vector<ComponentId> ids = addStatic(doc, 3);
+    Evaluator eval;
+    eval.evaluate(doc, 1);
+    ASSERT_NE(eval.mesh(ids[1]), nullptr);
+    ASSERT_TRUE(doc.remove(ids[1]).ok());
+    FrameStats stats = eval.evaluate(doc, 1);
+    EXPECT_EQ(stats.reused, 2u);
+    EXPECT_EQ(eval.mesh(ids[1]), nullptr);
+    EXPECT_EQ(eval.error(ids[1]), nullptr);
+    EXPECT_EQ(eval.size(), 2u);
+    EXPECT_NE(eval.mesh(ids[0]), nullptr);
+}
+
+TEST(Evaluator, AFailingComponentReportsItsErrorAndKeepsItsLastGoodMesh) {
+    Document doc;
+    addStatic(doc, 2);
+    const ComponentId id = *doc.add(lathe(1.0f));
+    Evaluator eval;
+    eval.evaluate(doc, 1);
+    const std::vector<glm::vec3> good = eval.mesh(id)->positions;
+    Component broken = *doc.find(id);
+    broken.lathe.pointsPerRing = 1;
+    ASSERT_TRUE(doc.update(id, broken).ok());
+    for (float frame = 1; frame <= 3; ++frame) {
+        FrameStats stats = eval.evaluate(doc, frame);
+        EXPECT_EQ(stats.failed, 1u) << frame;
+        EXPECT_EQ(stats.regenerated, 0u) << frame;
+        EXPECT_EQ(stats.reused, 2u) << frame;
+        ASSERT_NE(eval.error(id), nullptr);
+        EXPECT_FALSE(eval.error(id)->empty());
+        ASSERT_NE(eval.mesh(id), nullptr);
+        EXPECT_EQ(eval.mesh(id)->positions, good);
+    }
+    // Fixing it clears the error.
+    broken.lathe.pointsPerRing = 12;
+    ASSERT_TRUE(doc.update(id, broken).ok());
+    FrameStats fixed = eval.evaluate(doc, 4);
+    EXPECT_EQ(fixed.regenerated, 1u);
+    EXPECT_EQ(fixed.failed, 0u);
+    EXPECT_EQ(eval.error(id), nullptr);
+    EXPECT_EQ(eval.mesh(id)->vertexCount() % 12, 0u);
+}
+
+TEST(Evaluator, AComponentThatNeverGeneratedHasNoMeshAndAnError) {
+    Document doc;
+    Component broken = lathe(1.0f);
+    broken.lathe.pointsPerRing = 1;
+    const ComponentId id = *doc.add(broken);
+    Evaluator eval;
+    EXPECT_EQ(eval.evaluate(doc, 1).failed, 1u);
+    EXPECT_EQ(eval.mesh(id), nullptr);
+    EXPECT_NE(eval.error(id), nullptr);
+}
+
+TEST(Evaluator, TwoThreadsGiveByteIdenticalMeshesToOneThread) {
+    Document doc;
+    std::vector<ComponentId> ids;
+    for (int i = 0; i < 21; ++i) {
+        const float size = 1.0f + 0.05f * static_cast<float>(i);
+        Component c = i % 3 == 2 ? sweep(size) : lathe(size);
+        animateProfile(c, i % 2 == 0 ? EasingKind::Sine : EasingKind::Elastic);
+        ids.push_back(*doc.add(c));
+    }
+    Evaluator serial;
+    Evaluator parallel;
+    for (float frame : {1.0f, 2.5f, 4.0f, 7.25f, 11.0f}) {
+        FrameStats a = serial.evaluate(doc, frame, 1);
+        FrameStats b = parallel.evaluate(doc, frame, 2);
+        EXPECT_EQ(a.regenerated, b.regenerated) << frame;
+        EXPECT_EQ(a.verticesGenerated, b.verticesGenerated) << frame;
+        EXPECT_EQ(b.regenerated, 21u) << frame;
+        for (ComponentId id : ids) {
+            const Mesh* ma = serial.mesh(id);
+            const Mesh* mb = parallel.mesh(id);
+            ASSERT_NE(ma, nullptr);
+            ASSERT_NE(mb, nullptr);
+            ASSERT_EQ(ma->positions.size(), mb->positions.size());
+            ASSERT_EQ(ma->normals.size(), mb->normals.size());
+            EXPECT_EQ(std::memcmp(ma->positions.data(), mb->positions.data(),
+                                  ma->positions.size() * sizeof(glm::vec3)),
+                      0);
+            EXPECT_EQ(
+                std::memcmp(ma->normals.data(), mb->normals.data(), ma->normals.size() * sizeof(glm::vec3)),
+                0);
+        }
+    }
+}
+
+TEST(Evaluator, TheVertexCounterEqualsTheSumOfTheRegeneratedMeshes) {
+    Document doc;
+    const std::vector<ComponentId> ids = addStatic(doc, 21);
+    Evaluator eval;
+    FrameStats stats = eval.evaluate(doc, 1, 2);
+    std::size_t sum = 0;
+    for (ComponentId id : ids) sum += eval.mesh(id)->vertexCount();
+    EXPECT_GT(sum, 0u);
+    EXPECT_EQ(stats.verticesGenerated, sum);
+    EXPECT_GE(stats.seconds, 0.0);
+    EXPECT_EQ(eval.evaluate(doc, 2).verticesGenerated, 0u);
+}
+
+}  // namespace
+}  // namespace sf
