@@ -7,3 +7,9 @@ target_include_directories(generate_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 sketchform_warnings(generate_bench)
 add_test(NAME generate_bench_runs
          COMMAND generate_bench --benchmark_min_time=0.001 --benchmark_filter=/64)
+
+add_executable(eval_bench eval_bench.cpp)
+target_link_libraries(eval_bench PRIVATE sf_eval benchmark::benchmark)
+target_include_directories(eval_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+sketchform_warnings(eval_bench)
+add_test(NAME eval_bench_runs COMMAND eval_bench --benchmark_min_time=0.001 --benchmark_filter=/21/1)
