@@ -32,8 +32,8 @@ void setCounters(benchmark::State& state, std::size_t vertices) {
         benchmark::Counter(static_cast<double>(vertices), benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void BM_Lathe(benchmark::State& state) {
-    const LatheParams p = latheOf(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+// Steady-state regeneration of one lathe into the same mesh, as per-frame regeneration does.
+void regenerateLathe(benchmark::State& state, const LatheParams& p) {
     Mesh mesh;
     if (!generateLathe(p, mesh)) state.SkipWithError("lathe failed");
     for (auto _ : state) {
@@ -43,6 +43,11 @@ void BM_Lathe(benchmark::State& state) {
     }
     setCounters(state, mesh.vertexCount());
 }
+
+void BM_Lathe(benchmark::State& state) {
+    const LatheParams p = latheOf(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+    regenerateLathe(state, p);
+}
 BENCHMARK(BM_Lathe)->Args({200, 64})->Args({2000, 256})->Unit(benchmark::kMicrosecond);
 
 void BM_LatheOffsetsLeanSections(benchmark::State& state) {
@@ -51,14 +56,7 @@ void BM_LatheOffsetsLeanSections(benchmark::State& state) {
     p.zOffset = test::gentleOffset(2);
     p.lean = 0.8f;
     p.crossSections = {{0.0f, test::blob(1)}, {0.5f, test::star(5)}, {1.0f, test::blob(2)}};
-    Mesh mesh;
-    if (!generateLathe(p, mesh)) state.SkipWithError("lathe failed");
-    for (auto _ : state) {
-        Result<void> ok = generateLathe(p, mesh);
-        benchmark::DoNotOptimize(ok);
-        benchmark::DoNotOptimize(mesh.positions.data());
-    }
-    setCounters(state, mesh.vertexCount());
+    regenerateLathe(state, p);
 }
 BENCHMARK(BM_LatheOffsetsLeanSections)->Args({200, 64})->Args({2000, 256})->Unit(benchmark::kMicrosecond);
 

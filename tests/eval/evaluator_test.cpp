@@ -1,6 +1,8 @@
 #include <sketchform/anim/keyframes.hpp>
 #include <sketchform/eval/evaluator.hpp>
 
+#include "anim/anim_fixtures.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -19,19 +21,10 @@ Component lathe(float radius) {
     return c;
 }
 
+// The anim tests' fixtures: one definition of a valid small sweep and of a key.
+using testing::keyAt;
 Component sweep(float height) {
-    Component c;
-    c.name = "sweep";
-    c.kind = ComponentKind::Sweep;
-    c.sweep.bounding = Polyline{{{0, 0}, {2, -height}, {4, 0}, {2, height}}, true};
-    c.sweep.central = Polyline{{{0.5f, 0}, {3.5f, 0}}, false};
-    c.sweep.sampleLength = 0.25f;
-    c.sweep.pointsPerRing = 8;
-    return c;
-}
-
-Key keyAt(float frame, const Component& c, EasingKind easing = EasingKind::Linear) {
-    return Key{frame, inputsOf(c), Easing{easing, {}}};
+    return testing::sweepComponent(height);
 }
 
 // Two keys at frames 1 and 11 whose profiles differ (the radius grows).
