@@ -44,8 +44,9 @@ sketchform_module(io
   DEPS sf_scene sf_anim
   PRIVATE_DEPS cereal::cereal)
 
-find_package(Threads REQUIRED)
+# oneTBB (Debian's libtbb-dev) is the worker pool: persistent threads and work stealing.
+find_package(TBB REQUIRED)
 sketchform_module(eval
   SOURCES src/eval/evaluator.cpp
-  DEPS sf_anim sf_scene)
-target_link_libraries(sf_eval PRIVATE Threads::Threads)
+  DEPS sf_anim sf_scene
+  PRIVATE_DEPS TBB::tbb)

@@ -246,5 +246,72 @@ TEST(Evaluator, TheVertexCounterEqualsTheSumOfTheRegeneratedMeshes) {
     EXPECT_EQ(eval.evaluate(doc, 2).verticesGenerated, 0u);
 }
 
+TEST(Evaluator, MeshRevisionsChangeOnlyWhenAMeshIsRegenerated) {
+    Document doc;
+    const std::vector<ComponentId> ids = addStatic(doc, 3);
+    Component animated = lathe(2.0f);
+    animateProfile(animated);
+    const ComponentId moving = *doc.add(animated);
+    Evaluator eval;
+    EXPECT_EQ(eval.meshRevision(moving), 0u) << "no mesh before the first evaluation";
+    eval.evaluate(doc, 1, 2);
+    std::vector<std::uint64_t> first;
+    for (ComponentId id : ids) first.push_back(eval.meshRevision(id));
+    const std::uint64_t movingFirst = eval.meshRevision(moving);
+    for (std::uint64_t r : first) EXPECT_NE(r, 0u);
+    EXPECT_NE(movingFirst, 0u);
+    // Unique across components.
+    for (std::size_t a = 0; a < first.size(); ++a) {
+        EXPECT_NE(first[a], movingFirst);
+        for (std::size_t b = a + 1; b < first.size(); ++b) EXPECT_NE(first[a], first[b]);
+    }
+    eval.evaluate(doc, 2, 2);
+    for (std::size_t k = 0; k < ids.size(); ++k) EXPECT_EQ(eval.meshRevision(ids[k]), first[k]) << "reused";
+    EXPECT_NE(eval.meshRevision(moving), movingFirst) << "regenerated";
+    // Cleared and regenerated: new numbers, never an old one again.
+    eval.clear();
+    EXPECT_EQ(eval.meshRevision(ids[0]), 0u);
+    eval.evaluate(doc, 2, 1);
+    EXPECT_NE(eval.meshRevision(ids[0]), first[0]);
+}
+
+TEST(Evaluator, AFailedRegenerationKeepsTheRevisionOfTheLastGoodMesh) {
+    Document doc;
+    const ComponentId id = *doc.add(lathe(1.0f));
+    Evaluator eval;
+    eval.evaluate(doc, 1);
+    const std::uint64_t good = eval.meshRevision(id);
+    Component broken = *doc.find(id);
+    broken.lathe.pointsPerRing = 1;  // out of range: generation fails
+    ASSERT_TRUE(doc.update(id, broken));
+    EXPECT_EQ(eval.evaluate(doc, 1).failed, 1u);
+    EXPECT_EQ(eval.meshRevision(id), good);
+    ASSERT_NE(eval.mesh(id), nullptr);
+}
+
+TEST(Evaluator, ChangingTheThreadCountBetweenFramesKeepsResults) {
+    Document doc;
+    std::vector<ComponentId> ids;
+    for (int i = 0; i < 9; ++i) {
+        Component c = lathe(1.0f + 0.1f * static_cast<float>(i));
+        animateProfile(c);
+        ids.push_back(*doc.add(c));
+    }
+    Evaluator reference, varying;
+    for (unsigned threads : {2u, 1u, 4u, 3u, 0u}) {
+        const float frame = 1.0f + static_cast<float>(threads) * 2.0f;
+        reference.evaluate(doc, frame, 1);
+        const FrameStats stats = varying.evaluate(doc, frame, threads);
+        EXPECT_EQ(stats.regenerated, ids.size()) << threads;
+        for (ComponentId id : ids) {
+            ASSERT_EQ(reference.mesh(id)->positions.size(), varying.mesh(id)->positions.size());
+            EXPECT_EQ(std::memcmp(reference.mesh(id)->positions.data(), varying.mesh(id)->positions.data(),
+                                  reference.mesh(id)->positions.size() * sizeof(glm::vec3)),
+                      0)
+                << threads;
+        }
+    }
+}
+
 }  // namespace
 }  // namespace sf

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -249,6 +250,38 @@ TEST(Lathe, ProfileTouchingTheAxisGetsTipNormalsAlongTheAxis) {
     // Away from the tips the sphere's normals are its radial directions.
     const std::size_t middle = (mesh->topology->rings / 2) * 32 + 5;
     EXPECT_GT(glm::dot(mesh->normals[middle], glm::normalize(mesh->positions[middle])), 0.999f);
+}
+
+// A lathe without offsets is shaded by the coaxial fast path (rings.hpp); a flat y offset of 0 gives the
+// same rings through the general central-difference path. The two must agree.
+TEST(Lathe, PlainLatheNormalsMatchTheGeneralPath) {
+    for (std::uint32_t seed = 0; seed < 20; ++seed) {
+        SCOPED_TRACE(testing::Message() << "seed " << seed);
+        LatheParams plain;
+        plain.profile = test::wavyProfile(seed, 120);
+        if (seed % 3 == 0) {  // touching the axis at both ends: the collapsed-ring rule
+            plain.profile.points.front().y = 0.0f;
+            plain.profile.points.back().y = 0.0f;
+        }
+        if (seed % 2) std::reverse(plain.profile.points.begin(), plain.profile.points.end());
+        plain.sampleLength = 0.05f;
+        plain.pointsPerRing = static_cast<int>(3 + seed * 7);
+        plain.capStart = plain.capEnd = seed % 4 == 1;
+        LatheParams general = plain;
+        general.yOffset.points = {{-10.0f, 0.0f}, {10.0f, 0.0f}};
+        Result<Mesh> fast = generateLathe(plain);
+        Result<Mesh> reference = generateLathe(general);
+        ASSERT_TRUE(fast && reference);
+        ASSERT_EQ(fast->vertexCount(), reference->vertexCount());
+        EXPECT_EQ(std::memcmp(fast->positions.data(), reference->positions.data(), fast->vertexCount() * 12),
+                  0);
+        float worst = 0.0f;
+        for (std::size_t v = 0; v < fast->vertexCount(); ++v) {
+            worst = std::max(worst, glm::length(fast->normals[v] - reference->normals[v]));
+        }
+        EXPECT_LT(worst, 2e-5f);
+        EXPECT_TRUE(test::checkMeshProperties(*fast));
+    }
 }
 
 TEST(Lathe, IsDeterministicAndReusesTheOutputMesh) {

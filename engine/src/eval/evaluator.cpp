@@ -1,17 +1,37 @@
+// Per-frame evaluation with dirty tracking. See evaluator.hpp for the contract.
 #include <sketchform/anim/evaluate.hpp>
 #include <sketchform/eval/evaluator.hpp>
 #include <sketchform/generate/lathe.hpp>
 #include <sketchform/generate/sweep.hpp>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <thread>
 #include <unordered_set>
 #include <utility>
 #include <vector>
 
 namespace sf {
+
+struct Evaluator::Workers {
+    explicit Workers(unsigned n) : threads(n), arena(static_cast<int>(n)) {}
+    unsigned threads;
+    tbb::task_arena arena;
+};
+
+Evaluator::Evaluator() = default;
+Evaluator::~Evaluator() = default;
+Evaluator::Evaluator(Evaluator&&) noexcept = default;
+Evaluator& Evaluator::operator=(Evaluator&&) noexcept = default;
+
+namespace {
+
+enum class Outcome : unsigned char { Regenerated, Reused, Failed };
+
+}  // namespace
 
 FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned threads) {
     const auto start = std::chrono::steady_clock::now();
@@ -23,19 +43,21 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
     for (const Component& c : doc.components()) present.insert(c.id);
     std::erase_if(cache_, [&](const auto& item) { return !present.contains(item.first); });
 
-    struct Job {
-        Entry* entry;
-        const GeneratorInputs* inputs;
-        Result<void> result;
-    };
-    std::vector<Job> jobs;
-    for (const Component& c : doc.components()) {
-        Entry& entry = cache_[c.id];
+    // Entries are created here, serially; the tasks below only touch their own entry (references into
+    // an unordered_map stay valid while nothing is inserted).
+    const std::vector<Component>& components = doc.components();
+    std::vector<Entry*> entries(components.size());
+    for (std::size_t k = 0; k < components.size(); ++k) entries[k] = &cache_[components[k].id];
+    std::vector<Outcome> outcomes(components.size(), Outcome::Reused);
+
+    auto run = [&](std::size_t k) {
+        const Component& c = components[k];
+        Entry& entry = *entries[k];
         Result<Component> evaluated = evaluateAt(c, c.track, frame);
         if (!evaluated) {
             entry.evaluationError = evaluated.error().message;
-            ++stats.failed;
-            continue;
+            outcomes[k] = Outcome::Failed;
+            return;
         }
         entry.evaluationError.reset();
         GeneratorInputs inputs{evaluated->kind, {}, {}};
@@ -46,49 +68,53 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
         }
         if (entry.attempted && *entry.attempted == inputs) {
             // Same inputs as the last attempt: its mesh (or its generation error) still holds.
-            if (entry.generationError) {
-                ++stats.failed;
-            } else {
-                ++stats.reused;
-            }
-            continue;
+            outcomes[k] = entry.generationError ? Outcome::Failed : Outcome::Reused;
+            return;
         }
         entry.attempted = std::move(inputs);
-        jobs.push_back(Job{&entry, &*entry.attempted, {}});
-    }
-
-    auto run = [](Job& job) {
-        const GeneratorInputs& in = *job.inputs;
-        job.result = in.kind == ComponentKind::Lathe ? generateLathe(in.lathe, job.entry->mesh)
-                                                     : generateSweep(in.sweep, job.entry->mesh);
-    };
-    const std::size_t workers = std::min<std::size_t>(std::max(threads, 1u), jobs.size());
-    if (workers <= 1) {
-        for (Job& job : jobs) run(job);
-    } else {
-        std::atomic<std::size_t> next{0};
-        auto work = [&] {
-            for (std::size_t i = next.fetch_add(1, std::memory_order_relaxed); i < jobs.size();
-                 i = next.fetch_add(1, std::memory_order_relaxed)) {
-                run(jobs[i]);
-            }
-        };
-        std::vector<std::thread> pool;
-        pool.reserve(workers - 1);
-        for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work);
-        work();
-        for (std::thread& t : pool) t.join();
-    }
-
-    for (Job& job : jobs) {
-        if (job.result) {
-            job.entry->hasMesh = true;
-            job.entry->generationError.reset();
-            ++stats.regenerated;
-            stats.verticesGenerated += job.entry->mesh.vertexCount();
+        const GeneratorInputs& in = *entry.attempted;
+        // The generators validate before writing, so a failure leaves the last good mesh untouched.
+        const Result<void> result = in.kind == ComponentKind::Lathe ? generateLathe(in.lathe, entry.mesh)
+                                                                    : generateSweep(in.sweep, entry.mesh);
+        if (result) {
+            entry.generationError.reset();
+            outcomes[k] = Outcome::Regenerated;
         } else {
-            job.entry->generationError = job.result.error().message;
-            ++stats.failed;
+            entry.generationError = result.error().message;
+            outcomes[k] = Outcome::Failed;
+        }
+    };
+
+    threads = std::max(threads, 1u);
+    if (threads == 1 || components.size() <= 1) {
+        for (std::size_t k = 0; k < components.size(); ++k) run(k);
+    } else {
+        if (!workers_ || workers_->threads != threads) workers_ = std::make_unique<Workers>(threads);
+        workers_->arena.execute([&] {
+            // One component per task: a component is thousands of vertices, far above the scheduling cost,
+            // and sizes differ enough that finer stealing pays.
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, components.size(), 1),
+                              [&](const tbb::blocked_range<std::size_t>& range) {
+                                  for (std::size_t k = range.begin(); k != range.end(); ++k) run(k);
+                              });
+        });
+    }
+
+    // Revisions are handed out in document order, after the parallel part, so they do not depend on
+    // which worker finished first.
+    for (std::size_t k = 0; k < components.size(); ++k) {
+        switch (outcomes[k]) {
+            case Outcome::Regenerated:
+                entries[k]->revision = nextRevision_++;
+                ++stats.regenerated;
+                stats.verticesGenerated += entries[k]->mesh.vertexCount();
+                break;
+            case Outcome::Reused:
+                ++stats.reused;
+                break;
+            case Outcome::Failed:
+                ++stats.failed;
+                break;
         }
     }
 
@@ -98,7 +124,12 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
 
 const Mesh* Evaluator::mesh(ComponentId id) const {
     auto it = cache_.find(id);
-    return it == cache_.end() || !it->second.hasMesh ? nullptr : &it->second.mesh;
+    return it == cache_.end() || it->second.revision == 0 ? nullptr : &it->second.mesh;
+}
+
+std::uint64_t Evaluator::meshRevision(ComponentId id) const {
+    auto it = cache_.find(id);
+    return it == cache_.end() ? 0 : it->second.revision;
 }
 
 const std::string* Evaluator::error(ComponentId id) const {

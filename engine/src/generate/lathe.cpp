@@ -55,10 +55,11 @@ Result<RingSet> latheRings(const LatheParams& params) {
         const float r = std::abs(s.y);
         const float x = s.x;
         // The tilt angles: see lathe.hpp for why atan(lean * slope).
+        // Without an offset the angle is 0: skip the libm calls, the ring pass's main cost per ring.
         const float alpha = fy ? std::atan(params.lean * fy->slope(x)) : 0.0f;
         const float beta = fz ? std::atan(params.lean * fz->slope(x)) : 0.0f;
-        const float ca = std::cos(alpha), sa = std::sin(alpha);
-        const float cb = std::cos(beta), sb = std::sin(beta);
+        const float ca = fy ? std::cos(alpha) : 1.0f, sa = fy ? std::sin(alpha) : 0.0f;
+        const float cb = fz ? std::cos(beta) : 1.0f, sb = fz ? std::sin(beta) : 0.0f;
         // Ring basis M = Rz(alpha) * Ry(-beta) applied to the unrotated ring's (y, z) axes: the ring's
         // axial direction (1, 0, 0) goes to (cb ca, cb sa, sb), tilting towards +y with a rising y offset
         // and towards +z with a rising z offset.
@@ -95,6 +96,9 @@ Result<RingSet> latheRings(const LatheParams& params) {
     set.flipWinding = area < 0.0;
     set.capStart = params.capStart && !closedProfile;
     set.capEnd = params.capEnd && !closedProfile;
+    // No offsets: every ring is (x, 0, 0) + |y| (0, cos, sin), the case the per-vertex pass can shade
+    // without a square root per vertex (rings.hpp). Cross sections change the shape, so they do not.
+    set.coaxialCircles = !fy && !fz && params.crossSections.empty();
 
     if (Result<void> ok = detail::buildSections(set, params.pointsPerRing, params.crossSections); !ok) {
         return ok.error();

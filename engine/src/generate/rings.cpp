@@ -6,15 +6,38 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <mutex>
+#include <unordered_map>
 
 namespace sf {
 
 void appendCircleSection(SectionTable& table) {
+    // Every regeneration of a plain component needs this table, and n double-precision sincos calls cost
+    // as much as a small ring pass, so each n is computed once. The cache is bounded: after kMaxCached
+    // distinct counts (a user dragging the points-per-ring slider through them) it starts over.
+    constexpr std::size_t kMaxCached = 64;
+    static std::mutex mutex;
+    static std::unordered_map<std::uint32_t, std::shared_ptr<const std::vector<glm::vec2>>> cache;
     const std::uint32_t n = table.pointsPerRing;
-    for (std::uint32_t j = 0; j < n; ++j) {
-        const double angle = 2.0 * glm::pi<double>() * j / n;
-        table.points.emplace_back(static_cast<float>(std::cos(angle)), static_cast<float>(std::sin(angle)));
+    std::shared_ptr<const std::vector<glm::vec2>> circle;
+    {
+        std::lock_guard lock(mutex);
+        if (auto it = cache.find(n); it != cache.end()) circle = it->second;
     }
+    if (!circle) {
+        auto points = std::make_shared<std::vector<glm::vec2>>(n);
+        for (std::uint32_t j = 0; j < n; ++j) {
+            const double angle = 2.0 * glm::pi<double>() * j / n;
+            (*points)[j] =
+                glm::vec2(static_cast<float>(std::cos(angle)), static_cast<float>(std::sin(angle)));
+        }
+        circle = points;
+        std::lock_guard lock(mutex);
+        if (cache.size() >= kMaxCached) cache.clear();
+        cache.emplace(n, circle);
+    }
+    table.points.insert(table.points.end(), circle->begin(), circle->end());
 }
 
 Result<void> appendDrawnSection(SectionTable& table, const Polyline& shape) {
@@ -211,6 +234,41 @@ void ringNormals(const RingSet& set, std::size_t i, RingSoa prev, RingSoa here, 
     }
 }
 
+// Normals of one coaxial circle ring (RingSet::coaxialCircles): with positions (x, r cos, r sin), the
+// central differences are (dx, dr cos, dr sin) across rings and 2 r sin(2 pi / n) (0, -sin, cos) around,
+// and their cross product is 2 r sin(2 pi / n) (dr, -dx cos, -dx sin): one length for the whole ring.
+// So out = (a, b cos, b sin) with a = dr / L, b = -dx / L, L = |(dx, dr)|, signed for the winding.
+SF_VECTOR_CLONES
+void ringNormalsCoaxial(float a, float b, const float* __restrict cosines, const float* __restrict sines,
+                        float* __restrict out, std::size_t n) {
+    for (std::size_t j = 0; j < n; ++j) {
+        out[3 * j] = a;
+        out[3 * j + 1] = b * cosines[j];
+        out[3 * j + 2] = b * sines[j];
+    }
+}
+
+// `sinStep` is sin(2 pi / n), the same for every ring.
+void ringNormalsCoaxialRing(const RingSet& set, std::size_t i, float sinStep, const float* cosines,
+                            const float* sines, glm::vec3* normals) {
+    const std::size_t n = set.sections.pointsPerRing;
+    const std::size_t last = set.rings.size() - 1;
+    const RingFrame& prev = set.rings[i == 0 ? 0 : i - 1];
+    const RingFrame& next = set.rings[std::min(i + 1, last)];
+    const float dx = next.centre.x - prev.centre.x;
+    const float dr = next.axisA.y - prev.axisA.y;
+    const float length2 = dx * dx + dr * dr;
+    // The general pass's collapse test on the same cross product, whose length is 2 r sin(2 pi / n) L.
+    const float around = 2.0f * set.rings[i].axisA.y * sinStep;
+    glm::vec3* out = normals + i * n;
+    if (around * around * length2 <= kCollapsedNormal2) {
+        std::fill(out, out + n, collapsedNormal(set, i));
+        return;
+    }
+    const float inv = (set.flipWinding ? -1.0f : 1.0f) / std::sqrt(length2);
+    ringNormalsCoaxial(dr * inv, -dx * inv, cosines, sines, &out[0].x, n);
+}
+
 // Points of one ring: centre + axisA * s.x + axisB * s.y, blending section shapes a and b (given as
 // separate x and y arrays) by the ring's sectionBlend. Written both as xyz triples (the mesh) and
 // into `soa` for the normals pass.
@@ -237,6 +295,22 @@ void ringPositions(const RingFrame& r, const float* __restrict sax, const float*
         out[3 * j] = px;
         out[3 * j + 1] = py;
         out[3 * j + 2] = pz;
+    }
+}
+
+// Points of one coaxial circle ring (RingSet::coaxialCircles): one section, no blend, and no
+// structure-of-arrays copy, which only the general normals pass reads. Every byte this loop skips
+// matters: regeneration of plain lathes is bound by the stores.
+SF_VECTOR_CLONES
+void ringPositionsCoaxial(const RingFrame& r, const float* __restrict sx, const float* __restrict sy,
+                          float* __restrict out, std::size_t n) {
+    const float cx = r.centre.x, cy = r.centre.y, cz = r.centre.z;
+    const float ax = r.axisA.x, ay = r.axisA.y, az = r.axisA.z;
+    const float bx = r.axisB.x, by = r.axisB.y, bz = r.axisB.z;
+    for (std::size_t j = 0; j < n; ++j) {
+        out[3 * j] = cx + ax * sx[j] + bx * sy[j];
+        out[3 * j + 1] = cy + ay * sx[j] + by * sy[j];
+        out[3 * j + 2] = cz + az * sx[j] + bz * sy[j];
     }
 }
 
@@ -288,20 +362,28 @@ void expandRings(const RingSet& set, Mesh& out) {
         return RingSoa{base, base + n, base + 2 * n};
     };
 
+    const float sinStep = std::sin(2.0f * glm::pi<float>() / static_cast<float>(n));
     for (std::size_t i = 0; i < ringCount; ++i) {
         const RingFrame& r = set.rings[i];
         const std::size_t a = static_cast<std::size_t>(r.sectionA) * n;
         const std::size_t b = static_cast<std::size_t>(r.sectionB) * n;
+        ringUvs(r.u, uvRow, uvMask, &uvs[i * n].x, 2 * static_cast<std::size_t>(n));
+        if (set.coaxialCircles) {
+            ringPositionsCoaxial(r, sectionX, sectionY, &positions[i * n].x, n);
+            ringNormalsCoaxialRing(set, i, sinStep, sectionX, sectionY, normals);
+            continue;
+        }
         ringPositions(r, sectionX + a, sectionY + a, sectionX + b, sectionY + b, &positions[i * n].x, slot(i),
                       n);
-        ringUvs(r.u, uvRow, uvMask, &uvs[i * n].x, 2 * static_cast<std::size_t>(n));
         // Normals lag one ring behind positions: ring i-1 needs rings i-2 (or itself, at the start) and i.
         if (i >= 1) {
             ringNormals(set, i - 1, slot(i == 1 ? 0 : i - 2), slot(i - 1), slot(i), positions, normals);
         }
     }
-    ringNormals(set, ringCount - 1, slot(ringCount - 2), slot(ringCount - 1), slot(ringCount - 1), positions,
-                normals);
+    if (!set.coaxialCircles) {
+        ringNormals(set, ringCount - 1, slot(ringCount - 2), slot(ringCount - 1), slot(ringCount - 1),
+                    positions, normals);
+    }
 
     out.topology =
         sharedTopology({static_cast<std::uint32_t>(ringCount), n, set.flipWinding, set.capStart, set.capEnd});

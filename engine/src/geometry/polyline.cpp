@@ -104,9 +104,21 @@ void sampleEvenly(const Polyline& line, const std::vector<double>& cumulative, s
         while (seg + 1 < cumulative.size() && cumulative[seg] < target) ++seg;
         const double span = cumulative[seg] - cumulative[seg - 1];
         const float f = span > 0.0 ? static_cast<float>((target - cumulative[seg - 1]) / span) : 0.0f;
-        const glm::vec2 a = line.points[(seg - 1) % n];
-        const glm::vec2 b = line.points[seg % n];
+        // Only a closed line's last segment wraps (to point 0); a branch is far cheaper than a modulo.
+        const glm::vec2 a = line.points[seg - 1];
+        const glm::vec2 b = line.points[seg < n ? seg : 0];
         out[i] = a + (b - a) * std::clamp(f, 0.0f, 1.0f);
+    }
+}
+
+void resampleWithLengths(const Polyline& line, const std::vector<double>& cumulative, std::size_t count,
+                         std::vector<glm::vec2>& out) {
+    if (line.closed) {
+        sampleEvenly(line, cumulative, count, 1.0 / static_cast<double>(count), out);
+    } else {
+        const double step = count > 1 ? 1.0 / static_cast<double>(count - 1) : 0.0;
+        sampleEvenly(line, cumulative, count, step, out);
+        if (count > 1) out.back() = line.points.back();  // exact end, free of rounding
     }
 }
 
@@ -116,19 +128,14 @@ Polyline resampleToCount(const Polyline& line, std::size_t count) {
     Polyline out;
     out.closed = line.closed;
     if (line.empty() || count == 0) return out;
-    const std::vector<double> cumulative = cumulativeLengths(line);
-    if (line.closed) {
-        sampleEvenly(line, cumulative, count, 1.0 / static_cast<double>(count), out.points);
-    } else {
-        const double step = count > 1 ? 1.0 / static_cast<double>(count - 1) : 0.0;
-        sampleEvenly(line, cumulative, count, step, out.points);
-        if (count > 1) out.points.back() = line.points.back();  // exact end, free of rounding
-    }
+    resampleWithLengths(line, cumulativeLengths(line), count, out.points);
     return out;
 }
 
-std::size_t sampleCountForSpacing(const Polyline& line, float spacing) {
-    const double length = static_cast<double>(arcLength(line));
+namespace {
+
+std::size_t sampleCountForLength(const Polyline& line, float length32, float spacing) {
+    const double length = static_cast<double>(length32);
     const double steps = std::round(length / static_cast<double>(spacing));
     // Saturate instead of overflowing: callers compare the result against a vertex budget.
     const double limit = static_cast<double>(std::numeric_limits<std::uint32_t>::max());
@@ -136,8 +143,22 @@ std::size_t sampleCountForSpacing(const Polyline& line, float spacing) {
     return line.closed ? std::max<std::size_t>(n, 3) : std::max<std::size_t>(n + 1, 2);
 }
 
+}  // namespace
+
+std::size_t sampleCountForSpacing(const Polyline& line, float spacing) {
+    return sampleCountForLength(line, arcLength(line), spacing);
+}
+
 Polyline resampleBySpacing(const Polyline& line, float spacing) {
-    return resampleToCount(line, sampleCountForSpacing(line, spacing));
+    // One pass over the segments serves both the count and the samples: the cumulative total is the
+    // same sum as arcLength(), to the bit.
+    Polyline out;
+    out.closed = line.closed;
+    if (line.empty()) return out;
+    const std::vector<double> cumulative = cumulativeLengths(line);
+    const std::size_t count = sampleCountForLength(line, static_cast<float>(cumulative.back()), spacing);
+    resampleWithLengths(line, cumulative, count, out.points);
+    return out;
 }
 
 double signedArea(const Polyline& line) {

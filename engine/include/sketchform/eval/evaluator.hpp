@@ -31,11 +31,17 @@
 // from the cache at each evaluate(). The Evaluator is tied to no Document: evaluating a different one
 // treats matching ids as the same component, so use one Evaluator per Document.
 //
-// Threads: with threads > 1, dirty components are regenerated on up to `threads` std::thread workers
-// that take indices from an atomic counter. Each mesh depends only on its own inputs, so results are
-// byte-identical to the serial path. The threads are spawned and joined on every call that has more than
-// one dirty component (tens of microseconds per call); a persistent pool is future work. evaluate() is
-// not itself thread-safe: one caller at a time, and no mesh() reads while it runs.
+// Threads: with threads > 1, every component's evaluation, dirty check and regeneration run as one task
+// on a oneTBB arena of `threads` workers, created on the first call that asks for that many and kept for
+// the next calls (a persistent pool: no thread is started per frame). Work stealing balances components
+// of different sizes. Each mesh depends only on its own inputs, and every worker has its own scratch,
+// so results are byte-identical to the serial path. evaluate() is not itself thread-safe: one caller at
+// a time, and no mesh() reads while it runs.
+//
+// Mesh revisions: meshRevision(id) is a number that changes every time the component's mesh is
+// regenerated and at no other time (0: no mesh). It is unique across components and never reused by
+// this Evaluator, so a consumer that keeps derived data per mesh (GPU buffers, a picking BVH) compares
+// the revision it built from with the current one: equal means the mesh bytes are the same.
 #pragma once
 
 #include <sketchform/generate/params.hpp>
@@ -43,6 +49,8 @@
 #include <sketchform/scene/document.hpp>
 
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -61,6 +69,11 @@ struct FrameStats {
 
 class Evaluator {
 public:
+    Evaluator();
+    ~Evaluator();
+    Evaluator(Evaluator&&) noexcept;
+    Evaluator& operator=(Evaluator&&) noexcept;
+
     // Evaluates every component of `doc` at `frame` and regenerates the dirty ones (see above). Never
     // fails as a whole: per-component errors are kept and counted. threads == 0 is treated as 1.
     FrameStats evaluate(const Document& doc, float frame, unsigned threads = 1);
@@ -72,6 +85,9 @@ public:
     // The error of the component's last evaluation or generation; null if it succeeded (or the component
     // is not in the cache). Valid until the next evaluate().
     [[nodiscard]] const std::string* error(ComponentId id) const;
+
+    // The revision of the cached mesh (see above); 0 if the component has no mesh.
+    [[nodiscard]] std::uint64_t meshRevision(ComponentId id) const;
 
     // Number of components in the cache.
     [[nodiscard]] std::size_t size() const { return cache_.size(); }
@@ -88,14 +104,18 @@ private:
         bool operator==(const GeneratorInputs&) const = default;
     };
     struct Entry {
-        std::optional<GeneratorInputs> attempted;  // inputs of the last generation attempt
-        Mesh mesh;                                 // the last good mesh
-        bool hasMesh = false;
+        std::optional<GeneratorInputs> attempted;    // inputs of the last generation attempt
+        Mesh mesh;                                   // the last good mesh
+        std::uint64_t revision = 0;                  // of `mesh`; 0 until it first generates
         std::optional<std::string> evaluationError;  // evaluateAt failed at the last frame
         std::optional<std::string> generationError;  // generating `attempted` failed
     };
 
+    struct Workers;  // the oneTBB arena, kept out of this header
+
     std::unordered_map<ComponentId, Entry> cache_;
+    std::uint64_t nextRevision_ = 1;
+    std::unique_ptr<Workers> workers_;
 };
 
 }  // namespace sf

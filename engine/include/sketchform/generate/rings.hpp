@@ -55,9 +55,16 @@ struct RingSet {
     bool flipWinding = false;
     bool capStart = false;
     bool capEnd = false;
+    // Set by the per-ring pass when every ring is a circle (the single circle section) whose axes are
+    // A = (0, r, 0) and B = (0, 0, r) with r = axisA.y >= 0 and whose centre lies on the x axis: a lathe
+    // with no offsets. The central-difference normal of such a ring has the same length at every point,
+    // so the per-vertex pass writes it as (a, b cos, b sin) with a and b per ring, without a square root
+    // per vertex. The result equals the general formula up to rounding (tests compare the two).
+    bool coaxialCircles = false;
 };
 
 // The unit circle as a section table entry: point j at angle 2*pi*j/n, counter-clockwise from +A.
+// The table for each pointsPerRing is computed once and shared (thread-safe); appending copies it.
 void appendCircleSection(SectionTable& table);
 
 // Appends a drawn cross section, resampled to the table's pointsPerRing in canonical form, centred on
