@@ -2,14 +2,15 @@
 # which link only the engine and never GLFW, Vulkan or ImGui. The editor's sources will sit beside cli/
 # and be the only ones that include a windowing library.
 
-# The command-line parser on its own, so tests/cli links and unit-tests it without the executable.
-add_library(sf_cli_args STATIC cli/args.cpp)
+# The command-line parser and the progress bar on their own, so tests/cli links and unit-tests them
+# without the executable.
+add_library(sf_cli_args STATIC cli/args.cpp cli/progress.cpp)
 target_include_directories(sf_cli_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_cli_args PUBLIC sf_core)
 sketchform_warnings(sf_cli_args)
 
-add_executable(sketchform main.cpp cli/commands.cpp)
-target_link_libraries(sketchform PRIVATE sf_cli_args sf_io)
+add_executable(sketchform main.cpp cli/commands.cpp cli/bench.cpp)
+target_link_libraries(sketchform PRIVATE sf_cli_args sf_io sf_eval)
 # The source dir is baked in so `sketchform` with no FILE finds assets/default.sketchform from any
 # working directory (see cli/commands.hpp, defaultScenePath).
 target_compile_definitions(sketchform PRIVATE SKETCHFORM_VERSION="${PROJECT_VERSION}"

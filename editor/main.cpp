@@ -2,7 +2,9 @@
 // mode is where the ImGui editor will start. Until it exists that mode prints the project's summary and
 // exports it, which is what the README's first command shows.
 #include "cli/args.hpp"
+#include "cli/bench.hpp"
 #include "cli/commands.hpp"
+#include "cli/progress.hpp"
 
 #include <exception>
 #include <iostream>
@@ -34,7 +36,13 @@ int run(int argc, char** argv) {
         case sf::cli::Command::Info:
             return sf::cli::runInfo(invocation->file, std::cout, std::cerr);
         case sf::cli::Command::Export:
-            return sf::cli::runExport(invocation->file, invocation->output, std::cout, std::cerr);
+            return sf::cli::runExport({invocation->file, invocation->output, invocation->frame,
+                                       invocation->frames, sf::cli::stderrIsInteractive()},
+                                      std::cout, std::cerr);
+        case sf::cli::Command::Bench:
+            return sf::cli::runBench({invocation->file, invocation->synthetic, invocation->benchFrames,
+                                      invocation->threads, invocation->json, sf::cli::stderrIsInteractive()},
+                                     std::cout, std::cerr);
         case sf::cli::Command::Open:
             return sf::cli::runOpen(invocation->file, std::cout, std::cerr);
     }

@@ -47,6 +47,6 @@ sketchform_module(io
 # oneTBB (Debian's libtbb-dev) is the worker pool: persistent threads and work stealing.
 find_package(TBB REQUIRED)
 sketchform_module(eval
-  SOURCES src/eval/evaluator.cpp
+  SOURCES src/eval/evaluator.cpp src/eval/synthetic_scene.cpp
   DEPS sf_anim sf_scene
   PRIVATE_DEPS TBB::tbb)

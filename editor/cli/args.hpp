@@ -4,11 +4,13 @@
 // Grammar:
 //   sketchform [FILE]                    open FILE, or the default scene when FILE is absent
 //   sketchform info FILE
-//   sketchform export FILE -o OUT.obj    (also --output OUT, --output=OUT, -oOUT)
+//   sketchform export FILE -o OUT.obj [--frame N | --frames A-B]
+//   sketchform bench (FILE | --synthetic N) [--frames N] [--threads K] [--json]
 //   sketchform --help | -h | --version
 // Options may appear anywhere after the program name. `--` ends the options: every later argument is
 // positional, and a first positional after `--` is always a FILE, never a subcommand (the way to open a
-// file literally named "info").
+// file literally named "info"). Every option with a value also takes the `--name=value` spelling; -o
+// takes `-oOUT` as well.
 //
 // Telling a FILE from a mistyped subcommand: without `--`, a first positional made only of letters,
 // digits, '-' and '_' (no '.', no '/') is read as a subcommand name, so `sketchform inof x` is reported
@@ -16,12 +18,14 @@
 // a directory part; one that has neither can be named as ./name.
 //
 // --help and --version win over a missing or extra positional (`sketchform export --help` shows the
-// help), but not over an unknown option, which is reported where it appears.
+// help), but not over an unknown option, which is reported where it appears. An option given to a
+// command it does not belong to (--json for export) is an error naming the command it is for.
 #pragma once
 
 #include <sketchform/core/result.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -33,18 +37,44 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;  // a file could not be read or written, a component failed
 inline constexpr int kExitUsage = 2;    // the command line itself is wrong
 
+// Limits of the numbers the command line accepts (larger values are reported, not clamped).
+inline constexpr double kMaxFrameArgument = 10'000'000.0;  // |frame|: the engine's kMaxFrame
+inline constexpr int kMaxBenchFrames = 1'000'000;
+inline constexpr int kMaxSyntheticComponents = 100'000;
+inline constexpr int kMaxThreads = 1024;
+
 enum class Command : std::uint8_t {
     Open,     // no subcommand: `sketchform [FILE]`
     Info,     // `sketchform info FILE`
     Export,   // `sketchform export FILE -o OUT`
+    Bench,    // `sketchform bench FILE` or `sketchform bench --synthetic N`
     Help,     // --help / -h
     Version,  // --version
 };
 
+// Whole frames first..last, both included; first <= last.
+struct FrameRange {
+    int first = 0;
+    int last = 0;
+    bool operator==(const FrameRange&) const = default;
+};
+
 struct Invocation {
     Command command = Command::Open;
-    std::string file;    // Open: empty means "the default scene"; Info and Export: never empty
+    std::string file;    // Open: empty means "the default scene"; Info, Export: never empty; Bench: empty
+                         // exactly when `synthetic` is set
     std::string output;  // Export: never empty; empty for every other command
+    // Export: the frame to export (--frame N, finite, |N| <= kMaxFrameArgument), or a numbered sequence
+    // (--frames A-B); neither means the saved scene as it is, without animation. Never both.
+    std::optional<float> frame;
+    std::optional<FrameRange> frames;
+    // Bench: frames to play (--frames N, 1..kMaxBenchFrames; absent: the timeline's length), worker
+    // threads (--threads K, 1..kMaxThreads; absent: the machine's cores), JSON output, and the synthetic
+    // scene size (--synthetic N, 1..kMaxSyntheticComponents) used in place of FILE.
+    std::optional<int> benchFrames;
+    std::optional<int> threads;
+    bool json = false;
+    std::optional<int> synthetic;
     bool operator==(const Invocation&) const = default;
 };
 

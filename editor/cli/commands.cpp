@@ -4,6 +4,9 @@
 #include "cli/commands.hpp"
 
 #include "cli/args.hpp"
+#include "cli/progress.hpp"
+
+#include <sketchform/anim/evaluate.hpp>
 
 #include <sketchform/geometry/mesh.hpp>
 #include <sketchform/io/obj.hpp>
@@ -17,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ostream>
 #include <string>
 #include <system_error>
@@ -237,13 +241,99 @@ int runInfo(const fs::path& file, std::ostream& out, std::ostream& err) {
     return reportFailedComponents(failed, document->size(), err);
 }
 
-int runExport(const fs::path& file, const fs::path& output, std::ostream& out, std::ostream& err) {
-    Result<Document> document = load(file);
+fs::path sequenceFramePath(const fs::path& output, const fs::path& project, int frame, int widest) {
+    const int digits = std::max<int>(4, static_cast<int>(std::to_string(widest).size()));
+    char number[32];
+    std::snprintf(number, sizeof number, "%0*d", digits + (frame < 0 ? 1 : 0), frame);
+    const std::string text = output.string();
+    std::error_code ec;
+    if (text.ends_with('/') || fs::is_directory(output, ec)) {
+        return output / (project.stem().string() + "_" + number + ".obj");
+    }
+    fs::path base = output;
+    base.replace_extension();
+    return base.string() + "_" + number + ".obj";
+}
+
+int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err) {
+    Result<Document> document = load(options.file);
     if (!document) {
         err << "sketchform: " << document.error().message << '\n';
         return kExitFailure;
     }
-    return exportDocument(file, *document, output, out, err);
+    // Poses the document at a frame; evaluation errors are reported like generation errors.
+    auto pose = [&](float frame, int& code) -> std::optional<Document> {
+        Result<PosedDocument> posed = poseAt(*document, frame);
+        if (!posed) {
+            err << "sketchform: " << posed.error().message << '\n';
+            code = kExitFailure;
+            return std::nullopt;
+        }
+        for (const std::string& error : posed->errors) {
+            err << "sketchform: skipped " << error << '\n';
+            code = kExitFailure;
+        }
+        return std::move(posed->document);
+    };
+
+    if (!options.frames) {
+        int code = kExitOk;
+        if (!options.frame) return exportDocument(options.file, *document, options.output, out, err);
+        std::optional<Document> posed = pose(*options.frame, code);
+        if (!posed) return code;
+        return std::max(code, exportDocument(options.file, *posed, options.output, out, err));
+    }
+
+    const FrameRange range = *options.frames;
+    const int widest = std::max(std::abs(range.first), std::abs(range.last));
+    std::error_code ec;
+    if (options.output.string().ends_with('/') && !fs::is_directory(options.output, ec)) {
+        fs::create_directories(options.output, ec);
+        if (ec) {
+            err << "sketchform: cannot create the folder '" << options.output.string()
+                << "': " << ec.message() << '\n';
+            return kExitFailure;
+        }
+    }
+    const auto total = static_cast<std::size_t>(static_cast<long long>(range.last) - range.first + 1);
+    int code = kExitOk;
+    std::size_t written = 0;
+    ObjExportReport last;
+    {
+        ProgressBar bar(err, options.progress, "export", total);
+        for (long long f = range.first; f <= range.last; ++f) {
+            const int frame = static_cast<int>(f);
+            const fs::path path = sequenceFramePath(options.output, options.file, frame, widest);
+            if (fs::equivalent(options.file, path, ec)) {
+                err << "sketchform: refusing to write '" << path.string() << "': it is the input project\n";
+                return kExitUsage;
+            }
+            std::optional<Document> posed = pose(static_cast<float>(frame), code);
+            if (!posed) return code;
+            Result<ObjExportReport> report = exportObj(*posed, path);
+            if (!report) {
+                bar.finish();
+                err << "sketchform: frame " << frame << ": "
+                    << aboutFile("cannot write", path, report.error().message) << " (" << written
+                    << " earlier frames were written)\n";
+                return kExitFailure;
+            }
+            for (const std::string& error : report->errors) {
+                err << "sketchform: frame " << frame << ": skipped " << error << '\n';
+                code = kExitFailure;
+            }
+            last = std::move(*report);
+            ++written;
+            bar.update(written);
+        }
+    }
+    out << "wrote " << plural(written, "frame", "frames") << ": "
+        << sequenceFramePath(options.output, options.file, range.first, widest).string();
+    if (written > 1)
+        out << " to " << sequenceFramePath(options.output, options.file, range.last, widest).string();
+    out << " (each with its .mtl); frame " << range.last << ": " << plural(last.objects, "object", "objects")
+        << ", " << last.vertices << " vertices, " << last.faces << " faces\n";
+    return code;
 }
 
 int runOpen(const fs::path& file, std::ostream& out, std::ostream& err) {

@@ -6,8 +6,11 @@
 // args.hpp). None throws for bad files, unwritable paths or components that fail to generate.
 #pragma once
 
+#include "cli/args.hpp"
+
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 
 namespace sf::cli {
 
@@ -16,12 +19,30 @@ namespace sf::cli {
 // cannot be loaded or any component fails to generate.
 int runInfo(const std::filesystem::path& file, std::ostream& out, std::ostream& err);
 
+struct ExportOptions {
+    std::filesystem::path file;
+    std::filesystem::path output;
+    std::optional<float> frame;        // --frame N: the scene posed at frame N (anim/evaluate.hpp, poseAt)
+    std::optional<FrameRange> frames;  // --frames A-B: one file per whole frame
+    bool progress = false;             // draw a progress bar on `err` (a terminal)
+};
+
 // `sketchform export FILE -o OUT`: writes the visible components as OBJ (sf::exportObj, atomic) and
-// prints what was written. Components that fail to generate are skipped, named on `err`, and make the
-// exit code 1 although the file is written. Nothing is written when FILE cannot be loaded. Refuses
-// (exit 2) an output path that is the input file.
-int runExport(const std::filesystem::path& file, const std::filesystem::path& output, std::ostream& out,
-              std::ostream& err);
+// prints what was written. Components that fail to generate (or to evaluate at the frame) are skipped,
+// named on `err`, and make the exit code 1 although the file is written. Nothing is written when FILE
+// cannot be loaded. Refuses (exit 2) an output path that is the input file.
+//
+// With --frames A-B, frame f goes to <dir>/<name>_<f>.obj (and its .mtl), f zero-padded to 4 digits (or
+// more when the range needs them): when OUT is an existing directory or ends in '/' (created if
+// missing), <dir> is OUT and <name> the project's stem; otherwise <dir>/<name> is OUT without its
+// extension. Each file is written atomically, in frame order; on a write error the export stops there,
+// keeping the files already written, and says which frame failed.
+int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err);
+
+// The file --frames writes frame `frame` to (see runExport), for a range whose largest |frame| is `widest`.
+[[nodiscard]] std::filesystem::path sequenceFramePath(const std::filesystem::path& output,
+                                                      const std::filesystem::path& project, int frame,
+                                                      int widest);
 
 // `sketchform [FILE]` until the editor exists: the info summary, then an export to <stem>.obj in the
 // current working directory. An empty `file` means the default scene (defaultScenePath()).

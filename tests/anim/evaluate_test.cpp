@@ -180,5 +180,64 @@ TEST(Evaluate, BadSegmentEasingIsAnErrorNotACrash) {
     EXPECT_TRUE(evaluateAt(latheComponent(), track, 0.0f)) << "on the key itself the easing is not used";
 }
 
+TEST(PoseAt, PosesEveryComponentAtTheFrameAndClearsTheTracks) {
+    Document doc;
+    Component animated = leaned(0.0f);
+    animated.name = "arm";
+    animated.track.keys = {keyAt(10, leaned(1.0f)), keyAt(20, leaned(2.0f))};
+    const ComponentId arm = *doc.add(animated);
+    Component mover = latheComponent();
+    mover.name = "mover";
+    Component moved = mover;
+    moved.transform.translate = {0, 4, 0};
+    mover.track.keys = {keyAt(10, mover), keyAt(20, moved)};
+    const ComponentId moving = *doc.add(mover);
+    ASSERT_TRUE(doc.setParent(moving, arm));
+    Component still = sweepComponent();
+    const ComponentId stillId = *doc.add(still);
+    Timeline timeline;
+    timeline.endFrame = 30;
+    doc.setTimeline(timeline);
+
+    const Result<PosedDocument> posed = poseAt(doc, 15.0f);
+    ASSERT_TRUE(posed) << posed.error().message;
+    EXPECT_TRUE(posed->errors.empty());
+    const Document& pose = posed->document;
+    ASSERT_EQ(pose.size(), 3u);
+    EXPECT_EQ(pose.timeline(), timeline);
+    EXPECT_FLOAT_EQ(pose.find(arm)->lathe.lean, 1.5f);
+    EXPECT_FLOAT_EQ(pose.find(moving)->transform.translate.y, 2.0f);
+    EXPECT_EQ(pose.find(moving)->parent, arm);
+    EXPECT_EQ(pose.find(moving)->name, "mover");
+    EXPECT_EQ(pose.find(stillId)->sweep, doc.find(stillId)->sweep);
+    for (const Component& c : pose.components()) EXPECT_TRUE(c.track.keys.empty()) << c.name;
+}
+
+TEST(PoseAt, AComponentThatFailsToEvaluateIsHiddenAndNamed) {
+    Document doc;
+    Component broken = leaned(0.0f);
+    broken.name = "tangled";
+    broken.track.keys = {keyAt(20, leaned(1.0f)), keyAt(10, leaned(2.0f))};  // out of order
+    const ComponentId bad = *doc.add(broken);
+    const ComponentId good = *doc.add(latheComponent());
+    const Result<PosedDocument> posed = poseAt(doc, 15.0f);
+    ASSERT_TRUE(posed) << posed.error().message;
+    ASSERT_EQ(posed->errors.size(), 1u);
+    EXPECT_TRUE(posed->errors.front().starts_with("tangled: frame 15")) << posed->errors.front();
+    EXPECT_FALSE(posed->document.find(bad)->visible);
+    EXPECT_EQ(posed->document.find(bad)->lathe, broken.lathe) << "keeps its saved inputs";
+    EXPECT_TRUE(posed->document.find(good)->visible);
+}
+
+TEST(PoseAt, RejectsANonFiniteFrameForEveryAnimatedComponent) {
+    Document doc;
+    Component c = leaned(0.0f);
+    c.track.keys = {keyAt(1, leaned(1.0f)), keyAt(2, leaned(2.0f))};
+    ASSERT_TRUE(doc.add(c));
+    const Result<PosedDocument> posed = poseAt(doc, std::numeric_limits<float>::quiet_NaN());
+    ASSERT_TRUE(posed);
+    EXPECT_EQ(posed->errors.size(), 1u);
+}
+
 }  // namespace
 }  // namespace sf

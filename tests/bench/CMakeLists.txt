@@ -12,4 +12,7 @@ add_executable(eval_bench eval_bench.cpp)
 target_link_libraries(eval_bench PRIVATE sf_eval benchmark::benchmark)
 target_include_directories(eval_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 sketchform_warnings(eval_bench)
-add_test(NAME eval_bench_runs COMMAND eval_bench --benchmark_min_time=0.001 --benchmark_filter=/21/1)
+add_test(NAME eval_bench_runs
+         COMMAND eval_bench --benchmark_min_time=0.001 --benchmark_filter=components:21/)
+# A filter that matches nothing still exits 0: make it a failure, so a renamed benchmark is noticed.
+set_tests_properties(generate_bench_runs eval_bench_runs PROPERTIES FAIL_REGULAR_EXPRESSION "Failed to match")

@@ -1,14 +1,25 @@
 #include "cli/args.hpp"
+#include "cli/progress.hpp"
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <initializer_list>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace sf::cli {
 namespace {
+
+Invocation invocation(Command command, std::string file, std::string output) {
+    Invocation out;
+    out.command = command;
+    out.file = std::move(file);
+    out.output = std::move(output);
+    return out;
+}
 
 Result<Invocation> parse(std::initializer_list<std::string_view> args) {
     const std::vector<std::string_view> list(args);
@@ -28,20 +39,20 @@ std::string parseError(std::initializer_list<std::string_view> args) {
 }
 
 TEST(Args, NoArgumentsOpensTheDefaultScene) {
-    EXPECT_EQ(parseOk({}), (Invocation{Command::Open, "", ""}));
+    EXPECT_EQ(parseOk({}), invocation(Command::Open, "", ""));
 }
 
 TEST(Args, AFileAloneIsOpened) {
-    EXPECT_EQ(parseOk({"scene.sketchform"}), (Invocation{Command::Open, "scene.sketchform", ""}));
-    EXPECT_EQ(parseOk({"dir/scene"}), (Invocation{Command::Open, "dir/scene", ""}));
+    EXPECT_EQ(parseOk({"scene.sketchform"}), invocation(Command::Open, "scene.sketchform", ""));
+    EXPECT_EQ(parseOk({"dir/scene"}), invocation(Command::Open, "dir/scene", ""));
 }
 
 TEST(Args, InfoTakesOneFile) {
-    EXPECT_EQ(parseOk({"info", "a.sketchform"}), (Invocation{Command::Info, "a.sketchform", ""}));
+    EXPECT_EQ(parseOk({"info", "a.sketchform"}), invocation(Command::Info, "a.sketchform", ""));
 }
 
 TEST(Args, ExportAcceptsEveryOutputSpelling) {
-    const Invocation expected{Command::Export, "a.sketchform", "out.obj"};
+    const Invocation expected = invocation(Command::Export, "a.sketchform", "out.obj");
     EXPECT_EQ(parseOk({"export", "a.sketchform", "-o", "out.obj"}), expected);
     EXPECT_EQ(parseOk({"export", "-o", "out.obj", "a.sketchform"}), expected);
     EXPECT_EQ(parseOk({"export", "a.sketchform", "--output", "out.obj"}), expected);
@@ -60,14 +71,14 @@ TEST(Args, HelpAndVersionWinOverMissingArguments) {
 }
 
 TEST(Args, DoubleDashMakesTheNextArgumentAFile) {
-    EXPECT_EQ(parseOk({"--", "info"}), (Invocation{Command::Open, "info", ""}));
-    EXPECT_EQ(parseOk({"--", "--help"}), (Invocation{Command::Open, "--help", ""}));
+    EXPECT_EQ(parseOk({"--", "info"}), invocation(Command::Open, "info", ""));
+    EXPECT_EQ(parseOk({"--", "--help"}), invocation(Command::Open, "--help", ""));
     EXPECT_EQ(parseOk({"info", "--", "-strange.sketchform"}),
-              (Invocation{Command::Info, "-strange.sketchform", ""}));
+              invocation(Command::Info, "-strange.sketchform", ""));
 }
 
 TEST(Args, ALoneDashIsAFileNotAnOption) {
-    EXPECT_EQ(parseOk({"info", "-"}), (Invocation{Command::Info, "-", ""}));
+    EXPECT_EQ(parseOk({"info", "-"}), invocation(Command::Info, "-", ""));
 }
 
 TEST(Args, OutputValueMayStartWithADash) {
@@ -151,6 +162,118 @@ TEST(Args, UsageNamesEveryCommandAndOption) {
         EXPECT_NE(text.find(word), std::string::npos) << word;
     }
     EXPECT_EQ(text.back(), '\n');
+}
+
+TEST(Args, ExportTakesAFrameOrAFrameRange) {
+    Invocation frame = parseOk({"export", "a.sketchform", "-o", "out.obj", "--frame", "12.5"});
+    EXPECT_EQ(frame.frame, 12.5f);
+    EXPECT_FALSE(frame.frames);
+    EXPECT_EQ(parseOk({"export", "a.sketchform", "-o", "o.obj", "--frame=-3"}).frame, -3.0f);
+    Invocation range = parseOk({"export", "a.sketchform", "--frames", "1-48", "-o", "o.obj"});
+    EXPECT_EQ(range.frames, (FrameRange{1, 48}));
+    EXPECT_FALSE(range.frame);
+    EXPECT_EQ(parseOk({"export", "a", "-o", "o", "--frames=-10--2"}).frames, (FrameRange{-10, -2}));
+    EXPECT_EQ(parseOk({"export", "a", "-o", "o", "--frames", "-5-5"}).frames, (FrameRange{-5, 5}));
+    EXPECT_EQ(parseOk({"export", "a", "-o", "o", "--frames", "7-7"}).frames, (FrameRange{7, 7}));
+}
+
+TEST(Args, RejectsBadFrames) {
+    for (auto value : {"", "x", "1x", "nan", "inf", "-inf", "1e8", "--3"}) {
+        SCOPED_TRACE(value);
+        const std::string message = parseError({"export", "a", "-o", "o", "--frame", value});
+        EXPECT_NE(message.find("--frame"), std::string::npos) << message;
+    }
+    for (auto value : {"", "1", "2-1", "1-", "-1", "a-b", "1-2-3", "1.5-2", "0-20000000", "1 - 2"}) {
+        SCOPED_TRACE(value);
+        const std::string message = parseError({"export", "a", "-o", "o", "--frames", value});
+        EXPECT_NE(message.find("--frames"), std::string::npos) << message;
+    }
+    EXPECT_NE(parseError({"export", "a", "-o", "o", "--frame", "1", "--frames", "1-2"}).find("not both"),
+              std::string::npos);
+    EXPECT_NE(parseError({"export", "a", "-o", "o", "--frame", "1", "--frame", "2"}).find("given twice"),
+              std::string::npos);
+    EXPECT_NE(parseError({"export", "a", "-o", "o", "--frame"}).find("needs a frame number"),
+              std::string::npos);
+}
+
+TEST(Args, BenchTakesAFileOrASyntheticScene) {
+    Invocation file = parseOk({"bench", "scene.sketchform"});
+    EXPECT_EQ(file.command, Command::Bench);
+    EXPECT_EQ(file.file, "scene.sketchform");
+    EXPECT_FALSE(file.synthetic || file.benchFrames || file.threads || file.json);
+    Invocation synthetic =
+        parseOk({"bench", "--synthetic", "1000", "--frames", "100", "--threads=2", "--json"});
+    EXPECT_EQ(synthetic.command, Command::Bench);
+    EXPECT_TRUE(synthetic.file.empty());
+    EXPECT_EQ(synthetic.synthetic, 1000);
+    EXPECT_EQ(synthetic.benchFrames, 100);
+    EXPECT_EQ(synthetic.threads, 2);
+    EXPECT_TRUE(synthetic.json);
+}
+
+TEST(Args, RejectsBadBenchArguments) {
+    EXPECT_NE(parseError({"bench"}).find("FILE or --synthetic"), std::string::npos);
+    EXPECT_NE(parseError({"bench", "a", "--synthetic", "2"}).find("not both"), std::string::npos);
+    for (auto value : {"0", "-1", "x", "100001", "1.5", ""}) {
+        SCOPED_TRACE(value);
+        EXPECT_NE(parseError({"bench", "--synthetic", value}).find("--synthetic"), std::string::npos);
+    }
+    for (auto value : {"0", "1025", "two"}) {
+        EXPECT_NE(parseError({"bench", "a", "--threads", value}).find("--threads"), std::string::npos);
+    }
+    for (auto value : {"0", "1-5", "1000001"}) {
+        EXPECT_NE(parseError({"bench", "a", "--frames", value}).find("--frames"), std::string::npos);
+    }
+}
+
+TEST(Args, OptionsOfOneCommandAreRejectedForAnother) {
+    EXPECT_NE(parseError({"info", "a", "--json"}).find("only for bench"), std::string::npos);
+    EXPECT_NE(parseError({"info", "a", "--threads", "2"}).find("only for bench"), std::string::npos);
+    EXPECT_NE(parseError({"a.sketchform", "--synthetic", "2"}).find("only for bench"), std::string::npos);
+    EXPECT_NE(parseError({"info", "a", "--frame", "2"}).find("only for export"), std::string::npos);
+    EXPECT_NE(parseError({"bench", "a", "--frame", "2"}).find("only for export"), std::string::npos);
+    EXPECT_NE(parseError({"bench", "a", "-o", "x"}).find("only for export"), std::string::npos);
+    EXPECT_NE(parseError({"info", "a", "--frames", "2"}).find("only for export"), std::string::npos);
+    EXPECT_NE(parseError({"export", "a", "-o", "x", "--json"}).find("only for bench"), std::string::npos);
+}
+
+TEST(ProgressBar, RendersTheFractionDone) {
+    EXPECT_EQ(ProgressBar::render("bench", 0, 4), "bench [..............................] 0% 0/4");
+    EXPECT_EQ(ProgressBar::render("bench", 2, 4), "bench [###############...............] 50% 2/4");
+    EXPECT_EQ(ProgressBar::render("x", 9, 4), "x [##############################] 100% 4/4");
+    EXPECT_EQ(ProgressBar::render("x", 0, 0), "x [##############################] 100% 0/0");
+}
+
+TEST(ProgressBar, DrawsOnlyWhenEnabledAndErasesItself) {
+    std::ostringstream quiet;
+    {
+        ProgressBar bar(quiet, false, "run", 3, std::chrono::milliseconds(0));
+        for (std::size_t k = 1; k <= 3; ++k) bar.update(k);
+    }
+    EXPECT_TRUE(quiet.str().empty());
+
+    std::ostringstream shown;
+    {
+        ProgressBar bar(shown, true, "run", 3, std::chrono::milliseconds(0));
+        bar.update(1);
+        bar.update(2);  // within 100 ms of the last draw: skipped
+        bar.update(3);  // the last step is always drawn
+    }
+    const std::string text = shown.str();
+    EXPECT_NE(text.find("\rrun [##########....................] 33% 1/3"), std::string::npos) << text;
+    EXPECT_EQ(text.find("2/3"), std::string::npos) << text;
+    EXPECT_NE(text.find("100% 3/3"), std::string::npos) << text;
+    std::string erase(1, '\r');  // appended: see quoted() in args.cpp (GCC bug 105651)
+    erase.append(ProgressBar::render("run", 3, 3).size(), ' ');
+    erase += '\r';
+    EXPECT_TRUE(text.ends_with(erase)) << "the bar is erased when done";
+
+    std::ostringstream delayed;
+    {
+        ProgressBar bar(delayed, true, "run", 3, std::chrono::hours(1));
+        bar.update(3);
+    }
+    EXPECT_TRUE(delayed.str().empty()) << "short runs show no bar";
 }
 
 }  // namespace

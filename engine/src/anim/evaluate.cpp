@@ -49,4 +49,26 @@ Result<Component> evaluateAt(const Component& base, const Track& track, float fr
     return out;
 }
 
+Result<PosedDocument> poseAt(const Document& doc, float frame) {
+    PosedDocument posed;
+    std::vector<Component> components;
+    components.reserve(doc.size());
+    for (const Component& c : doc.components()) {
+        Result<Component> evaluated = evaluateAt(c, c.track, frame);
+        if (evaluated) {
+            components.push_back(std::move(*evaluated));
+        } else {
+            posed.errors.push_back((c.name.empty() ? std::string("component") : c.name) + ": " +
+                                   evaluated.error().message);
+            components.push_back(c);
+            components.back().visible = false;
+        }
+        components.back().track = {};
+    }
+    Result<Document> document = Document::fromComponents(std::move(components), doc.timeline());
+    if (!document) return fail("frame ", frame, ": ", document.error().message);
+    posed.document = std::move(*document);
+    return posed;
+}
+
 }  // namespace sf

@@ -7,6 +7,9 @@
 #include <sketchform/core/result.hpp>
 #include <sketchform/scene/document.hpp>
 
+#include <string>
+#include <vector>
+
 namespace sf {
 
 // The component at `frame` (timeline frames, may be fractional): `base` with its inputs replaced by the
@@ -23,5 +26,16 @@ namespace sf {
 // zero length...); the message starts with "frame <frame>: ". Cost: O(keys) for the checks plus the
 // interpolation of one segment (and, with constant topology, a pass over every key's curve sizes).
 [[nodiscard]] Result<Component> evaluateAt(const Component& base, const Track& track, float frame);
+
+// The whole document posed at `frame`: every component replaced by evaluateAt(c, c.track, frame) with
+// its track cleared, so the result is a static scene that exporters and `info` treat like any other
+// (world transforms, colours and visibility are the animated ones). The timeline is kept. A component
+// whose evaluation fails keeps its saved inputs, is hidden (so it is not exported, while its children
+// still are), and its message, prefixed with its name, is added to `errors`.
+struct PosedDocument {
+    Document document;
+    std::vector<std::string> errors;
+};
+[[nodiscard]] Result<PosedDocument> poseAt(const Document& doc, float frame);
 
 }  // namespace sf

@@ -1,0 +1,180 @@
+#include "cli/bench.hpp"
+
+#include "cli/args.hpp"
+#include "cli/progress.hpp"
+
+#include <sketchform/anim/timeline.hpp>
+#include <sketchform/eval/evaluator.hpp>
+#include <sketchform/eval/synthetic_scene.hpp>
+#include <sketchform/io/project.hpp>
+
+#include <rapidjson/stringbuffer.h>
+#include <rapidjson/writer.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+#include <ostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace sf::cli {
+namespace {
+
+struct Summary {
+    double min = 0, median = 0, max = 0, mean = 0;
+};
+
+// The median of an even count is the mean of the middle two, as benchmark tools report it.
+template <class T>
+Summary summarize(std::vector<T> values) {
+    Summary s;
+    if (values.empty()) return s;
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    s.min = static_cast<double>(values.front());
+    s.max = static_cast<double>(values.back());
+    s.median = n % 2 ? static_cast<double>(values[n / 2])
+                     : (static_cast<double>(values[n / 2 - 1]) + static_cast<double>(values[n / 2])) / 2.0;
+    s.mean = std::accumulate(values.begin(), values.end(), 0.0,
+                             [](double a, T v) { return a + static_cast<double>(v); }) /
+             static_cast<double>(n);
+    return s;
+}
+
+double peakMemoryMiB() {
+    rusage usage{};
+    if (getrusage(RUSAGE_SELF, &usage) != 0) return 0.0;
+    return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux reports KiB
+}
+
+std::string fixed(double value, int decimals) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", decimals, value);
+    return text;
+}
+
+}  // namespace
+
+int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) {
+    Document doc;
+    std::string scene;
+    if (options.synthetic) {
+        SyntheticSceneInfo info;
+        info.components = *options.synthetic;
+        doc = syntheticScene(info);
+        scene = "synthetic: " + std::to_string(*options.synthetic) + " lathes of 200 x 64, all animated";
+    } else {
+        Result<Document> loaded = loadProject(options.file);
+        if (!loaded) {
+            err << "sketchform: " << loaded.error().message << '\n';
+            return kExitFailure;
+        }
+        doc = std::move(*loaded);
+        scene = options.file.string();
+    }
+    const Timeline timeline = doc.timeline();
+    const auto span = static_cast<std::size_t>(frameCount(timeline));
+    const auto frames = static_cast<std::size_t>(
+        options.frames.value_or(static_cast<int>(std::min<std::size_t>(span, kMaxBenchFrames))));
+    const unsigned threads = options.threads ? static_cast<unsigned>(*options.threads)
+                                             : std::max(1u, std::thread::hardware_concurrency());
+
+    Evaluator evaluator;
+    const FrameStats first = evaluator.evaluate(doc, static_cast<float>(timeline.startFrame), threads);
+    std::vector<double> milliseconds;
+    std::vector<std::size_t> regenerated, vertices;
+    milliseconds.reserve(frames);
+    regenerated.reserve(frames);
+    vertices.reserve(frames);
+    std::size_t failedFrames = 0, maxFailed = first.failed;
+    double totalSeconds = 0.0;
+    std::size_t totalVertices = 0;
+    {
+        ProgressBar bar(err, options.progress, "bench", frames);
+        for (std::size_t k = 1; k <= frames; ++k) {
+            const auto frame = static_cast<float>(timeline.startFrame + static_cast<long long>(k % span));
+            const FrameStats stats = evaluator.evaluate(doc, frame, threads);
+            milliseconds.push_back(stats.seconds * 1e3);
+            regenerated.push_back(stats.regenerated);
+            vertices.push_back(stats.verticesGenerated);
+            totalSeconds += stats.seconds;
+            totalVertices += stats.verticesGenerated;
+            if (stats.failed > 0) ++failedFrames;
+            maxFailed = std::max(maxFailed, stats.failed);
+            bar.update(k);
+        }
+    }
+    const Summary time = summarize(milliseconds);
+    const Summary regen = summarize(regenerated);
+    const Summary verts = summarize(vertices);
+    const double verticesPerSecond =
+        totalSeconds > 0.0 ? static_cast<double>(totalVertices) / totalSeconds : 0.0;
+    const double memory = peakMemoryMiB();
+
+    if (options.json) {
+        rapidjson::StringBuffer buffer;
+        rapidjson::Writer<rapidjson::StringBuffer> json(buffer);
+        json.StartObject();
+        json.Key("scene");
+        json.String(scene.c_str(), static_cast<rapidjson::SizeType>(scene.size()));
+        json.Key("components");
+        json.Uint64(doc.size());
+        json.Key("frames");
+        json.Uint64(frames);
+        json.Key("threads");
+        json.Uint(threads);
+        json.Key("first_frame_ms");
+        json.Double(first.seconds * 1e3);
+        json.Key("min_ms");
+        json.Double(time.min);
+        json.Key("median_ms");
+        json.Double(time.median);
+        json.Key("max_ms");
+        json.Double(time.max);
+        json.Key("mean_ms");
+        json.Double(time.mean);
+        json.Key("regenerated_min");
+        json.Double(regen.min);
+        json.Key("regenerated_median");
+        json.Double(regen.median);
+        json.Key("regenerated_max");
+        json.Double(regen.max);
+        json.Key("vertices_per_frame_median");
+        json.Double(verts.median);
+        json.Key("vertices_per_second");
+        json.Double(verticesPerSecond);
+        json.Key("failed_max");
+        json.Uint64(maxFailed);
+        json.Key("peak_memory_mib");
+        json.Double(memory);
+        json.EndObject();
+        out << buffer.GetString() << '\n';
+    } else {
+        out << "bench: " << scene << "; " << doc.size() << " components, " << frames << " frames from frame "
+            << timeline.startFrame + (span > 1 ? 1 : 0) << ", " << threads
+            << (threads == 1 ? " thread" : " threads") << '\n';
+        out << "first frame: " << first.regenerated << " generated in " << fixed(first.seconds * 1e3, 3)
+            << " ms (" << first.verticesGenerated << " vertices)\n";
+        out << "frame time: min " << fixed(time.min, 3) << " ms, median " << fixed(time.median, 3)
+            << " ms, max " << fixed(time.max, 3) << " ms, mean " << fixed(time.mean, 3) << " ms";
+        if (time.median > 0.0) out << " (" << fixed(1e3 / time.median, 1) << " frames/s at the median)";
+        out << '\n';
+        out << "regenerated per frame: min " << regen.min << ", median " << regen.median << ", max "
+            << regen.max << " of " << doc.size() << '\n';
+        out << "vertices: " << fixed(verts.median, 0) << " per frame (median), "
+            << fixed(verticesPerSecond / 1e6, 1) << " M per second\n";
+        out << "peak memory: " << fixed(memory, 1) << " MiB\n";
+    }
+    if (maxFailed > 0) {
+        err << "sketchform: components failed to generate (" << maxFailed << " at worst, in "
+            << failedFrames + (first.failed > 0 ? 1 : 0)
+            << " frames); run 'sketchform info' on the file for their errors\n";
+        return kExitFailure;
+    }
+    return kExitOk;
+}
+
+}  // namespace sf::cli

@@ -1,0 +1,31 @@
+// editor/cli/bench.hpp: `sketchform bench`, the headless benchmark of per-frame evaluation.
+//
+// Plays the animation without a display: one warm-up frame at the timeline's start (every mesh is built
+// and allocated; reported on its own as the first frame), then `frames` frames in playback order from
+// startFrame + 1, wrapping from endFrame back to startFrame as looping playback does. Each frame is one
+// Evaluator::evaluate() call (eval/evaluator.hpp): evaluation of every component at that frame, the dirty
+// check, and regeneration of what changed, on `threads` workers. Reported: the frame time (min, median,
+// max, mean), components regenerated per frame (min, median, max), vertices generated per frame (median)
+// and per second (all vertices over all frame time), and the process's peak resident memory.
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+
+namespace sf::cli {
+
+struct BenchOptions {
+    std::filesystem::path file;    // the project to play; ignored when `synthetic` is set
+    std::optional<int> synthetic;  // N: syntheticScene(N lathes of 200 x 64, all animated) instead of a file
+    std::optional<int> frames;     // frames to measure; absent: the timeline's frame count
+    std::optional<int> threads;    // absent: std::thread::hardware_concurrency() (at least 1)
+    bool json = false;             // one JSON object on `out` instead of the text report
+    bool progress = false;         // draw a progress bar on `err` (a terminal)
+};
+
+// Exit code: kExitOk; kExitFailure when the file cannot be loaded (nothing is measured) or when a
+// component failed at any frame (the figures are still printed, and the failures named on `err`).
+int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace sf::cli

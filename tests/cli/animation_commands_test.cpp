@@ -1,0 +1,326 @@
+// The animation side of the command line, run as a user would: `export --frame N`, `export --frames
+// A-B` and `bench`, on an animated project written by the test and on the synthetic scene.
+#include "run_process.hpp"
+
+#include <sketchform/anim/keyframes.hpp>
+#include <sketchform/io/project.hpp>
+
+#include <gtest/gtest.h>
+#include <rapidjson/document.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef SKETCHFORM_EXE
+#error "SKETCHFORM_EXE must be the path of the built sketchform executable (tests/cli/CMakeLists.txt)"
+#endif
+
+namespace sf {
+namespace {
+
+namespace fs = std::filesystem;
+using test::ProcessResult;
+using test::ScratchDir;
+
+ProcessResult sketchform(const std::vector<std::string>& args) {
+    return test::runProcess(SKETCHFORM_EXE, args);
+}
+
+bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+Component cylinder(const std::string& name, float radius) {
+    Component c;
+    c.name = name;
+    c.kind = ComponentKind::Lathe;
+    c.lathe.profile.points = {{0.0f, radius}, {2.0f, radius}};
+    c.lathe.sampleLength = 0.5f;
+    c.lathe.pointsPerRing = 12;
+    return c;
+}
+
+// Three components: "grower" (radius 1 at frame 1 to radius 2 at frame 11, linear), "mover" (moves
+// +10 in z from frame 1 to 11, same shape) and "still" (no keys).
+fs::path writeAnimatedProject(const fs::path& dir) {
+    Document doc;
+    Component grower = cylinder("grower", 1.0f);
+    Component big = grower;
+    big.lathe.profile.points = {{0.0f, 2.0f}, {2.0f, 2.0f}};
+    grower.track.keys = {Key{1.0f, inputsOf(grower), {}}, Key{11.0f, inputsOf(big), {}}};
+    EXPECT_TRUE(doc.add(grower).ok());
+
+    Component mover = cylinder("mover", 0.5f);
+    mover.transform.translate = {0.0f, 0.0f, 5.0f};
+    Component moved = mover;
+    moved.transform.translate = {0.0f, 0.0f, 15.0f};
+    mover.track.keys = {Key{1.0f, inputsOf(mover), {}}, Key{11.0f, inputsOf(moved), {}}};
+    EXPECT_TRUE(doc.add(mover).ok());
+
+    Component still = cylinder("still", 0.25f);
+    still.transform.translate = {0.0f, 0.0f, -5.0f};
+    EXPECT_TRUE(doc.add(still).ok());
+
+    Timeline timeline;
+    timeline.startFrame = 1;
+    timeline.endFrame = 11;
+    doc.setTimeline(timeline);
+    const fs::path path = dir / "anim.sketchform";
+    EXPECT_TRUE(saveProject(doc, path).ok());
+    return path;
+}
+
+// The vertices of each `o` object of an OBJ file, by object name.
+struct ObjObject {
+    std::string name;
+    std::vector<glm::vec3> vertices;
+};
+std::vector<ObjObject> readObjects(const fs::path& path) {
+    std::ifstream in(path);
+    std::vector<ObjObject> objects;
+    for (std::string line; std::getline(in, line);) {
+        if (line.starts_with("o ")) {
+            objects.push_back({line.substr(2), {}});
+        } else if (line.starts_with("v ") && !objects.empty()) {
+            std::istringstream values(line.substr(2));
+            glm::vec3 v;
+            values >> v.x >> v.y >> v.z;
+            objects.back().vertices.push_back(v);
+        }
+    }
+    return objects;
+}
+
+const ObjObject* find(const std::vector<ObjObject>& objects, const std::string& name) {
+    auto it =
+        std::find_if(objects.begin(), objects.end(), [&](const ObjObject& o) { return o.name == name; });
+    return it == objects.end() ? nullptr : &*it;
+}
+
+// Largest distance of an object's vertices from its own axis line (x axis through its centre in y, z).
+float radius(const ObjObject& object) {
+    glm::vec3 centre(0.0f);
+    for (const glm::vec3& v : object.vertices) centre += v;
+    centre /= static_cast<float>(object.vertices.size());
+    float r = 0.0f;
+    for (const glm::vec3& v : object.vertices) r = std::max(r, std::hypot(v.y - centre.y, v.z - centre.z));
+    return r;
+}
+
+float meanZ(const ObjObject& object) {
+    float z = 0.0f;
+    for (const glm::vec3& v : object.vertices) z += v.z;
+    return z / static_cast<float>(object.vertices.size());
+}
+
+TEST(CliAnimation, ExportAtAFrameWritesTheSceneAsItIsAtThatFrame) {
+    const ScratchDir scratch;
+    const fs::path project = writeAnimatedProject(scratch.path());
+    struct Case {
+        std::string frame;
+        float radius;
+        float moverZ;
+    };
+    for (const Case& c : {Case{"1", 1.0f, 5.0f}, Case{"6", 1.5f, 10.0f}, Case{"11", 2.0f, 15.0f},
+                          Case{"3.5", 1.25f, 7.5f}, Case{"40", 2.0f, 15.0f}, Case{"-3", 1.0f, 5.0f}}) {
+        SCOPED_TRACE("frame " + c.frame);
+        const fs::path out = scratch.path() / ("frame" + c.frame + ".obj");
+        const ProcessResult result =
+            sketchform({"export", project.string(), "--frame", c.frame, "-o", out.string()});
+        ASSERT_EQ(result.exitCode, 0) << result.err;
+        const std::vector<ObjObject> objects = readObjects(out);
+        ASSERT_EQ(objects.size(), 3u);
+        ASSERT_NE(find(objects, "grower"), nullptr);
+        EXPECT_NEAR(radius(*find(objects, "grower")), c.radius, 1e-4f);
+        EXPECT_NEAR(meanZ(*find(objects, "mover")), c.moverZ, 1e-4f);
+        EXPECT_NEAR(meanZ(*find(objects, "still")), -5.0f, 1e-4f);
+    }
+}
+
+TEST(CliAnimation, ExportWithoutAFrameWritesTheSavedInputs) {
+    const ScratchDir scratch;
+    const fs::path project = writeAnimatedProject(scratch.path());
+    const fs::path out = scratch.path() / "saved.obj";
+    const ProcessResult result = sketchform({"export", project.string(), "-o", out.string()});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const std::vector<ObjObject> objects = readObjects(out);
+    ASSERT_NE(find(objects, "grower"), nullptr);
+    EXPECT_NEAR(radius(*find(objects, "grower")), 1.0f, 1e-4f);  // the component's own profile
+}
+
+TEST(CliAnimation, ExportFramesWritesOneNumberedFilePerFrame) {
+    const ScratchDir scratch;
+    const fs::path project = writeAnimatedProject(scratch.path());
+    const fs::path out = scratch.path() / "seq" / "walk.obj";
+    fs::create_directories(out.parent_path());
+    const ProcessResult result =
+        sketchform({"export", project.string(), "--frames", "1-11", "-o", out.string()});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_TRUE(result.err.empty()) << "no progress bar or noise when stderr is not a terminal: "
+                                    << result.err;
+    EXPECT_TRUE(contains(result.out, "wrote 11 frames")) << result.out;
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(out.parent_path()))
+        names.push_back(entry.path().filename());
+    std::sort(names.begin(), names.end());
+    ASSERT_EQ(names.size(), 22u);
+    EXPECT_EQ(names.front(), "walk_0001.mtl");
+    EXPECT_EQ(names[1], "walk_0001.obj");
+    EXPECT_EQ(names.back(), "walk_0011.obj");
+    for (int f = 1; f <= 11; ++f) {
+        char name[32];
+        std::snprintf(name, sizeof name, "walk_%04d.obj", f);
+        const std::vector<ObjObject> objects = readObjects(out.parent_path() / name);
+        ASSERT_NE(find(objects, "grower"), nullptr) << name;
+        EXPECT_NEAR(radius(*find(objects, "grower")), 1.0f + 0.1f * static_cast<float>(f - 1), 1e-4f) << name;
+    }
+}
+
+TEST(CliAnimation, ExportFramesIntoAFolderNamesFilesAfterTheProject) {
+    const ScratchDir scratch;
+    const fs::path project = writeAnimatedProject(scratch.path());
+    const fs::path dir = scratch.path() / "new" / "frames";
+    const ProcessResult result =
+        sketchform({"export", project.string(), "--frames", "9-10", "-o", dir.string() + "/"});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_TRUE(fs::exists(dir / "anim_0009.obj"));
+    EXPECT_TRUE(fs::exists(dir / "anim_0010.obj"));
+    EXPECT_TRUE(fs::exists(dir / "anim_0010.mtl"));
+}
+
+TEST(CliAnimation, ExportFramesStopsAtAWriteErrorAndSaysWhere) {
+    const ScratchDir scratch;
+    const fs::path project = writeAnimatedProject(scratch.path());
+    const fs::path blocker = scratch.path() / "file";
+    std::ofstream(blocker) << "not a folder";
+    const ProcessResult result =
+        sketchform({"export", project.string(), "--frames", "1-3", "-o", (blocker / "x.obj").string()});
+    EXPECT_EQ(result.exitCode, 1);
+    EXPECT_TRUE(contains(result.err, "frame 1")) << result.err;
+    EXPECT_TRUE(contains(result.err, "0 earlier frames were written")) << result.err;
+}
+
+TEST(CliAnimation, RejectsBadFramesAndWritesNothing) {
+    const ScratchDir scratch;
+    const fs::path project = writeAnimatedProject(scratch.path());
+    const fs::path out = scratch.path() / "out.obj";
+    const std::vector<std::vector<std::string>> cases = {
+        {"--frame", "abc"},
+        {"--frame", "nan"},
+        {"--frame", "1e9"},
+        {"--frame", ""},
+        {"--frames", "3-1"},
+        {"--frames", "5"},
+        {"--frames", "a-b"},
+        {"--frames", "1-"},
+        {"--frames", "1-2.5"},
+        {"--frame", "1", "--frames", "1-2"},
+        {"--frames=1-2", "--frames", "3-4"},
+    };
+    for (const std::vector<std::string>& extra : cases) {
+        std::vector<std::string> args = {"export", project.string(), "-o", out.string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        SCOPED_TRACE(extra.front() + " " + (extra.size() > 1 ? extra[1] : ""));
+        const ProcessResult result = sketchform(args);
+        EXPECT_EQ(result.exitCode, 2) << result.err;
+        EXPECT_TRUE(contains(result.err, "--frame")) << result.err;
+        EXPECT_FALSE(fs::exists(out));
+    }
+}
+
+rapidjson::Document parseJson(const std::string& text) {
+    rapidjson::Document json;
+    json.Parse(text.c_str());
+    EXPECT_FALSE(json.HasParseError()) << text;
+    EXPECT_TRUE(json.IsObject()) << text;
+    return json;
+}
+
+TEST(CliAnimation, BenchSyntheticRegeneratesEveryComponentEveryFrame) {
+    const ProcessResult result =
+        sketchform({"bench", "--synthetic", "5", "--frames", "12", "--threads", "2", "--json"});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_EQ(std::count(result.out.begin(), result.out.end(), '\n'), 1) << "one JSON object, one line";
+    const rapidjson::Document json = parseJson(result.out);
+    ASSERT_TRUE(json.IsObject());
+    for (const char* key :
+         {"scene", "components", "frames", "threads", "first_frame_ms", "min_ms", "median_ms", "max_ms",
+          "mean_ms", "regenerated_min", "regenerated_median", "regenerated_max", "vertices_per_frame_median",
+          "vertices_per_second", "failed_max", "peak_memory_mib"}) {
+        EXPECT_TRUE(json.HasMember(key)) << key;
+    }
+    EXPECT_EQ(json["components"].GetUint(), 5u);
+    EXPECT_EQ(json["frames"].GetUint(), 12u);
+    EXPECT_EQ(json["threads"].GetUint(), 2u);
+    EXPECT_EQ(json["regenerated_min"].GetDouble(), 5.0);
+    EXPECT_EQ(json["regenerated_max"].GetDouble(), 5.0);
+    EXPECT_EQ(json["vertices_per_frame_median"].GetDouble(), 5.0 * 200 * 64);
+    EXPECT_GT(json["median_ms"].GetDouble(), 0.0);
+    EXPECT_LE(json["min_ms"].GetDouble(), json["median_ms"].GetDouble());
+    EXPECT_LE(json["median_ms"].GetDouble(), json["max_ms"].GetDouble());
+    EXPECT_GT(json["vertices_per_second"].GetDouble(), 0.0);
+    EXPECT_GT(json["peak_memory_mib"].GetDouble(), 1.0);
+    EXPECT_EQ(json["failed_max"].GetUint(), 0u);
+}
+
+TEST(CliAnimation, BenchOfAProjectRegeneratesOnlyWhatChanges) {
+    const ScratchDir scratch;
+    const fs::path project = writeAnimatedProject(scratch.path());
+    // The timeline is 1..11: the default plays frames 2..11 and then 1, where the grower's inputs are the
+    // first key's, different from frame 11's: it regenerates at every frame; the mover only moves.
+    const ProcessResult result = sketchform({"bench", project.string(), "--json"});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const rapidjson::Document json = parseJson(result.out);
+    ASSERT_TRUE(json.IsObject());
+    EXPECT_EQ(json["frames"].GetUint(), 11u);
+    EXPECT_EQ(json["regenerated_min"].GetDouble(), 1.0);
+    EXPECT_EQ(json["regenerated_max"].GetDouble(), 1.0);
+}
+
+TEST(CliAnimation, BenchPrintsAReadableReport) {
+    const ProcessResult result = sketchform({"bench", "--synthetic", "3", "--frames", "4", "--threads", "1"});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    for (const char* part :
+         {"3 components, 4 frames", "1 thread", "first frame: 3 generated", "frame time: min ", "median ",
+          "regenerated per frame: min 3, median 3, max 3 of 3", "38400 per frame (median)",
+          "peak memory: "}) {
+        EXPECT_TRUE(contains(result.out, part)) << part << "\n" << result.out;
+    }
+}
+
+TEST(CliAnimation, BenchRejectsBadArguments) {
+    const ScratchDir scratch;
+    const fs::path project = writeAnimatedProject(scratch.path());
+    const std::vector<std::vector<std::string>> usage = {
+        {"bench"},
+        {"bench", "--synthetic", "0"},
+        {"bench", "--synthetic", "-4"},
+        {"bench", "--synthetic", "many"},
+        {"bench", "--synthetic", "1000000000"},
+        {"bench", project.string(), "--synthetic", "3"},
+        {"bench", "--synthetic", "3", "--threads", "0"},
+        {"bench", "--synthetic", "3", "--frames", "0"},
+        {"bench", "--synthetic", "3", "--frames", "1-4"},
+        {"bench", "--synthetic", "3", "-o", "x.obj"},
+        {"export", project.string(), "-o", "x.obj", "--json"},
+        {"info", project.string(), "--threads", "2"},
+    };
+    for (const std::vector<std::string>& args : usage) {
+        SCOPED_TRACE(args.size() > 2 ? args[1] + " " + args[2] : args[0]);
+        const ProcessResult result = sketchform(args);
+        EXPECT_EQ(result.exitCode, 2) << result.err;
+        EXPECT_TRUE(result.out.empty()) << result.out;
+        EXPECT_TRUE(contains(result.err, "--help")) << result.err;
+    }
+    const ProcessResult missing = sketchform({"bench", (scratch.path() / "nope.sketchform").string()});
+    EXPECT_EQ(missing.exitCode, 1);
+    EXPECT_TRUE(contains(missing.err, "nope.sketchform")) << missing.err;
+}
+
+}  // namespace
+}  // namespace sf
