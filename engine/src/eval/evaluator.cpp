@@ -53,6 +53,15 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
     auto run = [&](std::size_t k) {
         const Component& c = components[k];
         Entry& entry = *entries[k];
+        // A static component is its own inputs (evaluateAt returns it unchanged): compare in place
+        // rather than copying the whole component, which is most of a static scene's per-frame cost.
+        if (c.track.keys.empty() && entry.attempted && entry.attempted->kind == c.kind &&
+            (c.kind == ComponentKind::Lathe ? entry.attempted->lathe == c.lathe
+                                            : entry.attempted->sweep == c.sweep)) {
+            entry.evaluationError.reset();
+            outcomes[k] = entry.generationError ? Outcome::Failed : Outcome::Reused;
+            return;
+        }
         Result<Component> evaluated = evaluateAt(c, c.track, frame);
         if (!evaluated) {
             entry.evaluationError = evaluated.error().message;
