@@ -8,6 +8,7 @@
 #   sf_anim      keyframes, easing, timeline, evaluation     uses scene
 #   sf_io        project files (cereal), OBJ export          uses scene, anim
 #   sf_eval      per-frame evaluation, dirty tracking, mesh cache  uses anim, scene
+#   sf_pick      ray picking: a triangle BVH per component   uses eval, scene, geometry
 
 add_library(sf_core INTERFACE)
 target_include_directories(sf_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -21,7 +22,7 @@ endfunction()
 
 sketchform_module(geometry
   SOURCES src/geometry/polyline.cpp src/geometry/function.cpp src/geometry/segment_bvh.cpp
-          src/geometry/mesh.cpp
+          src/geometry/mesh.cpp src/geometry/mesh_bvh.cpp
   DEPS glm::glm)
 
 sketchform_module(generate
@@ -50,3 +51,9 @@ sketchform_module(eval
   SOURCES src/eval/evaluator.cpp src/eval/synthetic_scene.cpp
   DEPS sf_anim sf_scene
   PRIVATE_DEPS TBB::tbb)
+
+# CPU picking: one triangle BVH per component over the Evaluator's meshes (pick/picker.hpp says why it
+# is its own module, above eval and beside render).
+sketchform_module(pick
+  SOURCES src/pick/picker.cpp
+  DEPS sf_eval sf_scene sf_geometry)

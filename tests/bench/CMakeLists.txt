@@ -16,3 +16,11 @@ add_test(NAME eval_bench_runs
          COMMAND eval_bench --benchmark_min_time=0.001 --benchmark_filter=components:21/)
 # A filter that matches nothing still exits 0: make it a failure, so a renamed benchmark is noticed.
 set_tests_properties(generate_bench_runs eval_bench_runs PROPERTIES FAIL_REGULAR_EXPRESSION "Failed to match")
+
+add_executable(pick_bench pick_bench.cpp)
+target_link_libraries(pick_bench PRIVATE sf_pick benchmark::benchmark)
+target_include_directories(pick_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+sketchform_warnings(pick_bench)
+add_test(NAME pick_bench_runs
+         COMMAND pick_bench --benchmark_min_time=0.001 --benchmark_filter=Static|Build|Unchanged)
+set_tests_properties(pick_bench_runs PROPERTIES FAIL_REGULAR_EXPRESSION "Failed to match")

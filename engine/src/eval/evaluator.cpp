@@ -5,10 +5,12 @@
 #include <sketchform/generate/sweep.hpp>
 
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <unordered_set>
 #include <utility>
@@ -16,9 +18,16 @@
 
 namespace sf {
 
+// oneTBB caps its workers at the machine's cores unless told otherwise, and says so on stderr; a user
+// who asks for more threads (to measure oversubscription) gets them, for as long as this pool lives.
 struct Evaluator::Workers {
-    explicit Workers(unsigned n) : threads(n), arena(static_cast<int>(n)) {}
+    explicit Workers(unsigned n)
+        : threads(n),
+          allowance(tbb::global_control::max_allowed_parallelism,
+                    std::max<std::size_t>(n, tbb::this_task_arena::max_concurrency())),
+          arena(static_cast<int>(n)) {}
     unsigned threads;
+    tbb::global_control allowance;
     tbb::task_arena arena;
 };
 
@@ -30,6 +39,13 @@ Evaluator& Evaluator::operator=(Evaluator&&) noexcept = default;
 namespace {
 
 enum class Outcome : unsigned char { Regenerated, Reused, Failed };
+
+// One counter for the whole process, so a revision also tells meshes of two Evaluators apart (a cache
+// fed by one Evaluator and then another never mistakes a mesh for one it has seen).
+std::uint64_t nextRevision() {
+    static std::atomic<std::uint64_t> next{1};
+    return next.fetch_add(1, std::memory_order_relaxed);
+}
 
 }  // namespace
 
@@ -114,7 +130,7 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
     for (std::size_t k = 0; k < components.size(); ++k) {
         switch (outcomes[k]) {
             case Outcome::Regenerated:
-                entries[k]->revision = nextRevision_++;
+                entries[k]->revision = nextRevision();
                 ++stats.regenerated;
                 stats.verticesGenerated += entries[k]->mesh.vertexCount();
                 break;

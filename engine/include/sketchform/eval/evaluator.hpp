@@ -39,9 +39,10 @@
 // a time, and no mesh() reads while it runs.
 //
 // Mesh revisions: meshRevision(id) is a number that changes every time the component's mesh is
-// regenerated and at no other time (0: no mesh). It is unique across components and never reused by
-// this Evaluator, so a consumer that keeps derived data per mesh (GPU buffers, a picking BVH) compares
-// the revision it built from with the current one: equal means the mesh bytes are the same.
+// regenerated and at no other time (0: no mesh). It is unique across components and across every
+// Evaluator of the process, and never reused, so a consumer that keeps derived data per mesh (GPU buffers, a
+// picking BVH) compares the revision it built from with the current one: equal means the mesh bytes are the
+// same.
 #pragma once
 
 #include <sketchform/generate/params.hpp>
@@ -114,7 +115,6 @@ private:
     struct Workers;  // the oneTBB arena, kept out of this header
 
     std::unordered_map<ComponentId, Entry> cache_;
-    std::uint64_t nextRevision_ = 1;
     std::unique_ptr<Workers> workers_;
 };
 

@@ -1,0 +1,3 @@
+sketchform_test(pick_tests
+  SOURCES picker_test.cpp
+  LIBS sf_pick)
