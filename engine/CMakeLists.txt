@@ -8,6 +8,7 @@
 #   sf_anim      keyframes, easing, timeline, evaluation     uses scene
 #   sf_io        project files (cereal), OBJ export          uses scene, anim
 #   sf_eval      per-frame evaluation, dirty tracking, mesh cache  uses anim, scene
+#   sf_render    Vulkan device, targets, buffers, camera, PNG     uses scene; Vulkan, libpng (private)
 #   sf_pick      ray picking: a triangle BVH per component   uses eval, scene, geometry
 
 add_library(sf_core INTERFACE)
@@ -57,3 +58,14 @@ sketchform_module(eval
 sketchform_module(pick
   SOURCES src/pick/picker.cpp
   DEPS sf_eval sf_scene sf_geometry)
+
+# The renderer (issue 4). Shaders compile at build time into sf_shaders (shaders/CMakeLists.txt); Vulkan
+# and libpng stay private: render's public headers are Vulkan-free.
+find_package(Vulkan REQUIRED)
+find_package(PNG REQUIRED)
+add_subdirectory(${PROJECT_SOURCE_DIR}/shaders ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+sketchform_module(render
+  SOURCES src/render/sub_allocator.cpp src/render/deferred.cpp src/render/camera.cpp src/render/png.cpp
+          src/render/context.cpp src/render/render_target.cpp src/render/scene_renderer.cpp
+  DEPS sf_scene
+  PRIVATE_DEPS Vulkan::Vulkan PNG::PNG sf_shaders)

@@ -1,0 +1,59 @@
+// sketchform/render/render_target.hpp: an offscreen colour + depth target, the destination of every frame
+// (the headless path now; the editor's viewport texture later, DESIGN.md).
+//
+// Who may include: render, editor, cli and their tests. Vulkan-free (see context.hpp).
+//
+// Contents: a single-sample colour image, VK_FORMAT_R8G8B8A8_SRGB: shaders write linear colour and the
+// hardware stores it sRGB-encoded, so readback bytes are ready for a PNG (sRGB) and blending/resolving
+// happens in linear space. With samples > 1, frames are drawn into a multisampled colour image and
+// resolved into that one; depth (D32_SFLOAT, else D16_UNORM) has the same sample count. After a frame
+// the colour image is in SHADER_READ_ONLY_OPTIMAL, ready to be sampled by the editor's ImGui image.
+//
+// Size: 1..maxImageDimension2D pixels a side (16384 on lavapipe); anything else is an error that says
+// the limit. Samples: a power of two, 1..64; it is lowered to the largest count the device supports for
+// both colour and depth at or below the request (lavapipe: 1 or 4), and samples() says which. A new size
+// is a new target: drop the old one (its images are freed once the frames using them finish).
+//
+// Lifetime: destroy before the Context it came from.
+#pragma once
+
+#include <sketchform/core/result.hpp>
+#include <sketchform/render/context.hpp>
+#include <sketchform/render/image.hpp>
+
+#include <cstdint>
+#include <memory>
+
+namespace sf {
+
+struct RenderTargetInfo {
+    std::uint32_t width = 1280;
+    std::uint32_t height = 720;
+    std::uint32_t samples = 4;  // requested MSAA samples; 1 turns multisampling off
+};
+
+class RenderTarget {
+public:
+    [[nodiscard]] static Result<RenderTarget> create(Context& context, const RenderTargetInfo& info = {});
+
+    RenderTarget(RenderTarget&&) noexcept;
+    RenderTarget& operator=(RenderTarget&&) noexcept;
+    ~RenderTarget();
+
+    [[nodiscard]] std::uint32_t width() const;
+    [[nodiscard]] std::uint32_t height() const;
+    [[nodiscard]] std::uint32_t samples() const;  // the count in use, after clamping
+
+    // Copies the last frame rendered into this target to the CPU. Waits for the GPU (every frame
+    // submitted so far finishes). Fails if nothing has been rendered into the target yet.
+    [[nodiscard]] Result<RgbaImage> readback();
+
+    struct Impl;
+    [[nodiscard]] Impl& impl() { return *impl_; }
+
+private:
+    explicit RenderTarget(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sf

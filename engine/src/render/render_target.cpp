@@ -1,0 +1,151 @@
+#include <sketchform/render/render_target.hpp>
+
+#include "vk_target.hpp"
+
+#include <cstring>
+
+namespace sf {
+
+Result<RenderTarget> RenderTarget::create(Context& context, const RenderTargetInfo& info) {
+    Context::Impl& ctx = context.impl();
+    const std::uint32_t maxSide = ctx.properties.limits.maxImageDimension2D;
+    if (info.width == 0 || info.height == 0) {
+        return fail("render target of ", info.width, "x", info.height,
+                    " pixels is empty: width and height must be at least 1");
+    }
+    if (info.width > maxSide || info.height > maxSide) {
+        return fail("render target of ", info.width, "x", info.height, " pixels is larger than ",
+                    ctx.info.name, " allows (", maxSide, " pixels a side)");
+    }
+    if (info.samples == 0 || info.samples > 64 || (info.samples & (info.samples - 1)) != 0) {
+        return fail("render target samples must be a power of two from 1 to 64, not ", info.samples);
+    }
+    auto impl = std::make_unique<Impl>(ctx);
+    impl->width = info.width;
+    impl->height = info.height;
+    const VkSampleCountFlags supported = ctx.properties.limits.framebufferColorSampleCounts &
+                                         ctx.properties.limits.framebufferDepthSampleCounts;
+    std::uint32_t samples = info.samples;
+    while (samples > 1 && !(supported & samples)) samples >>= 1;
+    impl->samples = static_cast<VkSampleCountFlagBits>(samples);
+
+    render::ImageInfo colour;
+    colour.width = info.width;
+    colour.height = info.height;
+    colour.format = VK_FORMAT_R8G8B8A8_SRGB;
+    colour.usage =
+        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+    Result<render::Image> image = ctx.createImage(colour);
+    if (!image) return image.error();
+    impl->colour = std::move(*image);
+
+    if (samples > 1) {
+        render::ImageInfo multisample = colour;
+        multisample.samples = impl->samples;
+        multisample.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
+        image = ctx.createImage(multisample);
+        if (!image) return image.error();
+        impl->multisample = std::move(*image);
+    }
+
+    render::ImageInfo depth = colour;
+    depth.format = ctx.depthFormat;
+    depth.samples = impl->samples;
+    depth.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
+    depth.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
+    image = ctx.createImage(depth);
+    if (!image) return image.error();
+    impl->depth = std::move(*image);
+    return RenderTarget(std::move(impl));
+}
+
+RenderTarget::RenderTarget(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+RenderTarget::RenderTarget(RenderTarget&&) noexcept = default;
+RenderTarget& RenderTarget::operator=(RenderTarget&&) noexcept = default;
+RenderTarget::~RenderTarget() = default;
+
+std::uint32_t RenderTarget::width() const {
+    return impl_->width;
+}
+std::uint32_t RenderTarget::height() const {
+    return impl_->height;
+}
+std::uint32_t RenderTarget::samples() const {
+    return static_cast<std::uint32_t>(impl_->samples);
+}
+
+Result<RgbaImage> RenderTarget::readback() {
+    Impl& t = *impl_;
+    if (!t.rendered) return fail("nothing has been rendered into this render target yet");
+    Context::Impl& ctx = *t.context;
+    const VkDeviceSize bytes = VkDeviceSize{t.width} * t.height * 4;
+    if (!t.readback) {
+        Result<render::Buffer> buffer =
+            ctx.createBuffer(bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, render::MemoryUse::Readback);
+        if (!buffer) return buffer.error();
+        t.readback = std::move(*buffer);
+    }
+    const VkImage image = t.colour.get();
+    const VkBuffer buffer = t.readback.get();
+    Result<void> done = ctx.submitAndWait([&](VkCommandBuffer cmd) {
+        VkImageMemoryBarrier2 toCopy{};
+        toCopy.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2;
+        toCopy.srcStageMask =
+            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+        toCopy.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+        toCopy.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        toCopy.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
+        toCopy.oldLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+        toCopy.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+        toCopy.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        toCopy.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        toCopy.image = image;
+        toCopy.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        VkDependencyInfo dependency{};
+        dependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
+        dependency.imageMemoryBarrierCount = 1;
+        dependency.pImageMemoryBarriers = &toCopy;
+        vkCmdPipelineBarrier2(cmd, &dependency);
+
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {t.width, t.height, 1};
+        vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &region);
+
+        // Back to the documented resting layout; the host read after the queue goes idle needs no
+        // barrier of its own (vkQueueWaitIdle makes the writes available to the host for coherent memory).
+        VkImageMemoryBarrier2 back = toCopy;
+        back.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        back.srcAccessMask = 0;
+        back.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+        back.dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
+        back.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+        back.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+        VkBufferMemoryBarrier2 toHost{};
+        toHost.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2;
+        toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+        toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+        toHost.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        toHost.buffer = buffer;
+        toHost.size = VK_WHOLE_SIZE;
+        VkDependencyInfo after{};
+        after.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
+        after.imageMemoryBarrierCount = 1;
+        after.pImageMemoryBarriers = &back;
+        after.bufferMemoryBarrierCount = 1;
+        after.pBufferMemoryBarriers = &toHost;
+        vkCmdPipelineBarrier2(cmd, &after);
+    });
+    if (!done) return done.error();
+    RgbaImage out;
+    out.width = t.width;
+    out.height = t.height;
+    out.pixels.resize(static_cast<std::size_t>(bytes));
+    std::memcpy(out.pixels.data(), t.readback.mapped(), out.pixels.size());
+    return out;
+}
+
+}  // namespace sf

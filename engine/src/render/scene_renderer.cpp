@@ -1,0 +1,708 @@
+// The scene pass: per-component mesh buffers with revision-based uploads, Phong meshes, grid and axes
+// (render/scene_renderer.hpp). One graphics queue; uploads go through a per-frame staging buffer and
+// vkCmdCopyBuffer recorded at the start of the frame, so rewriting a buffer that the previous frame (still
+// in flight) reads is ordered by a barrier instead of racing it from the host.
+#include <sketchform/render/scene_renderer.hpp>
+
+#include <embedded.hpp>
+
+#include "gpu_types.hpp"
+#include "vk_target.hpp"
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace sf {
+namespace {
+
+using render::vkFail;
+
+constexpr VkDeviceSize kSectionAlignment = 256;  // >= every device's minStorageBufferOffsetAlignment
+constexpr VkFormat kColourFormat = VK_FORMAT_R8G8B8A8_SRGB;
+
+VkDeviceSize alignUp(VkDeviceSize v, VkDeviceSize a) {
+    return (v + a - 1) / a * a;
+}
+
+// GPU mesh layout (see the header): positions | normals | indices, sections 256-byte aligned.
+struct MeshLayout {
+    std::uint32_t vertices = 0;
+    std::uint32_t indices = 0;
+    VkDeviceSize normalsOffset = 0;
+    VkDeviceSize indicesOffset = 0;
+    VkDeviceSize size = 0;
+    [[nodiscard]] VkDeviceSize uploadBytes() const {
+        return VkDeviceSize{vertices} * 24 + VkDeviceSize{indices} * 4;
+    }
+};
+
+MeshLayout layoutOf(const Mesh& mesh) {
+    MeshLayout l;
+    l.vertices = static_cast<std::uint32_t>(mesh.positions.size());
+    l.indices = static_cast<std::uint32_t>(mesh.topology->triangles.size() + mesh.capTriangles.size());
+    l.normalsOffset = alignUp(VkDeviceSize{l.vertices} * 12, kSectionAlignment);
+    l.indicesOffset = alignUp(l.normalsOffset + VkDeviceSize{l.vertices} * 12, kSectionAlignment);
+    l.size = l.indicesOffset + VkDeviceSize{l.indices} * 4;
+    return l;
+}
+
+struct GpuMesh {
+    render::Buffer buffer;
+    MeshLayout layout;
+    std::uint64_t revision = 0;
+};
+
+struct PerFrame {
+    render::Buffer uniforms;  // FrameUniforms, host-visible, mapped
+    render::Buffer staging;   // grows to the largest upload of a frame
+    VkDescriptorSet set = VK_NULL_HANDLE;
+};
+
+struct Pipelines {
+    render::UniquePipeline mesh;
+    render::UniquePipeline lines;
+};
+
+// Grid and axes vertex ranges in one buffer.
+struct LineRanges {
+    std::uint32_t gridFirst = 0, gridCount = 0;      // every grid line except the two through the origin
+    std::uint32_t centreFirst = 0, centreCount = 0;  // the grid's x = 0 and z = 0 lines, grey
+    std::uint32_t axesFirst = 0, axesCount = 0;      // x, y, z axes in colour
+};
+
+std::vector<render::LineVertex> buildLines(LineRanges& ranges) {
+    constexpr int kHalf = 10;
+    const glm::vec3 grid(0.22f, 0.23f, 0.26f);
+    std::vector<render::LineVertex> v;
+    const auto extent = static_cast<float>(kHalf);
+    for (int i = -kHalf; i <= kHalf; ++i) {
+        if (i == 0) continue;
+        const auto f = static_cast<float>(i);
+        v.push_back({{f, 0, -extent}, grid});
+        v.push_back({{f, 0, extent}, grid});
+        v.push_back({{-extent, 0, f}, grid});
+        v.push_back({{extent, 0, f}, grid});
+    }
+    ranges.gridCount = static_cast<std::uint32_t>(v.size());
+    ranges.centreFirst = ranges.gridCount;
+    v.push_back({{0, 0, -extent}, grid});
+    v.push_back({{0, 0, extent}, grid});
+    v.push_back({{-extent, 0, 0}, grid});
+    v.push_back({{extent, 0, 0}, grid});
+    ranges.centreCount = 4;
+    ranges.axesFirst = ranges.centreFirst + ranges.centreCount;
+    v.push_back({{-extent, 0, 0}, {0.75f, 0.08f, 0.08f}});
+    v.push_back({{extent, 0, 0}, {0.75f, 0.08f, 0.08f}});
+    v.push_back({{0, 0, 0}, {0.10f, 0.60f, 0.10f}});
+    v.push_back({{0, 2, 0}, {0.10f, 0.60f, 0.10f}});
+    v.push_back({{0, 0, -extent}, {0.10f, 0.20f, 0.85f}});
+    v.push_back({{0, 0, extent}, {0.10f, 0.20f, 0.85f}});
+    ranges.axesCount = 6;
+    return v;
+}
+
+Result<void> checkMesh(const DrawItem& item) {
+    const Mesh& m = *item.mesh;
+    if (!m.topology) return fail("component ", item.id, ": its mesh has positions but no faces");
+    if (m.normals.size() != m.positions.size()) {
+        return fail("component ", item.id, ": its mesh has ", m.normals.size(), " normals for ",
+                    m.positions.size(), " positions");
+    }
+    if (m.positions.size() > std::size_t{0xFFFFFFFFu} / 24) {
+        return fail("component ", item.id, ": its mesh has too many vertices to draw");
+    }
+    const auto count = static_cast<std::uint32_t>(m.positions.size());
+    const auto bad = [count](std::uint32_t i) { return i >= count; };
+    if (std::any_of(m.topology->triangles.begin(), m.topology->triangles.end(), bad) ||
+        std::any_of(m.capTriangles.begin(), m.capTriangles.end(), bad) ||
+        (m.topology->triangles.size() + m.capTriangles.size()) % 3 != 0) {
+        return fail("component ", item.id, ": its mesh has a triangle index beyond its ", count, " vertices");
+    }
+    return {};
+}
+
+}  // namespace
+
+struct SceneRenderer::Impl {
+    explicit Impl(Context::Impl& c) : context(&c) { ++context->liveChildren; }
+    ~Impl() {
+        // Members hold handles whose destruction is deferred on the context; they queue before it dies.
+        --context->liveChildren;
+    }
+    Impl(const Impl&) = delete;
+    Impl& operator=(const Impl&) = delete;
+
+    Context::Impl* context;
+    render::UniqueDescriptorSetLayout setLayout;
+    render::UniquePipelineLayout pipelineLayout;
+    render::UniqueDescriptorPool descriptorPool;
+    render::UniqueShaderModule meshVert, meshFrag, lineVert, lineFrag;
+    std::map<VkSampleCountFlagBits, Pipelines> pipelines;  // built on first use of each sample count
+    std::array<PerFrame, render::kFramesInFlight> frames;
+    render::Buffer lines;
+    std::vector<render::LineVertex> lineVertices;
+    LineRanges lineRanges;
+    bool linesUploaded = false;
+    std::unordered_map<ComponentId, GpuMesh> meshes;
+
+    Result<void> init();
+    Result<render::UniqueShaderModule> shader(std::span<const std::uint32_t> code);
+    Result<Pipelines*> pipelinesFor(VkSampleCountFlagBits samples);
+    Result<render::UniquePipeline> buildPipeline(VkSampleCountFlagBits samples, bool lines);
+};
+
+Result<render::UniqueShaderModule> SceneRenderer::Impl::shader(std::span<const std::uint32_t> code) {
+    VkShaderModuleCreateInfo create{};
+    create.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
+    create.codeSize = code.size_bytes();
+    create.pCode = code.data();
+    VkShaderModule module = VK_NULL_HANDLE;
+    const VkResult r = vkCreateShaderModule(context->device, &create, nullptr, &module);
+    if (r != VK_SUCCESS) return vkFail("vkCreateShaderModule", r);
+    return render::UniqueShaderModule(*context, module);
+}
+
+Result<void> SceneRenderer::Impl::init() {
+    VkDevice device = context->device;
+    VkDescriptorSetLayoutBinding binding{};
+    binding.binding = 0;
+    binding.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    binding.descriptorCount = 1;
+    binding.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    VkDescriptorSetLayoutCreateInfo setInfo{};
+    setInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
+    setInfo.bindingCount = 1;
+    setInfo.pBindings = &binding;
+    VkDescriptorSetLayout set = VK_NULL_HANDLE;
+    VkResult r = vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &set);
+    if (r != VK_SUCCESS) return vkFail("vkCreateDescriptorSetLayout", r);
+    setLayout = render::UniqueDescriptorSetLayout(*context, set);
+
+    VkPushConstantRange push{};
+    push.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    push.size = sizeof(render::DrawConstants);
+    VkPipelineLayoutCreateInfo layoutInfo{};
+    layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
+    layoutInfo.setLayoutCount = 1;
+    layoutInfo.pSetLayouts = &set;
+    layoutInfo.pushConstantRangeCount = 1;
+    layoutInfo.pPushConstantRanges = &push;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    r = vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout);
+    if (r != VK_SUCCESS) return vkFail("vkCreatePipelineLayout", r);
+    pipelineLayout = render::UniquePipelineLayout(*context, layout);
+
+    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, render::kFramesInFlight};
+    VkDescriptorPoolCreateInfo poolInfo{};
+    poolInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
+    poolInfo.maxSets = render::kFramesInFlight;
+    poolInfo.poolSizeCount = 1;
+    poolInfo.pPoolSizes = &size;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    r = vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool);
+    if (r != VK_SUCCESS) return vkFail("vkCreateDescriptorPool", r);
+    descriptorPool = render::UniqueDescriptorPool(*context, pool);
+
+    for (PerFrame& frame : frames) {
+        Result<render::Buffer> uniforms = context->createBuffer(
+            sizeof(render::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, render::MemoryUse::Upload);
+        if (!uniforms) return uniforms.error();
+        frame.uniforms = std::move(*uniforms);
+        VkDescriptorSetAllocateInfo alloc{};
+        alloc.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
+        alloc.descriptorPool = pool;
+        alloc.descriptorSetCount = 1;
+        alloc.pSetLayouts = &set;
+        r = vkAllocateDescriptorSets(device, &alloc, &frame.set);
+        if (r != VK_SUCCESS) return vkFail("vkAllocateDescriptorSets", r);
+        VkDescriptorBufferInfo bufferInfo{frame.uniforms.get(), 0, sizeof(render::FrameUniforms)};
+        VkWriteDescriptorSet write{};
+        write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+        write.dstSet = frame.set;
+        write.descriptorCount = 1;
+        write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+        write.pBufferInfo = &bufferInfo;
+        vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+    }
+
+    for (auto [module, code] :
+         {std::pair{&meshVert, shaders::meshVert()}, std::pair{&meshFrag, shaders::meshFrag()},
+          std::pair{&lineVert, shaders::lineVert()}, std::pair{&lineFrag, shaders::lineFrag()}}) {
+        Result<render::UniqueShaderModule> m = shader(code);
+        if (!m) return m.error();
+        *module = std::move(*m);
+    }
+
+    lineVertices = buildLines(lineRanges);
+    const VkDeviceSize lineBytes = lineVertices.size() * sizeof(render::LineVertex);
+    Result<render::Buffer> lineBuffer =
+        context->createBuffer(lineBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                              render::MemoryUse::DeviceLocal);
+    if (!lineBuffer) return lineBuffer.error();
+    lines = std::move(*lineBuffer);
+    return {};
+}
+
+Result<render::UniquePipeline> SceneRenderer::Impl::buildPipeline(VkSampleCountFlagBits samples,
+                                                                  bool linePipeline) {
+    VkPipelineShaderStageCreateInfo stages[2]{};
+    stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+    stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+    stages[0].module = linePipeline ? lineVert.get() : meshVert.get();
+    stages[0].pName = "main";
+    stages[1] = stages[0];
+    stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+    stages[1].module = linePipeline ? lineFrag.get() : meshFrag.get();
+
+    // Meshes: positions (binding 0) and normals (binding 1) as separate tightly packed vec3 streams.
+    // Lines: one interleaved LineVertex stream.
+    VkVertexInputBindingDescription bindings[2]{};
+    VkVertexInputAttributeDescription attributes[2]{};
+    std::uint32_t bindingCount = 0;
+    if (linePipeline) {
+        bindings[0] = {0, sizeof(render::LineVertex), VK_VERTEX_INPUT_RATE_VERTEX};
+        attributes[0] = {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(render::LineVertex, position)};
+        attributes[1] = {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(render::LineVertex, colour)};
+        bindingCount = 1;
+    } else {
+        bindings[0] = {0, 12, VK_VERTEX_INPUT_RATE_VERTEX};
+        bindings[1] = {1, 12, VK_VERTEX_INPUT_RATE_VERTEX};
+        attributes[0] = {0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0};
+        attributes[1] = {1, 1, VK_FORMAT_R32G32B32_SFLOAT, 0};
+        bindingCount = 2;
+    }
+    VkPipelineVertexInputStateCreateInfo vertexInput{};
+    vertexInput.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
+    vertexInput.vertexBindingDescriptionCount = bindingCount;
+    vertexInput.pVertexBindingDescriptions = bindings;
+    vertexInput.vertexAttributeDescriptionCount = 2;
+    vertexInput.pVertexAttributeDescriptions = attributes;
+
+    VkPipelineInputAssemblyStateCreateInfo assembly{};
+    assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
+    assembly.topology = linePipeline ? VK_PRIMITIVE_TOPOLOGY_LINE_LIST : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+
+    VkPipelineViewportStateCreateInfo viewport{};
+    viewport.sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO;
+    viewport.viewportCount = 1;
+    viewport.scissorCount = 1;
+
+    VkPipelineRasterizationStateCreateInfo raster{};
+    raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
+    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    raster.cullMode = VK_CULL_MODE_NONE;  // meshes: dynamic, per draw
+    // Meshes wind counter-clockwise seen from outside (geometry/mesh.hpp). The projection flips y for
+    // Vulkan, which keeps that counter-clockwise in framebuffer coordinates.
+    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    raster.lineWidth = 1.0f;
+
+    VkPipelineMultisampleStateCreateInfo multisample{};
+    multisample.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO;
+    multisample.rasterizationSamples = samples;
+
+    VkPipelineDepthStencilStateCreateInfo depth{};
+    depth.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO;
+    depth.depthTestEnable = VK_TRUE;
+    depth.depthWriteEnable = VK_TRUE;
+    depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+
+    VkPipelineColorBlendAttachmentState blendAttachment{};
+    blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                     VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    VkPipelineColorBlendStateCreateInfo blend{};
+    blend.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO;
+    blend.attachmentCount = 1;
+    blend.pAttachments = &blendAttachment;
+
+    const VkDynamicState meshStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
+                                         VK_DYNAMIC_STATE_CULL_MODE, VK_DYNAMIC_STATE_FRONT_FACE};
+    VkPipelineDynamicStateCreateInfo dynamic{};
+    dynamic.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO;
+    dynamic.dynamicStateCount = linePipeline ? 2 : 4;
+    dynamic.pDynamicStates = meshStates;
+
+    VkPipelineRenderingCreateInfo rendering{};
+    rendering.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachmentFormats = &kColourFormat;
+    rendering.depthAttachmentFormat = context->depthFormat;
+
+    VkGraphicsPipelineCreateInfo create{};
+    create.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
+    create.pNext = &rendering;
+    create.stageCount = 2;
+    create.pStages = stages;
+    create.pVertexInputState = &vertexInput;
+    create.pInputAssemblyState = &assembly;
+    create.pViewportState = &viewport;
+    create.pRasterizationState = &raster;
+    create.pMultisampleState = &multisample;
+    create.pDepthStencilState = &depth;
+    create.pColorBlendState = &blend;
+    create.pDynamicState = &dynamic;
+    create.layout = pipelineLayout.get();
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    const VkResult r =
+        vkCreateGraphicsPipelines(context->device, VK_NULL_HANDLE, 1, &create, nullptr, &pipeline);
+    if (r != VK_SUCCESS) return vkFail("vkCreateGraphicsPipelines", r);
+    return render::UniquePipeline(*context, pipeline);
+}
+
+Result<Pipelines*> SceneRenderer::Impl::pipelinesFor(VkSampleCountFlagBits samples) {
+    auto it = pipelines.find(samples);
+    if (it != pipelines.end()) return &it->second;
+    Pipelines p;
+    Result<render::UniquePipeline> mesh = buildPipeline(samples, false);
+    if (!mesh) return mesh.error();
+    Result<render::UniquePipeline> line = buildPipeline(samples, true);
+    if (!line) return line.error();
+    p.mesh = std::move(*mesh);
+    p.lines = std::move(*line);
+    return &pipelines.emplace(samples, std::move(p)).first->second;
+}
+
+Result<SceneRenderer> SceneRenderer::create(Context& context) {
+    auto impl = std::make_unique<Impl>(context.impl());
+    if (Result<void> r = impl->init(); !r) return r.error();
+    return SceneRenderer(std::move(impl));
+}
+
+SceneRenderer::SceneRenderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+SceneRenderer::SceneRenderer(SceneRenderer&&) noexcept = default;
+SceneRenderer& SceneRenderer::operator=(SceneRenderer&&) noexcept = default;
+SceneRenderer::~SceneRenderer() = default;
+
+std::size_t SceneRenderer::cachedMeshes() const {
+    return impl_->meshes.size();
+}
+
+std::uint64_t SceneRenderer::gpuMeshBytes() const {
+    std::uint64_t bytes = 0;
+    for (const auto& [id, mesh] : impl_->meshes) bytes += mesh.layout.size;
+    return bytes;
+}
+
+Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& camera,
+                                          std::span<const DrawItem> items, const ViewOptions& view) {
+    Impl& s = *impl_;
+    Context::Impl& ctx = *s.context;
+    RenderTarget::Impl& t = target.impl();
+    if (t.context != s.context) return fail("render target belongs to another Vulkan context");
+    RenderStats stats;
+
+    // Check everything before touching the GPU, so a bad item fails the frame cleanly.
+    std::unordered_set<ComponentId> seen;
+    std::vector<const DrawItem*> drawn;
+    for (const DrawItem& item : items) {
+        if (!seen.insert(item.id).second) return fail("component ", item.id, " appears twice in one frame");
+        if (!item.mesh || item.mesh->empty()) {
+            ++stats.skipped;
+            continue;
+        }
+        drawn.push_back(&item);
+    }
+    struct Upload {
+        const DrawItem* item;
+        GpuMesh* target;
+    };
+    std::vector<Upload> uploads;
+    VkDeviceSize stagingBytes = s.linesUploaded ? 0 : s.lines.size();
+    for (const DrawItem* item : drawn) {
+        auto it = s.meshes.find(item->id);
+        const bool counts = it != s.meshes.end() &&
+                            it->second.layout.vertices == item->mesh->positions.size() &&
+                            it->second.layout.indices ==
+                                item->mesh->topology->triangles.size() + item->mesh->capTriangles.size();
+        if (it != s.meshes.end() && counts && it->second.revision == item->meshRevision) continue;
+        if (Result<void> ok = checkMesh(*item); !ok) return ok.error();
+        stagingBytes += layoutOf(*item->mesh).uploadBytes();
+    }
+
+    Pipelines* pipelines = nullptr;
+    if (Result<Pipelines*> p = s.pipelinesFor(t.samples); !p) {
+        return p.error();
+    } else {
+        pipelines = *p;
+    }
+
+    Result<std::uint32_t> slot = ctx.beginFrame();
+    if (!slot) return slot.error();
+    PerFrame& frame = s.frames[*slot];
+    VkCommandBuffer cmd = ctx.frames[*slot].commands;
+    // From here on a failure must still submit (or the frame slot stays open): record nothing more
+    // and submit what there is.
+    auto abandon = [&](Error error) -> Result<RenderStats> {
+        (void)ctx.submitFrame(*slot);
+        return error;
+    };
+
+    // Components left out this frame.
+    for (auto it = s.meshes.begin(); it != s.meshes.end();) {
+        if (!seen.contains(it->first)) {
+            it = s.meshes.erase(it);
+            ++stats.buffersReleased;
+        } else {
+            ++it;
+        }
+    }
+
+    if (stagingBytes > 0 && frame.staging.size() < stagingBytes) {
+        const VkDeviceSize size = std::max(stagingBytes, frame.staging.size() * 2);
+        Result<render::Buffer> staging =
+            ctx.createBuffer(size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, render::MemoryUse::Upload);
+        if (!staging) return abandon(staging.error());
+        frame.staging = std::move(*staging);  // the old one is freed after the frames that used it
+    }
+
+    // Copies, recorded after a barrier that waits for earlier frames' vertex and index reads (the
+    // buffers being rewritten may be in use by the frame still in flight).
+    struct Copy {
+        VkBuffer dst;
+        VkBufferCopy region;
+    };
+    std::vector<Copy> copies;
+    VkDeviceSize cursor = 0;
+    auto stage = [&](VkBuffer dst, VkDeviceSize dstOffset, const void* data, VkDeviceSize bytes) {
+        if (bytes == 0) return;
+        std::memcpy(frame.staging.mapped() + cursor, data, static_cast<std::size_t>(bytes));
+        copies.push_back({dst, {cursor, dstOffset, bytes}});
+        cursor += bytes;
+        stats.bytesUploaded += bytes;
+    };
+    if (!s.linesUploaded) {
+        stage(s.lines.get(), 0, s.lineVertices.data(), s.lines.size());
+        s.linesUploaded = true;
+    }
+    for (const DrawItem* item : drawn) {
+        GpuMesh& gpu = s.meshes[item->id];
+        const MeshLayout layout = layoutOf(*item->mesh);
+        const bool sameCounts =
+            gpu.buffer && gpu.layout.vertices == layout.vertices && gpu.layout.indices == layout.indices;
+        if (sameCounts && gpu.revision == item->meshRevision) {
+            ++stats.meshesUnchanged;
+            continue;
+        }
+        if (sameCounts) {
+            ++stats.buffersReused;
+        } else {
+            if (gpu.buffer) ++stats.buffersReleased;
+            Result<render::Buffer> buffer =
+                ctx.createBuffer(layout.size,
+                                 VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT |
+                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                 render::MemoryUse::DeviceLocal);
+            if (!buffer) {
+                s.meshes.erase(item->id);
+                return abandon(buffer.error());
+            }
+            gpu.buffer = std::move(*buffer);
+            gpu.layout = layout;
+            ++stats.buffersCreated;
+        }
+        const Mesh& m = *item->mesh;
+        const VkDeviceSize vertexBytes = VkDeviceSize{layout.vertices} * 12;
+        const VkDeviceSize before = stats.bytesUploaded;
+        stage(gpu.buffer.get(), 0, m.positions.data(), vertexBytes);
+        stage(gpu.buffer.get(), layout.normalsOffset, m.normals.data(), vertexBytes);
+        stage(gpu.buffer.get(), layout.indicesOffset, m.topology->triangles.data(),
+              m.topology->triangles.size() * 4);
+        stage(gpu.buffer.get(), layout.indicesOffset + m.topology->triangles.size() * 4,
+              m.capTriangles.data(), m.capTriangles.size() * 4);
+        stats.meshBytesUploaded += stats.bytesUploaded - before;
+        gpu.revision = item->meshRevision;
+        ++stats.meshesUploaded;
+    }
+    if (!copies.empty()) {
+        VkMemoryBarrier2 before{};
+        before.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2;
+        before.srcStageMask =
+            VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT;
+        before.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        before.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        VkDependencyInfo dependency{};
+        dependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
+        dependency.memoryBarrierCount = 1;
+        dependency.pMemoryBarriers = &before;
+        vkCmdPipelineBarrier2(cmd, &dependency);
+        for (const Copy& c : copies) vkCmdCopyBuffer(cmd, frame.staging.get(), c.dst, 1, &c.region);
+        VkMemoryBarrier2 after{};
+        after.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2;
+        after.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        after.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        after.dstStageMask =
+            VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT;
+        after.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT;
+        dependency.pMemoryBarriers = &after;
+        vkCmdPipelineBarrier2(cmd, &dependency);
+    }
+
+    // Camera and lights. The rig is tied to the camera's basis so every view reads the same way.
+    const float aspect = static_cast<float>(t.width) / static_cast<float>(t.height);
+    const glm::vec3 right = camera.right();
+    const glm::vec3 up = camera.up();
+    const glm::vec3 back = -camera.forward();
+    render::FrameUniforms uniforms{};
+    uniforms.viewProj = camera.viewProjection(aspect);
+    uniforms.eye = glm::vec4(camera.eye(), 1.0f);
+    uniforms.keyDirection = glm::vec4(glm::normalize(-0.45f * right + 0.75f * up + 0.5f * back), 0.85f);
+    uniforms.fillDirection = glm::vec4(glm::normalize(0.8f * right + 0.1f * up + 0.4f * back), 0.30f);
+    uniforms.rimColour = glm::vec4(0.22f, 0.24f, 0.28f, 3.0f);
+    uniforms.skyColour = glm::vec4(0.30f, 0.32f, 0.36f, 0.0f);
+    uniforms.groundColour = glm::vec4(0.14f, 0.12f, 0.10f, 0.0f);
+    uniforms.selectionColour = glm::vec4(1.0f, 0.50f, 0.08f, 0.35f);
+    std::memcpy(frame.uniforms.mapped(), &uniforms, sizeof uniforms);
+
+    // Attachments: nothing is kept from the last frame (every frame clears), so every image starts
+    // from UNDEFINED. The colour image may have been sampled or copied since.
+    std::vector<VkImageMemoryBarrier2> barriers;
+    auto toAttachment = [&](VkImage image, VkImageAspectFlags aspectMask, VkImageLayout layout,
+                            VkPipelineStageFlags2 stages, VkAccessFlags2 access) {
+        VkImageMemoryBarrier2 b{};
+        b.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2;
+        b.srcStageMask = stages | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT;
+        b.dstStageMask = stages;
+        b.dstAccessMask = access;
+        b.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+        b.newLayout = layout;
+        b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        b.image = image;
+        b.subresourceRange = {aspectMask, 0, 1, 0, 1};
+        barriers.push_back(b);
+    };
+    const VkPipelineStageFlags2 colourStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+    const VkAccessFlags2 colourAccess =
+        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT;
+    toAttachment(t.colour.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                 colourStage, colourAccess);
+    if (t.multisample) {
+        toAttachment(t.multisample.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     colourStage, colourAccess);
+    }
+    toAttachment(
+        t.depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+        VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+    VkDependencyInfo dependency{};
+    dependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
+    dependency.imageMemoryBarrierCount = static_cast<std::uint32_t>(barriers.size());
+    dependency.pImageMemoryBarriers = barriers.data();
+    vkCmdPipelineBarrier2(cmd, &dependency);
+
+    VkRenderingAttachmentInfo colour{};
+    colour.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+    colour.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    colour.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    colour.clearValue.color = {{view.background.r, view.background.g, view.background.b, 1.0f}};
+    if (t.multisample) {
+        colour.imageView = t.multisample.view();
+        colour.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        colour.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+        colour.resolveImageView = t.colour.view();
+        colour.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    } else {
+        colour.imageView = t.colour.view();
+        colour.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    }
+    VkRenderingAttachmentInfo depthAttachment{};
+    depthAttachment.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+    depthAttachment.imageView = t.depth.view();
+    depthAttachment.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depthAttachment.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depthAttachment.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depthAttachment.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo rendering{};
+    rendering.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
+    rendering.renderArea = {{0, 0}, {t.width, t.height}};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &colour;
+    rendering.pDepthAttachment = &depthAttachment;
+    vkCmdBeginRendering(cmd, &rendering);
+
+    const VkViewport viewport{0.0f, 0.0f, static_cast<float>(t.width), static_cast<float>(t.height),
+                              0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, {t.width, t.height}};
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipelineLayout.get(), 0, 1, &frame.set, 0,
+                            nullptr);
+
+    if (!drawn.empty()) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines->mesh.get());
+        vkCmdSetViewport(cmd, 0, 1, &viewport);
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        for (const DrawItem* item : drawn) {
+            const GpuMesh& gpu = s.meshes.at(item->id);
+            const glm::mat3 linear(item->world);
+            const float det = glm::determinant(linear);
+            const glm::mat3 normal = std::abs(det) > 1e-30f ? glm::transpose(glm::inverse(linear)) : linear;
+            render::DrawConstants constants{};
+            constants.model = item->world;
+            constants.normalColumn0 = glm::vec4(normal[0], 0.0f);
+            constants.normalColumn1 = glm::vec4(normal[1], 0.0f);
+            constants.normalColumn2 = glm::vec4(normal[2], 0.0f);
+            constants.colour = glm::vec4(item->colour, item->selected ? 1.0f : 0.0f);
+            vkCmdPushConstants(cmd, s.pipelineLayout.get(),
+                               VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof constants,
+                               &constants);
+            const bool closed = item->mesh->topology->capStart && item->mesh->topology->capEnd;
+            const bool cull = item->culling == Culling::Back || (item->culling == Culling::Auto && closed);
+            vkCmdSetCullMode(cmd, cull ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE);
+            vkCmdSetFrontFace(cmd, det < 0.0f ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+            const VkBuffer buffers[2] = {gpu.buffer.get(), gpu.buffer.get()};
+            const VkDeviceSize offsets[2] = {0, gpu.layout.normalsOffset};
+            vkCmdBindVertexBuffers(cmd, 0, 2, buffers, offsets);
+            vkCmdBindIndexBuffer(cmd, gpu.buffer.get(), gpu.layout.indicesOffset, VK_INDEX_TYPE_UINT32);
+            vkCmdDrawIndexed(cmd, gpu.layout.indices, 1, 0, 0, 0);
+            ++stats.draws;
+            stats.triangles += gpu.layout.indices / 3;
+        }
+    }
+
+    if (view.grid || view.axes) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines->lines.get());
+        vkCmdSetViewport(cmd, 0, 1, &viewport);
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        const VkBuffer buffer = s.lines.get();
+        const VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &buffer, &offset);
+        const LineRanges& r = s.lineRanges;
+        if (view.grid) vkCmdDraw(cmd, r.gridCount, 1, r.gridFirst, 0);
+        if (view.axes) {
+            vkCmdDraw(cmd, r.axesCount, 1, r.axesFirst, 0);
+        } else {
+            vkCmdDraw(cmd, r.centreCount, 1, r.centreFirst, 0);
+        }
+    }
+    vkCmdEndRendering(cmd);
+
+    VkImageMemoryBarrier2 toSampled{};
+    toSampled.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2;
+    toSampled.srcStageMask = colourStage;
+    toSampled.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+    toSampled.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+    toSampled.dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
+    toSampled.oldLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    toSampled.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    toSampled.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    toSampled.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    toSampled.image = t.colour.get();
+    toSampled.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    VkDependencyInfo end{};
+    end.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
+    end.imageMemoryBarrierCount = 1;
+    end.pImageMemoryBarriers = &toSampled;
+    vkCmdPipelineBarrier2(cmd, &end);
+
+    if (Result<void> submitted = ctx.submitFrame(*slot); !submitted) return submitted.error();
+    t.rendered = true;
+    return stats;
+}
+
+}  // namespace sf

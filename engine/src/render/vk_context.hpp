@@ -1,0 +1,207 @@
+// engine/src/render/vk_context.hpp: the Vulkan side of Context, and the move-only RAII handles every
+// renderer object is made of. Private to engine/src/render (the one place that includes Vulkan besides
+// the editor).
+//
+// Handles never destroy at once: their destructor queues the destruction on the Context's DeferredDeleter
+// with the serial of the most recent frame that may use them (the frame being recorded, else the last
+// submitted one), and it runs once that frame's fence has been waited (beginFrame) or the device is idle.
+// Buffers also give their sub-allocation back at that moment, not before, since the GPU may still read it.
+#pragma once
+
+#include <sketchform/render/context.hpp>
+#include <sketchform/render/deferred.hpp>
+#include <sketchform/render/sub_allocator.hpp>
+
+#include <vulkan/vulkan.h>
+
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <utility>
+
+namespace sf::render {
+
+inline constexpr std::uint32_t kFramesInFlight = 2;
+
+[[nodiscard]] const char* toString(VkResult result);
+// "<what> failed: VK_ERROR_..."
+[[nodiscard]] Error vkFail(const char* what, VkResult result);
+
+// A move-only owner of one Vulkan object destroyed by `Destroy(device, handle, nullptr)`, deferred.
+template <class T>
+using DestroyFn = void (*)(VkDevice, T, const VkAllocationCallbacks*);
+
+template <class T, DestroyFn<T> Destroy>
+class Unique {
+public:
+    Unique() = default;
+    Unique(Context::Impl& context, T handle) : context_(&context), handle_(handle) {}
+    Unique(Unique&& other) noexcept
+        : context_(other.context_), handle_(std::exchange(other.handle_, VK_NULL_HANDLE)) {}
+    Unique& operator=(Unique&& other) noexcept {
+        if (this != &other) {
+            reset();
+            context_ = other.context_;
+            handle_ = std::exchange(other.handle_, VK_NULL_HANDLE);
+        }
+        return *this;
+    }
+    Unique(const Unique&) = delete;
+    Unique& operator=(const Unique&) = delete;
+    ~Unique() { reset(); }
+
+    void reset();
+    [[nodiscard]] T get() const { return handle_; }
+    explicit operator bool() const { return handle_ != VK_NULL_HANDLE; }
+
+private:
+    Context::Impl* context_ = nullptr;
+    T handle_ = VK_NULL_HANDLE;
+};
+
+using UniquePipeline = Unique<VkPipeline, vkDestroyPipeline>;
+using UniquePipelineLayout = Unique<VkPipelineLayout, vkDestroyPipelineLayout>;
+using UniqueDescriptorSetLayout = Unique<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>;
+using UniqueDescriptorPool = Unique<VkDescriptorPool, vkDestroyDescriptorPool>;
+using UniqueShaderModule = Unique<VkShaderModule, vkDestroyShaderModule>;
+using UniqueImageView = Unique<VkImageView, vkDestroyImageView>;
+
+enum class MemoryUse { DeviceLocal, Upload, Readback };
+
+// A VkBuffer bound to a sub-allocation of a large block (render/sub_allocator.hpp). Host-visible
+// memory (Upload, Readback, and DeviceLocal on devices whose only memory is both, like lavapipe) stays
+// mapped for the buffer's life: mapped() is non-null then.
+class Buffer {
+public:
+    Buffer() = default;
+    Buffer(Buffer&& other) noexcept { *this = std::move(other); }
+    Buffer& operator=(Buffer&& other) noexcept;
+    Buffer(const Buffer&) = delete;
+    Buffer& operator=(const Buffer&) = delete;
+    ~Buffer() { reset(); }
+    void reset();
+
+    [[nodiscard]] VkBuffer get() const { return buffer_; }
+    [[nodiscard]] VkDeviceSize size() const { return size_; }
+    [[nodiscard]] std::byte* mapped() const { return mapped_; }
+    explicit operator bool() const { return buffer_ != VK_NULL_HANDLE; }
+
+private:
+    friend struct sf::Context::Impl;
+    Context::Impl* context_ = nullptr;
+    VkBuffer buffer_ = VK_NULL_HANDLE;
+    VkDeviceSize size_ = 0;
+    std::uint32_t memoryType_ = 0;
+    SubAllocation allocation_;
+    std::byte* mapped_ = nullptr;
+};
+
+// A 2D image with its own memory (images are few and large, so they skip the sub-allocator, which also
+// keeps bufferImageGranularity out of it) and one view of the whole image.
+class Image {
+public:
+    Image() = default;
+    Image(Image&& other) noexcept { *this = std::move(other); }
+    Image& operator=(Image&& other) noexcept;
+    Image(const Image&) = delete;
+    Image& operator=(const Image&) = delete;
+    ~Image() { reset(); }
+    void reset();
+
+    [[nodiscard]] VkImage get() const { return image_; }
+    [[nodiscard]] VkImageView view() const { return view_; }
+    explicit operator bool() const { return image_ != VK_NULL_HANDLE; }
+
+private:
+    friend struct sf::Context::Impl;
+    Context::Impl* context_ = nullptr;
+    VkImage image_ = VK_NULL_HANDLE;
+    VkDeviceMemory memory_ = VK_NULL_HANDLE;
+    VkImageView view_ = VK_NULL_HANDLE;
+};
+
+struct ImageInfo {
+    std::uint32_t width = 1;
+    std::uint32_t height = 1;
+    VkFormat format = VK_FORMAT_R8G8B8A8_SRGB;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    VkImageUsageFlags usage = 0;
+    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+};
+
+// One frame in flight: its command buffer and the fence its submission signals.
+struct FrameSlot {
+    VkCommandPool pool = VK_NULL_HANDLE;
+    VkCommandBuffer commands = VK_NULL_HANDLE;
+    VkFence fence = VK_NULL_HANDLE;
+    std::uint64_t serial = 0;  // of the frame last submitted from this slot; 0: never used
+};
+
+// The blocks of one memory type.
+struct MemoryPool {
+    std::unique_ptr<SubAllocator> allocator;
+    std::vector<VkDeviceMemory> blocks;
+    std::vector<std::byte*> mapped;  // per block; null when not host-visible
+};
+
+}  // namespace sf::render
+
+namespace sf {
+
+struct Context::Impl {
+    ~Impl();
+
+    VkInstance instance = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    VkPhysicalDevice physical = VK_NULL_HANDLE;
+    VkDevice device = VK_NULL_HANDLE;
+    VkQueue queue = VK_NULL_HANDLE;
+    std::uint32_t queueFamily = 0;
+    DeviceInfo info;
+    VkPhysicalDeviceProperties properties{};
+    VkPhysicalDeviceMemoryProperties memory{};
+    VkFormat depthFormat = VK_FORMAT_UNDEFINED;
+    bool validation = false;
+
+    mutable std::mutex reportMutex;
+    ValidationReport report;
+    std::function<void(bool error, std::string_view message)> onMessage;
+
+    DeferredDeleter deleter;
+    std::array<render::FrameSlot, render::kFramesInFlight> frames{};
+    std::uint64_t submitted = 0;     // serial of the last submitted frame
+    std::uint64_t completed = 0;     // every frame up to this serial has finished
+    bool recording = false;          // between beginFrame and submitFrame
+    std::uint32_t liveChildren = 0;  // RenderTargets and SceneRenderers alive (asserted 0 at destruction)
+    std::vector<std::unique_ptr<render::MemoryPool>> pools;  // by memory type index, created on first use
+
+    [[nodiscard]] std::uint64_t useSerial() const { return recording ? submitted + 1 : submitted; }
+    void defer(std::function<void()> destroy) { deleter.defer(useSerial(), std::move(destroy)); }
+
+    // Waits for the next slot's previous frame, frees what waited for it, and begins its command buffer.
+    // Returns the slot's index (0..kFramesInFlight-1). Precondition: not recording.
+    [[nodiscard]] Result<std::uint32_t> beginFrame();
+    // Ends and submits the slot's command buffer. Precondition: recording.
+    [[nodiscard]] Result<void> submitFrame(std::uint32_t slot);
+    // Records `record` into a one-time command buffer, submits it after every frame so far and waits for
+    // the queue to go idle (so everything submitted has completed). Precondition: not recording.
+    [[nodiscard]] Result<void> submitAndWait(const std::function<void(VkCommandBuffer)>& record);
+    void waitIdle();
+
+    [[nodiscard]] Result<render::Buffer> createBuffer(VkDeviceSize size, VkBufferUsageFlags usage,
+                                                      render::MemoryUse use);
+    [[nodiscard]] Result<render::Image> createImage(const render::ImageInfo& spec);
+    [[nodiscard]] Result<std::uint32_t> findMemoryType(std::uint32_t allowed, VkMemoryPropertyFlags required,
+                                                       VkMemoryPropertyFlags preferred) const;
+};
+
+template <class T, render::DestroyFn<T> Destroy>
+void render::Unique<T, Destroy>::reset() {
+    if (handle_ == VK_NULL_HANDLE) return;
+    context_->defer([device = context_->device, handle = handle_] { Destroy(device, handle, nullptr); });
+    handle_ = VK_NULL_HANDLE;
+}
+
+}  // namespace sf

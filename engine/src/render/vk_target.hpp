@@ -1,0 +1,27 @@
+// engine/src/render/vk_target.hpp: the Vulkan side of RenderTarget. Private to engine/src/render.
+#pragma once
+
+#include <sketchform/render/render_target.hpp>
+
+#include "vk_context.hpp"
+
+namespace sf {
+
+struct RenderTarget::Impl {
+    explicit Impl(Context::Impl& c) : context(&c) { ++context->liveChildren; }
+    ~Impl() { --context->liveChildren; }
+    Impl(const Impl&) = delete;
+    Impl& operator=(const Impl&) = delete;
+
+    Context::Impl* context;
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    render::Image colour;       // single-sample, what is read back and sampled
+    render::Image multisample;  // samples > 1 only: drawn into, resolved into `colour`
+    render::Image depth;
+    render::Buffer readback;  // created on the first readback
+    bool rendered = false;    // a frame has been submitted into it (colour is SHADER_READ_ONLY_OPTIMAL)
+};
+
+}  // namespace sf

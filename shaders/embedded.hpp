@@ -1,0 +1,18 @@
+// shaders/embedded.hpp: the SPIR-V of every shader in shaders/, compiled at build time by
+// glslangValidator (--target-env vulkan1.3) and linked into sf_shaders.
+//
+// Who may include: engine/src/render only (the module that creates Vulkan shader modules).
+// Contract: each span is a whole SPIR-V module (words, host endianness), valid for the program's life.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+namespace sf::shaders {
+
+[[nodiscard]] std::span<const std::uint32_t> meshVert();
+[[nodiscard]] std::span<const std::uint32_t> meshFrag();
+[[nodiscard]] std::span<const std::uint32_t> lineVert();
+[[nodiscard]] std::span<const std::uint32_t> lineFrag();
+
+}  // namespace sf::shaders

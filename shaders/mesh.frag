@@ -1,0 +1,35 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "common.glsl"
+
+layout(location = 0) in vec3 worldPosition;
+layout(location = 1) in vec3 worldNormal;
+layout(location = 0) out vec4 outColour;
+
+// Phong (Blinn's half vector) with a rig that reads well on smooth, organic shapes: a hemisphere ambient
+// (sky above, warm ground below) so the shadow side keeps its form, a key light from above the camera's
+// left shoulder, a dimmer fill from the right, and a rim term that outlines silhouettes against the
+// background. Lights follow the camera (set per frame on the CPU) so every view is lit the same way.
+void main() {
+    vec3 n = normalize(worldNormal);
+    // Open meshes (a vase's mouth) show their inside: light it as the surface facing the viewer.
+    if (!gl_FrontFacing) n = -n;
+    vec3 v = normalize(frame.eye.xyz - worldPosition);
+    vec3 base = draw.colour.rgb;
+
+    vec3 ambient = mix(frame.groundColour.rgb, frame.skyColour.rgb, 0.5 + 0.5 * n.y);
+    vec3 l = frame.keyDirection.xyz;
+    float key = max(dot(n, l), 0.0) * frame.keyDirection.w;
+    float fill = max(dot(n, frame.fillDirection.xyz), 0.0) * frame.fillDirection.w;
+    vec3 h = normalize(l + v);
+    float specular = key > 0.0 ? pow(max(dot(n, h), 0.0), 48.0) * 0.3 * frame.keyDirection.w : 0.0;
+    float rim = pow(1.0 - max(dot(n, v), 0.0), frame.rimColour.w);
+
+    vec3 colour = base * (ambient + key + fill) + vec3(specular) + rim * frame.rimColour.rgb;
+    if (draw.colour.a > 0.5) {
+        // Selection: tint towards the highlight colour and outline the silhouette strongly.
+        colour = mix(colour, frame.selectionColour.rgb, frame.selectionColour.w) +
+                 2.0 * rim * frame.selectionColour.rgb;
+    }
+    outColour = vec4(colour, 1.0);  // linear; the sRGB target encodes it
+}

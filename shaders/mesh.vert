@@ -1,0 +1,18 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "common.glsl"
+
+// Positions and normals are separate streams (tightly packed vec3, 12 bytes), as a compute shader will
+// write them (engine/src/render/scene_renderer.cpp, "GPU mesh layout").
+layout(location = 0) in vec3 inPosition;
+layout(location = 1) in vec3 inNormal;
+
+layout(location = 0) out vec3 worldPosition;
+layout(location = 1) out vec3 worldNormal;
+
+void main() {
+    vec4 world = draw.model * vec4(inPosition, 1.0);
+    worldPosition = world.xyz;
+    worldNormal = mat3(draw.normalColumn0.xyz, draw.normalColumn1.xyz, draw.normalColumn2.xyz) * inNormal;
+    gl_Position = frame.viewProj * world;
+}
