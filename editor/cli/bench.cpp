@@ -8,6 +8,12 @@
 #include <sketchform/eval/synthetic_scene.hpp>
 #include <sketchform/io/project.hpp>
 
+// rapidjson in a namespace of its own: sf_io compiles rapidjson with RAPIDJSON_ASSERT defined to throw
+// (io/project.cpp), and the same inline templates compiled here with the default assert() would be an
+// ODR violation that the linker resolves by picking one copy for both.
+#define RAPIDJSON_NAMESPACE sketchform_cli_rapidjson
+#define RAPIDJSON_NAMESPACE_BEGIN namespace sketchform_cli_rapidjson {
+#define RAPIDJSON_NAMESPACE_END }
 #include <rapidjson/stringbuffer.h>
 #include <rapidjson/writer.h>
 #include <sys/resource.h>
@@ -115,11 +121,11 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     const double memory = peakMemoryMiB();
 
     if (options.json) {
-        rapidjson::StringBuffer buffer;
-        rapidjson::Writer<rapidjson::StringBuffer> json(buffer);
+        sketchform_cli_rapidjson::StringBuffer buffer;
+        sketchform_cli_rapidjson::Writer<sketchform_cli_rapidjson::StringBuffer> json(buffer);
         json.StartObject();
         json.Key("scene");
-        json.String(scene.c_str(), static_cast<rapidjson::SizeType>(scene.size()));
+        json.String(scene.c_str(), static_cast<sketchform_cli_rapidjson::SizeType>(scene.size()));
         json.Key("components");
         json.Uint64(doc.size());
         json.Key("frames");

@@ -262,8 +262,10 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
         return kExitFailure;
     }
     // Poses the document at a frame; evaluation errors are reported like generation errors.
-    auto pose = [&](float frame, int& code) -> std::optional<Document> {
+    // `bar`, when drawn, is erased before a message so the two do not share a line.
+    auto pose = [&](float frame, int& code, ProgressBar* bar = nullptr) -> std::optional<Document> {
         Result<PosedDocument> posed = poseAt(*document, frame);
+        if (bar && (!posed || !posed->errors.empty())) bar->finish();
         if (!posed) {
             err << "sketchform: " << posed.error().message << '\n';
             code = kExitFailure;
@@ -308,7 +310,7 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
                 err << "sketchform: refusing to write '" << path.string() << "': it is the input project\n";
                 return kExitUsage;
             }
-            std::optional<Document> posed = pose(static_cast<float>(frame), code);
+            std::optional<Document> posed = pose(static_cast<float>(frame), code, &bar);
             if (!posed) return code;
             Result<ObjExportReport> report = exportObj(*posed, path);
             if (!report) {
@@ -318,6 +320,7 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
                     << " earlier frames were written)\n";
                 return kExitFailure;
             }
+            if (!report->errors.empty()) bar.finish();
             for (const std::string& error : report->errors) {
                 err << "sketchform: frame " << frame << ": skipped " << error << '\n';
                 code = kExitFailure;

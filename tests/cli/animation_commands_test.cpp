@@ -6,6 +6,14 @@
 #include <sketchform/io/project.hpp>
 
 #include <gtest/gtest.h>
+
+// rapidjson in a namespace of its own: sf_io, linked into this test, compiles rapidjson with
+// RAPIDJSON_ASSERT defined to throw, and the same inline templates compiled here with the default
+// assert() would be an ODR violation (the linker keeps one copy for both, and the loader's tests then
+// abort on an assert() meant to be an exception).
+#define RAPIDJSON_NAMESPACE sketchform_test_rapidjson
+#define RAPIDJSON_NAMESPACE_BEGIN namespace sketchform_test_rapidjson {
+#define RAPIDJSON_NAMESPACE_END }
 #include <rapidjson/document.h>
 
 #include <algorithm>
@@ -233,8 +241,8 @@ TEST(CliAnimation, RejectsBadFramesAndWritesNothing) {
     }
 }
 
-rapidjson::Document parseJson(const std::string& text) {
-    rapidjson::Document json;
+sketchform_test_rapidjson::Document parseJson(const std::string& text) {
+    sketchform_test_rapidjson::Document json;
     json.Parse(text.c_str());
     EXPECT_FALSE(json.HasParseError()) << text;
     EXPECT_TRUE(json.IsObject()) << text;
@@ -246,7 +254,7 @@ TEST(CliAnimation, BenchSyntheticRegeneratesEveryComponentEveryFrame) {
         sketchform({"bench", "--synthetic", "5", "--frames", "12", "--threads", "2", "--json"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     EXPECT_EQ(std::count(result.out.begin(), result.out.end(), '\n'), 1) << "one JSON object, one line";
-    const rapidjson::Document json = parseJson(result.out);
+    const sketchform_test_rapidjson::Document json = parseJson(result.out);
     ASSERT_TRUE(json.IsObject());
     for (const char* key :
          {"scene", "components", "frames", "threads", "first_frame_ms", "min_ms", "median_ms", "max_ms",
@@ -275,7 +283,7 @@ TEST(CliAnimation, BenchOfAProjectRegeneratesOnlyWhatChanges) {
     // first key's, different from frame 11's: it regenerates at every frame; the mover only moves.
     const ProcessResult result = sketchform({"bench", project.string(), "--json"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
-    const rapidjson::Document json = parseJson(result.out);
+    const sketchform_test_rapidjson::Document json = parseJson(result.out);
     ASSERT_TRUE(json.IsObject());
     EXPECT_EQ(json["frames"].GetUint(), 11u);
     EXPECT_EQ(json["regenerated_min"].GetDouble(), 1.0);
