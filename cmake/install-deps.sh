@@ -18,6 +18,7 @@ packages=(
   # renderer: the Vulkan loader and headers, lavapipe (the CPU device of every render test), the
   # validation layers every render test runs with, glslangValidator for the shaders, libpng for PNG output
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools libpng-dev
+  ffmpeg                        # sketchform render -o OUT.mp4 / OUT.gif pipes frames to it
 )
 if [ "${SKETCHFORM_NO_BLENDER:-0}" != 1 ]; then
   packages+=(blender)           # checks that exported OBJ files import as quads

@@ -9,8 +9,8 @@ target_include_directories(sf_cli_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_cli_args PUBLIC sf_core)
 sketchform_warnings(sf_cli_args)
 
-add_executable(sketchform main.cpp cli/commands.cpp cli/bench.cpp)
-target_link_libraries(sketchform PRIVATE sf_cli_args sf_io sf_eval)
+add_executable(sketchform main.cpp cli/commands.cpp cli/bench.cpp cli/render.cpp)
+target_link_libraries(sketchform PRIVATE sf_cli_args sf_io sf_eval sf_render ${CMAKE_DL_LIBS})
 # The source dir is baked in so `sketchform` with no FILE finds assets/default.sketchform from any
 # working directory (see cli/commands.hpp, defaultScenePath).
 target_compile_definitions(sketchform PRIVATE SKETCHFORM_VERSION="${PROJECT_VERSION}"

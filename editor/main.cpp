@@ -5,6 +5,7 @@
 #include "cli/bench.hpp"
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
+#include "cli/render.hpp"
 
 #include <exception>
 #include <iostream>
@@ -39,6 +40,14 @@ int run(int argc, char** argv) {
             return sf::cli::runExport({invocation->file, invocation->output, invocation->frame,
                                        invocation->frames, sf::cli::stderrIsInteractive()},
                                       std::cout, std::cerr);
+        case sf::cli::Command::Render:
+            return sf::cli::runRender(
+                {invocation->file, invocation->output, invocation->frame, invocation->frames,
+                 invocation->width.value_or(1280), invocation->height.value_or(720), invocation->camera,
+                 invocation->device, sf::cli::stderrIsInteractive()},
+                std::cout, std::cerr);
+        case sf::cli::Command::ListDevices:
+            return sf::cli::runListDevices(std::cout, std::cerr);
         case sf::cli::Command::Bench:
             return sf::cli::runBench({invocation->file, invocation->synthetic, invocation->benchFrames,
                                       invocation->threads, invocation->json, sf::cli::stderrIsInteractive()},

@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace sf::cli {
@@ -31,7 +32,17 @@ std::string quoted(std::string_view text) {
 }
 
 // Options that take a value, with what the value is (for messages).
-enum class ValueOption : std::uint8_t { Output, Frame, Frames, Threads, Synthetic, kCount };
+enum class ValueOption : std::uint8_t {
+    Output,
+    Frame,
+    Frames,
+    Threads,
+    Synthetic,
+    Size,
+    Camera,
+    Device,
+    kCount
+};
 struct ValueOptionSpec {
     std::string_view name;   // the long spelling
     std::string_view value;  // what to give, for "needs ..."
@@ -42,6 +53,9 @@ constexpr std::array<ValueOptionSpec, static_cast<std::size_t>(ValueOption::kCou
     {"--frames", "a frame range A-B (export) or a frame count (bench)"},
     {"--threads", "a number of threads"},
     {"--synthetic", "a number of components"},
+    {"--size", "an image size WxH, such as 1280x720"},
+    {"--camera", "a view: front, side, top or orbit:DEG"},
+    {"--device", "a device name (see --list-devices)"},
 }};
 
 // A whole decimal number, all of `text`, in [lo, hi].
@@ -94,6 +108,42 @@ Invocation only(Command command) {
     return invocation;
 }
 
+Result<std::pair<std::uint32_t, std::uint32_t>> sizeOption(std::string_view text) {
+    auto bad = [&] {
+        return fail("option --size needs WIDTHxHEIGHT in pixels, each 1 to ", kMaxImageSide,
+                    ", such as 1280x720 (got ", quoted(text), ")");
+    };
+    const std::size_t x = text.find_first_of("xX");
+    if (x == std::string_view::npos) return bad();
+    std::optional<long long> w = parseInteger(text.substr(0, x), 1, kMaxImageSide);
+    std::optional<long long> h = parseInteger(text.substr(x + 1), 1, kMaxImageSide);
+    if (!w || !h) return bad();
+    return std::pair{static_cast<std::uint32_t>(*w), static_cast<std::uint32_t>(*h)};
+}
+
+Result<CameraChoice> cameraOption(std::string_view text) {
+    CameraChoice choice;
+    if (text == "front") {
+        choice.view = CameraView::Front;
+    } else if (text == "side") {
+        choice.view = CameraView::Side;
+    } else if (text == "top") {
+        choice.view = CameraView::Top;
+    } else if (text.starts_with("orbit:")) {
+        const std::string_view degrees = text.substr(6);
+        double value = 0.0;
+        auto [ptr, ec] = std::from_chars(degrees.data(), degrees.data() + degrees.size(), value);
+        if (degrees.empty() || ec != std::errc() || ptr != degrees.data() + degrees.size() ||
+            !std::isfinite(value) || std::abs(value) > 1e6) {
+            return fail("option --camera orbit:DEG needs a number of degrees (got ", quoted(text), ")");
+        }
+        choice.yawDegrees = static_cast<float>(value);
+    } else {
+        return fail("option --camera needs front, side, top or orbit:DEG (got ", quoted(text), ")");
+    }
+    return choice;
+}
+
 const char* commandName(Command command) {
     switch (command) {
         case Command::Info:
@@ -102,6 +152,8 @@ const char* commandName(Command command) {
             return "export";
         case Command::Bench:
             return "bench";
+        case Command::Render:
+            return "render";
         default:
             return nullptr;
     }
@@ -113,6 +165,9 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
     bool help = false;
     bool version = false;
     bool json = false;
+    bool render = false;
+    bool readback = false;
+    bool listDevices = false;
     bool optionsEnded = false;
     // Whether the first positional came after `--`: then it is a FILE even if it reads like a command.
     bool firstPositionalIsFile = false;
@@ -153,8 +208,11 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
             version = true;
             continue;
         }
-        if (arg == "--json") {
-            json = true;
+        if (arg == "--json" || arg == "--render" || arg == "--readback" || arg == "--list-devices") {
+            (arg == "--json"       ? json
+             : arg == "--render"   ? render
+             : arg == "--readback" ? readback
+                                   : listDevices) = true;
             continue;
         }
         // -o OUT, -oOUT, and the value options' `--name VALUE` and `--name=VALUE`.
@@ -192,6 +250,12 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
 
     if (help) return only(Command::Help);
     if (version) return only(Command::Version);
+    if (listDevices) {
+        if (!positionals.empty()) {
+            return fail("--list-devices takes no other arguments (got ", quoted(positionals.front()), ")");
+        }
+        return only(Command::ListDevices);
+    }
 
     Invocation invocation;
     std::size_t firstFile = 0;  // index in `positionals` of the FILE argument
@@ -206,9 +270,13 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
         } else if (word == "bench") {
             invocation.command = Command::Bench;
             firstFile = 1;
+        } else if (word == "render") {
+            invocation.command = Command::Render;
+            firstFile = 1;
         } else if (looksLikeCommandName(word)) {
-            return fail("unknown subcommand ", quoted(word), " (subcommands: info, export, bench; to open a ",
-                        "file with no extension, write ./", word, ")");
+            return fail("unknown subcommand ", quoted(word),
+                        " (subcommands: info, export, bench, render; to ",
+                        "open a file with no extension, write ./", word, ")");
         }
     }
 
@@ -232,20 +300,26 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
         return fail("bench needs a project FILE or --synthetic N (sketchform bench FILE)");
     } else if (name && !bench) {
         return fail(name, " needs a project FILE (sketchform ", name, " FILE",
-                    invocation.command == Command::Export ? " -o OUT.obj)" : ")");
+                    invocation.command == Command::Export   ? " -o OUT.obj)"
+                    : invocation.command == Command::Render ? " -o OUT.png)"
+                                                            : ")");
     }
 
     // Each option against the command it belongs to.
-    auto onlyFor = [](std::string_view option, const char* command, const char* usage) {
-        return fail("option ", option, " is only for ", command, " (", usage, ")");
+    const Command command = invocation.command;
+    const bool exportOrRender = command == Command::Export || command == Command::Render;
+    const bool renders = command == Command::Render || (bench && render);
+    auto onlyFor = [](std::string_view option, const char* commands) {
+        return fail("option ", option, " is only for ", commands, " (see --help)");
     };
-    constexpr const char* kExportUsage = "sketchform export FILE -o OUT.obj [--frame N | --frames A-B]";
-    constexpr const char* kBenchUsage = "sketchform bench FILE [--frames N] [--threads K] [--json]";
-    if (invocation.command == Command::Export) {
-        if (!value(ValueOption::Output)) return fail("export needs an output file: ", kExportUsage);
+    if (exportOrRender) {
+        const char* usage = command == Command::Export
+                                ? "sketchform export FILE -o OUT.obj [--frame N | --frames A-B]"
+                                : "sketchform render FILE -o OUT.png [--frame N | --frames A-B]";
+        if (!value(ValueOption::Output)) return fail(name, " needs an output file: ", usage);
         invocation.output = std::string(*value(ValueOption::Output));
         if (value(ValueOption::Frame) && value(ValueOption::Frames)) {
-            return fail("export takes --frame N or --frames A-B, not both");
+            return fail(name, " takes --frame N or --frames A-B, not both");
         }
         if (auto text = value(ValueOption::Frame)) {
             Result<float> frame = frameOption(*text);
@@ -258,11 +332,33 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
             invocation.frames = *range;
         }
     } else {
-        if (value(ValueOption::Output)) return onlyFor("-o", "export", kExportUsage);
-        if (value(ValueOption::Frame)) return onlyFor("--frame", "export", kExportUsage);
+        if (value(ValueOption::Output)) return onlyFor("-o", "export and render");
+        if (value(ValueOption::Frame)) return onlyFor("--frame", "export and render");
         if (value(ValueOption::Frames) && !bench) {
-            return fail("option --frames is only for export (--frames A-B) and bench (--frames N)");
+            return fail(
+                "option --frames is only for export and render (--frames A-B) and bench (--frames N)");
         }
+    }
+    if (renders) {
+        if (auto text = value(ValueOption::Size)) {
+            Result<std::pair<std::uint32_t, std::uint32_t>> size = sizeOption(*text);
+            if (!size) return size.error();
+            invocation.width = size->first;
+            invocation.height = size->second;
+        }
+        if (auto text = value(ValueOption::Device)) invocation.device = std::string(*text);
+    } else {
+        if (value(ValueOption::Size)) return onlyFor("--size", "render and bench --render");
+        if (value(ValueOption::Device)) return onlyFor("--device", "render and bench --render");
+    }
+    if (command == Command::Render) {
+        if (auto text = value(ValueOption::Camera)) {
+            Result<CameraChoice> camera = cameraOption(*text);
+            if (!camera) return camera.error();
+            invocation.camera = *camera;
+        }
+    } else if (value(ValueOption::Camera)) {
+        return onlyFor("--camera", "render");
     }
     if (bench) {
         if (auto text = value(ValueOption::Frames)) {
@@ -280,59 +376,72 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
             if (!count) return count.error();
             invocation.synthetic = *count;
         }
+        if (readback && !render)
+            return fail("option --readback needs --render (bench FILE --render --readback)");
         invocation.json = json;
+        invocation.render = render;
+        invocation.readback = readback;
     } else {
-        if (value(ValueOption::Threads)) return onlyFor("--threads", "bench", kBenchUsage);
-        if (value(ValueOption::Synthetic)) return onlyFor("--synthetic", "bench", kBenchUsage);
-        if (json) return onlyFor("--json", "bench", kBenchUsage);
+        if (value(ValueOption::Threads)) return onlyFor("--threads", "bench");
+        if (value(ValueOption::Synthetic)) return onlyFor("--synthetic", "bench");
+        if (json) return onlyFor("--json", "bench");
+        if (render) return onlyFor("--render", "bench");
+        if (readback) return onlyFor("--readback", "bench --render");
     }
     return invocation;
 }
 
 std::string usageText(std::string_view program) {
-    const std::string p(program);
-    return "Usage:\n"
-           "  " +
-           p +
-           " [FILE]\n"
-           "      Open a project (.sketchform). Until the editor exists: print its summary and export it\n"
-           "      to <stem>.obj in the current directory. Without FILE: the default scene from assets/.\n"
-           "  " +
-           p +
-           " info FILE\n"
-           "      List FILE's components: kind, vertex and face counts, world bounds, and any generation\n"
-           "      error.\n"
-           "  " +
-           p +
-           " export FILE -o OUT.obj [--frame N | --frames A-B]\n"
-           "      Write FILE's visible components to a Wavefront OBJ file (and OUT.mtl with their\n"
-           "      colours). --frame N exports the animation at frame N; --frames A-B writes one file per\n"
-           "      frame, OUT_0001.obj and so on (or into OUT when it is a directory or ends in '/').\n"
-           "  " +
-           p +
-           " bench (FILE | --synthetic N) [--frames N] [--threads K] [--json]\n"
-           "      Play the animation without a display and report the time to evaluate and regenerate\n"
-           "      each frame (min, median, max), components regenerated per frame, vertices per second\n"
-           "      and peak memory. --synthetic N benchmarks N lathes of 200 x 64, all animated.\n"
-           "  " +
-           p +
-           " --help | --version\n"
-           "\n"
-           "Options:\n"
-           "  -o, --output OUT   the OBJ file (or, with --frames, the folder or name pattern) export writes\n"
-           "      --frame N      export: the frame to export (may be fractional)\n"
-           "      --frames A-B   export: write whole frames A to B, one numbered OBJ each\n"
-           "      --frames N     bench: play N frames (default: the timeline, start to end)\n"
-           "      --threads K    bench: worker threads (default: the machine's cores)\n"
-           "      --synthetic N  bench: a generated scene of N animated lathes instead of FILE\n"
-           "      --json         bench: print the results as one JSON object\n"
-           "  -h, --help         show this help\n"
-           "      --version      show the version\n"
-           "  --                 end of options; the next argument is a FILE even if it reads like a "
-           "command\n"
-           "\n"
-           "Exit status: 0 on success; 1 when a file cannot be read or written or a component fails to\n"
-           "generate (the other components are still listed and exported); 2 for a wrong command line.\n";
+    std::string text = R"(Usage:
+  {p} [FILE]
+      Open a project (.sketchform). Until the editor exists: print its summary and export it
+      to <stem>.obj in the current directory. Without FILE: the default scene from assets/.
+  {p} info FILE
+      List FILE's components: kind, vertex and face counts, world bounds, and any generation
+      error.
+  {p} export FILE -o OUT.obj [--frame N | --frames A-B]
+      Write FILE's visible components to a Wavefront OBJ file (and OUT.mtl with their
+      colours). --frame N exports the animation at frame N; --frames A-B writes one file per
+      frame, OUT_0001.obj and so on (or into OUT when it is a directory or ends in '/').
+  {p} render FILE -o OUT.png [--frame N | --frames A-B] [--size WxH] [--camera VIEW]
+      Draw FILE with the Vulkan renderer, without a window. --frames A-B writes numbered PNGs
+      (OUT_0001.png..., or into OUT/), or a video when OUT ends in .mp4 or .gif (needs ffmpeg).
+  {p} bench (FILE | --synthetic N) [--frames N] [--threads K] [--json] [--render]
+      Play the animation without a display and report the time to evaluate and regenerate
+      each frame (min, median, max), components regenerated per frame, vertices per second
+      and peak memory. --synthetic N benchmarks N lathes of 200 x 64, all animated.
+      --render also draws every frame (and --readback copies it back), timed apart.
+  {p} --list-devices
+      List the Vulkan devices and which one the renderer would choose.
+  {p} --help | --version
+
+Options:
+  -o, --output OUT   export: the OBJ file; render: the PNG, folder, .mp4 or .gif; with --frames,
+                     a name (OUT_0001...) or a folder (ending in '/')
+      --frame N      export, render: the frame (may be fractional)
+      --frames A-B   export, render: whole frames A to B, one numbered file each
+      --frames N     bench: play N frames (default: the timeline, start to end)
+      --size WxH     render, bench --render: image size in pixels (default 1280x720)
+      --camera VIEW  render: front, side, top or orbit:DEG (default orbit:30), framed on the scene
+      --device NAME  render, bench --render: the Vulkan device whose name contains NAME (also
+                     SKETCHFORM_DEVICE); default: a discrete GPU, then integrated, then lavapipe
+      --threads K    bench: worker threads (default: the machine's cores)
+      --synthetic N  bench: a generated scene of N animated lathes instead of FILE
+      --json         bench: print the results as one JSON object
+      --render       bench: also render each frame; --readback: and read it back
+  -h, --help         show this help
+      --version      show the version
+  --                 end of options; the next argument is a FILE even if it reads like a command
+
+Exit status: 0 on success; 1 when a file cannot be read or written or a component fails to
+generate (the other components are still listed and exported); 2 for a wrong command line.
+)";
+    const std::string name(program);
+    for (std::size_t at = text.find("{p}"); at != std::string::npos;
+         at = text.find("{p}", at + name.size())) {
+        text.replace(at, 3, name);
+    }
+    return text;
 }
 
 }  // namespace sf::cli

@@ -6,6 +6,10 @@
 //   sketchform info FILE
 //   sketchform export FILE -o OUT.obj [--frame N | --frames A-B]
 //   sketchform bench (FILE | --synthetic N) [--frames N] [--threads K] [--json]
+//                    [--render [--size WxH] [--readback] [--device NAME]]
+//   sketchform render FILE -o OUT.png [--frame N] [--size WxH] [--camera VIEW] [--device NAME]
+//   sketchform render FILE --frames A-B -o (DIR/ | NAME.png | OUT.mp4 | OUT.gif) [...]
+//   sketchform --list-devices
 //   sketchform --help | -h | --version
 // Options may appear anywhere after the program name. `--` ends the options: every later argument is
 // positional, and a first positional after `--` is always a FILE, never a subcommand (the way to open a
@@ -42,14 +46,26 @@ inline constexpr double kMaxFrameArgument = 10'000'000.0;  // |frame|: the engin
 inline constexpr int kMaxBenchFrames = 1'000'000;
 inline constexpr int kMaxSyntheticComponents = 100'000;
 inline constexpr int kMaxThreads = 1024;
+inline constexpr int kMaxImageSide = 16384;  // --size; the device may allow less (render says so)
 
 enum class Command : std::uint8_t {
-    Open,     // no subcommand: `sketchform [FILE]`
-    Info,     // `sketchform info FILE`
-    Export,   // `sketchform export FILE -o OUT`
-    Bench,    // `sketchform bench FILE` or `sketchform bench --synthetic N`
-    Help,     // --help / -h
-    Version,  // --version
+    Open,         // no subcommand: `sketchform [FILE]`
+    Info,         // `sketchform info FILE`
+    Export,       // `sketchform export FILE -o OUT`
+    Bench,        // `sketchform bench FILE` or `sketchform bench --synthetic N`
+    Render,       // `sketchform render FILE -o OUT`
+    ListDevices,  // --list-devices
+    Help,         // --help / -h
+    Version,      // --version
+};
+
+// --camera: front, side, top (the renderer's view presets) or orbit:DEG (yaw DEG around the vertical
+// axis, looking slightly down, as the editor starts). Every view is framed on the scene's bounds.
+enum class CameraView : std::uint8_t { Orbit, Front, Side, Top };
+struct CameraChoice {
+    CameraView view = CameraView::Orbit;
+    float yawDegrees = 30.0f;  // Orbit only; any finite value
+    bool operator==(const CameraChoice&) const = default;
 };
 
 // Whole frames first..last, both included; first <= last.
@@ -75,6 +91,16 @@ struct Invocation {
     std::optional<int> threads;
     bool json = false;
     std::optional<int> synthetic;
+    // Render and bench --render: image size (--size WxH, each 1..kMaxImageSide; absent: 1280x720), the
+    // view, and the device (--device NAME, a case-insensitive part of its name; absent: the renderer's
+    // choice or SKETCHFORM_DEVICE). Render takes --frame N or --frames A-B as export does.
+    std::optional<std::uint32_t> width;
+    std::optional<std::uint32_t> height;
+    CameraChoice camera;
+    std::string device;
+    // Bench: also render every frame (--render), and read each picture back to the CPU (--readback).
+    bool render = false;
+    bool readback = false;
     bool operator==(const Invocation&) const = default;
 };
 

@@ -241,18 +241,19 @@ int runInfo(const fs::path& file, std::ostream& out, std::ostream& err) {
     return reportFailedComponents(failed, document->size(), err);
 }
 
-fs::path sequenceFramePath(const fs::path& output, const fs::path& project, int frame, int widest) {
+fs::path sequenceFramePath(const fs::path& output, const fs::path& project, int frame, int widest,
+                           const std::string& extension) {
     const int digits = std::max<int>(4, static_cast<int>(std::to_string(widest).size()));
     char number[32];
     std::snprintf(number, sizeof number, "%0*d", digits + (frame < 0 ? 1 : 0), frame);
     const std::string text = output.string();
     std::error_code ec;
     if (text.ends_with('/') || fs::is_directory(output, ec)) {
-        return output / (project.stem().string() + "_" + number + ".obj");
+        return output / (project.stem().string() + "_" + number + extension);
     }
     fs::path base = output;
     base.replace_extension();
-    return base.string() + "_" + number + ".obj";
+    return base.string() + "_" + number + extension;
 }
 
 int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err) {

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iosfwd>
 #include <optional>
+#include <string>
 
 namespace sf::cli {
 
@@ -39,10 +40,11 @@ struct ExportOptions {
 // keeping the files already written, and says which frame failed.
 int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err);
 
-// The file --frames writes frame `frame` to (see runExport), for a range whose largest |frame| is `widest`.
+// The file --frames writes frame `frame` to (see runExport), for a range whose largest |frame| is
+// `widest`, with `extension` (".obj", ".png").
 [[nodiscard]] std::filesystem::path sequenceFramePath(const std::filesystem::path& output,
                                                       const std::filesystem::path& project, int frame,
-                                                      int widest);
+                                                      int widest, const std::string& extension = ".obj");
 
 // `sketchform [FILE]` until the editor exists: the info summary, then an export to <stem>.obj in the
 // current working directory. An empty `file` means the default scene (defaultScenePath()).

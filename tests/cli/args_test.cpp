@@ -276,5 +276,44 @@ TEST(ProgressBar, DrawsOnlyWhenEnabledAndErasesItself) {
     EXPECT_TRUE(delayed.str().empty()) << "short runs show no bar";
 }
 
+TEST(Args, RenderTakesSizeCameraDeviceAndFrames) {
+    Invocation render = parseOk({"render", "a.sketchform", "-o", "a.png", "--size", "640x480", "--camera",
+                                 "orbit:-45.5", "--device", "llvm", "--frame", "3"});
+    EXPECT_EQ(render.command, Command::Render);
+    EXPECT_EQ(render.output, "a.png");
+    EXPECT_EQ(render.width, 640u);
+    EXPECT_EQ(render.height, 480u);
+    EXPECT_EQ(render.camera, (CameraChoice{CameraView::Orbit, -45.5f}));
+    EXPECT_EQ(render.device, "llvm");
+    EXPECT_EQ(render.frame, 3.0f);
+    EXPECT_EQ(parseOk({"render", "a", "-o", "d/", "--frames", "1-9", "--camera=top"}).camera.view,
+              CameraView::Top);
+    EXPECT_EQ(parseOk({"render", "a", "-o", "x.png", "--camera", "front"}).camera.view, CameraView::Front);
+    EXPECT_EQ(parseOk({"render", "a", "-o", "x.png", "--size", "1X2"}).height, 2u);
+    EXPECT_EQ(parseOk({"--list-devices"}).command, Command::ListDevices);
+    Invocation bench = parseOk({"bench", "--synthetic", "3", "--render", "--readback", "--size", "64x64"});
+    EXPECT_TRUE(bench.render && bench.readback);
+    EXPECT_EQ(bench.width, 64u);
+}
+
+TEST(Args, RejectsBadRenderArguments) {
+    EXPECT_NE(parseError({"render", "a"}).find("render needs an output file"), std::string::npos);
+    for (auto size : {"0x5", "5x0", "5", "x5", "5x", "16385x2", "-1x4", "4x4x4"}) {
+        SCOPED_TRACE(size);
+        EXPECT_NE(parseError({"render", "a", "-o", "a.png", "--size", size}).find("--size"),
+                  std::string::npos);
+    }
+    for (auto camera : {"diagonal", "orbit", "orbit:", "orbit:x", "orbit:inf", "Front"}) {
+        SCOPED_TRACE(camera);
+        EXPECT_NE(parseError({"render", "a", "-o", "a.png", "--camera", camera}).find("--camera"),
+                  std::string::npos);
+    }
+    EXPECT_NE(parseError({"bench", "a", "--readback"}).find("needs --render"), std::string::npos);
+    EXPECT_NE(parseError({"bench", "a", "--camera", "top"}).find("only for render"), std::string::npos);
+    EXPECT_NE(parseError({"bench", "a", "--size", "4x4"}).find("only for render"), std::string::npos);
+    EXPECT_NE(parseError({"info", "a", "--render"}).find("only for bench"), std::string::npos);
+    EXPECT_NE(parseError({"--list-devices", "a"}).find("no other arguments"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace sf::cli

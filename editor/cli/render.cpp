@@ -1,0 +1,478 @@
+#include "cli/render.hpp"
+
+#include "cli/commands.hpp"
+#include "cli/progress.hpp"
+
+#include <sketchform/anim/evaluate.hpp>
+#include <sketchform/anim/timeline.hpp>
+#include <sketchform/io/project.hpp>
+#include <sketchform/render/context.hpp>
+#include <sketchform/render/png.hpp>
+#include <sketchform/render/render_target.hpp>
+
+#include <dlfcn.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <glm/common.hpp>
+#include <glm/vec4.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <ostream>
+#include <set>
+#include <string_view>
+#include <system_error>
+#include <thread>
+
+namespace sf::cli {
+namespace fs = std::filesystem;
+namespace {
+
+// Sanitizer builds only: keep lavapipe mapped until exit. The Vulkan loader unloads the driver with the
+// last instance, and Mesa 22.3's lavapipe keeps two small allocations reachable only from its own
+// static data, which LeakSanitizer then reports from "<unknown module>" (see tests/render/
+// lavapipe_resident.cpp, the same fix for the render tests). Release builds do nothing here.
+void keepLavapipeResidentUnderSanitizers() {
+#if defined(__SANITIZE_ADDRESS__)
+    static const bool resident = dlopen("libvulkan_lvp.so", RTLD_NOW | RTLD_NODELETE) != nullptr;
+    (void)resident;
+#endif
+}
+
+bool validationRequested() {
+    const char* value = std::getenv("SKETCHFORM_VALIDATION");
+    return value && std::string_view(value) == "1";
+}
+
+// Prints the validation messages; true when there were none.
+bool reportValidation(const Context& context, std::ostream& err) {
+    const ValidationReport report = context.validation();
+    for (const std::string& message : report.messages) err << "sketchform: validation " << message << '\n';
+    return report.clean();
+}
+
+std::string lower(std::string text) {
+    for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return text;
+}
+
+// The camera looking from `choice`, framing `bounds` in an image of `aspect`.
+Camera makeCamera(const CameraChoice& choice, const Bounds& bounds, float aspect) {
+    Camera camera;
+    switch (choice.view) {
+        case CameraView::Orbit:
+            camera.yawDegrees = 0.0f;
+            camera.orbit(choice.yawDegrees, 0.0f);
+            break;
+        case CameraView::Front:
+            camera.setView(ViewPreset::Front);
+            break;
+        case CameraView::Side:
+            camera.setView(ViewPreset::Side);
+            break;
+        case CameraView::Top:
+            camera.setView(ViewPreset::Top);
+            break;
+    }
+    camera.frameAll(bounds, aspect);
+    return camera;
+}
+
+void extend(Bounds& into, const Bounds& other) {
+    if (other.empty) return;
+    if (into.empty) {
+        into = other;
+        return;
+    }
+    into.lo = glm::min(into.lo, other.lo);
+    into.hi = glm::max(into.hi, other.hi);
+}
+
+// ffmpeg reading raw RGBA frames on its standard input and writing a video to `path`.
+class VideoPipe {
+public:
+    static Result<VideoPipe> open(const fs::path& path, const fs::path& partial, std::uint32_t width,
+                                  std::uint32_t height, double fps) {
+        const std::string ext = lower(path.extension().string());
+        const std::string size = std::to_string(width) + "x" + std::to_string(height);
+        char rate[32];
+        std::snprintf(rate, sizeof rate, "%.6g", fps);
+        std::vector<std::string> args = {"ffmpeg",     "-hide_banner", "-loglevel", "error", "-nostdin", "-y",
+                                         "-f",         "rawvideo",     "-pix_fmt",  "rgba",  "-s",       size,
+                                         "-framerate", rate,           "-i",        "-"};
+        if (ext == ".gif") {
+            // One palette for the whole clip, made from its own frames: far better than the fixed one.
+            args.insert(args.end(), {"-vf", "split[a][b];[a]palettegen[p];[b][p]paletteuse", "-f", "gif"});
+        } else {
+            // H.264 in yuv420p needs even sizes: pad by one pixel where needed.
+            args.insert(args.end(),
+                        {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", "-f", "mp4"});
+        }
+        args.push_back(partial.string());
+
+        int fds[2];
+        if (pipe(fds) != 0) return fail("cannot start ffmpeg: ", std::strerror(errno));
+        std::vector<char*> argv;
+        for (std::string& a : args) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        const pid_t pid = fork();
+        if (pid < 0) {
+            close(fds[0]);
+            close(fds[1]);
+            return fail("cannot start ffmpeg: ", std::strerror(errno));
+        }
+        if (pid == 0) {
+            dup2(fds[0], STDIN_FILENO);
+            close(fds[0]);
+            close(fds[1]);
+            execvp("ffmpeg", argv.data());
+            _exit(127);
+        }
+        close(fds[0]);
+        fcntl(fds[1], F_SETFD, FD_CLOEXEC);
+        return VideoPipe(pid, fds[1]);
+    }
+
+    VideoPipe(VideoPipe&& other) noexcept : pid_(other.pid_), fd_(other.fd_) {
+        other.pid_ = -1, other.fd_ = -1;
+    }
+    VideoPipe& operator=(VideoPipe&&) = delete;
+    ~VideoPipe() { (void)finish(); }
+
+    // False when ffmpeg stopped reading (it failed; finish() says how).
+    bool write(const RgbaImage& image) {
+        const std::uint8_t* data = image.pixels.data();
+        std::size_t left = image.pixels.size();
+        while (left > 0) {
+            const ssize_t n = ::write(fd_, data, left);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) return false;
+            data += n;
+            left -= static_cast<std::size_t>(n);
+        }
+        return true;
+    }
+
+    // Closes the pipe and waits: ffmpeg's exit status (127: not installed), or -1 if already finished.
+    int finish() {
+        if (fd_ >= 0) close(fd_);
+        fd_ = -1;
+        if (pid_ < 0) return -1;
+        int status = 0;
+        while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+        }
+        pid_ = -1;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    }
+
+private:
+    VideoPipe(pid_t pid, int fd) : pid_(pid), fd_(fd) {}
+    pid_t pid_;
+    int fd_;
+};
+
+bool ffmpegInstalled() {
+    const char* path = std::getenv("PATH");
+    if (!path) return false;
+    std::string_view dirs(path);
+    while (!dirs.empty()) {
+        const std::size_t colon = dirs.find(':');
+        const std::string_view dir = dirs.substr(0, colon);
+        if (!dir.empty() && access((std::string(dir) + "/ffmpeg").c_str(), X_OK) == 0) return true;
+        if (colon == std::string_view::npos) break;
+        dirs.remove_prefix(colon + 1);
+    }
+    return false;
+}
+
+}  // namespace
+
+ContextInfo contextInfo(const std::string& device) {
+    keepLavapipeResidentUnderSanitizers();
+    ContextInfo info;
+    info.validation = validationRequested();
+    info.deviceName = device;
+    return info;
+}
+
+std::vector<DrawItem> drawItems(const Document& doc, const Evaluator& eval) {
+    std::vector<DrawItem> items;
+    items.reserve(doc.size());
+    for (const Component& c : doc.components()) {
+        const Mesh* mesh = eval.mesh(c.id);
+        if (!c.visible || !mesh || mesh->empty()) continue;
+        DrawItem item;
+        item.id = c.id;
+        item.mesh = mesh;
+        item.meshRevision = eval.meshRevision(c.id);
+        item.world = doc.worldMatrix(c.id);
+        item.colour = c.colour;
+        items.push_back(item);
+    }
+    return items;
+}
+
+Bounds worldBounds(const std::vector<DrawItem>& items) {
+    Bounds total;
+    for (const DrawItem& item : items) {
+        const Bounds local = computeBounds(*item.mesh);
+        if (local.empty) continue;
+        for (int corner = 0; corner < 8; ++corner) {
+            const glm::vec3 p(corner & 1 ? local.hi.x : local.lo.x, corner & 2 ? local.hi.y : local.lo.y,
+                              corner & 4 ? local.hi.z : local.lo.z);
+            const glm::vec3 w(item.world * glm::vec4(p, 1.0f));
+            extend(total, Bounds{w, w, false});
+        }
+    }
+    return total;
+}
+
+int runListDevices(std::ostream& out, std::ostream& err) {
+    keepLavapipeResidentUnderSanitizers();
+    Result<std::vector<DeviceInfo>> devices = listDevices();
+    if (!devices) {
+        err << "sketchform: " << devices.error().message << '\n';
+        return kExitFailure;
+    }
+    Result<Context> chosen = Context::create(contextInfo({}));
+    const std::string chosenName = chosen ? chosen->device().name : std::string();
+    for (const DeviceInfo& d : *devices) {
+        out << (d.name == chosenName ? "* " : "  ") << d.name << " (" << toString(d.kind) << ", Vulkan "
+            << d.apiVersionText << ")";
+        if (!d.usable) out << ": unusable: " << d.unusableReason;
+        out << '\n';
+    }
+    if (!chosen) {
+        err << "sketchform: " << chosen.error().message << '\n';
+        return kExitFailure;
+    }
+    out << "* marks the device sketchform render uses (force another with --device NAME or "
+           "SKETCHFORM_DEVICE)\n";
+    return kExitOk;
+}
+
+int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err) {
+    // The output first: a wrong name is a usage error, found before any work.
+    const std::string ext = lower(options.output.extension().string());
+    const std::string text = options.output.string();
+    std::error_code ec;
+    const bool toFolder = options.frames && (text.ends_with('/') || fs::is_directory(options.output, ec));
+    const bool video = options.frames && !toFolder && (ext == ".mp4" || ext == ".gif");
+    if (!toFolder && !video && ext != ".png") {
+        err << "sketchform: render writes .png files"
+            << (options.frames ? ", a folder (ending in '/'), .mp4 or .gif" : "") << "; '" << text
+            << "' is none of these\n";
+        return kExitUsage;
+    }
+    if (!options.frames && (ext == ".mp4" || ext == ".gif")) {
+        err << "sketchform: a video needs a frame range: sketchform render FILE --frames A-B -o " << text
+            << '\n';
+        return kExitUsage;
+    }
+    if (video && !ffmpegInstalled()) {
+        err << "sketchform: writing " << ext.substr(1)
+            << " needs ffmpeg, which is not installed (apt install "
+            << "ffmpeg); or write PNG frames with -o FOLDER/\n";
+        return kExitFailure;
+    }
+
+    Result<Document> loaded = loadProject(options.file);
+    if (!loaded) {
+        err << "sketchform: " << loaded.error().message << '\n';
+        return kExitFailure;
+    }
+    const Document& doc = *loaded;
+
+    Result<Context> context = Context::create(contextInfo(options.device));
+    if (!context) {
+        err << "sketchform: " << context.error().message << '\n';
+        return kExitFailure;
+    }
+    Result<RenderTarget> target = RenderTarget::create(*context, {options.width, options.height, 4});
+    if (!target) {
+        err << "sketchform: " << target.error().message << '\n';
+        return kExitFailure;
+    }
+    Result<SceneRenderer> renderer = SceneRenderer::create(*context);
+    if (!renderer) {
+        err << "sketchform: " << renderer.error().message << '\n';
+        return kExitFailure;
+    }
+
+    // The frames to draw: the saved scene (no animation), one frame, or a range.
+    std::vector<std::optional<float>> frames;
+    if (options.frames) {
+        for (long long f = options.frames->first; f <= options.frames->last; ++f)
+            frames.emplace_back(static_cast<float>(f));
+    } else {
+        frames.push_back(options.frame);
+    }
+
+    int code = kExitOk;
+    std::set<std::string> reported;  // each failure once, not once per frame
+    auto note = [&](const std::string& message, ProgressBar* bar) {
+        if (!reported.insert(message).second) return;
+        if (bar) bar->finish();
+        err << "sketchform: skipped " << message << '\n';
+        code = kExitFailure;
+    };
+    const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+    auto poseFrame = [&](const std::optional<float>& frame, Evaluator& eval,
+                         ProgressBar* bar) -> std::optional<Document> {
+        Document posed;
+        if (frame) {
+            Result<PosedDocument> result = poseAt(doc, *frame);
+            if (!result) {
+                err << "sketchform: " << result.error().message << '\n';
+                return std::nullopt;
+            }
+            for (const std::string& e : result->errors) note(e, bar);
+            posed = std::move(result->document);
+        } else {
+            // The saved scene, as export writes it: the components' own inputs, animation ignored.
+            std::vector<Component> components = doc.components();
+            for (Component& c : components) c.track = {};
+            Result<Document> still = Document::fromComponents(std::move(components), doc.timeline());
+            if (!still) {
+                err << "sketchform: " << still.error().message << '\n';
+                return std::nullopt;
+            }
+            posed = std::move(*still);
+        }
+        eval.evaluate(posed, frame.value_or(0.0f), threads);
+        for (const Component& c : posed.components()) {
+            if (const std::string* e = eval.error(c.id); e && c.visible) note(c.name + ": " + *e, bar);
+        }
+        return posed;
+    };
+
+    // Framing: the union of the bounds at up to nine frames spread over the range.
+    Bounds bounds;
+    {
+        Evaluator probe;
+        const std::size_t n = frames.size();
+        const std::size_t samples = std::min<std::size_t>(n, 9);
+        for (std::size_t k = 0; k < samples; ++k) {
+            const std::size_t index = samples == 1 ? 0 : k * (n - 1) / (samples - 1);
+            std::optional<Document> posed = poseFrame(frames[index], probe, nullptr);
+            if (!posed) return kExitFailure;
+            extend(bounds, worldBounds(drawItems(*posed, probe)));
+        }
+    }
+    const Camera camera = makeCamera(options.camera, bounds,
+                                     static_cast<float>(options.width) / static_cast<float>(options.height));
+
+    const int widest =
+        options.frames ? std::max(std::abs(options.frames->first), std::abs(options.frames->last)) : 0;
+    if (toFolder && text.ends_with('/')) {
+        fs::create_directories(options.output, ec);
+        if (ec) {
+            err << "sketchform: cannot create the folder '" << text << "': " << ec.message() << '\n';
+            return kExitFailure;
+        }
+    }
+    fs::path partial = options.output;
+    partial += ".partial";
+    std::optional<VideoPipe> pipe;
+    if (video) {
+        // ffmpeg writes beside the target and the file is renamed when it succeeds, so a failed or
+        // interrupted encode never leaves a truncated video under the real name.
+        Result<VideoPipe> opened = VideoPipe::open(options.output, partial, options.width, options.height,
+                                                   doc.timeline().framesPerSecond);
+        if (!opened) {
+            err << "sketchform: " << opened.error().message << '\n';
+            return kExitFailure;
+        }
+        pipe.emplace(std::move(*opened));
+    }
+    // ffmpeg may stop reading (a bad path, a full disk): see the write's result, not a SIGPIPE.
+    std::signal(SIGPIPE, SIG_IGN);
+
+    Evaluator eval;
+    std::size_t written = 0;
+    std::size_t drawn = 0;
+    {
+        ProgressBar bar(err, options.progress, "render", frames.size());
+        for (std::size_t k = 0; k < frames.size(); ++k) {
+            std::optional<Document> posed = poseFrame(frames[k], eval, &bar);
+            if (!posed) return kExitFailure;
+            const std::vector<DrawItem> items = drawItems(*posed, eval);
+            Result<RenderStats> stats = renderer->render(*target, camera, items);
+            if (!stats) {
+                bar.finish();
+                err << "sketchform: " << stats.error().message << '\n';
+                return kExitFailure;
+            }
+            drawn = stats->draws;
+            Result<RgbaImage> image = target->readback();
+            if (!image) {
+                bar.finish();
+                err << "sketchform: " << image.error().message << '\n';
+                return kExitFailure;
+            }
+            if (pipe) {
+                if (!pipe->write(*image)) break;  // ffmpeg failed: finish() below says so
+            } else {
+                const fs::path path = options.frames
+                                          ? sequenceFramePath(options.output, options.file,
+                                                              static_cast<int>(*frames[k]), widest, ".png")
+                                          : options.output;
+                if (fs::equivalent(options.file, path, ec)) {
+                    err << "sketchform: refusing to write '" << path.string()
+                        << "': it is the input project\n";
+                    return kExitUsage;
+                }
+                if (Result<void> ok = writePng(path, *image); !ok) {
+                    bar.finish();
+                    err << "sketchform: " << ok.error().message << " (" << written
+                        << " earlier frames were written)\n";
+                    return kExitFailure;
+                }
+            }
+            ++written;
+            bar.update(written);
+        }
+    }
+    if (pipe) {
+        const int status = pipe->finish();
+        if (status != 0 || written != frames.size()) {
+            fs::remove(partial, ec);
+            err << "sketchform: ffmpeg failed to write '" << text << "' (exit status " << status
+                << "); nothing was written\n";
+            return kExitFailure;
+        }
+        fs::rename(partial, options.output, ec);
+        if (ec) {
+            fs::remove(partial, ec);
+            err << "sketchform: cannot write '" << text << "': " << ec.message() << '\n';
+            return kExitFailure;
+        }
+    }
+    if (!reportValidation(*context, err)) code = kExitFailure;
+
+    out << "wrote ";
+    if (options.frames && !video) {
+        out << written << (written == 1 ? " frame: " : " frames: ")
+            << sequenceFramePath(options.output, options.file, options.frames->first, widest, ".png")
+                   .string();
+        if (written > 1)
+            out << " to "
+                << sequenceFramePath(options.output, options.file, options.frames->last, widest, ".png")
+                       .string();
+    } else {
+        out << text;
+        if (video) out << " (" << written << " frames at " << doc.timeline().framesPerSecond << " frames/s)";
+    }
+    out << ": " << options.width << "x" << options.height << ", " << drawn
+        << (drawn == 1 ? " component" : " components") << " drawn on " << context->device().name << '\n';
+    return code;
+}
+
+}  // namespace sf::cli

@@ -1,0 +1,61 @@
+// editor/cli/render.hpp: `sketchform render` and `--list-devices`: the renderer without a window.
+//
+// A frame is made the way the editor will make it: the document posed at the frame (anim poseAt),
+// evaluated (eval Evaluator: only changed components regenerate between frames of a sequence), turned
+// into draw items (visible components with a mesh, at their world matrices and colours), drawn into an
+// offscreen target (render SceneRenderer) and read back. Rendered files are always at full detail.
+//
+// Camera: --camera picks the direction; the distance and target frame the scene's world bounds (for a
+// sequence, the union of the bounds at up to nine frames spread over the range, so the camera holds
+// still while the model moves).
+//
+// Validation: with the environment variable SKETCHFORM_VALIDATION=1 the Khronos validation layer is on,
+// and any warning or error it reports is printed and makes the exit status 1 (the tests run this way).
+#pragma once
+
+#include "cli/args.hpp"
+
+#include <sketchform/eval/evaluator.hpp>
+#include <sketchform/render/scene_renderer.hpp>
+#include <sketchform/scene/document.hpp>
+
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sf::cli {
+
+struct RenderOptions {
+    std::filesystem::path file;
+    std::filesystem::path output;  // .png; with `frames` also a folder (ending in '/'), .mp4 or .gif
+    std::optional<float> frame;
+    std::optional<FrameRange> frames;
+    std::uint32_t width = 1280;
+    std::uint32_t height = 720;
+    CameraChoice camera;
+    std::string device;     // empty: SKETCHFORM_DEVICE or the renderer's choice
+    bool progress = false;  // draw a progress bar on `err`
+};
+
+// Exit code: kExitOk; kExitFailure when the file cannot be loaded, the device cannot be created, a file
+// cannot be written, ffmpeg is missing or fails, a component fails to generate (the others are drawn),
+// or validation reported a message; kExitUsage when OUT is the input or has the wrong extension.
+int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err);
+
+// Prints every Vulkan device, marks the one a render would use, and says why a device is unusable.
+int runListDevices(std::ostream& out, std::ostream& err);
+
+// The visible components of `doc` that have a mesh in `eval`, as draw items (world matrix from the
+// document's transforms, the component's colour, meshRevision from the Evaluator). Pointers into
+// `eval` stay valid until its next evaluate().
+[[nodiscard]] std::vector<DrawItem> drawItems(const Document& doc, const Evaluator& eval);
+
+// World bounds of the draw items' meshes (each mesh's local box carried by its world matrix).
+[[nodiscard]] Bounds worldBounds(const std::vector<DrawItem>& items);
+
+// The ContextInfo a command line run uses: validation from SKETCHFORM_VALIDATION=1, the device name.
+[[nodiscard]] ContextInfo contextInfo(const std::string& device);
+
+}  // namespace sf::cli
