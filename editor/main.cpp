@@ -49,9 +49,11 @@ int run(int argc, char** argv) {
         case sf::cli::Command::ListDevices:
             return sf::cli::runListDevices(std::cout, std::cerr);
         case sf::cli::Command::Bench:
-            return sf::cli::runBench({invocation->file, invocation->synthetic, invocation->benchFrames,
-                                      invocation->threads, invocation->json, sf::cli::stderrIsInteractive()},
-                                     std::cout, std::cerr);
+            return sf::cli::runBench(
+                {invocation->file, invocation->synthetic, invocation->benchFrames, invocation->threads,
+                 invocation->json, sf::cli::stderrIsInteractive(), invocation->render, invocation->readback,
+                 invocation->width.value_or(1280), invocation->height.value_or(720), invocation->device},
+                std::cout, std::cerr);
         case sf::cli::Command::Open:
             return sf::cli::runOpen(invocation->file, std::cout, std::cerr);
     }

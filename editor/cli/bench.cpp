@@ -2,11 +2,14 @@
 
 #include "cli/args.hpp"
 #include "cli/progress.hpp"
+#include "cli/render.hpp"
 
 #include <sketchform/anim/timeline.hpp>
 #include <sketchform/eval/evaluator.hpp>
 #include <sketchform/eval/synthetic_scene.hpp>
 #include <sketchform/io/project.hpp>
+#include <sketchform/render/context.hpp>
+#include <sketchform/render/render_target.hpp>
 
 // rapidjson in a namespace of its own: sf_io compiles rapidjson with RAPIDJSON_ASSERT defined to throw
 // (io/project.cpp), and the same inline templates compiled here with the default assert() would be an
@@ -19,6 +22,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <numeric>
 #include <ostream>
@@ -90,6 +94,42 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
 
     Evaluator evaluator;
     const FrameStats first = evaluator.evaluate(doc, static_cast<float>(timeline.startFrame), threads);
+
+    // The renderer, when asked for: created and warmed up (first frame drawn) outside the measurement.
+    std::optional<Context> context;
+    std::optional<RenderTarget> target;
+    std::optional<SceneRenderer> renderer;
+    Camera camera;
+    if (options.render) {
+        Result<Context> c = Context::create(contextInfo(options.device));
+        if (!c) {
+            err << "sketchform: " << c.error().message << '\n';
+            return kExitFailure;
+        }
+        context.emplace(std::move(*c));
+        Result<RenderTarget> t = RenderTarget::create(*context, {options.width, options.height, 4});
+        if (!t) {
+            err << "sketchform: " << t.error().message << '\n';
+            return kExitFailure;
+        }
+        target.emplace(std::move(*t));
+        Result<SceneRenderer> r = SceneRenderer::create(*context);
+        if (!r) {
+            err << "sketchform: " << r.error().message << '\n';
+            return kExitFailure;
+        }
+        renderer.emplace(std::move(*r));
+        const std::vector<DrawItem> items = drawItems(doc, evaluator);
+        camera.frameAll(worldBounds(items),
+                        static_cast<float>(options.width) / static_cast<float>(options.height));
+        if (Result<RenderStats> warm = renderer->render(*target, camera, items); !warm) {
+            err << "sketchform: " << warm.error().message << '\n';
+            return kExitFailure;
+        }
+        context->waitIdle();
+    }
+    std::vector<double> renderMs, totalMs;
+    std::vector<std::uint64_t> uploaded;
     std::vector<double> milliseconds;
     std::vector<std::size_t> regenerated, vertices;
     milliseconds.reserve(frames);
@@ -103,6 +143,24 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         for (std::size_t k = 1; k <= frames; ++k) {
             const auto frame = static_cast<float>(timeline.startFrame + static_cast<long long>(k % span));
             const FrameStats stats = evaluator.evaluate(doc, frame, threads);
+            if (renderer) {
+                const auto start = std::chrono::steady_clock::now();
+                Result<RenderStats> drawn = renderer->render(*target, camera, drawItems(doc, evaluator));
+                if (drawn && options.readback) {
+                    if (Result<RgbaImage> image = target->readback(); !image) drawn = image.error();
+                }
+                if (!drawn) {
+                    bar.finish();
+                    err << "sketchform: frame " << frame << ": " << drawn.error().message << '\n';
+                    return kExitFailure;
+                }
+                const double ms =
+                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                        .count();
+                renderMs.push_back(ms);
+                totalMs.push_back(ms + stats.seconds * 1e3);
+                uploaded.push_back(drawn->bytesUploaded);
+            }
             milliseconds.push_back(stats.seconds * 1e3);
             regenerated.push_back(stats.regenerated);
             vertices.push_back(stats.verticesGenerated);
@@ -113,6 +171,17 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             bar.update(k);
         }
     }
+    bool validationClean = true;
+    if (context) {
+        context->waitIdle();
+        validationClean = context->validation().clean();
+        for (const std::string& message : context->validation().messages) {
+            err << "sketchform: validation " << message << '\n';
+        }
+    }
+    const Summary drawTime = summarize(renderMs);
+    const Summary frameTime = summarize(totalMs);
+    const Summary upload = summarize(uploaded);
     const Summary time = summarize(milliseconds);
     const Summary regen = summarize(regenerated);
     const Summary verts = summarize(vertices);
@@ -154,6 +223,27 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         json.Double(verticesPerSecond);
         json.Key("failed_max");
         json.Uint64(maxFailed);
+        if (renderer) {
+            const std::string device = context->device().name;
+            json.Key("device");
+            json.String(device.c_str(), static_cast<sketchform_cli_rapidjson::SizeType>(device.size()));
+            json.Key("width");
+            json.Uint(options.width);
+            json.Key("height");
+            json.Uint(options.height);
+            json.Key("readback");
+            json.Bool(options.readback);
+            json.Key("render_min_ms");
+            json.Double(drawTime.min);
+            json.Key("render_median_ms");
+            json.Double(drawTime.median);
+            json.Key("render_max_ms");
+            json.Double(drawTime.max);
+            json.Key("frame_median_ms");
+            json.Double(frameTime.median);
+            json.Key("uploaded_bytes_median");
+            json.Double(upload.median);
+        }
         json.Key("peak_memory_mib");
         json.Double(memory);
         json.EndObject();
@@ -172,8 +262,19 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             << regen.max << " of " << doc.size() << '\n';
         out << "vertices: " << fixed(verts.median, 0) << " per frame (median), "
             << fixed(verticesPerSecond / 1e6, 1) << " M per second\n";
+        if (renderer) {
+            out << "render (" << options.width << "x" << options.height
+                << (options.readback ? ", with readback" : "") << ", " << context->device().name << "): min "
+                << fixed(drawTime.min, 3) << " ms, median " << fixed(drawTime.median, 3) << " ms, max "
+                << fixed(drawTime.max, 3) << " ms; uploaded " << fixed(upload.median / 1024.0, 1)
+                << " KiB per frame (median)\n";
+            out << "frame (evaluate + render): median " << fixed(frameTime.median, 3) << " ms";
+            if (frameTime.median > 0.0) out << " (" << fixed(1e3 / frameTime.median, 1) << " frames/s)";
+            out << '\n';
+        }
         out << "peak memory: " << fixed(memory, 1) << " MiB\n";
     }
+    if (!validationClean) return kExitFailure;
     if (maxFailed > 0) {
         err << "sketchform: components failed to generate (" << maxFailed << " at worst, in "
             << failedFrames + (first.failed > 0 ? 1 : 0)

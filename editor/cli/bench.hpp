@@ -9,9 +9,11 @@
 // and per second (all vertices over all frame time), and the process's peak resident memory.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <iosfwd>
 #include <optional>
+#include <string>
 
 namespace sf::cli {
 
@@ -22,6 +24,16 @@ struct BenchOptions {
     std::optional<int> threads;    // absent: std::thread::hardware_concurrency() (at least 1)
     bool json = false;             // one JSON object on `out` instead of the text report
     bool progress = false;         // draw a progress bar on `err` (a terminal)
+    // --render: after each frame's evaluation, draw it (upload what changed, draw every visible
+    // component, into an offscreen target of width x height; full detail) and, with `readback`, copy
+    // the picture back. The render time is the SceneRenderer::render() call (plus the readback): with two
+    // frames in flight it includes waiting for the GPU once it is the bottleneck, so over many frames
+    // it measures the renderer's throughput.
+    bool render = false;
+    bool readback = false;
+    std::uint32_t width = 1280;
+    std::uint32_t height = 720;
+    std::string device;
 };
 
 // Exit code: kExitOk; kExitFailure when the file cannot be loaded (nothing is measured) or when a

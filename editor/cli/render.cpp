@@ -3,7 +3,6 @@
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
 
-#include <sketchform/anim/evaluate.hpp>
 #include <sketchform/anim/timeline.hpp>
 #include <sketchform/io/project.hpp>
 #include <sketchform/render/context.hpp>
@@ -207,13 +206,14 @@ std::vector<DrawItem> drawItems(const Document& doc, const Evaluator& eval) {
     items.reserve(doc.size());
     for (const Component& c : doc.components()) {
         const Mesh* mesh = eval.mesh(c.id);
-        if (!c.visible || !mesh || mesh->empty()) continue;
+        const Placement* placement = eval.placement(c.id);
+        if (!mesh || mesh->empty() || !placement || !placement->visible) continue;
         DrawItem item;
         item.id = c.id;
         item.mesh = mesh;
         item.meshRevision = eval.meshRevision(c.id);
-        item.world = doc.worldMatrix(c.id);
-        item.colour = c.colour;
+        item.world = placement->world;
+        item.colour = placement->colour;
         items.push_back(item);
     }
     return items;
@@ -324,33 +324,25 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
         code = kExitFailure;
     };
     const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-    auto poseFrame = [&](const std::optional<float>& frame, Evaluator& eval,
-                         ProgressBar* bar) -> std::optional<Document> {
-        Document posed;
-        if (frame) {
-            Result<PosedDocument> result = poseAt(doc, *frame);
-            if (!result) {
-                err << "sketchform: " << result.error().message << '\n';
-                return std::nullopt;
-            }
-            for (const std::string& e : result->errors) note(e, bar);
-            posed = std::move(result->document);
-        } else {
-            // The saved scene, as export writes it: the components' own inputs, animation ignored.
-            std::vector<Component> components = doc.components();
-            for (Component& c : components) c.track = {};
-            Result<Document> still = Document::fromComponents(std::move(components), doc.timeline());
-            if (!still) {
-                err << "sketchform: " << still.error().message << '\n';
-                return std::nullopt;
-            }
-            posed = std::move(*still);
+    // The saved scene, as export writes it without --frame: the components' own inputs, animation
+    // ignored. With frames, the Evaluator poses the document itself (inputs, transforms, colours).
+    Document still;
+    if (!options.frames && !options.frame) {
+        std::vector<Component> components = doc.components();
+        for (Component& c : components) c.track = {};
+        Result<Document> copy = Document::fromComponents(std::move(components), doc.timeline());
+        if (!copy) {
+            err << "sketchform: " << copy.error().message << '\n';
+            return kExitFailure;
         }
-        eval.evaluate(posed, frame.value_or(0.0f), threads);
-        for (const Component& c : posed.components()) {
-            if (const std::string* e = eval.error(c.id); e && c.visible) note(c.name + ": " + *e, bar);
+        still = std::move(*copy);
+    }
+    const Document& scene = options.frames || options.frame ? doc : still;
+    auto evaluateFrame = [&](const std::optional<float>& frame, Evaluator& eval, ProgressBar* bar) {
+        eval.evaluate(scene, frame.value_or(0.0f), threads);
+        for (const Component& c : scene.components()) {
+            if (const std::string* e = eval.error(c.id)) note(c.name + ": " + *e, bar);
         }
-        return posed;
     };
 
     // Framing: the union of the bounds at up to nine frames spread over the range.
@@ -361,9 +353,8 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
         const std::size_t samples = std::min<std::size_t>(n, 9);
         for (std::size_t k = 0; k < samples; ++k) {
             const std::size_t index = samples == 1 ? 0 : k * (n - 1) / (samples - 1);
-            std::optional<Document> posed = poseFrame(frames[index], probe, nullptr);
-            if (!posed) return kExitFailure;
-            extend(bounds, worldBounds(drawItems(*posed, probe)));
+            evaluateFrame(frames[index], probe, nullptr);
+            extend(bounds, worldBounds(drawItems(scene, probe)));
         }
     }
     const Camera camera = makeCamera(options.camera, bounds,
@@ -401,9 +392,8 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
     {
         ProgressBar bar(err, options.progress, "render", frames.size());
         for (std::size_t k = 0; k < frames.size(); ++k) {
-            std::optional<Document> posed = poseFrame(frames[k], eval, &bar);
-            if (!posed) return kExitFailure;
-            const std::vector<DrawItem> items = drawItems(*posed, eval);
+            evaluateFrame(frames[k], eval, &bar);
+            const std::vector<DrawItem> items = drawItems(scene, eval);
             Result<RenderStats> stats = renderer->render(*target, camera, items);
             if (!stats) {
                 bar.finish();

@@ -1,9 +1,10 @@
 // editor/cli/render.hpp: `sketchform render` and `--list-devices`: the renderer without a window.
 //
-// A frame is made the way the editor will make it: the document posed at the frame (anim poseAt),
-// evaluated (eval Evaluator: only changed components regenerate between frames of a sequence), turned
-// into draw items (visible components with a mesh, at their world matrices and colours), drawn into an
-// offscreen target (render SceneRenderer) and read back. Rendered files are always at full detail.
+// A frame is made the way the editor will make it: the document evaluated at the frame (eval Evaluator:
+// animated inputs, transforms and colours; only changed components regenerate between frames of a
+// sequence), turned into draw items (visible components with a mesh, at their placements), drawn into
+// an offscreen target (render SceneRenderer) and read back. Without --frame or --frames the saved scene
+// is drawn, animation ignored, as export writes it. Rendered files are always at full detail.
 //
 // Camera: --camera picks the direction; the distance and target frame the scene's world bounds (for a
 // sequence, the union of the bounds at up to nine frames spread over the range, so the camera holds
@@ -47,9 +48,9 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
 // Prints every Vulkan device, marks the one a render would use, and says why a device is unusable.
 int runListDevices(std::ostream& out, std::ostream& err);
 
-// The visible components of `doc` that have a mesh in `eval`, as draw items (world matrix from the
-// document's transforms, the component's colour, meshRevision from the Evaluator). Pointers into
-// `eval` stay valid until its next evaluate().
+// The components of `doc` that have a mesh in `eval` and are visible at its last frame, as draw items
+// (placement and meshRevision from the Evaluator). Pointers into `eval` stay valid until its next
+// evaluate().
 [[nodiscard]] std::vector<DrawItem> drawItems(const Document& doc, const Evaluator& eval);
 
 // World bounds of the draw items' meshes (each mesh's local box carried by its world matrix).

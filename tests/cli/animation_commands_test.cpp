@@ -330,5 +330,45 @@ TEST(CliAnimation, BenchRejectsBadArguments) {
     EXPECT_TRUE(contains(missing.err, "nope.sketchform")) << missing.err;
 }
 
+ProcessResult sketchformValidated(const std::vector<std::string>& args) {
+    std::vector<std::string> all = {"SKETCHFORM_VALIDATION=1", SKETCHFORM_EXE};
+    all.insert(all.end(), args.begin(), args.end());
+    return test::runProcess("/usr/bin/env", all);
+}
+
+TEST(CliAnimation, BenchRenderUploadsOnlyWhatChanged) {
+    const ScratchDir scratch;
+    const fs::path project = writeAnimatedProject(scratch.path());
+    const ProcessResult result = sketchformValidated(
+        {"bench", project.string(), "--render", "--readback", "--size", "64x48", "--frames", "4", "--json"});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const sketchform_test_rapidjson::Document json = parseJson(result.out);
+    ASSERT_TRUE(json.IsObject());
+    for (const char* key : {"device", "width", "height", "readback", "render_min_ms", "render_median_ms",
+                            "render_max_ms", "frame_median_ms", "uploaded_bytes_median"}) {
+        EXPECT_TRUE(json.HasMember(key)) << key;
+    }
+    EXPECT_EQ(json["width"].GetUint(), 64u);
+    EXPECT_TRUE(json["readback"].GetBool());
+    EXPECT_GT(json["render_median_ms"].GetDouble(), 0.0);
+    // The grower's mesh changes every frame, so something is uploaded; the static scene below uploads
+    // nothing at all after its first frame.
+    const double uploaded = json["uploaded_bytes_median"].GetDouble();
+    EXPECT_GT(uploaded, 0.0);
+
+    const fs::path still = scratch.path() / "still.sketchform";
+    Document doc;
+    Component c = cylinder("still", 1.0f);
+    ASSERT_TRUE(doc.add(c).ok());
+    ASSERT_TRUE(saveProject(doc, still).ok());
+    const ProcessResult staticRun = sketchformValidated(
+        {"bench", still.string(), "--render", "--size", "32x32", "--frames", "3", "--json"});
+    ASSERT_EQ(staticRun.exitCode, 0) << staticRun.err;
+    const sketchform_test_rapidjson::Document quiet = parseJson(staticRun.out);
+    ASSERT_TRUE(quiet.IsObject());
+    EXPECT_EQ(quiet["uploaded_bytes_median"].GetDouble(), 0.0) << "a static scene uploads nothing per frame";
+    EXPECT_LT(quiet["uploaded_bytes_median"].GetDouble(), uploaded);
+}
+
 }  // namespace
 }  // namespace sf

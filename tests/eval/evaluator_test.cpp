@@ -313,5 +313,40 @@ TEST(Evaluator, ChangingTheThreadCountBetweenFramesKeepsResults) {
     }
 }
 
+TEST(Evaluator, PlacementsFollowAnimatedTransformsThroughTheHierarchy) {
+    Document doc;
+    Component parent = lathe(1.0f);
+    parent.name = "parent";
+    Component moved = parent;
+    moved.transform.translate = {10.0f, 0.0f, 0.0f};
+    moved.colour = {1.0f, 0.0f, 0.0f};
+    moved.visible = false;
+    parent.track.keys = {keyAt(1, parent), keyAt(11, moved)};
+    const ComponentId p = *doc.add(parent);
+    Component child = lathe(0.5f);
+    child.transform.translate = {0.0f, 2.0f, 0.0f};
+    const ComponentId c = *doc.add(child);
+    ASSERT_TRUE(doc.setParent(c, p));
+    Evaluator eval;
+    eval.evaluate(doc, 6.0f);
+    const Placement* pp = eval.placement(p);
+    const Placement* cp = eval.placement(c);
+    ASSERT_NE(pp, nullptr);
+    ASSERT_NE(cp, nullptr);
+    EXPECT_FLOAT_EQ(pp->world[3].x, 5.0f) << "halfway through the move";
+    EXPECT_FLOAT_EQ(cp->world[3].x, 5.0f) << "the child follows its animated parent";
+    EXPECT_FLOAT_EQ(cp->world[3].y, 2.0f);
+    EXPECT_FLOAT_EQ(pp->colour.r, 0.9f);  // lerp of 0.8 and 1.0
+    EXPECT_FALSE(pp->visible) << "flags switch to the second key's at t = 0.5";
+    eval.evaluate(doc, 5.0f);
+    EXPECT_TRUE(eval.placement(p)->visible) << "and hold the first key's before";
+    eval.evaluate(doc, 11.0f);
+    EXPECT_FALSE(eval.placement(p)->visible);
+    EXPECT_TRUE(eval.placement(c)->visible) << "a hidden parent does not hide its child";
+    EXPECT_EQ(eval.placement(9999), nullptr);
+    // The saved scene's matrices are unchanged: only the evaluation moved.
+    EXPECT_FLOAT_EQ(doc.worldMatrix(c)[3].x, 0.0f);
+}
+
 }  // namespace
 }  // namespace sf

@@ -69,6 +69,10 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
     auto run = [&](std::size_t k) {
         const Component& c = components[k];
         Entry& entry = *entries[k];
+        entry.transform = c.transform;
+        entry.parent = c.parent;
+        entry.placement.colour = c.colour;
+        entry.placement.visible = c.visible;
         // A static component is its own inputs (evaluateAt returns it unchanged): compare in place
         // rather than copying the whole component, which is most of a static scene's per-frame cost.
         if (c.track.keys.empty() && entry.attempted && entry.attempted->kind == c.kind &&
@@ -85,6 +89,9 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
             return;
         }
         entry.evaluationError.reset();
+        entry.transform = evaluated->transform;
+        entry.placement.colour = evaluated->colour;
+        entry.placement.visible = evaluated->visible;
         GeneratorInputs inputs{evaluated->kind, {}, {}};
         if (inputs.kind == ComponentKind::Lathe) {
             inputs.lathe = std::move(evaluated->lathe);
@@ -125,6 +132,29 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
         });
     }
 
+    // World matrices, parents first: each entry's own matrix times its parent's world, memoised (a parent
+    // may come after its child in document order). The Document has no cycles (it refuses them), and
+    // the depth bound keeps even a corrupt chain finite.
+    {
+        std::vector<char> done(components.size(), 0);
+        std::unordered_map<ComponentId, std::size_t> index;
+        index.reserve(components.size());
+        for (std::size_t k = 0; k < components.size(); ++k) index.emplace(components[k].id, k);
+        auto world = [&](auto&& self, std::size_t k, std::size_t depth) -> const glm::mat4& {
+            Entry& e = *entries[k];
+            if (!done[k]) {
+                e.placement.world = e.transform.matrix();
+                auto parent = index.find(e.parent);
+                if (parent != index.end() && depth < components.size()) {
+                    e.placement.world = self(self, parent->second, depth + 1) * e.placement.world;
+                }
+                done[k] = 1;
+            }
+            return e.placement.world;
+        };
+        for (std::size_t k = 0; k < components.size(); ++k) world(world, k, 0);
+    }
+
     // Revisions are handed out in document order, after the parallel part, so they do not depend on
     // which worker finished first.
     for (std::size_t k = 0; k < components.size(); ++k) {
@@ -150,6 +180,11 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
 const Mesh* Evaluator::mesh(ComponentId id) const {
     auto it = cache_.find(id);
     return it == cache_.end() || it->second.revision == 0 ? nullptr : &it->second.mesh;
+}
+
+const Placement* Evaluator::placement(ComponentId id) const {
+    auto it = cache_.find(id);
+    return it == cache_.end() ? nullptr : &it->second.placement;
 }
 
 std::uint64_t Evaluator::meshRevision(ComponentId id) const {

@@ -49,6 +49,9 @@
 #include <sketchform/geometry/mesh.hpp>
 #include <sketchform/scene/document.hpp>
 
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -57,6 +60,16 @@
 #include <unordered_map>
 
 namespace sf {
+
+// Where and how a component is drawn at the evaluated frame: its animated transform composed with its
+// parents' (parent world * own, as Document::worldMatrix does with the saved transforms), its animated
+// colour and visibility. A hidden parent does not hide its children (as in OBJ export). A component
+// whose evaluation failed is placed by its saved transform, colour and visibility.
+struct Placement {
+    glm::mat4 world{1.0f};
+    glm::vec3 colour{0.8f, 0.8f, 0.8f};
+    bool visible = true;
+};
 
 // Counters of one evaluate() call. Every component of the document is counted in exactly one of
 // regenerated, reused and failed, so they sum to doc.size().
@@ -87,6 +100,10 @@ public:
     // is not in the cache). Valid until the next evaluate().
     [[nodiscard]] const std::string* error(ComponentId id) const;
 
+    // The component's placement at the last evaluated frame; null if it is not in the cache. Valid until
+    // the next evaluate().
+    [[nodiscard]] const Placement* placement(ComponentId id) const;
+
     // The revision of the cached mesh (see above); 0 if the component has no mesh.
     [[nodiscard]] std::uint64_t meshRevision(ComponentId id) const;
 
@@ -110,6 +127,9 @@ private:
         std::uint64_t revision = 0;                  // of `mesh`; 0 until it first generates
         std::optional<std::string> evaluationError;  // evaluateAt failed at the last frame
         std::optional<std::string> generationError;  // generating `attempted` failed
+        Transform transform;                         // at the last frame (own, not composed)
+        ComponentId parent = kNoComponent;
+        Placement placement;  // world composed after every component is evaluated
     };
 
     struct Workers;  // the oneTBB arena, kept out of this header
