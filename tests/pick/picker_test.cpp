@@ -1,3 +1,4 @@
+#include <sketchform/anim/keyframes.hpp>
 #include <sketchform/pick/picker.hpp>
 
 #include <gtest/gtest.h>
@@ -315,6 +316,30 @@ TEST(Picker, ClearingTheEvaluatorLeavesNoGhosts) {
     const PickStats stats = s.picker.update(s.doc, s.eval);
     EXPECT_EQ(stats.withoutMesh, 1u);
     EXPECT_FALSE(s.picker.pick({{1, 5, 0}, {0, -1, 0}}));
+}
+
+TEST(Picker, AnAnimatedComponentIsPickedWhereItIsAtTheEvaluatedFrameWithoutARebuild) {
+    Scene s;
+    Component moving = tube(1.0f, 2.0f, {0, 0, 0});
+    Component there = moving;
+    there.transform.translate = {0, 0, 10};
+    moving.track.keys = {Key{0.0f, inputsOf(moving), {}}, Key{10.0f, inputsOf(there), {}}};
+    const ComponentId id = s.add(moving);
+    s.eval.evaluate(s.doc, 5.0f);
+    EXPECT_EQ(s.picker.update(s.doc, s.eval).rebuilt, 1u);
+    // At frame 5 the tube is at z = 5: a ray down through (1, 5, 5) hits it, one through the saved
+    // place (1, 5, 0) does not.
+    const auto hit = s.picker.pick({{1, 5, 5}, {0, -1, 0}});
+    ASSERT_TRUE(hit);
+    EXPECT_EQ(hit->component, id);
+    expectNear(hit->position, {1, 1, 5}, kSagitta, "position");
+    EXPECT_FALSE(s.picker.pick({{1, 5, 0}, {0, -1, 0}}));
+    // A transform-only key pair never regenerates the mesh, so the BVH is reused as it moves.
+    s.eval.evaluate(s.doc, 8.0f);
+    const PickStats stats = s.picker.update(s.doc, s.eval);
+    EXPECT_EQ(stats.rebuilt, 0u);
+    EXPECT_EQ(stats.reused, 1u);
+    EXPECT_TRUE(s.picker.pick({{1, 5, 8}, {0, -1, 0}}));
 }
 
 }  // namespace

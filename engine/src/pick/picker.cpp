@@ -60,7 +60,10 @@ PickStats Picker::update(const Document& doc, const Evaluator& eval) {
         Entry& e = entries_[c.id];
         e.id = c.id;
         e.pickable = false;
-        if (!c.visible) {
+        // Where the component is drawn at the Evaluator's frame (animated transforms and visibility), or
+        // the Document's saved placement for one the Evaluator has not seen.
+        const Placement* placed = eval.placement(c.id);
+        if (!(placed ? placed->visible : c.visible)) {
             ++stats.hidden;
             continue;
         }
@@ -85,7 +88,7 @@ PickStats Picker::update(const Document& doc, const Evaluator& eval) {
         }
 
         // Placement: cheap, so refreshed for every component on every call.
-        e.world = doc.worldMatrix(c.id);
+        e.world = placed ? placed->world : doc.worldMatrix(c.id);
         const float det = glm::determinant(glm::mat3(e.world));
         e.inverse = glm::inverse(e.world);
         const Bounds local = e.bvh.bounds();

@@ -17,13 +17,13 @@
 // Cost: a rebuild is milliseconds per component, so during playback, when animated meshes change every
 // frame, call update() when a pick is needed (a click, a hover) rather than on every frame.
 //
-// Placement: world matrices come from Document::worldMatrix (parent world * own transform), i.e. the
-// Document's stored transforms; animated transforms that only exist at a frame (anim::evaluateAt) are
-// not seen. Transform edits never rebuild a BVH: the ray is brought into the component's local frame by
-// the inverse world matrix instead. A component whose world matrix is singular or not finite (a zero
-// scale) cannot be picked.
+// Placement: world matrices and visibility come from Evaluator::placement, i.e. the component as it is at
+// the Evaluator's last frame (animated transforms included); a component the Evaluator has not seen
+// falls back to Document::worldMatrix and its saved visibility. Transform edits never rebuild a BVH: the ray
+// is brought into the component's local frame by the inverse world matrix instead. A component whose world
+// matrix is singular or not finite (a zero scale) cannot be picked.
 //
-// Visibility: a component with visible == false is never picked and its BVH is not built while hidden
+// Visibility: a component that is hidden (at the frame) is never picked and its BVH is not built while hidden
 // (one built earlier is kept for when it reappears). As in the OBJ exporter, a hidden parent does not
 // hide its visible children.
 //
