@@ -348,5 +348,59 @@ TEST(Evaluator, PlacementsFollowAnimatedTransformsThroughTheHierarchy) {
     EXPECT_FLOAT_EQ(doc.worldMatrix(c)[3].x, 0.0f);
 }
 
+TEST(Evaluator, ACoarserDetailLevelRegeneratesTheSameCurvesWithFewerVertices) {
+    Document doc;
+    Component big = lathe(1.0f);
+    big.lathe.pointsPerRing = 64;
+    big.lathe.sampleLength = 0.05f;
+    const ComponentId id = *doc.add(big);
+    Evaluator eval;
+    eval.evaluate(doc, 1.0f);
+    const std::size_t full = eval.mesh(id)->vertexCount();
+    const std::uint64_t fullRevision = eval.meshRevision(id);
+    const std::vector<std::uint8_t> coarse = {2};
+    FrameStats stats = eval.evaluate(doc, 1.0f, 1, coarse);
+    EXPECT_EQ(stats.regenerated, 1u) << "a new level is a new input";
+    EXPECT_EQ(eval.meshDetail(id), 2);
+    EXPECT_NE(eval.meshRevision(id), fullRevision);
+    const Mesh* preview = eval.mesh(id);
+    EXPECT_EQ(preview->topology->pointsPerRing, 16u);
+    EXPECT_LT(preview->vertexCount() * 8, full * 2) << "about a sixteenth of the vertices";
+    EXPECT_EQ(eval.evaluate(doc, 2.0f, 1, coarse).reused, 1u) << "the same level again is reused";
+    stats = eval.evaluate(doc, 2.0f, 1);
+    EXPECT_EQ(stats.regenerated, 1u) << "full detail returns";
+    EXPECT_EQ(eval.mesh(id)->vertexCount(), full);
+    EXPECT_EQ(eval.meshDetail(id), 0);
+    // A span of the wrong size is read as full detail.
+    const std::vector<std::uint8_t> wrong = {1, 1};
+    EXPECT_EQ(eval.evaluate(doc, 2.0f, 1, wrong).reused, 1u);
+}
+
+TEST(Evaluator, ADeferredComponentKeepsItsMeshUntilItIsAskedForAgain) {
+    Document doc;
+    Component c = lathe(1.0f);
+    animateProfile(c);
+    const ComponentId id = *doc.add(c);
+    const ComponentId other = *doc.add(lathe(2.0f));
+    Evaluator eval;
+    eval.evaluate(doc, 1.0f);
+    const std::uint64_t before = eval.meshRevision(id);
+    const std::vector<std::uint8_t> away = {kDeferDetail, kDeferDetail};
+    FrameStats stats = eval.evaluate(doc, 5.0f, 2, away);
+    EXPECT_EQ(stats.deferred, 1u) << "the animated one waits";
+    EXPECT_EQ(stats.reused, 1u) << "the static one has nothing to do anyway";
+    EXPECT_EQ(stats.regenerated + stats.reused + stats.failed + stats.deferred, doc.size());
+    EXPECT_EQ(eval.meshRevision(id), before) << "its old mesh stays";
+    ASSERT_NE(eval.mesh(id), nullptr);
+    EXPECT_NE(eval.placement(other), nullptr);
+    stats = eval.evaluate(doc, 5.0f, 2);
+    EXPECT_EQ(stats.regenerated, 1u) << "back in view: brought up to date";
+    EXPECT_NE(eval.meshRevision(id), before);
+    // Never generated and deferred from the start: no mesh until asked for.
+    Evaluator fresh;
+    EXPECT_EQ(fresh.evaluate(doc, 3.0f, 1, away).deferred, 2u);
+    EXPECT_EQ(fresh.mesh(id), nullptr);
+}
+
 }  // namespace
 }  // namespace sf

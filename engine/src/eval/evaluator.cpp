@@ -38,7 +38,7 @@ Evaluator& Evaluator::operator=(Evaluator&&) noexcept = default;
 
 namespace {
 
-enum class Outcome : unsigned char { Regenerated, Reused, Failed };
+enum class Outcome : unsigned char { Regenerated, Reused, Failed, Deferred };
 
 // One counter for the whole process, so a revision also tells meshes of two Evaluators apart (a cache
 // fed by one Evaluator and then another never mistakes a mesh for one it has seen).
@@ -50,6 +50,11 @@ std::uint64_t nextRevision() {
 }  // namespace
 
 FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned threads) {
+    return evaluate(doc, frame, threads, {});
+}
+
+FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned threads,
+                               std::span<const std::uint8_t> detail) {
     const auto start = std::chrono::steady_clock::now();
     FrameStats stats;
 
@@ -73,9 +78,13 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
         entry.parent = c.parent;
         entry.placement.colour = c.colour;
         entry.placement.visible = c.visible;
+        const std::uint8_t asked = detail.size() == components.size() ? detail[k] : 0;
+        const bool defer = asked == kDeferDetail;
+        const int level = defer ? 0 : std::min<int>(asked, kMaxDetailLevel);
         // A static component is its own inputs (evaluateAt returns it unchanged): compare in place
         // rather than copying the whole component, which is most of a static scene's per-frame cost.
         if (c.track.keys.empty() && entry.attempted && entry.attempted->kind == c.kind &&
+            (defer || entry.attempted->detail == level) &&
             (c.kind == ComponentKind::Lathe ? entry.attempted->lathe == c.lathe
                                             : entry.attempted->sweep == c.sweep)) {
             entry.evaluationError.reset();
@@ -92,22 +101,30 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
         entry.transform = evaluated->transform;
         entry.placement.colour = evaluated->colour;
         entry.placement.visible = evaluated->visible;
-        GeneratorInputs inputs{evaluated->kind, {}, {}};
+        GeneratorInputs inputs{evaluated->kind, {}, {}, level};
         if (inputs.kind == ComponentKind::Lathe) {
             inputs.lathe = std::move(evaluated->lathe);
         } else {
             inputs.sweep = std::move(evaluated->sweep);
         }
+        if (defer && entry.attempted) inputs.detail = entry.attempted->detail;  // compare as it was made
         if (entry.attempted && *entry.attempted == inputs) {
             // Same inputs as the last attempt: its mesh (or its generation error) still holds.
             outcomes[k] = entry.generationError ? Outcome::Failed : Outcome::Reused;
             return;
         }
+        if (defer) {
+            // Out of view: the old mesh stays (stale) and the new inputs wait for a frame that wants them.
+            outcomes[k] = Outcome::Deferred;
+            return;
+        }
         entry.attempted = std::move(inputs);
         const GeneratorInputs& in = *entry.attempted;
         // The generators validate before writing, so a failure leaves the last good mesh untouched.
-        const Result<void> result = in.kind == ComponentKind::Lathe ? generateLathe(in.lathe, entry.mesh)
-                                                                    : generateSweep(in.sweep, entry.mesh);
+        const Result<void> result =
+            in.kind == ComponentKind::Lathe
+                ? generateLathe(in.detail ? coarsened(in.lathe, in.detail) : in.lathe, entry.mesh)
+                : generateSweep(in.detail ? coarsened(in.sweep, in.detail) : in.sweep, entry.mesh);
         if (result) {
             entry.generationError.reset();
             outcomes[k] = Outcome::Regenerated;
@@ -159,8 +176,12 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
     // which worker finished first.
     for (std::size_t k = 0; k < components.size(); ++k) {
         switch (outcomes[k]) {
+            case Outcome::Deferred:
+                ++stats.deferred;
+                break;
             case Outcome::Regenerated:
                 entries[k]->revision = nextRevision();
+                entries[k]->meshDetail = entries[k]->attempted->detail;
                 ++stats.regenerated;
                 stats.verticesGenerated += entries[k]->mesh.vertexCount();
                 break;
@@ -180,6 +201,11 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
 const Mesh* Evaluator::mesh(ComponentId id) const {
     auto it = cache_.find(id);
     return it == cache_.end() || it->second.revision == 0 ? nullptr : &it->second.mesh;
+}
+
+int Evaluator::meshDetail(ComponentId id) const {
+    auto it = cache_.find(id);
+    return it == cache_.end() || it->second.revision == 0 ? 0 : it->second.meshDetail;
 }
 
 const Placement* Evaluator::placement(ComponentId id) const {

@@ -73,3 +73,35 @@ Result<void> buildSections(RingSet& set, int pointsPerRing,
 }
 
 }  // namespace sf::detail
+
+namespace sf {
+namespace {
+
+template <class Params>
+Params coarsenedParams(const Params& params, int level) {
+    level = std::clamp(level, 0, kMaxDetailLevel);
+    if (level == 0) return params;
+    Params out = params;
+    const float scale = static_cast<float>(1 << level);
+    // A non-finite or non-positive spacing stays as it is, so the generator reports it as the user set it.
+    if (std::isfinite(params.sampleLength) && params.sampleLength > 0.0f)
+        out.sampleLength = params.sampleLength * scale;
+    // Invalid values are kept likewise; valid ones halve down to the floor.
+    if (params.pointsPerRing >= kMinPointsPerRing && params.pointsPerRing <= kMaxPointsPerRing) {
+        const int floor = std::min(params.pointsPerRing, kMinPreviewPointsPerRing);
+        out.pointsPerRing = std::max({params.pointsPerRing >> level, floor, kMinPointsPerRing});
+    }
+    return out;
+}
+
+}  // namespace
+
+LatheParams coarsened(const LatheParams& params, int level) {
+    return coarsenedParams(params, level);
+}
+
+SweepParams coarsened(const SweepParams& params, int level) {
+    return coarsenedParams(params, level);
+}
+
+}  // namespace sf

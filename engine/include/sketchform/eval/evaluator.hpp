@@ -56,6 +56,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <unordered_map>
 
@@ -72,14 +73,23 @@ struct Placement {
 };
 
 // Counters of one evaluate() call. Every component of the document is counted in exactly one of
-// regenerated, reused and failed, so they sum to doc.size().
+// regenerated, reused, failed and deferred, so they sum to doc.size().
 struct FrameStats {
     std::size_t regenerated = 0;        // generated this call, successfully
     std::size_t reused = 0;             // inputs unchanged since its mesh was built: no work
     std::size_t failed = 0;             // in error after this call (evaluation or generation failed)
+    std::size_t deferred = 0;           // asked to wait (kDeferDetail): inputs changed, not regenerated
     std::size_t verticesGenerated = 0;  // sum of vertexCount() of the meshes regenerated this call
     double seconds = 0.0;               // wall time of the whole call (std::chrono::steady_clock)
 };
+
+// Detail levels, one per component in document order, for evaluate(): 0 is full detail; 1..
+// kMaxDetailLevel regenerate the same curves coarser (generate/params.hpp, coarsened), for the preview
+// under a frame budget; kDeferDetail (a component out of view during playback) keeps the mesh it has,
+// from an earlier frame, and regenerates it once it is asked for at a level again. The level is part of
+// the generator inputs, so changing it regenerates the component, and returning to full detail rebuilds
+// the full mesh (exports and renders to file always evaluate at level 0).
+inline constexpr std::uint8_t kDeferDetail = 255;
 
 class Evaluator {
 public:
@@ -91,6 +101,13 @@ public:
     // Evaluates every component of `doc` at `frame` and regenerates the dirty ones (see above). Never
     // fails as a whole: per-component errors are kept and counted. threads == 0 is treated as 1.
     FrameStats evaluate(const Document& doc, float frame, unsigned threads = 1);
+    // The same with a detail level per component (see kDeferDetail): `detail` is empty (all full) or has
+    // doc.size() entries; a span of any other size is read as all full detail.
+    FrameStats evaluate(const Document& doc, float frame, unsigned threads,
+                        std::span<const std::uint8_t> detail);
+
+    // The detail level the cached mesh was generated at (0: full); 0 when there is no mesh.
+    [[nodiscard]] int meshDetail(ComponentId id) const;
 
     // The cached mesh in the component's local frame; null if the component never generated (or is not
     // in the cache). Valid until the next evaluate() or the Evaluator's destruction.
@@ -119,12 +136,14 @@ private:
         ComponentKind kind = ComponentKind::Lathe;
         LatheParams lathe;  // kind == Lathe
         SweepParams sweep;  // kind == Sweep
+        int detail = 0;     // the level the params are coarsened by at generation
         bool operator==(const GeneratorInputs&) const = default;
     };
     struct Entry {
         std::optional<GeneratorInputs> attempted;    // inputs of the last generation attempt
         Mesh mesh;                                   // the last good mesh
         std::uint64_t revision = 0;                  // of `mesh`; 0 until it first generates
+        int meshDetail = 0;                          // the level `mesh` was generated at
         std::optional<std::string> evaluationError;  // evaluateAt failed at the last frame
         std::optional<std::string> generationError;  // generating `attempted` failed
         Transform transform;                         // at the last frame (own, not composed)

@@ -56,4 +56,14 @@ struct SweepParams {
     bool operator==(const SweepParams&) const = default;
 };
 
+// Preview level of detail (issue 4): the same curves at a coarser density. Level 0 is the input
+// unchanged; each level doubles the sample length (half the rings) and halves the points per ring, never
+// below kMinPreviewPointsPerRing (nor below the input's own count) and never below kMinPointsPerRing.
+// Levels above kMaxDetailLevel are read as kMaxDetailLevel. Exports and renders to file always use level
+// 0; only interactive drawing under a frame budget asks for more (render/detail.hpp chooses the level).
+inline constexpr int kMaxDetailLevel = 3;
+inline constexpr int kMinPreviewPointsPerRing = 8;
+[[nodiscard]] LatheParams coarsened(const LatheParams& params, int level);
+[[nodiscard]] SweepParams coarsened(const SweepParams& params, int level);
+
 }  // namespace sf
