@@ -25,7 +25,8 @@ case "${1:-}" in
     done
     echo "== fuzz: a fixed-seed libFuzzer run of the project loader over the kept corpus"
     cmake --preset fuzz >/dev/null
-    cmake --build --preset fuzz -j "$jobs"
+    # Only the fuzzer and what it links: the rest is built and tested by the two presets above.
+    cmake --build --preset fuzz --target project_fuzz -j "$jobs"
     bash tests/fuzz/run-fuzz.sh build/fuzz/tests/fuzz/project_fuzz "${SKETCHFORM_FUZZ_SECONDS:-180}"
     echo "== all tests passed"
     ;;

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
 
 #include <algorithm>
@@ -81,6 +82,29 @@ Camera makeCamera(const CameraChoice& choice, const Bounds& bounds, float aspect
             break;
     }
     camera.frameAll(bounds, aspect);
+    if (bounds.empty) return camera;
+    // frameAll fits the bounds' sphere, which leaves a flat or long scene small in the picture. Move in
+    // until the box's corners span 90% of the view: their projected extent shrinks about as 1 / distance,
+    // so a few steps of distance *= extent / 0.9 settle it (stopping short of the box itself).
+    const glm::vec2 viewport(aspect * 1000.0f, 1000.0f);
+    for (int step = 0; step < 6; ++step) {
+        float extent = 0.0f;
+        bool behind = false;
+        for (int corner = 0; corner < 8; ++corner) {
+            const glm::vec3 p(corner & 1 ? bounds.hi.x : bounds.lo.x, corner & 2 ? bounds.hi.y : bounds.lo.y,
+                              corner & 4 ? bounds.hi.z : bounds.lo.z);
+            if (glm::dot(p - camera.eye(), camera.forward()) <= camera.nearPlane()) behind = true;
+            const glm::vec3 s = camera.project(p, viewport);
+            extent = std::max(
+                {extent, std::abs(s.x / viewport.x * 2.0f - 1.0f), std::abs(s.y / viewport.y * 2.0f - 1.0f)});
+        }
+        if (behind || !(extent > 0.0f)) break;
+        const float factor = std::clamp(extent / 0.9f, 0.5f, 2.0f);
+        if (std::abs(factor - 1.0f) < 0.01f) break;
+        Camera moved = camera;
+        moved.distance = std::clamp(camera.distance * factor, Camera::kMinDistance, Camera::kMaxDistance);
+        camera = moved;
+    }
     return camera;
 }
 
