@@ -19,6 +19,8 @@ packages=(
   # validation layers every render test runs with, glslangValidator for the shaders, libpng for PNG output
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools libpng-dev
   ffmpeg                        # sketchform render -o OUT.mp4 / OUT.gif pipes frames to it
+  # renderer's window path: the swapchain test opens a real X window (xcb) on an Xvfb server it starts
+  xvfb libxcb1-dev
 )
 if [ "${SKETCHFORM_NO_BLENDER:-0}" != 1 ]; then
   packages+=(blender)           # checks that exported OBJ files import as quads

@@ -67,5 +67,6 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/shaders ${CMAKE_CURRENT_BINARY_DIR}/shade
 sketchform_module(render
   SOURCES src/render/sub_allocator.cpp src/render/deferred.cpp src/render/camera.cpp src/render/png.cpp
           src/render/context.cpp src/render/render_target.cpp src/render/scene_renderer.cpp
+          src/render/frustum.cpp src/render/detail.cpp src/render/swapchain.cpp
   DEPS sf_scene
   PRIVATE_DEPS Vulkan::Vulkan PNG::PNG sf_shaders)

@@ -1,6 +1,17 @@
-# engine/render: the Vulkan-free parts (sub-allocator, deferred destruction, camera, PNG) and the renderer
-# on Mesa lavapipe with validation layers on (render_fixture.hpp fails a test on any validation message).
+# engine/render: the Vulkan-free parts (sub-allocator, deferred destruction, camera, PNG, frustum, level
+# of detail) and the renderer on Mesa lavapipe with validation layers on (render_fixture.hpp fails a
+# test on any validation message).
 sketchform_test(render_tests
   SOURCES sub_allocator_test.cpp deferred_test.cpp camera_test.cpp png_test.cpp context_test.cpp
-          render_target_test.cpp scene_renderer_test.cpp lavapipe_resident.cpp
+          render_target_test.cpp scene_renderer_test.cpp frustum_test.cpp detail_test.cpp
+          lavapipe_resident.cpp
   LIBS sf_render sf_io sf_eval)
+
+# The swapchain on a real X window (Xvfb, started by the test; xcb for the window). Its own executable
+# because it is the one render test that links xcb and Vulkan directly (render/vulkan_interop.hpp).
+find_package(Vulkan REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XCB REQUIRED IMPORTED_TARGET xcb)
+sketchform_test(render_swapchain_tests
+  SOURCES swapchain_test.cpp lavapipe_resident.cpp
+  LIBS sf_render sf_scene Vulkan::Vulkan PkgConfig::XCB)

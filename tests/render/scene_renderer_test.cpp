@@ -238,10 +238,32 @@ TEST_F(SceneRendererTest, WhatTheProjectionSaysIsWhereThePixelsAre) {
     EXPECT_LT(sy / n, 48.0);  // upper half: model y is up on screen
 }
 
-TEST_F(SceneRendererTest, AStaticSecondFrameUploadsNothing) {
+// The upload tests run on both paths: direct writes (what lavapipe takes by default) and staging (what a
+// discrete GPU takes; forced here).
+class SceneRendererUploads : public testing::RenderTest, public ::testing::WithParamInterface<UploadPath> {
+protected:
+    Result<SceneRenderer> makeRenderer() { return SceneRenderer::create(context(), {GetParam()}); }
+};
+
+INSTANTIATE_TEST_SUITE_P(Paths, SceneRendererUploads,
+                         ::testing::Values(UploadPath::Auto, UploadPath::Staging),
+                         [](const ::testing::TestParamInfo<UploadPath>& param) {
+                             return param.param == UploadPath::Auto ? std::string("Direct")
+                                                                    : std::string("Staging");
+                         });
+
+TEST_F(SceneRendererTest, LavapipeWritesMeshesDirectlyUnlessStagingIsAskedFor) {
+    Result<SceneRenderer> direct = SceneRenderer::create(context());
+    Result<SceneRenderer> staged = SceneRenderer::create(context(), {UploadPath::Staging});
+    ASSERT_TRUE(direct.ok() && staged.ok());
+    EXPECT_TRUE(direct->writesDirectly());  // lavapipe's one memory type is host-visible and coherent
+    EXPECT_FALSE(staged->writesDirectly());
+}
+
+TEST_P(SceneRendererUploads, AStaticSecondFrameUploadsNothing) {
     const Mesh ball = ballMesh();
     Result<RenderTarget> target = RenderTarget::create(context(), {64, 64, 4});
-    Result<SceneRenderer> renderer = SceneRenderer::create(context());
+    Result<SceneRenderer> renderer = makeRenderer();
     ASSERT_TRUE(target.ok() && renderer.ok());
     std::vector<DrawItem> items{{1, &ball, 1, glm::mat4(1.0f)}, {2, &ball, 1, glm::mat4(1.0f)}};
     Result<RenderStats> first = renderer->render(*target, frontCamera(), items);
@@ -251,18 +273,27 @@ TEST_F(SceneRendererTest, AStaticSecondFrameUploadsNothing) {
     EXPECT_EQ(first->meshBytesUploaded, meshBytes);
     EXPECT_GT(first->bytesUploaded, meshBytes);  // the grid, once
     EXPECT_EQ(first->buffersCreated, 2u);
+    if (GetParam() == UploadPath::Auto) {
+        EXPECT_EQ(first->meshesWrittenDirectly, 2u);
+        EXPECT_EQ(first->stagingBytes, 0u);
+    } else {
+        EXPECT_EQ(first->meshesStaged, 2u);
+        EXPECT_EQ(first->stagingBytes, first->bytesUploaded);
+    }
     Result<RenderStats> second = renderer->render(*target, frontCamera(), items);
     ASSERT_TRUE(second.ok());
     EXPECT_EQ(second->bytesUploaded, 0u);
+    EXPECT_EQ(second->stagingBytes, 0u);
+    EXPECT_EQ(second->spareBuffersCreated, 0u);
     EXPECT_EQ(second->meshesUnchanged, 2u);
     EXPECT_EQ(second->draws, 2u);
     EXPECT_EQ(renderer->cachedMeshes(), 2u);
 }
 
-TEST_F(SceneRendererTest, AComponentThatOnlyMovesUploadsNoMeshBytes) {
+TEST_P(SceneRendererUploads, AComponentThatOnlyMovesUploadsNoMeshBytes) {
     const Mesh ball = ballMesh();
     Result<RenderTarget> target = RenderTarget::create(context(), {64, 64, 4});
-    Result<SceneRenderer> renderer = SceneRenderer::create(context());
+    Result<SceneRenderer> renderer = makeRenderer();
     ASSERT_TRUE(target.ok() && renderer.ok());
     DrawItem item{1, &ball, 5, glm::mat4(1.0f)};
     ASSERT_TRUE(renderer->render(*target, frontCamera(), {&item, 1}).ok());
@@ -279,10 +310,10 @@ TEST_F(SceneRendererTest, AComponentThatOnlyMovesUploadsNoMeshBytes) {
     EXPECT_GT(compare(*before, *after, 12).differing, 100u);  // and the picture did change
 }
 
-TEST_F(SceneRendererTest, ANewRevisionRewritesTheBufferAndNewCountsReplaceIt) {
+TEST_P(SceneRendererUploads, ANewRevisionRewritesTheBufferAndNewCountsReplaceIt) {
     Mesh ball = ballMesh();
     Result<RenderTarget> target = RenderTarget::create(context(), {32, 32, 1});
-    Result<SceneRenderer> renderer = SceneRenderer::create(context());
+    Result<SceneRenderer> renderer = makeRenderer();
     ASSERT_TRUE(target.ok() && renderer.ok());
     DrawItem item{1, &ball, 1, glm::mat4(1.0f)};
     ASSERT_TRUE(renderer->render(*target, frontCamera(), {&item, 1}).ok());
@@ -293,6 +324,9 @@ TEST_F(SceneRendererTest, ANewRevisionRewritesTheBufferAndNewCountsReplaceIt) {
     EXPECT_EQ(rewritten->buffersReused, 1u);
     EXPECT_EQ(rewritten->buffersCreated, 0u);
     EXPECT_GT(rewritten->meshBytesUploaded, 0u);
+    // Direct writes: the first frame may still be drawing from the buffer, so the rewrite goes into a
+    // spare; staging rewrites in place behind a barrier.
+    EXPECT_EQ(rewritten->spareBuffersCreated, GetParam() == UploadPath::Auto ? 1u : 0u);
 
     const Mesh finer = ballMesh(40);
     item.mesh = &finer;
@@ -375,6 +409,190 @@ TEST_F(SceneRendererTest, BadInputFailsTheFrameWithAMessage) {
     Result<RenderStats> skipped = renderer->render(*target, frontCamera(), {&nothing, 1});
     ASSERT_TRUE(skipped.ok());  // a component that never generated is skipped, not an error
     EXPECT_EQ(skipped->skipped, 1u);
+}
+
+// Two targets, each frame submitted without waiting: frame A draws the ball on the left, then the mesh
+// is rewritten (a new revision, same counts) to sit on the right and frame B draws it into the second
+// target while A may still be in flight. A must still show the left ball: the rewrite must not land in
+// the buffer A reads (direct writes: the spare; staging: the copy is ordered after A).
+TEST_P(SceneRendererUploads, RewritingAMeshWhileAFrameIsInFlightLeavesThatFrameIntact) {
+    Mesh ball = ballMesh(64);
+    const Mesh original = ball;
+    Result<RenderTarget> a = RenderTarget::create(context(), {64, 64, 1});
+    Result<RenderTarget> b = RenderTarget::create(context(), {64, 64, 1});
+    Result<SceneRenderer> renderer = makeRenderer();
+    ASSERT_TRUE(a.ok() && b.ok() && renderer.ok());
+    ViewOptions bare;
+    bare.grid = bare.axes = false;
+    Camera camera = frontCamera();
+    camera.yawDegrees = 0.0f;
+    camera.pitchDegrees = 0.0f;
+    camera.target = {0, 0, 0};
+    auto shift = [&](float dx) {
+        for (std::size_t i = 0; i < ball.positions.size(); ++i) {
+            ball.positions[i] = original.positions[i] * 0.4f + glm::vec3(dx, 0, 0);
+        }
+    };
+    DrawItem item{1, &ball, 1, glm::mat4(1.0f)};
+    std::uint32_t spares = 0;
+    for (int round = 0; round < 4; ++round) {
+        shift(-1.2f);
+        item.meshRevision = 10 + 2 * static_cast<std::uint64_t>(round);
+        Result<RenderStats> first = renderer->render(*a, camera, {&item, 1}, bare);
+        ASSERT_TRUE(first.ok());
+        spares += first->spareBuffersCreated;
+        shift(1.2f);
+        item.meshRevision += 1;
+        Result<RenderStats> second = renderer->render(*b, camera, {&item, 1}, bare);
+        ASSERT_TRUE(second.ok());
+        EXPECT_EQ(second->meshesUploaded, 1u);
+        spares += second->spareBuffersCreated;
+        Result<RgbaImage> left = a->readback();
+        Result<RgbaImage> right = b->readback();
+        ASSERT_TRUE(left.ok() && right.ok());
+        EXPECT_FALSE(isBackground(left->at(16, 32), *left)) << "round " << round;
+        EXPECT_TRUE(isBackground(left->at(48, 32), *left)) << "round " << round;
+        EXPECT_TRUE(isBackground(right->at(16, 32), *right)) << "round " << round;
+        EXPECT_FALSE(isBackground(right->at(48, 32), *right)) << "round " << round;
+    }
+    // Direct writes: one spare, made in the first round and alternated with after that.
+    EXPECT_EQ(spares, GetParam() == UploadPath::Auto ? 1u : 0u);
+}
+
+// Direct writes and staging draw the same picture, frame after frame of an animated mesh.
+TEST_F(SceneRendererTest, DirectWritesAndStagingDrawTheSamePicture) {
+    Mesh ball = ballMesh();
+    const Mesh original = ball;
+    Result<RenderTarget> target = RenderTarget::create(context(), {96, 96, 4});
+    Result<SceneRenderer> direct = SceneRenderer::create(context());
+    Result<SceneRenderer> staged = SceneRenderer::create(context(), {UploadPath::Staging});
+    ASSERT_TRUE(target.ok() && direct.ok() && staged.ok());
+    for (std::uint64_t frame = 1; frame <= 5; ++frame) {
+        const float s = 1.0f + 0.1f * static_cast<float>(frame);
+        for (std::size_t i = 0; i < ball.positions.size(); ++i) ball.positions[i] = original.positions[i] * s;
+        const DrawItem item{1, &ball, frame, glm::mat4(1.0f), {0.7f, 0.4f, 0.3f}};
+        Result<RenderStats> d = direct->render(*target, frontCamera(), {&item, 1});
+        ASSERT_TRUE(d.ok());
+        EXPECT_EQ(d->meshesWrittenDirectly, 1u);
+        Result<RgbaImage> directImage = target->readback();
+        Result<RenderStats> st = staged->render(*target, frontCamera(), {&item, 1});
+        ASSERT_TRUE(st.ok());
+        EXPECT_EQ(st->meshesStaged, 1u);
+        Result<RgbaImage> stagedImage = target->readback();
+        ASSERT_TRUE(directImage.ok() && stagedImage.ok());
+        EXPECT_EQ(directImage->pixels, stagedImage->pixels) << "frame " << frame;
+    }
+    // Each frame was read back (so finished) before the next: the buffer was idle at every rewrite and
+    // was written in place, with no spare.
+    EXPECT_EQ(direct->gpuMeshBytes(), staged->gpuMeshBytes());
+}
+
+// Frustum culling: one ball at the target (drawn), one behind the camera and one far to the side
+// (culled), one straddling the left edge of the view (drawn).
+TEST_F(SceneRendererTest, ComponentsOutsideTheViewAreCulledAndThoseOnTheEdgeDrawn) {
+    const Mesh ball = ballMesh();  // radius about 1 around the x axis
+    Result<RenderTarget> target = RenderTarget::create(context(), {64, 64, 1});
+    Result<SceneRenderer> renderer = SceneRenderer::create(context());
+    ASSERT_TRUE(target.ok() && renderer.ok());
+    Camera camera;
+    camera.target = {0, 0, 0};
+    camera.distance = 10.0f;
+    camera.yawDegrees = 0.0f;
+    camera.pitchDegrees = 0.0f;  // eye at (0, 0, 10) looking down -z; half width at the target 3.64
+    const auto at = [](glm::vec3 p) { return glm::translate(glm::mat4(1.0f), p); };
+    std::vector<DrawItem> items{{1, &ball, 1, at({0, 0, 0})},
+                                {2, &ball, 1, at({0, 0, 14})},      // behind the eye
+                                {3, &ball, 1, at({60, 0, 0})},      // far to the right
+                                {4, &ball, 1, at({-4.0f, 0, 0})}};  // half in, half out on the left
+    ViewOptions bare;
+    bare.grid = bare.axes = false;
+    Result<RenderStats> stats = renderer->render(*target, camera, items, bare);
+    ASSERT_TRUE(stats.ok()) << stats.error().message;
+    EXPECT_EQ(stats->draws, 2u);
+    EXPECT_EQ(stats->culled, 2u);
+    EXPECT_EQ(stats->meshesUploaded, 2u);  // the culled ones are not uploaded either
+    EXPECT_EQ(renderer->cachedMeshes(), 2u);
+    Result<RgbaImage> image = target->readback();
+    ASSERT_TRUE(image.ok());
+    EXPECT_FALSE(isBackground(image->at(32, 32), *image));  // the centre ball
+    EXPECT_FALSE(isBackground(image->at(1, 32), *image));   // the straddling one, at the left edge
+
+    // A culled component that comes into view is uploaded then, and drawn; one that goes out of view
+    // keeps its buffer.
+    items[2].world = at({1.5f, 2.0f, 0});
+    Result<RenderStats> moved = renderer->render(*target, camera, items, bare);
+    ASSERT_TRUE(moved.ok());
+    EXPECT_EQ(moved->draws, 3u);
+    EXPECT_EQ(moved->culled, 1u);
+    EXPECT_EQ(moved->meshesUploaded, 1u);
+    items[2].world = at({60, 0, 0});
+    Result<RenderStats> back = renderer->render(*target, camera, items, bare);
+    ASSERT_TRUE(back.ok());
+    EXPECT_EQ(back->culled, 2u);
+    EXPECT_EQ(back->buffersReleased, 0u);
+    EXPECT_EQ(renderer->cachedMeshes(), 3u);
+
+    // The same picture with culling off: culling removed nothing that was visible.
+    ViewOptions all = bare;
+    all.frustumCulling = false;
+    Result<RenderStats> unculled = renderer->render(*target, camera, items, all);
+    ASSERT_TRUE(unculled.ok());
+    EXPECT_EQ(unculled->draws, 4u);
+    EXPECT_EQ(unculled->culled, 0u);
+    Result<RgbaImage> reference = target->readback();
+    ASSERT_TRUE(reference.ok());
+    EXPECT_EQ(compare(*image, *reference, 12).differing, 0u);
+}
+
+// Streaming readback: each frame's picture comes back in order, read from its own copy, while later
+// frames are drawn; the queue is bounded and an empty queue is an error, not a wait.
+TEST_F(SceneRendererTest, StreamedReadbacksReturnEachFrameInOrderWithoutWaitingForTheDevice) {
+    Result<RenderTarget> target = RenderTarget::create(context(), {32, 24, 1});
+    Result<SceneRenderer> renderer = SceneRenderer::create(context());
+    ASSERT_TRUE(target.ok() && renderer.ok());
+    EXPECT_FALSE(target->queueReadback().ok());  // nothing rendered yet
+    Result<RgbaImage> none = target->takeReadback();
+    ASSERT_FALSE(none.ok());
+    EXPECT_NE(none.error().message.find("no readback is queued"), std::string::npos);
+
+    ViewOptions view;
+    view.grid = view.axes = false;
+    const auto background = [](int frame) {
+        return glm::vec3(0.05f * static_cast<float>(frame), 0.2f, 0.6f);
+    };
+    std::vector<RgbaImage> taken;
+    constexpr int kFrames = 8;
+    for (int frame = 0; frame < kFrames; ++frame) {
+        view.background = background(frame);
+        ASSERT_TRUE(renderer->render(*target, frontCamera(), {}, view).ok());
+        ASSERT_TRUE(target->queueReadback().ok());
+        if (target->queuedReadbacks() == 2) {
+            Result<RgbaImage> image = target->takeReadback();
+            ASSERT_TRUE(image.ok()) << image.error().message;
+            taken.push_back(std::move(*image));
+        }
+    }
+    while (target->queuedReadbacks() > 0) {
+        Result<RgbaImage> image = target->takeReadback();
+        ASSERT_TRUE(image.ok());
+        taken.push_back(std::move(*image));
+    }
+    ASSERT_EQ(taken.size(), static_cast<std::size_t>(kFrames));
+    for (int frame = 0; frame < kFrames; ++frame) {
+        // Red rises by 0.05 linear per frame: each picture is its own frame's, none overwritten.
+        view.background = background(frame);
+        ASSERT_TRUE(renderer->render(*target, frontCamera(), {}, view).ok());
+        Result<RgbaImage> expected = target->readback();
+        ASSERT_TRUE(expected.ok());
+        EXPECT_EQ(taken[static_cast<std::size_t>(frame)].pixels, expected->pixels) << "frame " << frame;
+    }
+
+    for (std::size_t i = 0; i < RenderTarget::kMaxQueuedReadbacks; ++i)
+        ASSERT_TRUE(target->queueReadback().ok());
+    Result<void> tooMany = target->queueReadback();
+    ASSERT_FALSE(tooMany.ok());
+    EXPECT_NE(tooMany.error().message.find("takeReadback"), std::string::npos);
+    while (target->queuedReadbacks() > 0) ASSERT_TRUE(target->takeReadback().ok());
 }
 
 }  // namespace

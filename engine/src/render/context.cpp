@@ -45,6 +45,14 @@ const char* toString(VkResult result) {
             return "VK_ERROR_FORMAT_NOT_SUPPORTED";
         case VK_ERROR_OUT_OF_POOL_MEMORY:
             return "VK_ERROR_OUT_OF_POOL_MEMORY";
+        case VK_SUBOPTIMAL_KHR:
+            return "VK_SUBOPTIMAL_KHR";
+        case VK_ERROR_OUT_OF_DATE_KHR:
+            return "VK_ERROR_OUT_OF_DATE_KHR";
+        case VK_ERROR_SURFACE_LOST_KHR:
+            return "VK_ERROR_SURFACE_LOST_KHR";
+        case VK_ERROR_NATIVE_WINDOW_IN_USE_KHR:
+            return "VK_ERROR_NATIVE_WINDOW_IN_USE_KHR";
         default:
             return "VkResult (other)";
     }
@@ -63,6 +71,7 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
         memoryType_ = other.memoryType_;
         allocation_ = other.allocation_;
         mapped_ = std::exchange(other.mapped_, nullptr);
+        coherent_ = other.coherent_;
     }
     return *this;
 }
@@ -235,6 +244,23 @@ Result<void> createInstance(Context::Impl& impl, const ContextInfo& info) {
         layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     }
+    if (!info.instanceExtensions.empty()) {
+        std::uint32_t count = 0;
+        vkEnumerateInstanceExtensionProperties(nullptr, &count, nullptr);
+        std::vector<VkExtensionProperties> available(count);
+        vkEnumerateInstanceExtensionProperties(nullptr, &count, available.data());
+        for (const std::string& name : info.instanceExtensions) {
+            const auto same = [&name](const char* other) { return name == other; };
+            if (std::any_of(extensions.begin(), extensions.end(), same)) continue;
+            if (std::none_of(available.begin(), available.end(),
+                             [&](const VkExtensionProperties& e) { return same(e.extensionName); })) {
+                return fail("the Vulkan instance extension ", name,
+                            " is not available (the loader or no driver offers it; for a window's surface "
+                            "extension, is the platform's Vulkan WSI installed?)");
+            }
+            extensions.push_back(name.c_str());
+        }
+    }
     VkApplicationInfo app{};
     app.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO;
     app.pApplicationName = info.applicationName.c_str();
@@ -311,7 +337,7 @@ Result<std::size_t> pickDevice(const std::vector<DeviceInfo>& infos, const std::
         deviceList(infos));
 }
 
-Result<void> createDevice(Context::Impl& impl) {
+Result<void> createDevice(Context::Impl& impl, bool swapchain) {
     const std::optional<std::uint32_t> family = graphicsQueueFamily(impl.physical);
     assert(family);  // checked by describe()
     impl.queueFamily = *family;
@@ -330,11 +356,28 @@ Result<void> createDevice(Context::Impl& impl) {
     features.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
     features.pNext = &features13;
 
+    std::vector<const char*> extensions;
+    if (swapchain) {
+        std::uint32_t count = 0;
+        vkEnumerateDeviceExtensionProperties(impl.physical, nullptr, &count, nullptr);
+        std::vector<VkExtensionProperties> available(count);
+        vkEnumerateDeviceExtensionProperties(impl.physical, nullptr, &count, available.data());
+        if (std::none_of(available.begin(), available.end(), [](const VkExtensionProperties& e) {
+                return std::strcmp(e.extensionName, VK_KHR_SWAPCHAIN_EXTENSION_NAME) == 0;
+            })) {
+            return fail("device \"", impl.info.name, "\" does not support ", VK_KHR_SWAPCHAIN_EXTENSION_NAME,
+                        ", which a window needs");
+        }
+        extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    }
+
     VkDeviceCreateInfo create{};
     create.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
     create.pNext = &features;
     create.queueCreateInfoCount = 1;
     create.pQueueCreateInfos = &queue;
+    create.enabledExtensionCount = static_cast<std::uint32_t>(extensions.size());
+    create.ppEnabledExtensionNames = extensions.data();
     const VkResult result = vkCreateDevice(impl.physical, &create, nullptr, &impl.device);
     if (result != VK_SUCCESS) return vkFail("vkCreateDevice", result);
     vkGetDeviceQueue(impl.device, impl.queueFamily, 0, &impl.queue);
@@ -393,7 +436,7 @@ const char* toString(DeviceKind kind) {
 }
 
 Context::Impl::~Impl() {
-    assert(liveChildren == 0 && "destroy RenderTargets and SceneRenderers before their Context");
+    assert(liveChildren == 0 && "destroy RenderTargets, SceneRenderers and Swapchains before their Context");
     if (device) {
         vkDeviceWaitIdle(device);
         deleter.flushAll();
@@ -439,7 +482,7 @@ Result<std::uint32_t> Context::Impl::beginFrame() {
     return index;
 }
 
-Result<void> Context::Impl::submitFrame(std::uint32_t index) {
+Result<void> Context::Impl::submitFrame(std::uint32_t index, const render::FrameSync& sync) {
     assert(recording);
     render::FrameSlot& slot = frames[index];
     recording = false;
@@ -448,10 +491,22 @@ Result<void> Context::Impl::submitFrame(std::uint32_t index) {
     VkCommandBufferSubmitInfo commands{};
     commands.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO;
     commands.commandBuffer = slot.commands;
+    VkSemaphoreSubmitInfo wait{};
+    wait.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO;
+    wait.semaphore = sync.wait;
+    wait.stageMask = sync.waitStage;
+    VkSemaphoreSubmitInfo signal{};
+    signal.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO;
+    signal.semaphore = sync.signal;
+    signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
     VkSubmitInfo2 submit{};
     submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2;
     submit.commandBufferInfoCount = 1;
     submit.pCommandBufferInfos = &commands;
+    submit.waitSemaphoreInfoCount = sync.wait ? 1 : 0;
+    submit.pWaitSemaphoreInfos = &wait;
+    submit.signalSemaphoreInfoCount = sync.signal ? 1 : 0;
+    submit.pSignalSemaphoreInfos = &signal;
     r = vkQueueSubmit2(queue, 1, &submit, slot.fence);
     // The serial advances even on failure, so what was queued for this frame is freed at the next wait.
     slot.serial = ++submitted;
@@ -511,6 +566,24 @@ Result<void> Context::Impl::submitAndWait(const std::function<void(VkCommandBuff
     return {};
 }
 
+Result<void> Context::Impl::waitFor(std::uint64_t serial) {
+    assert(!recording && serial <= submitted);
+    if (serial <= completed) return {};
+    for (render::FrameSlot& slot : frames) {
+        if (slot.serial != serial) continue;
+        // Not reset here: beginFrame waits on the slot's fence again (at once) and resets it.
+        const VkResult r = vkWaitForFences(device, 1, &slot.fence, VK_TRUE, UINT64_MAX);
+        if (r != VK_SUCCESS) return vkFail("vkWaitForFences", r);
+        completed = std::max(completed, serial);
+        deleter.collect(completed);
+        return {};
+    }
+    // A frame whose slot holds a later one was waited by that slot's beginFrame, so this cannot happen;
+    // if it did, idling is still correct.
+    waitIdle();
+    return {};
+}
+
 void Context::Impl::waitIdle() {
     assert(!recording);
     if (!device) return;
@@ -549,9 +622,28 @@ Result<render::Buffer> Context::Impl::createBuffer(VkDeviceSize size, VkBufferUs
 
     VkMemoryPropertyFlags required = 0;
     VkMemoryPropertyFlags preferred = 0;
+    // Unified memory: the GPU reads host-visible memory as fast as any, so skipping the staging copy is
+    // pure gain. On a discrete GPU host-visible device memory (resizable BAR) is small and slow to write
+    // across the bus, so meshes stay in plain device-local memory there and go through staging.
+    const bool unified = info.kind == DeviceKind::Integrated || info.kind == DeviceKind::Cpu;
     switch (use) {
         case render::MemoryUse::DeviceLocal:
             preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+            break;
+        case render::MemoryUse::DeviceLocalHostWritable:
+            preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+            if (unified) {
+                const VkMemoryPropertyFlags direct = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT |
+                                                     VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
+                                                     VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+                for (std::uint32_t i = 0; i < memory.memoryTypeCount; ++i) {
+                    if ((requirements.memoryTypeBits & (1u << i)) &&
+                        (memory.memoryTypes[i].propertyFlags & direct) == direct) {
+                        preferred = direct;
+                        break;
+                    }
+                }
+            }
             break;
         case render::MemoryUse::Upload:
             required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
@@ -611,6 +703,7 @@ Result<render::Buffer> Context::Impl::createBuffer(VkDeviceSize size, VkBufferUs
     out.allocation_ = allocation;
     std::byte* base = pool->mapped[allocation.block];
     out.mapped_ = base ? base + allocation.offset : nullptr;
+    out.coherent_ = (memory.memoryTypes[*type].propertyFlags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
     return out;
 }
 
@@ -688,7 +781,8 @@ Result<Context> Context::create(const ContextInfo& info) {
     }
     impl->physical = (*devices)[*pick];
     impl->info = infos[*pick];
-    if (Result<void> r = createDevice(*impl); !r) return r.error();
+    if (Result<void> r = createDevice(*impl, info.swapchain); !r) return r.error();
+    impl->swapchain = info.swapchain;
     if (impl->depthFormat == VK_FORMAT_UNDEFINED) return fail("the device supports no depth format");
     return Context(std::move(impl));
 }
@@ -703,6 +797,9 @@ const DeviceInfo& Context::device() const {
 }
 bool Context::validationEnabled() const {
     return impl_->validation;
+}
+bool Context::swapchainEnabled() const {
+    return impl_->swapchain;
 }
 ValidationReport Context::validation() const {
     std::lock_guard lock(impl_->reportMutex);

@@ -6,6 +6,66 @@
 
 namespace sf {
 
+namespace {
+
+// Records the copy of the target's colour image (SHADER_READ_ONLY_OPTIMAL, its resting layout after a
+// frame) into `buffer`, returning the image to that layout, and makes the bytes available to the host.
+void recordCopy(VkCommandBuffer cmd, const RenderTarget::Impl& t, VkBuffer buffer) {
+    const VkImage image = t.colour.get();
+    VkImageMemoryBarrier2 toCopy{};
+    toCopy.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2;
+    toCopy.srcStageMask =
+        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+    toCopy.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+    toCopy.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+    toCopy.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
+    toCopy.oldLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    toCopy.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    toCopy.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    toCopy.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    toCopy.image = image;
+    toCopy.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    VkDependencyInfo dependency{};
+    dependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
+    dependency.imageMemoryBarrierCount = 1;
+    dependency.pImageMemoryBarriers = &toCopy;
+    vkCmdPipelineBarrier2(cmd, &dependency);
+
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {t.width, t.height, 1};
+    vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &region);
+
+    // Back to the documented resting layout, and the copy's writes made available to the host: the
+    // fence or queue wait that precedes the host's read then makes them visible (coherent memory).
+    VkImageMemoryBarrier2 back = toCopy;
+    back.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+    back.srcAccessMask = 0;
+    back.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+    back.dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
+    back.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    back.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    VkBufferMemoryBarrier2 toHost{};
+    toHost.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2;
+    toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+    toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+    toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+    toHost.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    toHost.buffer = buffer;
+    toHost.size = VK_WHOLE_SIZE;
+    VkDependencyInfo after{};
+    after.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
+    after.imageMemoryBarrierCount = 1;
+    after.pImageMemoryBarriers = &back;
+    after.bufferMemoryBarrierCount = 1;
+    after.pBufferMemoryBarriers = &toHost;
+    vkCmdPipelineBarrier2(cmd, &after);
+}
+
+}  // namespace
+
 Result<RenderTarget> RenderTarget::create(Context& context, const RenderTargetInfo& info) {
     Context::Impl& ctx = context.impl();
     const std::uint32_t maxSide = ctx.properties.limits.maxImageDimension2D;
@@ -85,60 +145,8 @@ Result<RgbaImage> RenderTarget::readback() {
         if (!buffer) return buffer.error();
         t.readback = std::move(*buffer);
     }
-    const VkImage image = t.colour.get();
     const VkBuffer buffer = t.readback.get();
-    Result<void> done = ctx.submitAndWait([&](VkCommandBuffer cmd) {
-        VkImageMemoryBarrier2 toCopy{};
-        toCopy.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2;
-        toCopy.srcStageMask =
-            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-        toCopy.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-        toCopy.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-        toCopy.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-        toCopy.oldLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-        toCopy.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        toCopy.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        toCopy.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        toCopy.image = image;
-        toCopy.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        VkDependencyInfo dependency{};
-        dependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
-        dependency.imageMemoryBarrierCount = 1;
-        dependency.pImageMemoryBarriers = &toCopy;
-        vkCmdPipelineBarrier2(cmd, &dependency);
-
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {t.width, t.height, 1};
-        vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &region);
-
-        // Back to the documented resting layout; the host read after the queue goes idle needs no
-        // barrier of its own (vkQueueWaitIdle makes the writes available to the host for coherent memory).
-        VkImageMemoryBarrier2 back = toCopy;
-        back.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-        back.srcAccessMask = 0;
-        back.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-        back.dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
-        back.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        back.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-        VkBufferMemoryBarrier2 toHost{};
-        toHost.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2;
-        toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-        toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-        toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-        toHost.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        toHost.buffer = buffer;
-        toHost.size = VK_WHOLE_SIZE;
-        VkDependencyInfo after{};
-        after.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
-        after.imageMemoryBarrierCount = 1;
-        after.pImageMemoryBarriers = &back;
-        after.bufferMemoryBarrierCount = 1;
-        after.pBufferMemoryBarriers = &toHost;
-        vkCmdPipelineBarrier2(cmd, &after);
-    });
+    Result<void> done = ctx.submitAndWait([&](VkCommandBuffer cmd) { recordCopy(cmd, t, buffer); });
     if (!done) return done.error();
     RgbaImage out;
     out.width = t.width;
@@ -146,6 +154,59 @@ Result<RgbaImage> RenderTarget::readback() {
     out.pixels.resize(static_cast<std::size_t>(bytes));
     std::memcpy(out.pixels.data(), t.readback.mapped(), out.pixels.size());
     return out;
+}
+
+Result<void> RenderTarget::queueReadback() {
+    Impl& t = *impl_;
+    if (!t.rendered) return fail("nothing has been rendered into this render target yet");
+    if (t.queued.size() >= kMaxQueuedReadbacks) {
+        return fail("already ", kMaxQueuedReadbacks,
+                    " readbacks wait to be taken: call takeReadback() first");
+    }
+    Context::Impl& ctx = *t.context;
+    Impl::Queued q;
+    if (!t.spareReadbacks.empty()) {
+        q.buffer = std::move(t.spareReadbacks.back());
+        t.spareReadbacks.pop_back();
+    } else {
+        Result<render::Buffer> buffer =
+            ctx.createBuffer(VkDeviceSize{t.width} * t.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                             render::MemoryUse::Readback);
+        if (!buffer) return buffer.error();
+        q.buffer = std::move(*buffer);
+    }
+    Result<std::uint32_t> slot = ctx.beginFrame();
+    if (!slot) {
+        t.spareReadbacks.push_back(std::move(q.buffer));
+        return slot.error();
+    }
+    recordCopy(ctx.frames[*slot].commands, t, q.buffer.get());
+    q.serial = ctx.useSerial();
+    if (Result<void> submitted = ctx.submitFrame(*slot); !submitted) {
+        t.spareReadbacks.push_back(std::move(q.buffer));
+        return submitted.error();
+    }
+    t.queued.push_back(std::move(q));
+    return {};
+}
+
+Result<RgbaImage> RenderTarget::takeReadback() {
+    Impl& t = *impl_;
+    if (t.queued.empty()) return fail("no readback is queued on this render target");
+    Impl::Queued q = std::move(t.queued.front());
+    t.queued.pop_front();
+    if (Result<void> waited = t.context->waitFor(q.serial); !waited) return waited.error();
+    RgbaImage out;
+    out.width = t.width;
+    out.height = t.height;
+    out.pixels.resize(std::size_t{t.width} * t.height * 4);
+    std::memcpy(out.pixels.data(), q.buffer.mapped(), out.pixels.size());
+    t.spareReadbacks.push_back(std::move(q.buffer));
+    return out;
+}
+
+std::size_t RenderTarget::queuedReadbacks() const {
+    return impl_->queued.size();
 }
 
 }  // namespace sf

@@ -1,7 +1,8 @@
-// The scene pass: per-component mesh buffers with revision-based uploads, Phong meshes, grid and axes
-// (render/scene_renderer.hpp). One graphics queue; uploads go through a per-frame staging buffer and
-// vkCmdCopyBuffer recorded at the start of the frame, so rewriting a buffer that the previous frame (still
-// in flight) reads is ordered by a barrier instead of racing it from the host.
+// The scene pass: per-component mesh buffers with revision-based uploads, frustum culling, Phong meshes,
+// grid and axes (render/scene_renderer.hpp). One graphics queue. Uploads either write a buffer's mapped
+// memory directly (unified memory), alternating between two buffers per changing component so the host
+// never writes what a frame in flight reads, or go through a per-frame staging buffer and vkCmdCopyBuffer
+// recorded at the start of the frame, where a barrier orders the rewrite behind the previous frame's reads.
 #include <sketchform/render/scene_renderer.hpp>
 
 #include <embedded.hpp>
@@ -54,10 +55,23 @@ MeshLayout layoutOf(const Mesh& mesh) {
 }
 
 struct GpuMesh {
-    render::Buffer buffer;
-    MeshLayout layout;
-    std::uint64_t revision = 0;
+    render::Buffer buffer;        // what this frame draws from; null until the component is first in view
+    render::Buffer spare;         // direct writes only: the other of the two buffers (same layout)
+    std::uint64_t bufferUse = 0;  // serial of the last frame that drew from `buffer` (0: none)
+    std::uint64_t spareUse = 0;   // and from `spare`
+    MeshLayout layout;            // of `buffer` (and `spare`)
+    std::uint64_t revision = 0;   // the mesh revision `buffer` holds
+    // Local bounds of the mesh of revision boundsRevision with boundsVertices vertices (the same safety
+    // net on counts as uploads).
+    Bounds bounds;
+    std::uint64_t boundsRevision = 0;
+    std::size_t boundsVertices = 0;
+    bool hasBounds = false;
 };
+
+constexpr VkBufferUsageFlags kMeshUsage =
+    VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT |
+    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
 struct PerFrame {
     render::Buffer uniforms;  // FrameUniforms, host-visible, mapped
@@ -150,6 +164,8 @@ struct SceneRenderer::Impl {
     std::vector<render::LineVertex> lineVertices;
     LineRanges lineRanges;
     bool linesUploaded = false;
+    bool direct = false;  // UploadPath::Auto and the mesh memory is host-writable
+    SceneRendererInfo options;
     std::unordered_map<ComponentId, GpuMesh> meshes;
 
     Result<void> init();
@@ -242,11 +258,12 @@ Result<void> SceneRenderer::Impl::init() {
 
     lineVertices = buildLines(lineRanges);
     const VkDeviceSize lineBytes = lineVertices.size() * sizeof(render::LineVertex);
+    // Made like a mesh buffer, so it also tells whether mesh memory is host-writable on this device.
     Result<render::Buffer> lineBuffer =
-        context->createBuffer(lineBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                              render::MemoryUse::DeviceLocal);
+        context->createBuffer(lineBytes, kMeshUsage, render::MemoryUse::DeviceLocalHostWritable);
     if (!lineBuffer) return lineBuffer.error();
     lines = std::move(*lineBuffer);
+    direct = options.upload == UploadPath::Auto && lines.writable();
     return {};
 }
 
@@ -368,8 +385,9 @@ Result<Pipelines*> SceneRenderer::Impl::pipelinesFor(VkSampleCountFlagBits sampl
     return &pipelines.emplace(samples, std::move(p)).first->second;
 }
 
-Result<SceneRenderer> SceneRenderer::create(Context& context) {
+Result<SceneRenderer> SceneRenderer::create(Context& context, const SceneRendererInfo& info) {
     auto impl = std::make_unique<Impl>(context.impl());
+    impl->options = info;
     if (Result<void> r = impl->init(); !r) return r.error();
     return SceneRenderer(std::move(impl));
 }
@@ -380,13 +398,22 @@ SceneRenderer& SceneRenderer::operator=(SceneRenderer&&) noexcept = default;
 SceneRenderer::~SceneRenderer() = default;
 
 std::size_t SceneRenderer::cachedMeshes() const {
-    return impl_->meshes.size();
+    return static_cast<std::size_t>(
+        std::count_if(impl_->meshes.begin(), impl_->meshes.end(),
+                      [](const auto& entry) { return bool(entry.second.buffer); }));
 }
 
 std::uint64_t SceneRenderer::gpuMeshBytes() const {
     std::uint64_t bytes = 0;
-    for (const auto& [id, mesh] : impl_->meshes) bytes += mesh.layout.size;
+    for (const auto& [id, mesh] : impl_->meshes) {
+        if (mesh.buffer) bytes += mesh.layout.size;
+        if (mesh.spare) bytes += mesh.layout.size;
+    }
     return bytes;
+}
+
+bool SceneRenderer::writesDirectly() const {
+    return impl_->direct;
 }
 
 Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& camera,
@@ -398,6 +425,9 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     RenderStats stats;
 
     // Check everything before touching the GPU, so a bad item fails the frame cleanly.
+    const float aspect = static_cast<float>(t.width) / static_cast<float>(t.height);
+    const glm::mat4 viewProj = camera.viewProjection(aspect);
+    const Frustum frustum = Frustum::fromViewProjection(viewProj);
     std::unordered_set<ComponentId> seen;
     std::vector<const DrawItem*> drawn;
     for (const DrawItem& item : items) {
@@ -406,23 +436,32 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
             ++stats.skipped;
             continue;
         }
+        if (view.frustumCulling) {
+            GpuMesh& gpu = s.meshes[item.id];
+            if (!gpu.hasBounds || gpu.boundsRevision != item.meshRevision ||
+                gpu.boundsVertices != item.mesh->positions.size()) {
+                gpu.bounds = computeBounds(*item.mesh);
+                gpu.boundsRevision = item.meshRevision;
+                gpu.boundsVertices = item.mesh->positions.size();
+                gpu.hasBounds = true;
+            }
+            if (!frustum.intersects(transformBounds(gpu.bounds, item.world))) {
+                ++stats.culled;
+                continue;
+            }
+        }
         drawn.push_back(&item);
     }
-    struct Upload {
-        const DrawItem* item;
-        GpuMesh* target;
-    };
-    std::vector<Upload> uploads;
-    VkDeviceSize stagingBytes = s.linesUploaded ? 0 : s.lines.size();
+    std::vector<const DrawItem*> pending;  // drawn items whose buffer must be (re)filled
     for (const DrawItem* item : drawn) {
         auto it = s.meshes.find(item->id);
-        const bool counts = it != s.meshes.end() &&
+        const bool counts = it != s.meshes.end() && it->second.buffer &&
                             it->second.layout.vertices == item->mesh->positions.size() &&
                             it->second.layout.indices ==
                                 item->mesh->topology->triangles.size() + item->mesh->capTriangles.size();
-        if (it != s.meshes.end() && counts && it->second.revision == item->meshRevision) continue;
+        if (counts && it->second.revision == item->meshRevision) continue;
         if (Result<void> ok = checkMesh(*item); !ok) return ok.error();
-        stagingBytes += layoutOf(*item->mesh).uploadBytes();
+        pending.push_back(item);
     }
 
     Pipelines* pipelines = nullptr;
@@ -436,6 +475,7 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     if (!slot) return slot.error();
     PerFrame& frame = s.frames[*slot];
     VkCommandBuffer cmd = ctx.frames[*slot].commands;
+    const std::uint64_t serial = ctx.useSerial();  // this frame's
     // From here on a failure must still submit (or the frame slot stays open): record nothing more
     // and submit what there is.
     auto abandon = [&](Error error) -> Result<RenderStats> {
@@ -446,11 +486,64 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     // Components left out this frame.
     for (auto it = s.meshes.begin(); it != s.meshes.end();) {
         if (!seen.contains(it->first)) {
+            if (it->second.buffer) ++stats.buffersReleased;
             it = s.meshes.erase(it);
-            ++stats.buffersReleased;
         } else {
             ++it;
         }
+    }
+
+    // Choose every destination buffer first: whether a mesh is staged depends on the buffer it lands in,
+    // and the staging buffer must be large enough before anything is written into it.
+    struct Upload {
+        const DrawItem* item;
+        GpuMesh* gpu;
+        bool direct;
+    };
+    std::vector<Upload> uploads;
+    VkDeviceSize stagingBytes = 0;
+    const bool linesDirect = s.direct && s.lines.writable();
+    if (!s.linesUploaded && !linesDirect) stagingBytes += s.lines.size();
+    for (const DrawItem* item : pending) {
+        GpuMesh& gpu = s.meshes[item->id];
+        const MeshLayout layout = layoutOf(*item->mesh);
+        const bool sameCounts =
+            gpu.buffer && gpu.layout.vertices == layout.vertices && gpu.layout.indices == layout.indices;
+        if (sameCounts) {
+            ++stats.buffersReused;
+            // Direct writes must not touch a buffer an unfinished frame reads: use (or make) the spare.
+            if (s.direct && gpu.buffer.writable() && gpu.bufferUse > ctx.completed) {
+                if (!gpu.spare || gpu.spareUse > ctx.completed) {
+                    // No spare yet (or, with more than two frames in flight, a busy one): a new one.
+                    Result<render::Buffer> spare =
+                        ctx.createBuffer(layout.size, kMeshUsage, render::MemoryUse::DeviceLocalHostWritable);
+                    if (!spare) return abandon(spare.error());
+                    gpu.spare = std::move(*spare);
+                    gpu.spareUse = 0;
+                    ++stats.spareBuffersCreated;
+                }
+                std::swap(gpu.buffer, gpu.spare);
+                std::swap(gpu.bufferUse, gpu.spareUse);
+            }
+        } else {
+            if (gpu.buffer) ++stats.buffersReleased;
+            gpu.spare.reset();
+            gpu.spareUse = 0;
+            Result<render::Buffer> buffer = ctx.createBuffer(
+                layout.size, kMeshUsage,
+                s.direct ? render::MemoryUse::DeviceLocalHostWritable : render::MemoryUse::DeviceLocal);
+            if (!buffer) {
+                s.meshes.erase(item->id);
+                return abandon(buffer.error());
+            }
+            gpu.buffer = std::move(*buffer);
+            gpu.bufferUse = 0;
+            gpu.layout = layout;
+            ++stats.buffersCreated;
+        }
+        const bool direct = s.direct && gpu.buffer.writable();
+        if (!direct) stagingBytes += layout.uploadBytes();
+        uploads.push_back({item, &gpu, direct});
     }
 
     if (stagingBytes > 0 && frame.staging.size() < stagingBytes) {
@@ -461,64 +554,51 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
         frame.staging = std::move(*staging);  // the old one is freed after the frames that used it
     }
 
-    // Copies, recorded after a barrier that waits for earlier frames' vertex and index reads (the
-    // buffers being rewritten may be in use by the frame still in flight).
+    // Staged copies are recorded after a barrier that waits for earlier frames' vertex and index reads
+    // (the buffers being rewritten may be in use by the frame still in flight). Direct writes need no
+    // barrier: their buffer is idle, and vkQueueSubmit makes host writes to coherent memory visible.
     struct Copy {
         VkBuffer dst;
         VkBufferCopy region;
     };
     std::vector<Copy> copies;
     VkDeviceSize cursor = 0;
-    auto stage = [&](VkBuffer dst, VkDeviceSize dstOffset, const void* data, VkDeviceSize bytes) {
+    auto write = [&](const render::Buffer& dst, bool direct, VkDeviceSize dstOffset, const void* data,
+                     VkDeviceSize bytes) {
         if (bytes == 0) return;
-        std::memcpy(frame.staging.mapped() + cursor, data, static_cast<std::size_t>(bytes));
-        copies.push_back({dst, {cursor, dstOffset, bytes}});
-        cursor += bytes;
+        if (direct) {
+            std::memcpy(dst.mapped() + dstOffset, data, static_cast<std::size_t>(bytes));
+        } else {
+            std::memcpy(frame.staging.mapped() + cursor, data, static_cast<std::size_t>(bytes));
+            copies.push_back({dst.get(), {cursor, dstOffset, bytes}});
+            cursor += bytes;
+            stats.stagingBytes += bytes;
+        }
         stats.bytesUploaded += bytes;
     };
     if (!s.linesUploaded) {
-        stage(s.lines.get(), 0, s.lineVertices.data(), s.lines.size());
+        write(s.lines, linesDirect, 0, s.lineVertices.data(),
+              s.lineVertices.size() * sizeof(render::LineVertex));
         s.linesUploaded = true;
     }
-    for (const DrawItem* item : drawn) {
-        GpuMesh& gpu = s.meshes[item->id];
-        const MeshLayout layout = layoutOf(*item->mesh);
-        const bool sameCounts =
-            gpu.buffer && gpu.layout.vertices == layout.vertices && gpu.layout.indices == layout.indices;
-        if (sameCounts && gpu.revision == item->meshRevision) {
-            ++stats.meshesUnchanged;
-            continue;
-        }
-        if (sameCounts) {
-            ++stats.buffersReused;
-        } else {
-            if (gpu.buffer) ++stats.buffersReleased;
-            Result<render::Buffer> buffer =
-                ctx.createBuffer(layout.size,
-                                 VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT |
-                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                 render::MemoryUse::DeviceLocal);
-            if (!buffer) {
-                s.meshes.erase(item->id);
-                return abandon(buffer.error());
-            }
-            gpu.buffer = std::move(*buffer);
-            gpu.layout = layout;
-            ++stats.buffersCreated;
-        }
-        const Mesh& m = *item->mesh;
+    for (const Upload& u : uploads) {
+        const Mesh& m = *u.item->mesh;
+        const MeshLayout& layout = u.gpu->layout;
+        const render::Buffer& dst = u.gpu->buffer;
         const VkDeviceSize vertexBytes = VkDeviceSize{layout.vertices} * 12;
         const VkDeviceSize before = stats.bytesUploaded;
-        stage(gpu.buffer.get(), 0, m.positions.data(), vertexBytes);
-        stage(gpu.buffer.get(), layout.normalsOffset, m.normals.data(), vertexBytes);
-        stage(gpu.buffer.get(), layout.indicesOffset, m.topology->triangles.data(),
+        write(dst, u.direct, 0, m.positions.data(), vertexBytes);
+        write(dst, u.direct, layout.normalsOffset, m.normals.data(), vertexBytes);
+        write(dst, u.direct, layout.indicesOffset, m.topology->triangles.data(),
               m.topology->triangles.size() * 4);
-        stage(gpu.buffer.get(), layout.indicesOffset + m.topology->triangles.size() * 4,
-              m.capTriangles.data(), m.capTriangles.size() * 4);
+        write(dst, u.direct, layout.indicesOffset + m.topology->triangles.size() * 4, m.capTriangles.data(),
+              m.capTriangles.size() * 4);
         stats.meshBytesUploaded += stats.bytesUploaded - before;
-        gpu.revision = item->meshRevision;
+        u.gpu->revision = u.item->meshRevision;
         ++stats.meshesUploaded;
+        ++(u.direct ? stats.meshesWrittenDirectly : stats.meshesStaged);
     }
+    stats.meshesUnchanged = static_cast<std::uint32_t>(drawn.size() - uploads.size());
     if (!copies.empty()) {
         VkMemoryBarrier2 before{};
         before.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2;
@@ -544,12 +624,11 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     }
 
     // Camera and lights. The rig is tied to the camera's basis so every view reads the same way.
-    const float aspect = static_cast<float>(t.width) / static_cast<float>(t.height);
     const glm::vec3 right = camera.right();
     const glm::vec3 up = camera.up();
     const glm::vec3 back = -camera.forward();
     render::FrameUniforms uniforms{};
-    uniforms.viewProj = camera.viewProjection(aspect);
+    uniforms.viewProj = viewProj;
     uniforms.eye = glm::vec4(camera.eye(), 1.0f);
     uniforms.keyDirection = glm::vec4(glm::normalize(-0.45f * right + 0.75f * up + 0.5f * back), 0.85f);
     uniforms.fillDirection = glm::vec4(glm::normalize(0.8f * right + 0.1f * up + 0.4f * back), 0.30f);
@@ -638,7 +717,8 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
         vkCmdSetViewport(cmd, 0, 1, &viewport);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
         for (const DrawItem* item : drawn) {
-            const GpuMesh& gpu = s.meshes.at(item->id);
+            GpuMesh& gpu = s.meshes.at(item->id);
+            gpu.bufferUse = serial;
             const glm::mat3 linear(item->world);
             const float det = glm::determinant(linear);
             const glm::mat3 normal = std::abs(det) > 1e-30f ? glm::transpose(glm::inverse(linear)) : linear;

@@ -68,11 +68,18 @@ using UniqueDescriptorPool = Unique<VkDescriptorPool, vkDestroyDescriptorPool>;
 using UniqueShaderModule = Unique<VkShaderModule, vkDestroyShaderModule>;
 using UniqueImageView = Unique<VkImageView, vkDestroyImageView>;
 
-enum class MemoryUse { DeviceLocal, Upload, Readback };
+// DeviceLocal: what the GPU reads fastest. DeviceLocalHostWritable: the same, except that on a device whose
+// memory is unified with the host (integrated GPUs, CPU devices such as lavapipe) a memory type that is
+// also host-visible and coherent is preferred, so the buffer can be written in place (Buffer::writable()).
+// Upload: host-visible and coherent, for staging and uniforms. Readback: host-visible, coherent, cached
+// where possible.
+enum class MemoryUse { DeviceLocal, DeviceLocalHostWritable, Upload, Readback };
 
 // A VkBuffer bound to a sub-allocation of a large block (render/sub_allocator.hpp). Host-visible
 // memory (Upload, Readback, and DeviceLocal on devices whose only memory is both, like lavapipe) stays
-// mapped for the buffer's life: mapped() is non-null then.
+// mapped for the buffer's life: mapped() is non-null then. writable() says the mapping is also
+// coherent, so a host write before vkQueueSubmit is visible to the GPU without a flush (the submit's
+// implicit host-write ordering).
 class Buffer {
 public:
     Buffer() = default;
@@ -86,6 +93,7 @@ public:
     [[nodiscard]] VkBuffer get() const { return buffer_; }
     [[nodiscard]] VkDeviceSize size() const { return size_; }
     [[nodiscard]] std::byte* mapped() const { return mapped_; }
+    [[nodiscard]] bool writable() const { return mapped_ != nullptr && coherent_; }
     explicit operator bool() const { return buffer_ != VK_NULL_HANDLE; }
 
 private:
@@ -96,6 +104,7 @@ private:
     std::uint32_t memoryType_ = 0;
     SubAllocation allocation_;
     std::byte* mapped_ = nullptr;
+    bool coherent_ = false;
 };
 
 // A 2D image with its own memory (images are few and large, so they skip the sub-allocator, which also
@@ -131,6 +140,14 @@ struct ImageInfo {
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
 };
 
+// Semaphores a frame's submission waits for and signals (a swapchain frame: the acquired image, and the
+// rendering finished before presenting). Null handles are left out.
+struct FrameSync {
+    VkSemaphore wait = VK_NULL_HANDLE;
+    VkPipelineStageFlags2 waitStage = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    VkSemaphore signal = VK_NULL_HANDLE;
+};
+
 // One frame in flight: its command buffer and the fence its submission signals.
 struct FrameSlot {
     VkCommandPool pool = VK_NULL_HANDLE;
@@ -164,6 +181,7 @@ struct Context::Impl {
     VkPhysicalDeviceMemoryProperties memory{};
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;
     bool validation = false;
+    bool swapchain = false;  // VK_KHR_swapchain enabled on the device
 
     mutable std::mutex reportMutex;
     ValidationReport report;
@@ -174,7 +192,7 @@ struct Context::Impl {
     std::uint64_t submitted = 0;     // serial of the last submitted frame
     std::uint64_t completed = 0;     // every frame up to this serial has finished
     bool recording = false;          // between beginFrame and submitFrame
-    std::uint32_t liveChildren = 0;  // RenderTargets and SceneRenderers alive (asserted 0 at destruction)
+    std::uint32_t liveChildren = 0;  // RenderTargets, SceneRenderers, Swapchains alive (0 at destruction)
     std::vector<std::unique_ptr<render::MemoryPool>> pools;  // by memory type index, created on first use
 
     [[nodiscard]] std::uint64_t useSerial() const { return recording ? submitted + 1 : submitted; }
@@ -183,12 +201,16 @@ struct Context::Impl {
     // Waits for the next slot's previous frame, frees what waited for it, and begins its command buffer.
     // Returns the slot's index (0..kFramesInFlight-1). Precondition: not recording.
     [[nodiscard]] Result<std::uint32_t> beginFrame();
-    // Ends and submits the slot's command buffer. Precondition: recording.
-    [[nodiscard]] Result<void> submitFrame(std::uint32_t slot);
+    // Ends and submits the slot's command buffer, with the semaphores of `sync` if any. Precondition:
+    // recording.
+    [[nodiscard]] Result<void> submitFrame(std::uint32_t slot, const render::FrameSync& sync = {});
     // Records `record` into a one-time command buffer, submits it after every frame so far and waits for
     // the queue to go idle (so everything submitted has completed). Precondition: not recording.
     [[nodiscard]] Result<void> submitAndWait(const std::function<void(VkCommandBuffer)>& record);
     void waitIdle();
+    // Waits until frame `serial` (and so every earlier one) has finished, then frees what waited for it.
+    // Serials up to `completed` return at once. Precondition: not recording, serial <= submitted.
+    [[nodiscard]] Result<void> waitFor(std::uint64_t serial);
 
     [[nodiscard]] Result<render::Buffer> createBuffer(VkDeviceSize size, VkBufferUsageFlags usage,
                                                       render::MemoryUse use);

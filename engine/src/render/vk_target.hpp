@@ -5,6 +5,9 @@
 
 #include "vk_context.hpp"
 
+#include <deque>
+#include <vector>
+
 namespace sf {
 
 struct RenderTarget::Impl {
@@ -21,7 +24,14 @@ struct RenderTarget::Impl {
     render::Image multisample;  // samples > 1 only: drawn into, resolved into `colour`
     render::Image depth;
     render::Buffer readback;  // created on the first readback
-    bool rendered = false;    // a frame has been submitted into it (colour is SHADER_READ_ONLY_OPTIMAL)
+    // Streaming readbacks (queueReadback): copies in flight, oldest first, and buffers free for reuse.
+    struct Queued {
+        render::Buffer buffer;
+        std::uint64_t serial = 0;  // the frame that copies into it
+    };
+    std::deque<Queued> queued;
+    std::vector<render::Buffer> spareReadbacks;
+    bool rendered = false;  // a frame has been submitted into it (colour is SHADER_READ_ONLY_OPTIMAL)
 };
 
 }  // namespace sf

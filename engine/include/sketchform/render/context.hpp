@@ -20,7 +20,7 @@
 // including those of instance creation and destruction of objects. Render tests assert that the report
 // stays empty. Messages of lower severity are ignored. The report is thread-safe to read.
 //
-// Lifetime: every RenderTarget and SceneRenderer made from a Context must be destroyed before it
+// Lifetime: every RenderTarget, SceneRenderer and Swapchain made from a Context must be destroyed before it
 // (asserted). Destroying the Context waits for the device to go idle and then frees everything queued for
 // deferred destruction. A Context is movable, not copyable; moving it does not move the objects behind it.
 #pragma once
@@ -56,6 +56,14 @@ struct ContextInfo {
     // Also called for every recorded message (on whichever thread the layer reports from), including
     // those of the Context's own destruction, which the report can no longer be read for. Optional.
     std::function<void(bool error, std::string_view message)> onValidationMessage;
+    // Extra instance extensions, by name: for a window, "VK_KHR_surface" and the platform's surface
+    // extension ("VK_KHR_xcb_surface", "VK_KHR_xlib_surface", ...), or whatever
+    // glfwGetRequiredInstanceExtensions returns. Duplicates are fine. One that the loader does not offer
+    // makes create() fail, naming it.
+    std::vector<std::string> instanceExtensions;
+    // Enable VK_KHR_swapchain on the device, which render/swapchain.hpp needs. The chosen device must
+    // support it (every device with a display does; lavapipe does), else create() fails, naming it.
+    bool swapchain = false;
 };
 
 struct ValidationReport {
@@ -79,6 +87,7 @@ public:
 
     [[nodiscard]] const DeviceInfo& device() const;
     [[nodiscard]] bool validationEnabled() const;
+    [[nodiscard]] bool swapchainEnabled() const;  // ContextInfo::swapchain was asked for (and granted)
     // A copy of the messages so far.
     [[nodiscard]] ValidationReport validation() const;
     void clearValidation();

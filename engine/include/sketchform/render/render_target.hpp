@@ -21,6 +21,7 @@
 #include <sketchform/render/context.hpp>
 #include <sketchform/render/image.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 
@@ -47,6 +48,20 @@ public:
     // Copies the last frame rendered into this target to the CPU. Waits for the GPU (every frame
     // submitted so far finishes). Fails if nothing has been rendered into the target yet.
     [[nodiscard]] Result<RgbaImage> readback();
+
+    // Streaming readback, for image sequences and video: queueReadback() records the copy of the last
+    // frame rendered into this target as a frame of its own and returns without waiting for it (like
+    // SceneRenderer::render, it waits only for the frame two submissions back), so the next frame can
+    // be generated and drawn while this one is copied. takeReadback() returns the oldest queued copy,
+    // waiting for that copy's frame only, never for the whole device. Copies come back in queueing
+    // order. At most kMaxQueuedReadbacks may wait to be taken (queueReadback fails beyond that);
+    // takeReadback fails when none is queued. queueReadback fails, like readback(), if nothing has been
+    // rendered into the target. A typical loop: render frame n, queueReadback(), and once two are
+    // queued take the oldest (frame n - 1) and write it; take what is left at the end.
+    static constexpr std::size_t kMaxQueuedReadbacks = 4;
+    [[nodiscard]] Result<void> queueReadback();
+    [[nodiscard]] Result<RgbaImage> takeReadback();
+    [[nodiscard]] std::size_t queuedReadbacks() const;
 
     struct Impl;
     [[nodiscard]] Impl& impl() { return *impl_; }

@@ -15,8 +15,32 @@
 // whenever the mesh's contents change (a counter bumped on each regeneration works; the eval module's
 // Evaluator rewrites meshes in place, so the pointer alone says nothing). World matrix, colour and
 // selection are per-draw constants, sent every frame at no upload cost: a component that only moves
-// uploads 0 mesh bytes. A re-upload with the same counts rewrites the existing buffer (buffersReused);
-// different counts create a new one. `mesh` is read only during render() and may change afterwards.
+// uploads 0 mesh bytes. A re-upload with the same counts rewrites the existing buffer or its spare (see
+// below; buffersReused); different counts create a new one. `mesh` is read only during render() and may
+// change afterwards. A component culled this frame (see below) is not uploaded until it is in view.
+//
+// How bytes reach the GPU (SceneRendererInfo::upload):
+//   - direct writes, where the mesh buffer's memory is host-visible and coherent (lavapipe, integrated
+//     GPUs: DeviceKind::Cpu and Integrated): the mesh is copied straight into the buffer's mapping during
+//     render(), with no staging buffer and no copy command. A buffer that a frame still in flight may
+//     read is never written: each component that is rewritten gets a second buffer of the same size
+//     (its spare, made on its first rewrite) and alternates between the two, writing the one no
+//     unfinished frame draws from. With two frames in flight that one always exists, so a direct write
+//     never waits for the GPU; the price is twice the memory for components that change (kept until
+//     their counts change or they are left out). Waiting on the in-flight frame's fence instead would
+//     save that memory but serialise the CPU (regenerating the next frame) with lavapipe (drawing this
+//     one), which is most of the frame rate on a 2-core machine.
+//   - staging, everywhere else (device-local memory that the host cannot map): the bytes go into a
+//     per-frame host-visible staging buffer and are copied by vkCmdCopyBuffer at the start of the
+//     frame, after a barrier that orders the copy behind earlier frames' reads of the same buffer.
+// Either way the counters are the same (bytesUploaded, meshBytesUploaded); meshesWrittenDirectly and
+// meshesStaged say which path each took.
+//
+// Frustum culling (ViewOptions::frustumCulling): a component whose world bounds (computeBounds of its
+// mesh, cached per revision, transformed by `world`: render/frustum.hpp) lie wholly outside the camera's
+// frustum is not drawn (RenderStats::culled), and its mesh is not uploaded either while it stays out of
+// view: a changed revision is uploaded when it comes back into view. Its buffer is kept (it is in the
+// list, so not released). The test is conservative: a component straddling the frustum's edge is drawn.
 //
 // Mesh buffers: one VkBuffer per component from the sub-allocated memory (render/sub_allocator.hpp),
 // usable as vertex, index and storage buffer (a compute shader will write rings into it): positions
@@ -38,6 +62,7 @@
 #include <sketchform/geometry/mesh.hpp>
 #include <sketchform/render/camera.hpp>
 #include <sketchform/render/context.hpp>
+#include <sketchform/render/frustum.hpp>
 #include <sketchform/render/render_target.hpp>
 #include <sketchform/scene/document.hpp>
 
@@ -66,25 +91,40 @@ struct ViewOptions {
     bool grid = true;                           // 20 x 20 units on the y = 0 plane, a line per unit
     bool axes = true;                           // x red, y green, z blue, through the origin
     glm::vec3 background{0.40f, 0.43f, 0.48f};  // linear RGB
+    bool frustumCulling = true;                 // skip components wholly outside the view (see above)
+};
+
+enum class UploadPath : std::uint8_t {
+    Auto,     // direct writes where the mesh memory is host-visible and coherent, else staging
+    Staging,  // always staging and vkCmdCopyBuffer (what a discrete GPU does; tests compare the two)
+};
+
+struct SceneRendererInfo {
+    UploadPath upload = UploadPath::Auto;
 };
 
 // Counters of one render() call.
 struct RenderStats {
-    std::uint64_t bytesUploaded = 0;      // everything copied to the GPU: meshes, grid (first frame)
-    std::uint64_t meshBytesUploaded = 0;  // mesh positions, normals and indices only
-    std::uint32_t meshesUploaded = 0;     // components whose mesh was copied
-    std::uint32_t meshesUnchanged = 0;    // components drawn from their existing buffer as is
-    std::uint32_t buffersCreated = 0;     // new mesh buffers (new component or new counts)
-    std::uint32_t buffersReused = 0;      // re-uploads into the component's existing buffer
-    std::uint32_t buffersReleased = 0;    // components left out (or whose counts changed)
-    std::uint32_t skipped = 0;            // items with no mesh
-    std::uint32_t draws = 0;              // mesh draw calls
-    std::uint64_t triangles = 0;          // mesh triangles drawn
+    std::uint64_t bytesUploaded = 0;          // everything copied to the GPU: meshes, grid (first frame)
+    std::uint64_t meshBytesUploaded = 0;      // mesh positions, normals and indices only
+    std::uint32_t meshesUploaded = 0;         // components whose mesh was copied
+    std::uint32_t meshesUnchanged = 0;        // components drawn from their existing buffer as is
+    std::uint32_t buffersCreated = 0;         // new mesh buffers (new component or new counts)
+    std::uint32_t buffersReused = 0;          // re-uploads with unchanged counts (buffer or its spare)
+    std::uint32_t buffersReleased = 0;        // components left out (or whose counts changed)
+    std::uint32_t spareBuffersCreated = 0;    // direct writes: second buffers for components rewritten
+    std::uint32_t meshesWrittenDirectly = 0;  // of meshesUploaded: written into mapped memory
+    std::uint32_t meshesStaged = 0;           // of meshesUploaded: staging buffer + vkCmdCopyBuffer
+    std::uint64_t stagingBytes = 0;           // of bytesUploaded: what went through a staging buffer
+    std::uint32_t skipped = 0;                // items with no mesh
+    std::uint32_t culled = 0;                 // items outside the view frustum: neither drawn nor uploaded
+    std::uint32_t draws = 0;                  // mesh draw calls (components drawn)
+    std::uint64_t triangles = 0;              // mesh triangles drawn
 };
 
 class SceneRenderer {
 public:
-    [[nodiscard]] static Result<SceneRenderer> create(Context& context);
+    [[nodiscard]] static Result<SceneRenderer> create(Context& context, const SceneRendererInfo& info = {});
 
     SceneRenderer(SceneRenderer&&) noexcept;
     SceneRenderer& operator=(SceneRenderer&&) noexcept;
@@ -96,7 +136,10 @@ public:
                                              std::span<const DrawItem> items, const ViewOptions& view = {});
 
     [[nodiscard]] std::size_t cachedMeshes() const;    // components with a GPU buffer
-    [[nodiscard]] std::uint64_t gpuMeshBytes() const;  // total size of those buffers
+    [[nodiscard]] std::uint64_t gpuMeshBytes() const;  // total size of those buffers, spares included
+    // Whether mesh uploads write mapped memory directly: UploadPath::Auto on a device whose mesh memory
+    // is host-visible and coherent (decided in create()).
+    [[nodiscard]] bool writesDirectly() const;
 
     struct Impl;
 

@@ -1,0 +1,366 @@
+// The swapchain on a real X window: Xvfb (started here, on a display number it picks itself), an xcb
+// window, lavapipe's X11 presentation, validation on. Skipped, saying why, only when Xvfb is not
+// installed (cmake/install-deps.sh installs it).
+#define VK_USE_PLATFORM_XCB_KHR
+#include <sketchform/render/scene_renderer.hpp>
+#include <sketchform/render/swapchain.hpp>
+#include <sketchform/render/vulkan_interop.hpp>
+
+#include "render/render_fixture.hpp"
+
+#include <gtest/gtest.h>
+#include <xcb/xcb.h>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <numbers>
+#include <optional>
+#include <string>
+
+extern char** environ;
+
+namespace sf {
+namespace {
+
+std::string findOnPath(const std::string& program) {
+    const char* path = std::getenv("PATH");
+    std::string all = path ? path : "/usr/bin:/bin";
+    std::size_t start = 0;
+    while (start <= all.size()) {
+        const std::size_t end = std::min(all.find(':', start), all.size());
+        const std::filesystem::path candidate =
+            std::filesystem::path(all.substr(start, end - start)) / program;
+        if (::access(candidate.c_str(), X_OK) == 0) return candidate.string();
+        start = end + 1;
+    }
+    return {};
+}
+
+// An Xvfb server for the test suite: started with -displayfd, so it takes the first free display
+// number and tells us which, and stopped (by its pid) at the end.
+class XServer {
+public:
+    // Empty `error` and a display on success.
+    XServer() {
+        const std::string xvfb = findOnPath("Xvfb");
+        if (xvfb.empty()) {
+            error_ = "Xvfb is not installed (apt-get install xvfb; cmake/install-deps.sh lists it)";
+            return;
+        }
+        int fds[2];
+        if (::pipe(fds) != 0) {
+            error_ = "pipe() failed";
+            return;
+        }
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_addclose(&actions, fds[0]);
+        posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+        posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+        const std::string fd = std::to_string(fds[1]);
+        std::string args[] = {xvfb, "-displayfd", fd, "-screen", "0", "320x240x24", "-nolisten", "tcp"};
+        char* argv[] = {args[0].data(), args[1].data(), args[2].data(), args[3].data(), args[4].data(),
+                        args[5].data(), args[6].data(), args[7].data(), nullptr};
+        const int spawned = posix_spawn(&pid_, xvfb.c_str(), &actions, nullptr, argv, environ);
+        posix_spawn_file_actions_destroy(&actions);
+        ::close(fds[1]);
+        if (spawned != 0) {
+            ::close(fds[0]);
+            pid_ = 0;
+            error_ = "could not start " + xvfb;
+            return;
+        }
+        // Xvfb writes the display number and a newline once it accepts connections.
+        std::string number;
+        pollfd p{fds[0], POLLIN, 0};
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+        while (number.find('\n') == std::string::npos && std::chrono::steady_clock::now() < deadline) {
+            if (::poll(&p, 1, 200) <= 0) continue;
+            char buffer[16];
+            const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+            if (n <= 0) break;
+            number.append(buffer, static_cast<std::size_t>(n));
+        }
+        ::close(fds[0]);
+        if (number.find('\n') == std::string::npos) {
+            error_ = "Xvfb did not report a display within 20 s";
+            return;
+        }
+        display_ = ":" + number.substr(0, number.find('\n'));
+    }
+    ~XServer() {
+        if (pid_ > 0) {
+            ::kill(pid_, SIGTERM);
+            int status = 0;
+            ::waitpid(pid_, &status, 0);
+        }
+    }
+    XServer(const XServer&) = delete;
+    XServer& operator=(const XServer&) = delete;
+
+    [[nodiscard]] const std::string& error() const { return error_; }
+    [[nodiscard]] const std::string& display() const { return display_; }
+
+private:
+    pid_t pid_ = 0;
+    std::string error_;
+    std::string display_;
+};
+
+// One X window of its own connection.
+class Window {
+public:
+    Window(const std::string& display, std::uint16_t width, std::uint16_t height) {
+        connection_ = xcb_connect(display.c_str(), nullptr);
+        if (xcb_connection_has_error(connection_)) return;
+        xcb_screen_t* screen = xcb_setup_roots_iterator(xcb_get_setup(connection_)).data;
+        window_ = xcb_generate_id(connection_);
+        const std::uint32_t values[] = {screen->black_pixel};
+        xcb_create_window(connection_, XCB_COPY_FROM_PARENT, window_, screen->root, 0, 0, width, height, 0,
+                          XCB_WINDOW_CLASS_INPUT_OUTPUT, screen->root_visual, XCB_CW_BACK_PIXEL, values);
+        xcb_map_window(connection_, window_);
+        sync();
+    }
+    ~Window() {
+        if (window_) xcb_destroy_window(connection_, window_);
+        xcb_disconnect(connection_);
+    }
+    Window(const Window&) = delete;
+    Window& operator=(const Window&) = delete;
+
+    [[nodiscard]] bool ok() const { return window_ != 0 && !xcb_connection_has_error(connection_); }
+    [[nodiscard]] xcb_connection_t* connection() const { return connection_; }
+    [[nodiscard]] xcb_window_t id() const { return window_; }
+
+    void resize(std::uint32_t width, std::uint32_t height) {
+        const std::uint32_t values[] = {width, height};
+        xcb_configure_window(connection_, window_, XCB_CONFIG_WINDOW_WIDTH | XCB_CONFIG_WINDOW_HEIGHT,
+                             values);
+        sync();
+    }
+    // A round trip, so the server has handled everything sent so far.
+    void sync() { free(xcb_get_input_focus_reply(connection_, xcb_get_input_focus(connection_), nullptr)); }
+
+    // The window's pixel (x, y) as R, G, B (a 24-bit TrueColor visual: 0x00RRGGBB).
+    [[nodiscard]] std::array<int, 3> pixel(std::int16_t x, std::int16_t y) {
+        xcb_get_image_reply_t* reply = xcb_get_image_reply(
+            connection_, xcb_get_image(connection_, XCB_IMAGE_FORMAT_Z_PIXMAP, window_, x, y, 1, 1, ~0u),
+            nullptr);
+        std::array<int, 3> rgb{-1, -1, -1};
+        if (reply && xcb_get_image_data_length(reply) >= 4) {
+            const std::uint8_t* p = xcb_get_image_data(reply);
+            rgb = {p[2], p[1], p[0]};
+        }
+        free(reply);
+        return rgb;
+    }
+
+private:
+    xcb_connection_t* connection_ = nullptr;
+    xcb_window_t window_ = 0;
+};
+
+class SwapchainTest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() { server_ = new XServer(); }
+    static void TearDownTestSuite() {
+        delete server_;
+        server_ = nullptr;
+    }
+    void SetUp() override {
+        if (!server_->error().empty()) GTEST_SKIP() << server_->error();
+        ContextInfo info = testing::validatedInfo(log_);
+        info.instanceExtensions = {"VK_KHR_surface", "VK_KHR_xcb_surface"};
+        info.swapchain = true;
+        Result<Context> c = Context::create(info);
+        ASSERT_TRUE(c.ok()) << c.error().message;
+        context_.emplace(std::move(*c));
+    }
+    void TearDown() override {
+        context_.reset();
+        std::lock_guard lock(log_->mutex);
+        std::string all;
+        for (const std::string& m : log_->messages) all += m + "\n";
+        EXPECT_TRUE(log_->messages.empty()) << all;
+    }
+    std::uint64_t surfaceFor(const Window& window) {
+        VkXcbSurfaceCreateInfoKHR create{};
+        create.sType = VK_STRUCTURE_TYPE_XCB_SURFACE_CREATE_INFO_KHR;
+        create.connection = window.connection();
+        create.window = window.id();
+        VkSurfaceKHR surface = VK_NULL_HANDLE;
+        EXPECT_EQ(vkCreateXcbSurfaceKHR(vulkan::instance(*context_), &create, nullptr, &surface), VK_SUCCESS);
+        return vulkan::surfaceHandle(surface);
+    }
+
+    static XServer* server_;
+    std::shared_ptr<testing::ValidationLog> log_ = std::make_shared<testing::ValidationLog>();
+    std::optional<Context> context_;
+};
+
+XServer* SwapchainTest::server_ = nullptr;
+
+// A lit ball in the middle of a plain background, rendered once into `target`.
+void renderBall(Context& context, RenderTarget& target, glm::vec3 background) {
+    Component c;
+    c.kind = ComponentKind::Lathe;
+    for (int i = 0; i <= 12; ++i) {
+        const float a = std::numbers::pi_v<float> * (0.92f - 0.84f * static_cast<float>(i) / 12.0f);
+        c.lathe.profile.points.push_back({std::cos(a), std::sin(a)});
+    }
+    c.lathe.sampleLength = 0.2f;
+    c.lathe.pointsPerRing = 16;
+    c.lathe.capStart = c.lathe.capEnd = true;
+    Mesh mesh;
+    ASSERT_TRUE(generateComponent(c, mesh).ok());
+    Result<SceneRenderer> renderer = SceneRenderer::create(context);
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    Camera camera;
+    camera.yawDegrees = 0.0f;
+    camera.pitchDegrees = 0.0f;
+    const DrawItem item{1, &mesh, 1, glm::mat4(1.0f), {0.9f, 0.2f, 0.1f}};
+    ViewOptions view;
+    view.grid = view.axes = false;
+    view.background = background;
+    ASSERT_TRUE(renderer->render(target, camera, {&item, 1}, view).ok());
+}
+
+TEST_F(SwapchainTest, PresentsFramesResizesAndSkipsWhileMinimised) {
+    Window window(server_->display(), 160, 120);
+    ASSERT_TRUE(window.ok()) << "cannot open a window on " << server_->display();
+    Result<Swapchain> swapchain = Swapchain::create(*context_, surfaceFor(window), {160, 120});
+    ASSERT_TRUE(swapchain.ok()) << swapchain.error().message;
+    EXPECT_EQ(swapchain->width(), 160u);
+    EXPECT_EQ(swapchain->height(), 120u);
+    EXPECT_GE(swapchain->imageCount(), 2u);
+    EXPECT_EQ(swapchain->builds(), 1u);
+
+    Result<RenderTarget> target = RenderTarget::create(*context_, {160, 120, 4});
+    ASSERT_TRUE(target.ok());
+    renderBall(*context_, *target, {0.0f, 0.0f, 1.0f});  // pure blue background: sRGB 0 0 255
+    for (int frame = 0; frame < 4; ++frame) {
+        Result<PresentResult> presented = swapchain->present(*target);
+        ASSERT_TRUE(presented.ok()) << presented.error().message;
+        EXPECT_EQ(*presented, PresentResult::Presented) << toString(*presented);
+    }
+    context_->waitIdle();
+    window.sync();
+    // What the window shows: the background at a corner, the red ball in the middle.
+    const std::array<int, 3> corner = window.pixel(2, 2);
+    EXPECT_LE(corner[0], 8);
+    EXPECT_GE(corner[2], 247);
+    const std::array<int, 3> middle = window.pixel(80, 60);
+    EXPECT_GT(middle[0], middle[2]) << middle[0] << " " << middle[1] << " " << middle[2];
+
+    // The window grows; the swapchain follows at the next present, and the picture is scaled to fit.
+    window.resize(240, 90);
+    swapchain->resize(240, 90);
+    for (int frame = 0; frame < 3; ++frame) {
+        Result<PresentResult> presented = swapchain->present(*target);
+        ASSERT_TRUE(presented.ok()) << presented.error().message;
+        EXPECT_EQ(*presented, PresentResult::Presented);
+    }
+    EXPECT_EQ(swapchain->width(), 240u);
+    EXPECT_EQ(swapchain->height(), 90u);
+    EXPECT_EQ(swapchain->builds(), 2u);
+    context_->waitIdle();
+    window.sync();
+    const std::array<int, 3> grownCorner = window.pixel(236, 86);
+    EXPECT_GE(grownCorner[2], 247);
+    const std::array<int, 3> grownMiddle = window.pixel(120, 45);
+    EXPECT_GT(grownMiddle[0], grownMiddle[2]);
+
+    // Minimised: nothing is submitted until the window has a size again.
+    swapchain->resize(0, 0);
+    const std::uint64_t before = context_->framesSubmitted();
+    Result<PresentResult> minimised = swapchain->present(*target);
+    ASSERT_TRUE(minimised.ok());
+    EXPECT_EQ(*minimised, PresentResult::Minimised);
+    EXPECT_EQ(context_->framesSubmitted(), before);
+    swapchain->resize(240, 90);
+    Result<PresentResult> back = swapchain->present(*target);
+    ASSERT_TRUE(back.ok());
+    EXPECT_EQ(*back, PresentResult::Presented);
+}
+
+TEST_F(SwapchainTest, AResizeOnlyTheWindowSystemSawIsFollowedToo) {
+    Window window(server_->display(), 128, 96);
+    ASSERT_TRUE(window.ok());
+    Result<Swapchain> swapchain = Swapchain::create(*context_, surfaceFor(window), {128, 96});
+    ASSERT_TRUE(swapchain.ok()) << swapchain.error().message;
+    Result<RenderTarget> target = RenderTarget::create(*context_, {64, 48, 1});
+    ASSERT_TRUE(target.ok());
+    renderBall(*context_, *target, {0.0f, 0.0f, 1.0f});
+    ASSERT_TRUE(swapchain->present(*target).ok());
+    window.resize(200, 60);  // the swapchain is not told
+    // Vulkan reports the change (suboptimal or out of date) within a few presents, and the swapchain is
+    // rebuilt at the window's new size; every present succeeds meanwhile.
+    for (int frame = 0; frame < 4; ++frame) {
+        Result<PresentResult> presented = swapchain->present(*target);
+        ASSERT_TRUE(presented.ok()) << presented.error().message;
+        EXPECT_NE(*presented, PresentResult::Minimised);
+    }
+    EXPECT_EQ(swapchain->width(), 200u);
+    EXPECT_EQ(swapchain->height(), 60u);
+}
+
+TEST_F(SwapchainTest, RefusesANullSurfaceAndATargetNeverRenderedInto) {
+    Result<Swapchain> none = Swapchain::create(*context_, 0);
+    ASSERT_FALSE(none.ok());
+    EXPECT_NE(none.error().message.find("null surface"), std::string::npos);
+
+    Window window(server_->display(), 64, 64);
+    ASSERT_TRUE(window.ok());
+    Result<Swapchain> swapchain = Swapchain::create(*context_, surfaceFor(window), {64, 64});
+    ASSERT_TRUE(swapchain.ok());
+    Result<RenderTarget> blank = RenderTarget::create(*context_, {64, 64, 1});
+    ASSERT_TRUE(blank.ok());
+    Result<PresentResult> r = swapchain->present(*blank);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("nothing has been rendered"), std::string::npos);
+}
+
+TEST_F(SwapchainTest, AContextWithoutTheSwapchainOptionIsRefusedAndTheSurfaceStillFreed) {
+    ContextInfo info = testing::validatedInfo(log_);
+    info.instanceExtensions = {"VK_KHR_surface", "VK_KHR_xcb_surface"};
+    Result<Context> plain = Context::create(info);
+    ASSERT_TRUE(plain.ok()) << plain.error().message;
+    EXPECT_FALSE(plain->swapchainEnabled());
+    EXPECT_TRUE(context_->swapchainEnabled());
+    Window window(server_->display(), 32, 32);
+    ASSERT_TRUE(window.ok());
+    VkXcbSurfaceCreateInfoKHR create{};
+    create.sType = VK_STRUCTURE_TYPE_XCB_SURFACE_CREATE_INFO_KHR;
+    create.connection = window.connection();
+    create.window = window.id();
+    VkSurfaceKHR surface = VK_NULL_HANDLE;
+    ASSERT_EQ(vkCreateXcbSurfaceKHR(vulkan::instance(*plain), &create, nullptr, &surface), VK_SUCCESS);
+    // The swapchain owns the surface even when it refuses: validation would report it leaked at the
+    // instance's destruction otherwise.
+    Result<Swapchain> refused = Swapchain::create(*plain, vulkan::surfaceHandle(surface));
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.error().message.find("ContextInfo::swapchain"), std::string::npos)
+        << refused.error().message;
+}
+
+TEST(SwapchainContext, AnUnknownInstanceExtensionFailsNamingIt) {
+    ContextInfo info;
+    info.instanceExtensions = {"VK_KHR_surface", "VK_SKETCHFORM_no_such_extension"};
+    Result<Context> context = Context::create(info);
+    ASSERT_FALSE(context.ok());
+    EXPECT_NE(context.error().message.find("VK_SKETCHFORM_no_such_extension"), std::string::npos)
+        << context.error().message;
+}
+
+}  // namespace
+}  // namespace sf
