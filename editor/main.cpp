@@ -52,7 +52,8 @@ int run(int argc, char** argv) {
             return sf::cli::runBench(
                 {invocation->file, invocation->synthetic, invocation->benchFrames, invocation->threads,
                  invocation->json, sf::cli::stderrIsInteractive(), invocation->render, invocation->readback,
-                 invocation->width.value_or(1280), invocation->height.value_or(720), invocation->device},
+                 invocation->preview, invocation->width.value_or(1280), invocation->height.value_or(720),
+                 invocation->device},
                 std::cout, std::cerr);
         case sf::cli::Command::Open:
             return sf::cli::runOpen(invocation->file, std::cout, std::cerr);

@@ -167,6 +167,7 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
     bool json = false;
     bool render = false;
     bool readback = false;
+    bool preview = false;
     bool listDevices = false;
     bool optionsEnded = false;
     // Whether the first positional came after `--`: then it is a FILE even if it reads like a command.
@@ -208,11 +209,13 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
             version = true;
             continue;
         }
-        if (arg == "--json" || arg == "--render" || arg == "--readback" || arg == "--list-devices") {
-            (arg == "--json"       ? json
-             : arg == "--render"   ? render
-             : arg == "--readback" ? readback
-                                   : listDevices) = true;
+        if (bool* flag = arg == "--json"           ? &json
+                         : arg == "--render"       ? &render
+                         : arg == "--readback"     ? &readback
+                         : arg == "--preview"      ? &preview
+                         : arg == "--list-devices" ? &listDevices
+                                                   : nullptr) {
+            *flag = true;
             continue;
         }
         // -o OUT, -oOUT, and the value options' `--name VALUE` and `--name=VALUE`.
@@ -376,17 +379,22 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
             if (!count) return count.error();
             invocation.synthetic = *count;
         }
-        if (readback && !render)
+        if (readback && !render) {
             return fail("option --readback needs --render (bench FILE --render --readback)");
+        }
+        if (preview && !render)
+            return fail("option --preview needs --render (bench FILE --render --preview)");
         invocation.json = json;
         invocation.render = render;
         invocation.readback = readback;
+        invocation.preview = preview;
     } else {
         if (value(ValueOption::Threads)) return onlyFor("--threads", "bench");
         if (value(ValueOption::Synthetic)) return onlyFor("--synthetic", "bench");
         if (json) return onlyFor("--json", "bench");
         if (render) return onlyFor("--render", "bench");
         if (readback) return onlyFor("--readback", "bench --render");
+        if (preview) return onlyFor("--preview", "bench --render");
     }
     return invocation;
 }
@@ -428,7 +436,8 @@ Options:
       --threads K    bench: worker threads (default: the machine's cores)
       --synthetic N  bench: a generated scene of N animated lathes instead of FILE
       --json         bench: print the results as one JSON object
-      --render       bench: also render each frame; --readback: and read it back
+      --render       bench: also render each frame; --readback: and read it back;
+                     --preview: at the preview level of detail (16 ms budget), as the editor plays
   -h, --help         show this help
       --version      show the version
   --                 end of options; the next argument is a FILE even if it reads like a command

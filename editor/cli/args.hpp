@@ -6,7 +6,7 @@
 //   sketchform info FILE
 //   sketchform export FILE -o OUT.obj [--frame N | --frames A-B]
 //   sketchform bench (FILE | --synthetic N) [--frames N] [--threads K] [--json]
-//                    [--render [--size WxH] [--readback] [--device NAME]]
+//                    [--render [--size WxH] [--readback] [--preview] [--device NAME]]
 //   sketchform render FILE -o OUT.png [--frame N] [--size WxH] [--camera VIEW] [--device NAME]
 //   sketchform render FILE --frames A-B -o (DIR/ | NAME.png | OUT.mp4 | OUT.gif) [...]
 //   sketchform --list-devices
@@ -101,6 +101,7 @@ struct Invocation {
     // Bench: also render every frame (--render), and read each picture back to the CPU (--readback).
     bool render = false;
     bool readback = false;
+    bool preview = false;  // bench --render --preview: the preview level of detail under a frame budget
     bool operator==(const Invocation&) const = default;
 };
 

@@ -9,6 +9,8 @@
 #include <sketchform/eval/synthetic_scene.hpp>
 #include <sketchform/io/project.hpp>
 #include <sketchform/render/context.hpp>
+#include <sketchform/render/detail.hpp>
+#include <sketchform/render/frustum.hpp>
 #include <sketchform/render/render_target.hpp>
 
 // rapidjson in a namespace of its own: sf_io compiles rapidjson with RAPIDJSON_ASSERT defined to throw
@@ -129,7 +131,35 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         context->waitIdle();
     }
     std::vector<double> renderMs, totalMs;
-    std::vector<std::uint64_t> uploaded;
+    std::vector<std::uint64_t> uploaded, triangles;
+
+    // --preview: the editor's playback rule (render/detail.hpp). Before each frame, every component gets
+    // a level from its size on screen and the pressure of the frames before; one outside the view is
+    // deferred (not regenerated until it comes into view). Sizes come from the last frame's meshes.
+    std::vector<std::uint8_t> detail;
+    std::vector<std::uint8_t> sizeLevels(doc.size(), kNoSizeLevel);
+    DetailPressure pressure;
+    const glm::vec2 viewport(static_cast<float>(options.width), static_cast<float>(options.height));
+    auto chooseLevels = [&] {
+        const Frustum frustum = Frustum::fromViewProjection(camera.viewProjection(viewport.x / viewport.y));
+        detail.assign(doc.size(), 0);
+        DetailFrame moving;
+        moving.pressure = pressure;
+        for (std::size_t k = 0; k < doc.size(); ++k) {
+            const ComponentId id = doc.components()[k].id;
+            const Mesh* mesh = evaluator.mesh(id);
+            const Placement* placed = evaluator.placement(id);
+            if (!mesh || !placed) continue;  // never generated: full detail, to have something to show
+            const Bounds world = transformBounds(computeBounds(*mesh), placed->world);
+            if (!frustum.intersects(world)) {
+                detail[k] = kDeferDetail;
+                continue;
+            }
+            const DetailChoice choice = chooseDetail(world, camera, viewport, moving, sizeLevels[k]);
+            sizeLevels[k] = choice.sizeLevel;
+            detail[k] = choice.level;
+        }
+    };
     std::vector<double> milliseconds;
     std::vector<std::size_t> regenerated, vertices;
     milliseconds.reserve(frames);
@@ -142,7 +172,8 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         ProgressBar bar(err, options.progress, "bench", frames);
         for (std::size_t k = 1; k <= frames; ++k) {
             const auto frame = static_cast<float>(timeline.startFrame + static_cast<long long>(k % span));
-            const FrameStats stats = evaluator.evaluate(doc, frame, threads);
+            if (options.preview) chooseLevels();
+            const FrameStats stats = evaluator.evaluate(doc, frame, threads, detail);
             if (renderer) {
                 const auto start = std::chrono::steady_clock::now();
                 Result<RenderStats> drawn = renderer->render(*target, camera, drawItems(doc, evaluator));
@@ -160,6 +191,8 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
                 renderMs.push_back(ms);
                 totalMs.push_back(ms + stats.seconds * 1e3);
                 uploaded.push_back(drawn->bytesUploaded);
+                triangles.push_back(drawn->triangles);
+                if (options.preview) pressure = updatePressure(pressure, static_cast<float>(totalMs.back()));
             }
             milliseconds.push_back(stats.seconds * 1e3);
             regenerated.push_back(stats.regenerated);
@@ -243,6 +276,10 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             json.Double(frameTime.median);
             json.Key("uploaded_bytes_median");
             json.Double(upload.median);
+            json.Key("triangles_median");
+            json.Double(summarize(triangles).median);
+            json.Key("preview");
+            json.Bool(options.preview);
         }
         json.Key("peak_memory_mib");
         json.Double(memory);
@@ -268,6 +305,8 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
                 << fixed(drawTime.min, 3) << " ms, median " << fixed(drawTime.median, 3) << " ms, max "
                 << fixed(drawTime.max, 3) << " ms; uploaded " << fixed(upload.median / 1024.0, 1)
                 << " KiB per frame (median)\n";
+            out << "triangles drawn per frame: " << fixed(summarize(triangles).median, 0) << " (median)"
+                << (options.preview ? ", preview level of detail (16 ms budget)" : ", full detail") << '\n';
             out << "frame (evaluate + render): median " << fixed(frameTime.median, 3) << " ms";
             if (frameTime.median > 0.0) out << " (" << fixed(1e3 / frameTime.median, 1) << " frames/s)";
             out << '\n';

@@ -31,6 +31,10 @@ struct BenchOptions {
     // it measures the renderer's throughput.
     bool render = false;
     bool readback = false;
+    // --preview (with render): the editor's playback at the preview level of detail (render/detail.hpp:
+    // levels from each component's size on screen and the frame-time pressure, out-of-view components
+    // deferred); the figures then show what an artist's playback costs, not full-detail output.
+    bool preview = false;
     std::uint32_t width = 1280;
     std::uint32_t height = 720;
     std::string device;

@@ -367,7 +367,23 @@ TEST(CliAnimation, BenchRenderUploadsOnlyWhatChanged) {
     const sketchform_test_rapidjson::Document quiet = parseJson(staticRun.out);
     ASSERT_TRUE(quiet.IsObject());
     EXPECT_EQ(quiet["uploaded_bytes_median"].GetDouble(), 0.0) << "a static scene uploads nothing per frame";
+    EXPECT_FALSE(quiet["preview"].GetBool());
     EXPECT_LT(quiet["uploaded_bytes_median"].GetDouble(), uploaded);
+}
+
+TEST(CliAnimation, BenchRenderAtThePreviewLevelOfDetailPlaysEveryFrame) {
+    // Which levels it picks depends on this machine's speed (the frame budget): what is fixed is that
+    // every frame is evaluated and drawn, nothing fails, and the report says it was a preview.
+    const ProcessResult result = sketchformValidated(
+        {"bench", "--synthetic", "4", "--render", "--preview", "--size", "64x48", "--frames", "6", "--json"});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const sketchform_test_rapidjson::Document json = parseJson(result.out);
+    ASSERT_TRUE(json.IsObject());
+    EXPECT_TRUE(json["preview"].GetBool());
+    EXPECT_EQ(json["frames"].GetUint(), 6u);
+    EXPECT_EQ(json["failed_max"].GetUint(), 0u);
+    EXPECT_GT(json["triangles_median"].GetDouble(), 0.0);
+    EXPECT_GE(json["regenerated_max"].GetDouble(), 1.0);
 }
 
 }  // namespace

@@ -293,6 +293,8 @@ TEST(Args, RenderTakesSizeCameraDeviceAndFrames) {
     EXPECT_EQ(parseOk({"--list-devices"}).command, Command::ListDevices);
     Invocation bench = parseOk({"bench", "--synthetic", "3", "--render", "--readback", "--size", "64x64"});
     EXPECT_TRUE(bench.render && bench.readback);
+    EXPECT_FALSE(bench.preview);
+    EXPECT_TRUE(parseOk({"bench", "a", "--render", "--preview"}).preview);
     EXPECT_EQ(bench.width, 64u);
 }
 
@@ -309,6 +311,9 @@ TEST(Args, RejectsBadRenderArguments) {
                   std::string::npos);
     }
     EXPECT_NE(parseError({"bench", "a", "--readback"}).find("needs --render"), std::string::npos);
+    EXPECT_NE(parseError({"bench", "a", "--preview"}).find("needs --render"), std::string::npos);
+    EXPECT_NE(parseError({"render", "a", "-o", "a.png", "--preview"}).find("only for bench"),
+              std::string::npos);
     EXPECT_NE(parseError({"bench", "a", "--camera", "top"}).find("only for render"), std::string::npos);
     EXPECT_NE(parseError({"bench", "a", "--size", "4x4"}).find("only for render"), std::string::npos);
     EXPECT_NE(parseError({"info", "a", "--render"}).find("only for bench"), std::string::npos);
