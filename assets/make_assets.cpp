@@ -7,177 +7,27 @@
 // centripetal form (Barry and Goldman's pyramid with knots spaced by the square root of the chord) is
 // used because uniform Catmull-Rom makes cusps and little loops where control points are unevenly
 // spaced, and those would show up as kinks in a lathe's silhouette. Sample lengths are derived from a
-// target ring count, so each component has a few thousand vertices whatever the curve's length.
+// target ring count, so each component has a few thousand vertices whatever the curve's length. The
+// helpers are in gallery/shapes.hpp; the projects recreating the paper's Results are in gallery/*.cpp,
+// the older single-feature examples and the default scene below.
+#include "gallery/gallery.hpp"
+#include "gallery/shapes.hpp"
+
 #include <sketchform/generate/sweep.hpp>
 #include <sketchform/io/project.hpp>
 #include <sketchform/scene/document.hpp>
-
-#include <glm/geometric.hpp>
-#include <glm/vec2.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <functional>
-#include <numbers>
 #include <string>
 #include <system_error>
-#include <vector>
 
 namespace sf {
 namespace {
 
-namespace fs = std::filesystem;
-using Points = std::vector<glm::dvec2>;
-constexpr double kPi = std::numbers::pi;
-
-// One centripetal Catmull-Rom segment between p1 and p2, at local parameter s in [0, 1].
-glm::dvec2 catmullRom(glm::dvec2 p0, glm::dvec2 p1, glm::dvec2 p2, glm::dvec2 p3, double s) {
-    auto knot = [](double t, glm::dvec2 a, glm::dvec2 b) {
-        // Coincident control points would give a zero knot interval; a tiny floor keeps the division
-        // finite and the curve still passes through both points.
-        return t + std::max(std::sqrt(glm::length(b - a)), 1e-9);
-    };
-    const double t0 = 0.0;
-    const double t1 = knot(t0, p0, p1);
-    const double t2 = knot(t1, p1, p2);
-    const double t3 = knot(t2, p2, p3);
-    const double t = t1 + (t2 - t1) * s;
-    const glm::dvec2 a1 = ((t1 - t) * p0 + (t - t0) * p1) / (t1 - t0);
-    const glm::dvec2 a2 = ((t2 - t) * p1 + (t - t1) * p2) / (t2 - t1);
-    const glm::dvec2 a3 = ((t3 - t) * p2 + (t - t2) * p3) / (t3 - t2);
-    const glm::dvec2 b1 = ((t2 - t) * a1 + (t - t0) * a2) / (t2 - t0);
-    const glm::dvec2 b2 = ((t3 - t) * a2 + (t - t1) * a3) / (t3 - t1);
-    return ((t2 - t) * b1 + (t - t1) * b2) / (t2 - t1);
-}
-
-glm::vec2 toFloat(glm::dvec2 p) {
-    return {static_cast<float>(p.x), static_cast<float>(p.y)};
-}
-
-// An open spline through every control point, `perSegment` samples per span, ending exactly on the
-// last control point. The ends continue straight (mirrored phantom points), so a profile leaves its
-// first and last points along the direction the artist aimed it.
-Polyline openSpline(const Points& c, int perSegment) {
-    Polyline line;
-    const std::size_t n = c.size();
-    auto at = [&c, n](std::ptrdiff_t i) {
-        if (i < 0) return 2.0 * c[0] - c[1];
-        if (i >= static_cast<std::ptrdiff_t>(n)) return 2.0 * c[n - 1] - c[n - 2];
-        return c[static_cast<std::size_t>(i)];
-    };
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-        const auto k = static_cast<std::ptrdiff_t>(i);
-        for (int j = 0; j < perSegment; ++j) {
-            line.points.push_back(toFloat(
-                catmullRom(at(k - 1), at(k), at(k + 1), at(k + 2), static_cast<double>(j) / perSegment)));
-        }
-    }
-    line.points.push_back(toFloat(c.back()));
-    return line;
-}
-
-// A closed spline starting at c[0] (so a sweep outline begins at the tip it is drawn from).
-Polyline closedSpline(const Points& c, int perSegment) {
-    Polyline line;
-    line.closed = true;
-    const std::size_t n = c.size();
-    auto at = [&c, n](std::size_t i) { return c[i % n]; };
-    for (std::size_t i = 0; i < n; ++i) {
-        for (int j = 0; j < perSegment; ++j) {
-            line.points.push_back(toFloat(
-                catmullRom(at(i + n - 1), at(i), at(i + 1), at(i + 2), static_cast<double>(j) / perSegment)));
-        }
-    }
-    return line;
-}
-
-// A closed curve r(theta) sampled counter-clockwise from theta = 0.
-Polyline polarShape(int count, const std::function<glm::dvec2(double)>& pointAt) {
-    Polyline line;
-    line.closed = true;
-    for (int i = 0; i < count; ++i) {
-        line.points.push_back(toFloat(pointAt(2.0 * kPi * i / count)));
-    }
-    return line;
-}
-
-Polyline circle(int count) {
-    return polarShape(count, [](double a) { return glm::dvec2(std::cos(a), std::sin(a)); });
-}
-
-// |x|^4 + |y|^4 = 1: a square with rounded corners, smooth everywhere.
-Polyline roundedSquare(int count) {
-    return polarShape(count, [](double a) {
-        const double c = std::cos(a);
-        const double s = std::sin(a);
-        return glm::dvec2(std::copysign(std::sqrt(std::fabs(c)), c),
-                          std::copysign(std::sqrt(std::fabs(s)), s));
-    });
-}
-
-Polyline lobes(int count, int lobeCount, double depth) {
-    return polarShape(count, [lobeCount, depth](double a) {
-        const double r = 1.0 + depth * std::cos(lobeCount * a);
-        return glm::dvec2(r * std::cos(a), r * std::sin(a));
-    });
-}
-
-Polyline ellipse(int count, double depthRatio) {
-    return polarShape(count,
-                      [depthRatio](double a) { return glm::dvec2(std::cos(a), depthRatio * std::sin(a)); });
-}
-
-// An open curve through point(t) for t = 0..1, both ends included.
-Polyline openCurve(int count, const std::function<glm::dvec2(double)>& point) {
-    Polyline line;
-    for (int i = 0; i < count; ++i) {
-        line.points.push_back(toFloat(point(static_cast<double>(i) / (count - 1))));
-    }
-    return line;
-}
-
-// A drawn function y = f(x) as the stroke an artist would make left to right.
-Polyline functionStroke(double x0, double x1, int count, const std::function<double(double)>& f) {
-    Polyline line;
-    for (int i = 0; i < count; ++i) {
-        const double x = x0 + (x1 - x0) * i / (count - 1);
-        line.points.push_back(toFloat({x, f(x)}));
-    }
-    return line;
-}
-
-double length(const Polyline& line) {
-    double total = 0.0;
-    const std::size_t n = line.points.size();
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-        total += glm::length(glm::dvec2(line.points[i + 1] - line.points[i]));
-    }
-    if (line.closed && n > 1) {
-        total += glm::length(glm::dvec2(line.points[0] - line.points[n - 1]));
-    }
-    return total;
-}
-
-// The sample length that gives an open curve `rings` rings (resampleBySpacing keeps both ends).
-float spacingFor(const Polyline& curve, int rings) {
-    return static_cast<float>(length(curve) / (rings - 1));
-}
-
-Component lathe(std::string name, Polyline profile, int rings, int pointsPerRing, glm::vec3 colour) {
-    Component c;
-    c.name = std::move(name);
-    c.kind = ComponentKind::Lathe;
-    c.lathe.sampleLength = spacingFor(profile, rings);
-    c.lathe.profile = std::move(profile);
-    c.lathe.pointsPerRing = pointsPerRing;
-    c.colour = colour;
-    return c;
-}
-
-// The lathe axis is model x; a quarter turn about z stands a lathe up along world +y.
-constexpr glm::vec3 kStandUp{0.0f, 0.0f, 90.0f};
+using namespace assets;  // the curve toolkit: gallery/shapes.hpp
 
 Result<Document> vase() {
     Component c = lathe("Vase",
@@ -410,6 +260,16 @@ int main(int argc, char** argv) {
         {"lean_bottle.sketchform", sf::leanBottle},
         {"fish.sketchform", sf::fish},
         {"default.sketchform", sf::defaultScene},
+        // The paper's gallery (gallery/*.cpp).
+        {"snail.sketchform", sf::assets::snail},
+        {"pumpkin.sketchform", sf::assets::pumpkin},
+        {"gourd.sketchform", sf::assets::gourd},
+        {"pot.sketchform", sf::assets::pot},
+        {"leg.sketchform", sf::assets::leg},
+        {"biped.sketchform", sf::assets::biped},
+        {"crab.sketchform", sf::assets::crab},
+        {"porpoise.sketchform", sf::assets::porpoise},
+        {"run_cycle.sketchform", sf::assets::runCycle},
     };
     int code = 0;
     for (const sf::Asset& asset : assets) {

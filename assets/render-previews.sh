@@ -1,21 +1,29 @@
 #!/usr/bin/env bash
-# Re-makes the README's pictures: exports every example project with `sketchform export` and renders
-# the OBJ (and its materials) with Blender's Cycles on the CPU (assets/render_preview.py). Until
-# Sketchform's own renderer exists (issue 4) this is how the README shows what the engine makes.
+# Re-makes the README's pictures with Sketchform's own renderer (`sketchform render`, on whatever
+# device it picks: Mesa lavapipe on a machine without a GPU): a still of every example project, and a
+# looping GIF of each animated one (ffmpeg). Pictures are committed; run this after a change that
+# should show, then look at them before committing.
 #   bash assets/render-previews.sh [build/release/editor/sketchform]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${1:-build/release/editor/sketchform}
-command -v blender >/dev/null || { echo "render-previews: needs Blender (apt-get install blender)" >&2; exit 1; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+[ -x "$bin" ] || { echo "render-previews: build first (bash cmake/setup.sh run), or name the binary" >&2; exit 1; }
 mkdir -p assets/previews
-for name in default vase lean_bottle fish; do
-  "$bin" export "assets/$name.sketchform" -o "$tmp/$name.obj" >/dev/null
-  size="320 320"
-  [ "$name" = default ] && size="720 400"
+
+# name, frame shown in the still ("" for the saved scene), size
+stills=(
+  "default||640x360" "vase||320x320" "lean_bottle||320x320" "fish|--camera front|320x200"
+  "snail||320x240" "pumpkin||320x240" "gourd||320x240" "pot||320x240" "leg||320x240" "biped||320x240"
+  "crab|--frame 1|320x240" "porpoise|--frame 20|320x240" "run_cycle|--frame 7|320x240"
+)
+for entry in "${stills[@]}"; do
+  IFS='|' read -r name extra size <<<"$entry"
   # shellcheck disable=SC2086
-  blender -b --factory-startup --python assets/render_preview.py -- "$tmp/$name.obj" "assets/previews/$name.png" $size \
-    >"$tmp/$name.log" 2>&1 || { tail -n 20 "$tmp/$name.log" >&2; exit 1; }
-  echo "render-previews: assets/previews/$name.png"
+  "$bin" render "assets/$name.sketchform" -o "assets/previews/$name.png" --size "$size" $extra
+done
+
+# Animated projects: their whole timeline as a GIF at the timeline's frame rate.
+for entry in "crab|1-24" "porpoise|1-36" "run_cycle|1-13"; do
+  IFS='|' read -r name frames <<<"$entry"
+  "$bin" render "assets/$name.sketchform" --frames "$frames" -o "assets/previews/$name.gif" --size 240x180
 done

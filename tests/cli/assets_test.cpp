@@ -22,8 +22,13 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kAssets = fs::path(SKETCHFORM_SOURCE_DIR) / "assets";
-const char* const kRequired[] = {"vase.sketchform", "lean_bottle.sketchform", "fish.sketchform",
-                                 "default.sketchform"};
+// Every project make_assets writes: the single-feature examples, the default scene, and the paper's gallery
+// (assets/gallery/; tests/gallery checks those in depth, at several frames).
+const char* const kRequired[] = {"vase.sketchform",     "lean_bottle.sketchform", "fish.sketchform",
+                                 "default.sketchform",  "snail.sketchform",       "pumpkin.sketchform",
+                                 "gourd.sketchform",    "pot.sketchform",         "leg.sketchform",
+                                 "biped.sketchform",    "crab.sketchform",        "porpoise.sketchform",
+                                 "run_cycle.sketchform"};
 
 std::vector<fs::path> assetFiles(const fs::path& dir) {
     std::vector<fs::path> files;
@@ -68,11 +73,14 @@ TEST(Assets, TheRequiredScenesExist) {
     }
 }
 
-TEST(Assets, EveryComponentOfEveryAssetGeneratesAFewThousandVertices) {
+TEST(Assets, EveryComponentGeneratesAndEveryAssetHasAFewThousandVertices) {
+    // Per component: enough rings to read as a shape (a pupil or the coarse pot are small); per scene:
+    // enough to be worth opening and few enough to play smoothly.
     for (const fs::path& file : assetFiles(kAssets)) {
         SCOPED_TRACE(file.string());
         const Document doc = load(file);
         ASSERT_GT(doc.size(), 0u);
+        std::size_t total = 0;
         for (const Component& component : doc.components()) {
             SCOPED_TRACE(component.name);
             EXPECT_FALSE(component.name.empty());
@@ -81,10 +89,13 @@ TEST(Assets, EveryComponentOfEveryAssetGeneratesAFewThousandVertices) {
             Mesh mesh;
             Result<void> generated = generateComponent(component, mesh);
             ASSERT_TRUE(generated.ok()) << generated.error().message;
-            EXPECT_GE(mesh.vertexCount(), 1000u);
-            EXPECT_LE(mesh.vertexCount(), 20000u);
+            EXPECT_GE(mesh.vertexCount(), 100u);
+            EXPECT_LE(mesh.vertexCount(), 25000u);
             EXPECT_GT(mesh.faceCount(), 0u);
+            total += mesh.vertexCount();
         }
+        EXPECT_GE(total, 1000u);
+        EXPECT_LE(total, 100000u);
     }
 }
 
