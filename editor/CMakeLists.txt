@@ -20,3 +20,11 @@ sketchform_warnings(sketchform)
 # Builds the projects in assets/ from code (see assets/README.md). Part of the normal build so an API
 # change breaks it at once, and tests/cli checks that the committed files are what it makes.
 add_subdirectory(${PROJECT_SOURCE_DIR}/assets ${CMAKE_CURRENT_BINARY_DIR}/assets)
+
+# The editor's logic without a window (issue 5): undo, strokes and layers, keymap, autosave, the G/S/R
+# tool. No ImGui, GLFW or Vulkan, so tests/editor runs it headless; the window links it.
+add_library(sf_editor_core STATIC app/history.cpp app/stroke.cpp app/layers.cpp app/keymap.cpp
+                                  app/paths.cpp app/autosave.cpp app/transform_tool.cpp)
+target_include_directories(sf_editor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sf_editor_core PUBLIC sf_io sf_anim sf_scene sf_geometry sf_core)
+sketchform_warnings(sf_editor_core)

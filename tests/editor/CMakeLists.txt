@@ -1,0 +1,4 @@
+sketchform_test(editor_tests
+  SOURCES history_test.cpp stroke_test.cpp layers_test.cpp keymap_test.cpp paths_test.cpp autosave_test.cpp
+          transform_tool_test.cpp
+  LIBS sf_editor_core)
