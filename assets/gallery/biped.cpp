@@ -36,23 +36,28 @@ Result<Document> biped() {
                                                 12),
                                    80, 48, kOrange);
     if (!body) return body.error();
-    body->transform = place({0.0f, 0.55f, 0.0f}, {0.0f, -50.0f, 0.0f});  // turned three-quarters to the viewer
+    body->transform =
+        place({0.0f, 0.55f, 0.0f}, {0.0f, -50.0f, 0.0f});  // turned three-quarters to the viewer
     const ComponentId bodyId = b.add(std::move(*body));
 
     Component belly = lathe("Belly", ellipsoidProfile(1.4, 0.6, 48), 40, 40, kCream);
-    belly.lathe.crossSections = {{0.5f, polarShape(96, [](double a) { return glm::dvec2(0.3 * std::cos(a), std::sin(a)); })}};
+    belly.lathe.crossSections = {
+        {0.5f, polarShape(96, [](double a) { return glm::dvec2(0.3 * std::cos(a), std::sin(a)); })}};
     belly.transform = place({0.66f, 0.3f, 0.0f}, {0.0f, 0.0f, 82.0f});
     belly.parent = bodyId;
     b.add(std::move(belly));
 
     // The head: a lathe along x from the back of the skull to the snout, a little wider than tall.
-    Component head = lathe("Head",
-                           openSpline({{0.0, 0.0}, {0.12, 0.6}, {0.55, 0.86}, {1.05, 0.78}, {1.45, 0.55},
-                                       {1.66, 0.3}, {1.74, 0.0}},
-                                      12),
-                           70, 48, kOrange);
-    head.lathe.crossSections = {{0.5f, polarShape(96, [](double a) { return glm::dvec2(0.88 * std::cos(a), std::sin(a)); })}};
-    head.lathe.yOffset = functionStroke(-0.1, 1.9, 40, [](double x) { return 0.06 * x * x; });  // snout up a touch
+    Component head = lathe(
+        "Head",
+        openSpline(
+            {{0.0, 0.0}, {0.12, 0.6}, {0.55, 0.86}, {1.05, 0.78}, {1.45, 0.55}, {1.66, 0.3}, {1.74, 0.0}},
+            12),
+        70, 48, kOrange);
+    head.lathe.crossSections = {
+        {0.5f, polarShape(96, [](double a) { return glm::dvec2(0.88 * std::cos(a), std::sin(a)); })}};
+    head.lathe.yOffset =
+        functionStroke(-0.1, 1.9, 40, [](double x) { return 0.06 * x * x; });  // snout up a touch
     head.lathe.lean = 1.0f;
     head.transform = place({-0.62f, 2.45f, 0.0f}, {0.0f, 0.0f, -4.0f});
     head.parent = bodyId;
@@ -69,19 +74,23 @@ Result<Document> biped() {
         b.add(std::move(eye));
 
         // Arms from the shoulders, bent at the elbow by the y offset, ending in a round paw.
-        Component arm = lathe(left ? "Left arm" : "Right arm",
-                              openSpline({{0.0, 0.0}, {0.05, 0.17}, {0.4, 0.16}, {0.8, 0.13}, {1.0, 0.16},
-                                          {1.14, 0.12}, {1.2, 0.0}},
-                                         12),
-                              50, 24, kOrange);
-        arm.lathe.yOffset = functionStroke(-0.1, 1.3, 40, [](double x) { return 0.25 * std::max(0.0, x - 0.5) * std::max(0.0, x - 0.5) * 2.0; });
+        Component arm = lathe(
+            left ? "Left arm" : "Right arm",
+            openSpline(
+                {{0.0, 0.0}, {0.05, 0.17}, {0.4, 0.16}, {0.8, 0.13}, {1.0, 0.16}, {1.14, 0.12}, {1.2, 0.0}},
+                12),
+            50, 24, kOrange);
+        arm.lathe.yOffset = functionStroke(-0.1, 1.3, 40, [](double x) {
+            return 0.25 * std::max(0.0, x - 0.5) * std::max(0.0, x - 0.5) * 2.0;
+        });
         arm.lathe.lean = 1.0f;
         arm.transform = place({0.2f, 1.75f, 0.58f * s}, {0.0f, -35.0f * s, -55.0f});
         arm.parent = bodyId;
         b.add(std::move(arm));
 
         // Stubby legs and side-view feet with three rounded toes.
-        Component leg = lathe(left ? "Left leg" : "Right leg", ellipsoidProfile(0.85, 0.36, 40), 36, 32, kOrange);
+        Component leg =
+            lathe(left ? "Left leg" : "Right leg", ellipsoidProfile(0.85, 0.36, 40), 36, 32, kOrange);
         leg.transform = place({0.05f, 0.55f, 0.5f * s}, {0.0f, 0.0f, -90.0f});
         leg.parent = bodyId;
         const ComponentId legId = b.add(std::move(leg));
@@ -99,7 +108,8 @@ Result<Document> biped() {
                                        50, 32, kOrange);
         if (!foot) return foot.error();
         foot->sweep.crossSections = {{0.5f, polarShape(96, [](double a) {
-                                          // Across the foot (B, depth) wider than it is tall, three toes in front.
+                                          // Across the foot (B, depth) wider than it is tall, three toes in
+                                          // front.
                                           const double toes = 1.0 + 0.1 * std::cos(6.0 * a);
                                           return glm::dvec2(0.7 * std::cos(a), 1.4 * toes * std::sin(a));
                                       })}};
@@ -130,8 +140,14 @@ Result<Document> biped() {
     const ComponentId tailId = b.add(std::move(*tail));
 
     // The flame on the tip: an outer teardrop and a smaller, brighter one inside it.
-    const Polyline flame = closedSpline({{0.0, 1.0}, {0.2, 0.62}, {0.32, 0.25}, {0.2, 0.02}, {0.0, -0.06},
-                                         {-0.2, 0.02}, {-0.32, 0.25}, {-0.2, 0.62}},
+    const Polyline flame = closedSpline({{0.0, 1.0},
+                                         {0.2, 0.62},
+                                         {0.32, 0.25},
+                                         {0.2, 0.02},
+                                         {0.0, -0.06},
+                                         {-0.2, 0.02},
+                                         {-0.32, 0.25},
+                                         {-0.2, 0.62}},
                                         10);
     Result<Component> outer = sweep("Flame", flame, 50, 32, {1.0f, 0.42f, 0.05f});
     if (!outer) return outer.error();

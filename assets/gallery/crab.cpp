@@ -38,7 +38,11 @@ void animate(Component& c, const std::function<void(Component&)>& high) {
 // A walking leg's bend, in its own frame (x outward from the body): up over the knee, then down to a
 // tip `drop` below the hip. Same control-point count in every pose, so the keys line up point by point.
 Polyline legBend(double reach, double drop) {
-    return openSpline({{-0.1, 0.0}, {0.0, 0.0}, {0.35 * reach, 0.42}, {0.62 * reach, 0.36}, {reach, -drop},
+    return openSpline({{-0.1, 0.0},
+                       {0.0, 0.0},
+                       {0.35 * reach, 0.42},
+                       {0.62 * reach, 0.36},
+                       {reach, -drop},
                        {reach + 0.1, -drop - 0.1}},
                       10);
 }
@@ -54,11 +58,12 @@ Result<Document> crab() {
     Component shell = lathe("Carapace", shellProfile, 72, 64, kShellRed);
     shell.lathe.crossSections = {
         {0.0f, ellipse(96, 1.6)},
-        {0.5f, polarShape(128, [](double a) {
-             // Ring A is up, B is forward: a low dome, a little fuller at the front edge.
-             const double front = 1.0 + 0.08 * std::max(0.0, std::sin(a));
-             return glm::dvec2(0.48 * std::cos(a), front * std::sin(a));
-         })},
+        {0.5f, polarShape(128,
+                          [](double a) {
+                              // Ring A is up, B is forward: a low dome, a little fuller at the front edge.
+                              const double front = 1.0 + 0.08 * std::max(0.0, std::sin(a));
+                              return glm::dvec2(0.48 * std::cos(a), front * std::sin(a));
+                          })},
         {1.0f, ellipse(96, 1.6)},
     };
     shell.transform = place({0.0f, kLowY, 0.0f});
@@ -81,8 +86,9 @@ Result<Document> crab() {
         const bool right = side > 0;
 
         // Eyes on stalks from the front of the carapace, swaying outward at the top of the bounce.
-        Component stalk = lathe(right ? "Right eye stalk" : "Left eye stalk",
-                                openSpline({{0.0, 0.09}, {0.4, 0.07}, {0.8, 0.06}, {0.85, 0.0}}, 14), 28, 16, kLegRed);
+        Component stalk =
+            lathe(right ? "Right eye stalk" : "Left eye stalk",
+                  openSpline({{0.0, 0.09}, {0.4, 0.07}, {0.8, 0.06}, {0.85, 0.0}}, 14), 28, 16, kLegRed);
         stalk.transform = place({0.32f * s, 0.3f, 0.72f}, {0.0f, 0.0f, 90.0f - 8.0f * s});
         stalk.parent = body;
         animate(stalk, [s](Component& c) { c.transform.rotateDegrees.z = 90.0f - 22.0f * s; });
@@ -94,9 +100,10 @@ Result<Document> crab() {
         b.add(std::move(eye));
 
         // The claw: an arm bent at the elbow, the pincer's palm and fixed finger, and the moving finger.
-        Component arm = lathe(right ? "Right arm" : "Left arm",
-                              openSpline({{0.0, 0.16}, {0.5, 0.13}, {0.9, 0.16}, {1.4, 0.12}, {1.5, 0.1}}, 14),
-                              40, 24, kLegRed);
+        Component arm =
+            lathe(right ? "Right arm" : "Left arm",
+                  openSpline({{0.0, 0.16}, {0.5, 0.13}, {0.9, 0.16}, {1.4, 0.12}, {1.5, 0.1}}, 14), 40, 24,
+                  kLegRed);
         arm.lathe.yOffset = openSpline({{-0.1, 0.0}, {0.0, 0.0}, {0.9, 0.2}, {1.5, 0.55}, {1.6, 0.6}}, 10);
         arm.lathe.lean = 1.0f;
         arm.transform = place({1.15f * s, 0.0f, 0.55f}, {0.0f, right ? -40.0f : -140.0f, 12.0f * s});
@@ -104,16 +111,12 @@ Result<Document> crab() {
         animate(arm, [s](Component& c) { c.transform.rotateDegrees.z = 42.0f * s; });
         const ComponentId armId = b.add(std::move(arm));
 
-        Component pincer = lathe(right ? "Right pincer" : "Left pincer",
-                                 openSpline({{0.0, 0.0},
-                                             {0.1, 0.28},
-                                             {0.45, 0.4},
-                                             {0.85, 0.34},
-                                             {1.15, 0.16},
-                                             {1.55, 0.06},
-                                             {1.62, 0.0}},
-                                            12),
-                                 56, 40, kShellRed);
+        Component pincer = lathe(
+            right ? "Right pincer" : "Left pincer",
+            openSpline(
+                {{0.0, 0.0}, {0.1, 0.28}, {0.45, 0.4}, {0.85, 0.34}, {1.15, 0.16}, {1.55, 0.06}, {1.62, 0.0}},
+                12),
+            56, 40, kShellRed);
         pincer.lathe.crossSections = {{0.5f, ellipse(96, 0.62)}};
         pincer.lathe.yOffset = functionStroke(-0.1, 1.7, 40, [](double x) { return -0.12 * x * x; });
         pincer.lathe.lean = 1.0f;
@@ -123,9 +126,9 @@ Result<Document> crab() {
         pincer.parent = armId;
         const ComponentId pincerId = b.add(std::move(pincer));
 
-        Component finger = lathe(right ? "Right claw finger" : "Left claw finger",
-                                 openSpline({{0.0, 0.12}, {0.4, 0.1}, {0.9, 0.05}, {1.05, 0.0}}, 14), 36, 16,
-                                 kShellRed);
+        Component finger =
+            lathe(right ? "Right claw finger" : "Left claw finger",
+                  openSpline({{0.0, 0.12}, {0.4, 0.1}, {0.9, 0.05}, {1.05, 0.0}}, 14), 36, 16, kShellRed);
         finger.lathe.yOffset = functionStroke(-0.1, 1.2, 40, [](double x) { return -0.18 * x * x; });
         finger.lathe.lean = 1.0f;
         finger.transform = place({0.55f, 0.3f, 0.0f}, {0.0f, 0.0f, 6.0f});

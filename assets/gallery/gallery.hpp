@@ -8,14 +8,14 @@
 
 namespace sf::assets {
 
-[[nodiscard]] Result<Document> snail();      // Figure 11: lathes only
-[[nodiscard]] Result<Document> pumpkin();    // Figure 3: lathes with drawn, lobed cross sections
-[[nodiscard]] Result<Document> gourd();      // Figure 7: one lathe, many cross sections, textured stem
-[[nodiscard]] Result<Document> pot();        // Figure 17: one pot at two levels of detail
-[[nodiscard]] Result<Document> leg();        // Figure 18: one lathe, joints, tendons and a foot
-[[nodiscard]] Result<Document> biped();      // Figure 12: a Charmander-like creature
-[[nodiscard]] Result<Document> crab();       // Figure 13: 21 components bouncing, looping
-[[nodiscard]] Result<Document> porpoise();   // Figure 14: calm to aghast, two keys, drawn easing
-[[nodiscard]] Result<Document> runCycle();   // Figure 15: two keys, the passing pose interpolated
+[[nodiscard]] Result<Document> snail();     // Figure 11: lathes only
+[[nodiscard]] Result<Document> pumpkin();   // Figure 3: lathes with drawn, lobed cross sections
+[[nodiscard]] Result<Document> gourd();     // Figure 7: one lathe, many cross sections, textured stem
+[[nodiscard]] Result<Document> pot();       // Figure 17: one pot at two levels of detail
+[[nodiscard]] Result<Document> leg();       // Figure 18: one lathe, joints, tendons and a foot
+[[nodiscard]] Result<Document> biped();     // Figure 12: a Charmander-like creature
+[[nodiscard]] Result<Document> crab();      // Figure 13: 21 components bouncing, looping
+[[nodiscard]] Result<Document> porpoise();  // Figure 14: calm to aghast, two keys, drawn easing
+[[nodiscard]] Result<Document> runCycle();  // Figure 15: two keys, the passing pose interpolated
 
 }  // namespace sf::assets

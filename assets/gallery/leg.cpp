@@ -36,9 +36,9 @@ double oval(double a, double depth, double width) {
 
 Polyline footSole() {
     // Seen from below: heel behind, the ball of the foot wide, toes rounded in front.
-    Points outline = {{1.35, 0.0},  {1.25, 0.3},   {0.95, 0.46}, {0.5, 0.42},  {-0.1, 0.33}, {-0.55, 0.3},
-                      {-0.78, 0.14}, {-0.82, -0.05}, {-0.7, -0.26}, {-0.3, -0.3}, {0.3, -0.32}, {0.85, -0.42},
-                      {1.2, -0.3}};
+    Points outline = {{1.35, 0.0},  {1.25, 0.3},   {0.95, 0.46},   {0.5, 0.42},   {-0.1, 0.33},
+                      {-0.55, 0.3}, {-0.78, 0.14}, {-0.82, -0.05}, {-0.7, -0.26}, {-0.3, -0.3},
+                      {0.3, -0.32}, {0.85, -0.42}, {1.2, -0.3}};
     Polyline line = closedSpline(outline, 10);
     for (glm::vec2& p : line.points) p.x = -p.x;  // (forward, side) to shape coordinates
     return line;
@@ -56,7 +56,8 @@ Polyline ankle() {
 }
 
 Polyline lowerCalf() {
-    return section(128, [](double a) { return oval(a, 0.9, 1.0) + bump(a, kPi, 0.3, 0.18) + bump(a, 0.0, 0.3, 0.06); });
+    return section(
+        128, [](double a) { return oval(a, 0.9, 1.0) + bump(a, kPi, 0.3, 0.18) + bump(a, 0.0, 0.3, 0.06); });
 }
 
 Polyline calf() {

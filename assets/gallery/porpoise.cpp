@@ -1,8 +1,8 @@
 // The aghast porpoise (paper, Figure 14: "Using only two keyframes and a user-drawn, bouncy easing
 // function, the porpoise-like figure ... shifts from a calm to aghast state in a manner reminiscent of
 // classical 2D squash and stretch"). Two keys, frames 1 (calm) and 20 (aghast), and the segment between
-// them eased by a drawn curve that overshoots to about 1.2, dips back under 1 and settles: the body stretches thin and
-// bends its head and tail up past the aghast pose, springs back, and settles. Keys hold the body's
+// them eased by a drawn curve that overshoots to about 1.2, dips back under 1 and settles: the body stretches
+// thin and bends its head and tail up past the aghast pose, springs back, and settles. Keys hold the body's
 // profile and y offset curves, the eyes' scale (wide), the pupils' (pinpricks), the mouth's (agape) and
 // the flippers' angles (thrown up); the face parts' positions follow the bent head.
 #include "gallery.hpp"
@@ -99,8 +99,9 @@ Result<Document> porpoise() {
                               {0.97f, 0.97f, 0.95f});
         eye.parent = bodyId;
         const ComponentId eyeId = keyed(std::move(eye), [=](Component& c, const State& s) {
-            c.transform = place(onBody(s, 4.55, 0.32, 0.82 * sd), {0.0f, -65.0f * static_cast<float>(sd), 0.0f},
-                                glm::vec3(static_cast<float>(1.0 + 0.9 * s.bend)));
+            c.transform =
+                place(onBody(s, 4.55, 0.32, 0.82 * sd), {0.0f, -65.0f * static_cast<float>(sd), 0.0f},
+                      glm::vec3(static_cast<float>(1.0 + 0.9 * s.bend)));
         });
         Component pupil = lathe(left ? "Left pupil" : "Right pupil", ellipsoidProfile(0.12, 0.09, 40), 24, 20,
                                 {0.05f, 0.06f, 0.08f});
@@ -110,8 +111,13 @@ Result<Document> porpoise() {
         });
 
         Result<Component> flipper = sweep(left ? "Left flipper" : "Right flipper",
-                                          closedSpline({{1.3, -0.55}, {0.9, -0.3}, {0.3, 0.0}, {0.0, 0.12},
-                                                        {0.35, 0.25}, {1.0, -0.1}, {1.35, -0.45}},
+                                          closedSpline({{1.3, -0.55},
+                                                        {0.9, -0.3},
+                                                        {0.3, 0.0},
+                                                        {0.0, 0.12},
+                                                        {0.35, 0.25},
+                                                        {1.0, -0.1},
+                                                        {1.35, -0.45}},
                                                        10),
                                           40, 24, kGrey);
         if (!flipper) return flipper.error();
@@ -119,8 +125,9 @@ Result<Document> porpoise() {
         flipper->parent = bodyId;
         keyed(std::move(*flipper), [=](Component& c, const State& s) {
             const glm::vec3 root = onBody(s, 3.9, -0.45, 0.8 * sd);
-            c.transform = place(root, {static_cast<float>(-sd * (30.0 + 30.0 * s.bend)), static_cast<float>(sd * 12.0),
-                                          -25.0f + 40.0f * static_cast<float>(s.bend)});
+            c.transform =
+                place(root, {static_cast<float>(-sd * (30.0 + 30.0 * s.bend)), static_cast<float>(sd * 12.0),
+                             -25.0f + 40.0f * static_cast<float>(s.bend)});
         });
     }
 
@@ -131,11 +138,10 @@ Result<Document> porpoise() {
                             {1.0f, static_cast<float>(0.2 + 0.9 * s.bend), 0.9f});
     });
 
-    Result<Component> fin = sweep("Dorsal fin",
-                                  closedSpline({{0.55, 0.75}, {0.75, 0.3}, {1.0, 0.0}, {0.3, -0.05}, {-0.4, 0.0},
-                                                {0.1, 0.35}},
-                                               10),
-                                  40, 24, kGrey);
+    Result<Component> fin = sweep(
+        "Dorsal fin",
+        closedSpline({{0.55, 0.75}, {0.75, 0.3}, {1.0, 0.0}, {0.3, -0.05}, {-0.4, 0.0}, {0.1, 0.35}}, 10), 40,
+        24, kGrey);
     if (!fin) return fin.error();
     fin->sweep.crossSections = {{0.5f, ellipse(64, 0.25)}};
     fin->parent = bodyId;

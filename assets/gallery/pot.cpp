@@ -26,8 +26,8 @@ Result<Document> pot() {
     Component detailed = lathe("Pot, fine", profile, 150, 72, {0.74f, 0.37f, 0.22f});
     detailed.transform = place({2.0f, 0.0f, 0.0f}, kStandUp);
 
-    // Everything else equal: eighteen rings along the same profile and ten points round each (fewer rings fold the
-    // rim over on itself: its faces turn inside out, which the gallery's mesh checks catch).
+    // Everything else equal: eighteen rings along the same profile and ten points round each (fewer rings
+    // fold the rim over on itself: its faces turn inside out, which the gallery's mesh checks catch).
     Component coarse = detailed;
     coarse.name = "Pot, coarse";
     coarse.lathe.sampleLength = spacingFor(profile, 18);

@@ -30,11 +30,8 @@ Polyline pumpkinProfile(double height, double radius) {
 Component pumpkinBody(std::string name, double height, double radius, int ribs, glm::vec3 colour) {
     Component c = lathe(std::move(name), pumpkinProfile(height, radius), 110, 8 * ribs * 2, colour);
     c.lathe.crossSections = {
-        {0.0f, ribbed(200, ribs, 0.05)},
-        {0.25f, ribbed(200, ribs, 0.16)},
-        {0.55f, ribbed(200, ribs, 0.2)},
-        {0.85f, ribbed(200, ribs, 0.12)},
-        {1.0f, ribbed(200, ribs, 0.04)},
+        {0.0f, ribbed(200, ribs, 0.05)},  {0.25f, ribbed(200, ribs, 0.16)}, {0.55f, ribbed(200, ribs, 0.2)},
+        {0.85f, ribbed(200, ribs, 0.12)}, {1.0f, ribbed(200, ribs, 0.04)},
     };
     c.transform.rotateDegrees = kStandUp;
     return c;
@@ -43,9 +40,10 @@ Component pumpkinBody(std::string name, double height, double radius, int ribs, 
 // A stem standing in the socket: ridged like a real pumpkin stalk, flaring where it meets the body,
 // bending over as it rises, cut flat at the top.
 Component stem(std::string name, double length, double bend) {
-    Component c = lathe(std::move(name),
-                        openSpline({{0.0, 0.3}, {0.12 * length, 0.2}, {0.5 * length, 0.15}, {length, 0.17}}, 16),
-                        40, 48, {0.45f, 0.38f, 0.18f});
+    Component c =
+        lathe(std::move(name),
+              openSpline({{0.0, 0.3}, {0.12 * length, 0.2}, {0.5 * length, 0.15}, {length, 0.17}}, 16), 40,
+              48, {0.45f, 0.38f, 0.18f});
     c.lathe.yOffset = functionStroke(-0.1, length + 0.1, 40, [=](double x) { return bend * x * x; });
     c.lathe.lean = 1.0f;
     c.lathe.crossSections = {{0.0f, ribbed(96, 6, 0.25)}, {1.0f, ribbed(96, 6, 0.18, 0.3)}};
@@ -75,18 +73,17 @@ Result<Document> pumpkin() {
 
     // A leaf on the ground between them: a lathe whose radius is the leaf's half width and whose
     // cross section is a very flat ellipse, turned so the flat side faces up.
-    Component leaf = lathe("Leaf",
-                           openSpline({{0.0, 0.0}, {0.3, 0.35}, {0.9, 0.62}, {1.6, 0.55}, {2.2, 0.25}, {2.5, 0.0}},
-                                      14),
-                           60, 40, {0.30f, 0.55f, 0.20f});
+    Component leaf = lathe(
+        "Leaf", openSpline({{0.0, 0.0}, {0.3, 0.35}, {0.9, 0.62}, {1.6, 0.55}, {2.2, 0.25}, {2.5, 0.0}}, 14),
+        60, 40, {0.30f, 0.55f, 0.20f});
     leaf.lathe.crossSections = {{0.5f, ellipse(80, 0.06)}};
     leaf.lathe.zOffset = functionStroke(-0.1, 2.6, 40, [](double x) { return -0.08 * x * (2.5 - x); });
     leaf.transform = place({1.4f, 0.05f, 1.7f}, {90.0f, 20.0f, 0.0f});
     b.add(std::move(leaf));
 
     // The vine the pumpkins grew on, curling across the ground: a thin lathe wound by both offsets.
-    Component vine = lathe("Vine", openSpline({{0.0, 0.07}, {2.0, 0.06}, {4.0, 0.04}, {5.0, 0.02}}, 16), 160, 12,
-                           {0.38f, 0.52f, 0.20f});
+    Component vine = lathe("Vine", openSpline({{0.0, 0.07}, {2.0, 0.06}, {4.0, 0.04}, {5.0, 0.02}}, 16), 160,
+                           12, {0.38f, 0.52f, 0.20f});
     vine.lathe.yOffset = functionStroke(-0.1, 5.1, 120, [](double x) { return 0.5 * std::sin(1.6 * x); });
     vine.lathe.zOffset = functionStroke(-0.1, 5.1, 120, [](double x) { return 0.03 * std::cos(3.0 * x); });
     vine.lathe.lean = 1.0f;

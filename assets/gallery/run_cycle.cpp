@@ -57,14 +57,16 @@ Result<Document> runCycle() {
     Polyline hips = ellipsoidProfile(0.55, 0.34, 40);
     for (glm::vec2& p : hips.points) p.x -= 0.275f;
     Component pelvis = lathe("Pelvis", hips, 30, 40, kShorts);
-    pelvis.lathe.crossSections = {{0.5f, polarShape(96, [](double a) { return glm::dvec2(0.6 * std::cos(a), std::sin(a)); })}};
+    pelvis.lathe.crossSections = {
+        {0.5f, polarShape(96, [](double a) { return glm::dvec2(0.6 * std::cos(a), std::sin(a)); })}};
     pelvis.transform = place({0.0f, 2.2f, 0.0f});
     const ComponentId pelvisId = add(std::move(pelvis), nullptr);
 
     // The torso stands up from the hips, leaning forward 10 degrees: its x runs up the spine, its y
     // backward, its z to the left. Its x rotation (about the spine) is the twist.
     Component torso = lathe("Torso", limb(1.3, 0.3, 0.4), 60, 40, kShirt);
-    torso.lathe.crossSections = {{0.5f, polarShape(96, [](double a) { return glm::dvec2(0.62 * std::cos(a), std::sin(a)); })}};
+    torso.lathe.crossSections = {
+        {0.5f, polarShape(96, [](double a) { return glm::dvec2(0.62 * std::cos(a), std::sin(a)); })}};
     torso.transform = place({0.0f, 0.1f, 0.0f}, {0.0f, 0.0f, 80.0f});
     torso.parent = pelvisId;
     const ComponentId torsoId = add(std::move(torso), nullptr);
@@ -78,7 +80,8 @@ Result<Document> runCycle() {
         const bool left = side > 0;
         const float z = 0.32f * static_cast<float>(side);
         // Shoulders, in the torso's frame.
-        Component upper = lathe(left ? "Left upper arm" : "Right upper arm", limb(0.72, 0.13, 0.1), 40, 24, kShirt);
+        Component upper =
+            lathe(left ? "Left upper arm" : "Right upper arm", limb(0.72, 0.13, 0.1), 40, 24, kShirt);
         upper.transform = place({1.2f, 0.0f, z + 0.13f * static_cast<float>(side)});
         upper.parent = torsoId;
         const ComponentId upperId = add(std::move(upper), [left](const Pose& p) {
@@ -93,14 +96,15 @@ Result<Document> runCycle() {
         Component thigh = lathe(left ? "Left thigh" : "Right thigh", limb(1.0, 0.19, 0.13), 50, 28, kShorts);
         thigh.transform = place({0.0f, -0.05f, z * 0.62f});
         thigh.parent = pelvisId;
-        const ComponentId thighId = add(std::move(thigh), [left](const Pose& p) {
-            return -90.0f + (left ? p.leftHip : p.rightHip);
-        });
+        const ComponentId thighId =
+            add(std::move(thigh), [left](const Pose& p) { return -90.0f + (left ? p.leftHip : p.rightHip); });
         Component shin = lathe(left ? "Left shin" : "Right shin", limb(1.0, 0.13, 0.08), 50, 24, kSkin);
         shin.transform = place({1.0f, 0.0f, 0.0f});
         shin.parent = thighId;
-        const ComponentId shinId = add(std::move(shin), [left](const Pose& p) { return left ? p.leftKnee : p.rightKnee; });
-        Component foot = lathe(left ? "Left shoe" : "Right shoe", ellipsoidProfile(0.62, 0.13, 40, 0.3), 30, 24, kShoe);
+        const ComponentId shinId =
+            add(std::move(shin), [left](const Pose& p) { return left ? p.leftKnee : p.rightKnee; });
+        Component foot =
+            lathe(left ? "Left shoe" : "Right shoe", ellipsoidProfile(0.62, 0.13, 40, 0.3), 30, 24, kShoe);
         foot.lathe.crossSections = {{0.5f, ellipse(64, 1.25)}};
         foot.transform = place({1.04f, -0.16f, 0.0f});  // the heel a little behind the ankle
         foot.parent = shinId;

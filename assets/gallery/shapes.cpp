@@ -83,7 +83,8 @@ Polyline polarShape(int count, const std::function<glm::dvec2(double)>& pointAt)
 }
 
 Polyline radialShape(int count, const std::function<double(double)>& radius) {
-    return polarShape(count, [&radius](double a) { return radius(a) * glm::dvec2(std::cos(a), std::sin(a)); });
+    return polarShape(count,
+                      [&radius](double a) { return radius(a) * glm::dvec2(std::cos(a), std::sin(a)); });
 }
 
 Polyline circle(int count) {
@@ -230,7 +231,8 @@ Result<Document> Builder::finish(const Timeline& timeline) {
     std::vector<ComponentId> ids;
     for (Component& c : components_) {
         if (c.parent != kNoComponent) {
-            if (c.parent > ids.size()) return fail(c.name, ": parent ", c.parent, " is not an earlier component");
+            if (c.parent > ids.size())
+                return fail(c.name, ": parent ", c.parent, " is not an earlier component");
             c.parent = ids[c.parent - 1];
         }
         Result<ComponentId> id = doc.add(std::move(c));

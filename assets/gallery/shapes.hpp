@@ -39,16 +39,17 @@ inline constexpr glm::vec3 kStandUp{0.0f, 0.0f, 90.0f};
 // A closed curve of radius r(theta).
 [[nodiscard]] Polyline radialShape(int count, const std::function<double(double)>& radius);
 [[nodiscard]] Polyline circle(int count);
-[[nodiscard]] Polyline roundedSquare(int count);                     // |x|^4 + |y|^4 = 1
+[[nodiscard]] Polyline roundedSquare(int count);                       // |x|^4 + |y|^4 = 1
 [[nodiscard]] Polyline lobes(int count, int lobeCount, double depth);  // r = 1 + depth cos(k theta)
-[[nodiscard]] Polyline ellipse(int count, double depthRatio);        // x radius 1, y radius depthRatio
+[[nodiscard]] Polyline ellipse(int count, double depthRatio);          // x radius 1, y radius depthRatio
 // Pumpkin-like ribs: round lobes meeting in sharp grooves of relative depth `depth`.
 [[nodiscard]] Polyline ribbed(int count, int ribCount, double depth, double phase = 0.0);
 
 // An open curve through point(t) for t = 0..1, both ends included.
 [[nodiscard]] Polyline openCurve(int count, const std::function<glm::dvec2(double)>& point);
 // A drawn function y = f(x), as the stroke an artist would make left to right.
-[[nodiscard]] Polyline functionStroke(double x0, double x1, int count, const std::function<double(double)>& f);
+[[nodiscard]] Polyline functionStroke(double x0, double x1, int count,
+                                      const std::function<double(double)>& f);
 // A lathe profile for a closed blob: from (0, 0) to (length, 0) on the axis, radius `radius` at the
 // middle, `bulge` moving the widest point (0: symmetric ellipsoid; > 0: towards the end).
 [[nodiscard]] Polyline ellipsoidProfile(double length, double radius, int count, double bulge = 0.0);
@@ -63,7 +64,8 @@ inline constexpr glm::vec3 kStandUp{0.0f, 0.0f, 90.0f};
 // Components with a sample length chosen for `rings` rings. sweep() leaves the central curve empty (the
 // generator folds the outline) and measures the automatic one to pick the spacing; it fails only for an
 // outline the generator would refuse.
-[[nodiscard]] Component lathe(std::string name, Polyline profile, int rings, int pointsPerRing, glm::vec3 colour);
+[[nodiscard]] Component lathe(std::string name, Polyline profile, int rings, int pointsPerRing,
+                              glm::vec3 colour);
 [[nodiscard]] Result<Component> sweep(std::string name, Polyline outline, int rings, int pointsPerRing,
                                       glm::vec3 colour);
 

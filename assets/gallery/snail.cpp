@@ -74,12 +74,10 @@ Result<Document> snail() {
                                        14),
                             170, 64, kShell);
     auto helixRadius = [](double x) { return 0.34 * std::clamp(1.0 - x / kApex, 0.0, 1.0); };
-    shell.lathe.yOffset = functionStroke(-0.1, kApex + 0.1, 120, [&](double x) {
-        return helixRadius(x) * std::cos(2.0 * kPi * x / kTurn);
-    });
-    shell.lathe.zOffset = functionStroke(-0.1, kApex + 0.1, 120, [&](double x) {
-        return helixRadius(x) * std::sin(2.0 * kPi * x / kTurn);
-    });
+    shell.lathe.yOffset = functionStroke(
+        -0.1, kApex + 0.1, 120, [&](double x) { return helixRadius(x) * std::cos(2.0 * kPi * x / kTurn); });
+    shell.lathe.zOffset = functionStroke(
+        -0.1, kApex + 0.1, 120, [&](double x) { return helixRadius(x) * std::sin(2.0 * kPi * x / kTurn); });
     shell.lathe.lean = 0.5f;
     shell.lathe.capStart = false;
     shell.transform = place({1.75f, 0.5f, 0.0f}, {0.0f, 0.0f, 108.0f}, glm::vec3(0.82f));
@@ -90,9 +88,10 @@ Result<Document> snail() {
     // pupil. The stalk's axis is its own x: the eyeball sits at its tip.
     for (int side : {1, -1}) {
         const float s = static_cast<float>(side);
-        Component stalk = lathe(side > 0 ? "Left eye stalk" : "Right eye stalk",
-                                openSpline({{0.0, 0.09}, {0.4, 0.065}, {1.0, 0.05}, {1.3, 0.06}, {1.36, 0.0}}, 12),
-                                40, 20, kSkin);
+        Component stalk =
+            lathe(side > 0 ? "Left eye stalk" : "Right eye stalk",
+                  openSpline({{0.0, 0.09}, {0.4, 0.065}, {1.0, 0.05}, {1.3, 0.06}, {1.36, 0.0}}, 12), 40, 20,
+                  kSkin);
         stalk.lathe.yOffset = functionStroke(-0.1, 1.5, 40, [](double x) { return 0.06 * x * x; });
         stalk.lathe.lean = 1.0f;
         stalk.transform = place({4.55f, 1.5f, 0.12f * s}, {0.0f, -16.0f * s, 68.0f});
@@ -105,8 +104,8 @@ Result<Document> snail() {
         eye.parent = stalkId;
         const ComponentId eyeId = b.add(std::move(eye));
 
-        Component pupil = lathe(side > 0 ? "Left pupil" : "Right pupil", ellipsoidProfile(0.14, 0.1, 40), 24, 24,
-                                {0.75f, 0.12f, 0.12f});
+        Component pupil = lathe(side > 0 ? "Left pupil" : "Right pupil", ellipsoidProfile(0.14, 0.1, 40), 24,
+                                24, {0.75f, 0.12f, 0.12f});
         pupil.transform = place({0.42f, 0.04f, 0.0f}, {0.0f, 0.0f, 10.0f});
         pupil.parent = eyeId;
         b.add(std::move(pupil));

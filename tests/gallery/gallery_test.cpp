@@ -41,8 +41,8 @@ const fs::path kAssets = fs::path(SKETCHFORM_SOURCE_DIR) / "assets";
 const fs::path kExpected = fs::path(SKETCHFORM_SOURCE_DIR) / "tests" / "gallery" / "expected.txt";
 
 // The projects issue 6 asks for; each must exist (the suite covers every .sketchform file in assets/).
-const char* const kGallery[] = {"snail", "pumpkin", "gourd", "pot", "leg", "biped", "crab", "porpoise",
-                                "run_cycle"};
+const char* const kGallery[] = {"snail", "pumpkin", "gourd",    "pot",      "leg",
+                                "biped", "crab",    "porpoise", "run_cycle"};
 
 std::vector<std::string> projectNames() {
     std::vector<std::string> names;
@@ -100,7 +100,8 @@ std::string meshHash(const Mesh& mesh) {
     for (glm::vec3 p : mesh.positions) h.add(p);
     for (glm::vec3 n : mesh.normals) h.add(n);
     if (mesh.topology) {
-        for (const auto* indices : {&mesh.topology->quads, &mesh.topology->capStartLoop, &mesh.topology->capEndLoop}) {
+        for (const auto* indices :
+             {&mesh.topology->quads, &mesh.topology->capStartLoop, &mesh.topology->capEndLoop}) {
             h.add(static_cast<std::int64_t>(indices->size()));
             for (std::uint32_t i : *indices) h.add(i);
         }
@@ -130,7 +131,9 @@ struct Record {
     std::string mesh;
     std::string placement;
 
-    [[nodiscard]] std::string key() const { return project + "\t" + std::to_string(frame) + "\t" + component; }
+    [[nodiscard]] std::string key() const {
+        return project + "\t" + std::to_string(frame) + "\t" + component;
+    }
     [[nodiscard]] std::string line() const {
         return key() + "\t" + std::to_string(vertices) + "\t" + std::to_string(faces) + "\t" + mesh + "\t" +
                placement;
@@ -143,13 +146,15 @@ std::vector<Record> measure(const std::string& project, const Document& doc, int
     std::vector<Record> records;
     Evaluator evaluator;
     const FrameStats stats = evaluator.evaluate(doc, static_cast<float>(frame), 1);
-    EXPECT_EQ(stats.failed, 0u) << project << " frame " << frame << ": " << stats.failed << " components failed";
+    EXPECT_EQ(stats.failed, 0u) << project << " frame " << frame << ": " << stats.failed
+                                << " components failed";
     Result<PosedDocument> posed = poseAt(doc, static_cast<float>(frame));
     if (!posed) {
         ADD_FAILURE() << project << " frame " << frame << ": " << posed.error().message;
         return records;
     }
-    for (const std::string& error : posed->errors) ADD_FAILURE() << project << " frame " << frame << ": " << error;
+    for (const std::string& error : posed->errors)
+        ADD_FAILURE() << project << " frame " << frame << ": " << error;
     for (const Component& c : posed->document.components()) {
         const std::string where = project + " frame " + std::to_string(frame) + " \"" + c.name + "\"";
         if (const std::string* error = evaluator.error(c.id)) {
@@ -163,10 +168,11 @@ std::vector<Record> measure(const std::string& project, const Document& doc, int
         }
         test::MeshExpectations expect;
         expect.rings = mesh->topology->rings;
-        expect.pointsPerRing = static_cast<std::size_t>(c.kind == ComponentKind::Lathe ? c.lathe.pointsPerRing
-                                                                                        : c.sweep.pointsPerRing);
+        expect.pointsPerRing = static_cast<std::size_t>(
+            c.kind == ComponentKind::Lathe ? c.lathe.pointsPerRing : c.sweep.pointsPerRing);
         const bool closedProfile = c.kind == ComponentKind::Lathe && c.lathe.profile.closed;
-        expect.capStart = !closedProfile && (c.kind == ComponentKind::Lathe ? c.lathe.capStart : c.sweep.capStart);
+        expect.capStart =
+            !closedProfile && (c.kind == ComponentKind::Lathe ? c.lathe.capStart : c.sweep.capStart);
         expect.capEnd = !closedProfile && (c.kind == ComponentKind::Lathe ? c.lathe.capEnd : c.sweep.capEnd);
         EXPECT_TRUE(test::checkMeshProperties(*mesh, expect)) << where;
         records.push_back({project, frame, c.name, mesh->vertexCount(), mesh->faceCount(), meshHash(*mesh),
@@ -191,7 +197,8 @@ std::vector<Record> measureAll() {
 Result<std::vector<Record>> readExpected() {
     std::ifstream in(kExpected);
     if (!in) {
-        return fail(kExpected.string(), " is missing: record it with SKETCHFORM_RECORD_GALLERY=1 (assets/README.md)");
+        return fail(kExpected.string(),
+                    " is missing: record it with SKETCHFORM_RECORD_GALLERY=1 (assets/README.md)");
     }
     std::vector<Record> records;
     std::string line;
@@ -219,9 +226,10 @@ Result<std::vector<Record>> readExpected() {
             ok = ok && r.mesh.size() == 16 && r.placement.size() == 16;
         }
         if (!ok) {
-            return fail(kExpected.string(), ":", number,
-                        ": expected 7 tab-separated fields (project, frame, component, vertices, faces, mesh hash, "
-                        "placement hash); re-record with SKETCHFORM_RECORD_GALLERY=1");
+            return fail(
+                kExpected.string(), ":", number,
+                ": expected 7 tab-separated fields (project, frame, component, vertices, faces, mesh hash, "
+                "placement hash); re-record with SKETCHFORM_RECORD_GALLERY=1");
         }
         records.push_back(std::move(r));
     }
@@ -236,7 +244,8 @@ bool recording() {
 TEST(Gallery, EveryRequiredProjectExists) {
     const std::vector<std::string> names = projectNames();
     for (const char* name : kGallery) {
-        EXPECT_TRUE(std::find(names.begin(), names.end(), name) != names.end()) << "assets/" << name << ".sketchform";
+        EXPECT_TRUE(std::find(names.begin(), names.end(), name) != names.end())
+            << "assets/" << name << ".sketchform";
     }
 }
 
@@ -273,7 +282,8 @@ TEST(Gallery, CountsAndGeometryMatchTheRecord) {
     if (recording()) {
         std::ofstream out(kExpected, std::ios::trunc);
         ASSERT_TRUE(out) << "cannot write " << kExpected;
-        out << "# Recorded by tests/gallery/gallery_test.cpp with SKETCHFORM_RECORD_GALLERY=1; do not edit by hand.\n"
+        out << "# Recorded by tests/gallery/gallery_test.cpp with SKETCHFORM_RECORD_GALLERY=1; do not edit "
+               "by hand.\n"
                "# project\tframe\tcomponent\tvertices\tfaces\tmesh hash (positions, normals, faces)\t"
                "placement hash (world matrix, colour, visibility)\n";
         for (const Record& r : actual) out << r.line() << '\n';
@@ -287,26 +297,30 @@ TEST(Gallery, CountsAndGeometryMatchTheRecord) {
     for (const Record& r : *expected) {
         EXPECT_TRUE(byKey.emplace(r.key(), r).second) << "expected.txt lists \"" << r.key() << "\" twice";
     }
-    const char* hint = " (if the change is intended, re-record with SKETCHFORM_RECORD_GALLERY=1 and review the diff)";
+    const char* hint =
+        " (if the change is intended, re-record with SKETCHFORM_RECORD_GALLERY=1 and review the diff)";
     std::set<std::string> seen;
     for (const Record& r : actual) {
         seen.insert(r.key());
         const auto found = byKey.find(r.key());
         if (found == byKey.end()) {
-            ADD_FAILURE() << "no recorded values for " << r.project << " frame " << r.frame << " \"" << r.component
-                          << "\"" << hint;
+            ADD_FAILURE() << "no recorded values for " << r.project << " frame " << r.frame << " \""
+                          << r.component << "\"" << hint;
             continue;
         }
         const Record& e = found->second;
-        const std::string where = r.project + " frame " + std::to_string(r.frame) + " \"" + r.component + "\"";
+        const std::string where =
+            r.project + " frame " + std::to_string(r.frame) + " \"" + r.component + "\"";
         EXPECT_EQ(r.vertices, e.vertices) << where << ": vertex count changed" << hint;
         EXPECT_EQ(r.faces, e.faces) << where << ": face count changed" << hint;
         EXPECT_EQ(r.mesh, e.mesh) << where << ": the generated geometry changed" << hint;
-        EXPECT_EQ(r.placement, e.placement) << where << ": the placement (world matrix, colour) changed" << hint;
+        EXPECT_EQ(r.placement, e.placement)
+            << where << ": the placement (world matrix, colour) changed" << hint;
     }
     for (const Record& e : *expected) {
-        EXPECT_TRUE(seen.count(e.key())) << "expected.txt records " << e.project << " frame " << e.frame << " \""
-                                         << e.component << "\", which the projects no longer have" << hint;
+        EXPECT_TRUE(seen.count(e.key()))
+            << "expected.txt records " << e.project << " frame " << e.frame << " \"" << e.component
+            << "\", which the projects no longer have" << hint;
     }
 }
 

@@ -46,7 +46,7 @@
 
 namespace sf {
 
-inline constexpr std::uint8_t kMaxPressure = 4;     // everything at 1/8
+inline constexpr std::uint8_t kMaxPressure = 4;  // everything at 1/8
 
 struct DetailSettings {
     float frameBudgetMs = 16.0f;      // > 0; a frame slower than this raises the pressure
