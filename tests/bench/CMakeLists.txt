@@ -19,6 +19,13 @@ set_tests_properties(generate_bench_runs eval_bench_runs PROPERTIES FAIL_REGULAR
 
 add_executable(pick_bench pick_bench.cpp)
 target_link_libraries(pick_bench PRIVATE sf_pick benchmark::benchmark)
+# Embree (Debian's libembree-dev, in the install script) only to compare our picking BVH with it in the
+# same run; without it the comparison rows are left out.
+find_package(embree 3 QUIET)
+if(embree_FOUND)
+  target_link_libraries(pick_bench PRIVATE embree)
+  target_compile_definitions(pick_bench PRIVATE SKETCHFORM_HAVE_EMBREE=1)
+endif()
 target_include_directories(pick_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 sketchform_warnings(pick_bench)
 add_test(NAME pick_bench_runs

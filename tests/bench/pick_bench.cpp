@@ -1,6 +1,8 @@
 // Picking (issue 4, "Picking": well under a millisecond on a 21-component scene). The scene is
 // eval_bench's 21 lathes of 200 x 64 (535k triangles), without keys. Also times building one
 // component's BVH, and Picker::update when nothing changed (the exact mesh comparison) or everything did.
+// The same scene, rays and mesh go through Intel Embree (Debian's libembree-dev, the library the issue
+// names as the alternative), one thread, so the two can be compared in one run.
 // Run: build/release/tests/bench/pick_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <sketchform/eval/evaluator.hpp>
 #include <sketchform/generate/lathe.hpp>
@@ -11,6 +13,14 @@
 #include <benchmark/benchmark.h>
 #include <glm/geometric.hpp>
 
+#include <glm/vec4.hpp>
+
+#if SKETCHFORM_HAVE_EMBREE
+#include <embree3/rtcore.h>
+#endif
+
+#include <algorithm>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -113,6 +123,90 @@ void BM_PickerUpdateAllChanged(benchmark::State& state) {
     state.counters["rebuilt"] = static_cast<double>(rebuilt);
 }
 BENCHMARK(BM_PickerUpdateAllChanged)->Arg(21)->Unit(benchmark::kMillisecond);
+
+#if SKETCHFORM_HAVE_EMBREE
+// Embree: every component's triangles in world space in one scene (Embree's own two-level structure
+// would need instancing; a flat scene is its fastest case for a static query), on one thread.
+struct EmbreeScene {
+    RTCDevice device = nullptr;
+    RTCScene scene = nullptr;
+    EmbreeScene() : device(rtcNewDevice("threads=1")), scene(rtcNewScene(device)) {}
+    ~EmbreeScene() {
+        rtcReleaseScene(scene);
+        rtcReleaseDevice(device);
+    }
+    EmbreeScene(const EmbreeScene&) = delete;
+    EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+    void add(const Mesh& mesh, const glm::mat4& world) {
+        std::vector<std::uint32_t> triangles = mesh.topology->triangles;
+        triangles.insert(triangles.end(), mesh.capTriangles.begin(), mesh.capTriangles.end());
+        RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+            geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertexCount()));
+        for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
+            const glm::vec3 p(world * glm::vec4(mesh.positions[i], 1.0f));
+            v[3 * i] = p.x, v[3 * i + 1] = p.y, v[3 * i + 2] = p.z;
+        }
+        auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0,
+                                                                   RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
+                                                                   triangles.size() / 3));
+        std::copy(triangles.begin(), triangles.end(), idx);
+        rtcCommitGeometry(geometry);
+        rtcAttachGeometry(scene, geometry);
+        rtcReleaseGeometry(geometry);
+    }
+
+    [[nodiscard]] bool hit(const Ray& ray) const {
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        RTCRayHit rh{};
+        rh.ray.org_x = ray.origin.x, rh.ray.org_y = ray.origin.y, rh.ray.org_z = ray.origin.z;
+        rh.ray.dir_x = ray.direction.x, rh.ray.dir_y = ray.direction.y, rh.ray.dir_z = ray.direction.z;
+        rh.ray.tnear = 0.0f;
+        rh.ray.tfar = std::numeric_limits<float>::infinity();
+        rh.ray.mask = ~0u;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(scene, &context, &rh);
+        return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+    }
+};
+
+void BM_EmbreePickStaticScene(benchmark::State& state) {
+    const Document doc = staticScene(static_cast<int>(state.range(0)));
+    Evaluator evaluator;
+    evaluator.evaluate(doc, 0.0f);
+    EmbreeScene embree;
+    for (const Component& c : doc.components()) embree.add(*evaluator.mesh(c.id), doc.worldMatrix(c.id));
+    rtcCommitScene(embree.scene);
+    const std::vector<Ray> rays = cameraRays(4096);
+    std::size_t i = 0, hits = 0, picks = 0;
+    for (auto _ : state) {
+        const bool hit = embree.hit(rays[i]);
+        benchmark::DoNotOptimize(hit);
+        hits += hit;
+        ++picks;
+        i = (i + 1) % rays.size();
+    }
+    state.counters["hit fraction"] = static_cast<double>(hits) / static_cast<double>(picks);
+}
+BENCHMARK(BM_EmbreePickStaticScene)->Arg(21)->Unit(benchmark::kMicrosecond);
+
+void BM_EmbreeBuildOneMesh(benchmark::State& state) {
+    Result<Mesh> mesh = generateLathe(lathe200x64(0).lathe);
+    if (!mesh) {
+        state.SkipWithError(mesh.error().message.c_str());
+        return;
+    }
+    for (auto _ : state) {
+        EmbreeScene embree;
+        embree.add(*mesh, glm::mat4(1.0f));
+        rtcCommitScene(embree.scene);
+        benchmark::DoNotOptimize(embree.scene);
+    }
+}
+BENCHMARK(BM_EmbreeBuildOneMesh)->Unit(benchmark::kMillisecond);
+#endif
 
 }  // namespace
 
