@@ -15,7 +15,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev   # libFuzzer for the project-file fuzzer
   clang-format                  # the formatting check
-  libembree-dev                 # pick_bench compares our picking BVH with Embree's
+  libembree-dev                 # Embree: the picking BVH (pick_bench also compares it with our own)
   # renderer: the Vulkan loader and headers, lavapipe (the CPU device of every render test), the
   # validation layers every render test runs with, glslangValidator for the shaders, libpng for PNG output
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools libpng-dev

@@ -9,7 +9,7 @@
 #   sf_io        project files (cereal), OBJ export          uses scene, anim
 #   sf_eval      per-frame evaluation, dirty tracking, mesh cache  uses anim, scene
 #   sf_render    Vulkan device, targets, buffers, camera, PNG     uses scene; Vulkan, libpng (private)
-#   sf_pick      ray picking: a triangle BVH per component   uses eval, scene, geometry
+#   sf_pick      ray picking: an Embree BVH per component   uses eval, scene, geometry; Embree (private)
 
 add_library(sf_core INTERFACE)
 target_include_directories(sf_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -55,9 +55,11 @@ sketchform_module(eval
 
 # CPU picking: one triangle BVH per component over the Evaluator's meshes (pick/picker.hpp says why it
 # is its own module, above eval and beside render).
+find_package(embree 3 REQUIRED)
 sketchform_module(pick
-  SOURCES src/pick/picker.cpp
-  DEPS sf_eval sf_scene sf_geometry)
+  SOURCES src/pick/picker.cpp src/pick/embree_mesh.cpp
+  DEPS sf_eval sf_scene sf_geometry
+  PRIVATE_DEPS embree)
 
 # The renderer (issue 4). Shaders compile at build time into sf_shaders (shaders/CMakeLists.txt); Vulkan
 # and libpng stay private: render's public headers are Vulkan-free.

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 namespace sf {
@@ -139,7 +140,8 @@ TEST(Picker, AMovedComponentIsPickedAtItsNewPlaceWithoutARebuild) {
     const ComponentId id = s.add(tube());
     s.add(tube(1.0f, 2.0f, {0, 0, -10}));
     EXPECT_EQ(s.refresh().rebuilt, 2u);
-    const MeshBvh* before = s.picker.bvh(id);
+    const std::uint64_t before = s.picker.builtFrom(id);
+    EXPECT_NE(before, 0u);
     s.edit(id, [](Component& c) {
         c.transform.translate = {0, 0, 20};
         c.transform.rotateDegrees = {0, 0, 90};  // axis now along y
@@ -147,7 +149,7 @@ TEST(Picker, AMovedComponentIsPickedAtItsNewPlaceWithoutARebuild) {
     const PickStats stats = s.refresh();
     EXPECT_EQ(stats.rebuilt, 0u);
     EXPECT_EQ(stats.reused, 2u);
-    EXPECT_EQ(s.picker.bvh(id), before);
+    EXPECT_EQ(s.picker.builtFrom(id), before) << "the same structure, from the same mesh";
     EXPECT_FALSE(s.picker.pick({{1, 5, 0}, {0, -1, 0}})) << "nothing left at the old place";
     const auto hit = s.picker.pick({{5, 1, 20}, {-1, 0, 0}});
     ASSERT_TRUE(hit);
@@ -190,7 +192,7 @@ TEST(Picker, DeletedComponentsDisappear) {
     const PickStats stats = s.refresh();
     EXPECT_EQ(stats.removed, 1u);
     EXPECT_EQ(s.picker.size(), 1u);
-    EXPECT_EQ(s.picker.bvh(front), nullptr);
+    EXPECT_EQ(s.picker.builtFrom(front), 0u);
     EXPECT_EQ(s.picker.pick(ray)->component, back);
     ASSERT_TRUE(s.doc.remove(back).ok());
     s.refresh();
@@ -340,6 +342,44 @@ TEST(Picker, AnAnimatedComponentIsPickedWhereItIsAtTheEvaluatedFrameWithoutARebu
     EXPECT_EQ(stats.rebuilt, 0u);
     EXPECT_EQ(stats.reused, 1u);
     EXPECT_TRUE(s.picker.pick({{1, 5, 8}, {0, -1, 0}}));
+}
+
+TEST(EmbreeMesh, AgreesWithTheBruteForceReferenceOnRandomRays) {
+    Component c = tube(1.0f, 2.0f);
+    c.lathe.profile.points = {{0.0f, 0.2f}, {0.5f, 1.0f}, {1.2f, 0.6f}, {2.0f, 1.1f}};
+    Mesh mesh;
+    ASSERT_TRUE(generateComponent(c, mesh).ok());
+    const detail::EmbreeMesh embree(mesh);
+    const MeshBvh reference(mesh);
+    ASSERT_EQ(embree.triangleCount(), reference.triangleCount());
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> coordinate(-3.0f, 3.0f);
+    int hits = 0, disagreements = 0;
+    for (int i = 0; i < 3000; ++i) {
+        // From anywhere around the tube towards a point in its box: most hit, some pass by.
+        const glm::vec3 origin{coordinate(rng) + 1.0f, coordinate(rng), coordinate(rng)};
+        const glm::vec3 target{0.5f * coordinate(rng) + 1.0f, 0.4f * coordinate(rng), 0.4f * coordinate(rng)};
+        if (glm::distance(origin, target) < 1e-3f) continue;
+        const Ray ray{origin, glm::normalize(target - origin)};
+        const auto a = embree.raycast(ray);
+        const auto b = reference.raycastBruteForce(ray);
+        if (a.has_value() != b.has_value()) {
+            ++disagreements;  // a ray grazing an edge: the two tests may round it either way
+            continue;
+        }
+        if (!a) continue;
+        ++hits;
+        EXPECT_NEAR(a->t, b->t, 1e-4f * (1.0f + b->t)) << "ray " << i;
+        expectNear(a->position, b->position, 1e-3f, "position");
+        EXPECT_GT(glm::dot(a->normal, b->normal), 0.999f) << "ray " << i;
+        EXPECT_EQ(a->frontFace, b->frontFace) << "ray " << i;
+    }
+    EXPECT_GT(hits, 1500);
+    EXPECT_LE(disagreements, 3);
+    // Bad rays hit nothing, as with MeshBvh.
+    EXPECT_FALSE(embree.raycast({{0, 0, 0}, {0, 0, 0}}));
+    EXPECT_FALSE(embree.raycast({{0, std::nanf(""), 0}, {0, 1, 0}}));
+    EXPECT_FALSE(detail::EmbreeMesh(Mesh{}).raycast({{1, 5, 0}, {0, -1, 0}}));
 }
 
 }  // namespace

@@ -80,7 +80,7 @@ PickStats Picker::update(const Document& doc, const Evaluator& eval) {
         if (e.built && e.revision == revision) {
             ++stats.reused;
         } else {
-            e.bvh = MeshBvh(*mesh);
+            e.bvh = detail::EmbreeMesh(*mesh);
             e.revision = revision;
             e.built = true;
             ++stats.rebuilt;
@@ -186,9 +186,9 @@ std::optional<PickHit> Picker::pick(const Ray& worldRay, float maxDistance) cons
     return out;
 }
 
-const MeshBvh* Picker::bvh(ComponentId id) const {
+std::uint64_t Picker::builtFrom(ComponentId id) const {
     const auto it = entries_.find(id);
-    return it != entries_.end() && it->second.built ? &it->second.bvh : nullptr;
+    return it != entries_.end() && it->second.built ? it->second.revision : 0;
 }
 
 void Picker::clear() {

@@ -5,7 +5,9 @@
 // sits above eval because it reads the Evaluator's meshes, and apart from render because picking is CPU
 // work that must run (and be tested) without Vulkan; render and editor link it rather than own it.
 //
-// What it keeps: one MeshBvh (geometry/mesh_bvh.hpp) per component, in that component's local frame,
+// What it keeps: one Intel Embree BVH (Debian's libembree-dev) per component, in that component's local
+// frame (tests/bench/pick_bench compares it with our own MeshBvh, geometry/mesh_bvh.hpp, which it beats
+// several times over both to build and to query; MeshBvh stays as the reference the tests check hits with),
 // plus the component's world matrix, its inverse, its normal matrix and its world-space box. Only the
 // BVH is expensive; the rest is recomputed by every update().
 //
@@ -38,6 +40,7 @@
 
 #include <sketchform/eval/evaluator.hpp>
 #include <sketchform/geometry/mesh_bvh.hpp>
+#include <sketchform/pick/embree_mesh.hpp>
 #include <sketchform/scene/document.hpp>
 
 #include <glm/mat3x3.hpp>
@@ -97,15 +100,15 @@ public:
     [[nodiscard]] const PickStats& stats() const { return stats_; }
     // Components in the cache (including hidden and unpickable ones).
     [[nodiscard]] std::size_t size() const { return entries_.size(); }
-    // The component's BVH (local frame), or null if it has none. Valid until the next update().
-    [[nodiscard]] const MeshBvh* bvh(ComponentId id) const;
+    // The mesh revision the component's acceleration structure was built from; 0 if it has none.
+    [[nodiscard]] std::uint64_t builtFrom(ComponentId id) const;
     // Drops everything; the next update() rebuilds every BVH.
     void clear();
 
 private:
     struct Entry {
         ComponentId id = kNoComponent;
-        MeshBvh bvh;
+        detail::EmbreeMesh bvh;  // Embree's BVH over the mesh, local frame (see the top of this file)
         bool built = false;
         std::uint64_t revision = 0;  // the mesh revision the BVH was built from (see "Change tracking")
         // Placement, refreshed by every update().
