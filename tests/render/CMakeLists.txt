@@ -3,9 +3,9 @@
 # test on any validation message).
 sketchform_test(render_tests
   SOURCES sub_allocator_test.cpp deferred_test.cpp camera_test.cpp png_test.cpp context_test.cpp
-          render_target_test.cpp scene_renderer_test.cpp frustum_test.cpp detail_test.cpp
+          render_target_test.cpp scene_renderer_test.cpp frustum_test.cpp detail_test.cpp picking_test.cpp
           lavapipe_resident.cpp
-  LIBS sf_render sf_io sf_eval)
+  LIBS sf_render sf_io sf_eval sf_pick)
 
 # The swapchain on a real X window (Xvfb, started by the test; xcb for the window). Its own executable
 # because it is the one render test that links xcb and Vulkan directly (render/vulkan_interop.hpp).

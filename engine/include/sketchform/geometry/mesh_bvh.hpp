@@ -31,6 +31,7 @@
 #pragma once
 
 #include <sketchform/geometry/mesh.hpp>
+#include <sketchform/geometry/ray.hpp>
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -42,13 +43,6 @@
 #include <vector>
 
 namespace sf {
-
-// A ray origin + t * direction, t >= 0. The direction need not be unit length (a transformed ray is
-// not); t is then in units of the direction's length. A zero or non-finite direction hits nothing.
-struct Ray {
-    glm::vec3 origin{0.0f};
-    glm::vec3 direction{0.0f, 0.0f, -1.0f};
-};
 
 struct MeshHit {
     float t = 0.0f;              // the ray parameter: position = origin + t * direction

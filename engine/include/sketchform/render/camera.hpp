@@ -22,16 +22,12 @@
 #include <sketchform/geometry/mesh.hpp>
 
 #include <glm/mat4x4.hpp>
+#include <sketchform/geometry/ray.hpp>
+
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace sf {
-
-// A world-space ray; direction is unit length. What picking consumes.
-struct Ray {
-    glm::vec3 origin{0.0f};
-    glm::vec3 direction{0.0f, 0.0f, -1.0f};
-};
 
 enum class ProjectionKind { Perspective, Orthographic };
 enum class ViewPreset { Front, Side, Top };
