@@ -32,15 +32,12 @@ namespace sf {
 namespace {
 
 namespace fs = std::filesystem;
+using test::contains;
 using test::ProcessResult;
 using test::ScratchDir;
 
 ProcessResult sketchform(const std::vector<std::string>& args) {
     return test::runProcess(SKETCHFORM_EXE, args);
-}
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
 }
 
 Component cylinder(const std::string& name, float radius) {
@@ -331,9 +328,7 @@ TEST(CliAnimation, BenchRejectsBadArguments) {
 }
 
 ProcessResult sketchformValidated(const std::vector<std::string>& args) {
-    std::vector<std::string> all = {"SKETCHFORM_VALIDATION=1", SKETCHFORM_EXE};
-    all.insert(all.end(), args.begin(), args.end());
-    return test::runProcess("/usr/bin/env", all);
+    return test::runProcessWithEnv(SKETCHFORM_EXE, {"SKETCHFORM_VALIDATION=1"}, args);
 }
 
 TEST(CliAnimation, BenchRenderUploadsOnlyWhatChanged) {

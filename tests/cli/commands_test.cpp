@@ -22,6 +22,7 @@ namespace sf {
 namespace {
 
 namespace fs = std::filesystem;
+using test::contains;
 using test::ProcessResult;
 using test::ScratchDir;
 
@@ -44,10 +45,6 @@ std::vector<fs::path> assetFiles() {
 
 void writeText(const fs::path& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;
-}
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
 }
 
 // The line of `info` output that describes component `id`, or "" when there is none.

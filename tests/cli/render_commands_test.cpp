@@ -22,6 +22,7 @@ namespace sf {
 namespace {
 
 namespace fs = std::filesystem;
+using test::contains;
 using test::ProcessResult;
 using test::ScratchDir;
 
@@ -31,13 +32,7 @@ const fs::path kAssets = fs::path(SKETCHFORM_SOURCE_DIR) / "assets";
 ProcessResult sketchform(const std::vector<std::string>& args, const std::vector<std::string>& env = {}) {
     std::vector<std::string> all = {"SKETCHFORM_VALIDATION=1"};
     all.insert(all.end(), env.begin(), env.end());
-    all.push_back(SKETCHFORM_EXE);
-    all.insert(all.end(), args.begin(), args.end());
-    return test::runProcess("/usr/bin/env", all);
-}
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
+    return test::runProcessWithEnv(SKETCHFORM_EXE, all, args);
 }
 
 // Pixels that differ from the top-left corner's colour (the background) by more than a little.

@@ -106,4 +106,18 @@ inline ProcessResult runProcess(const std::string& exe, const std::vector<std::s
     return result;
 }
 
+// Runs `exe args...` with extra environment settings ("NAME=value", e.g. SKETCHFORM_VALIDATION=1) on top
+// of this process's environment, through /usr/bin/env as a shell would.
+inline ProcessResult runProcessWithEnv(const std::string& exe, const std::vector<std::string>& env,
+                                       const std::vector<std::string>& args) {
+    std::vector<std::string> all = env;
+    all.push_back(exe);
+    all.insert(all.end(), args.begin(), args.end());
+    return runProcess("/usr/bin/env", all);
+}
+
+inline bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
 }  // namespace sf::test
