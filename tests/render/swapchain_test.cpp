@@ -362,5 +362,91 @@ TEST(SwapchainContext, AnUnknownInstanceExtensionFailsNamingIt) {
         << context.error().message;
 }
 
+// The editor's path: the image is cleared to the clear colour, the underlays are copied in, and the caller
+// draws inside the swapchain's render pass on top (here a clear of the left half).
+TEST_F(SwapchainTest, PresentRecordedDrawsWhatTheCallerRecordsOverTheClearColour) {
+    Window window(server_->display(), 120, 80);
+    ASSERT_TRUE(window.ok());
+    Result<Swapchain> swapchain = Swapchain::create(*context_, surfaceFor(window), {120, 80});
+    ASSERT_TRUE(swapchain.ok()) << swapchain.error().message;
+    ASSERT_NE(vulkan::renderPass(*swapchain), VK_NULL_HANDLE);
+    int calls = 0;
+    const auto record = [&](VkCommandBuffer cmd) {
+        ++calls;
+        ASSERT_NE(cmd, VK_NULL_HANDLE);
+        VkClearAttachment attachment{};
+        attachment.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
+        attachment.colorAttachment = 0;
+        attachment.clearValue.color = {{0.0f, 1.0f, 0.0f, 1.0f}};
+        VkClearRect rect{};
+        rect.rect.extent = {swapchain->width() / 2, swapchain->height()};
+        rect.layerCount = 1;
+        vkCmdClearAttachments(cmd, 1, &attachment, 1, &rect);  // valid only inside a render pass
+    };
+    for (int frame = 0; frame < 3; ++frame) {
+        Result<PresentResult> presented =
+            vulkan::presentRecorded(*swapchain, record, {1.0f, 0.0f, 0.0f, 1.0f});
+        ASSERT_TRUE(presented.ok()) << presented.error().message;
+        EXPECT_EQ(*presented, PresentResult::Presented);
+    }
+    EXPECT_EQ(calls, 3);
+    context_->waitIdle();
+    window.sync();
+    const std::array<int, 3> left = window.pixel(10, 40);
+    const std::array<int, 3> right = window.pixel(110, 40);
+    EXPECT_LE(left[0], 8);
+    EXPECT_GE(left[1], 247);
+    EXPECT_GE(right[0], 247);
+    EXPECT_LE(right[1], 8);
+
+    // A resize rebuilds the framebuffers with the swapchain; the render pass stays the same object.
+    const VkRenderPass pass = vulkan::renderPass(*swapchain);
+    window.resize(160, 60);
+    swapchain->resize(160, 60);
+    Result<PresentResult> grown = vulkan::presentRecorded(*swapchain, record, {1.0f, 0.0f, 0.0f, 1.0f});
+    ASSERT_TRUE(grown.ok()) << grown.error().message;
+    EXPECT_EQ(swapchain->width(), 160u);
+    EXPECT_EQ(vulkan::renderPass(*swapchain), pass);
+    context_->waitIdle();
+    window.sync();
+    EXPECT_GE(window.pixel(150, 30)[0], 247);
+    EXPECT_GE(window.pixel(70, 30)[1], 247);
+
+    // An underlay: a rendered target copied into a rectangle, under what the recorder draws (the left
+    // half, green). The ball's picture (blue background) shows in the rectangle's right part only.
+    Result<RenderTarget> target = RenderTarget::create(*context_, {40, 40, 1});
+    ASSERT_TRUE(target.ok());
+    renderBall(*context_, *target, {0.0f, 0.0f, 1.0f});
+    const vulkan::Underlay underlay{&*target, 60, 10, 80, 40};  // scaled 2x along x
+    Result<PresentResult> under =
+        vulkan::presentRecorded(*swapchain, record, {1.0f, 0.0f, 0.0f, 1.0f}, {&underlay, 1});
+    ASSERT_TRUE(under.ok()) << under.error().message;
+    context_->waitIdle();
+    window.sync();
+    EXPECT_GE(window.pixel(137, 12)[2], 247);  // the target's corner: blue
+    EXPECT_LE(window.pixel(137, 12)[0], 8);
+    EXPECT_GE(window.pixel(150, 30)[0], 247);  // right of the rectangle: the clear colour
+    EXPECT_GE(window.pixel(100, 55)[0], 247);  // below it
+    EXPECT_GE(window.pixel(65, 30)[1], 247);   // the recorder's green is on top of the underlay
+    const std::array<int, 3> ball = window.pixel(100, 30);
+    EXPECT_GT(ball[0], ball[2]) << "the ball's middle is red";
+    // A target never rendered into is refused before anything is drawn.
+    Result<RenderTarget> blank = RenderTarget::create(*context_, {8, 8, 1});
+    ASSERT_TRUE(blank.ok());
+    const vulkan::Underlay bad{&*blank, 0, 0, 8, 8};
+    const int callsBefore = calls;
+    EXPECT_FALSE(vulkan::presentRecorded(*swapchain, record, {0.0f, 0.0f, 0.0f, 1.0f}, {&bad, 1}).ok());
+    EXPECT_EQ(calls, callsBefore);
+
+    // Minimised: the recorder is not called and nothing is submitted.
+    swapchain->resize(0, 0);
+    const std::uint64_t before = context_->framesSubmitted();
+    Result<PresentResult> minimised = vulkan::presentRecorded(*swapchain, record, {0.0f, 0.0f, 0.0f, 1.0f});
+    ASSERT_TRUE(minimised.ok());
+    EXPECT_EQ(*minimised, PresentResult::Minimised);
+    EXPECT_EQ(calls, 5);
+    EXPECT_EQ(context_->framesSubmitted(), before);
+}
+
 }  // namespace
 }  // namespace sf

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -34,6 +35,7 @@ struct Swapchain::Impl {
             for (VkSemaphore s : acquired) {
                 if (s) vkDestroySemaphore(context->device, s, nullptr);
             }
+            if (renderPass) vkDestroyRenderPass(context->device, renderPass, nullptr);
         }
         if (surface) vkDestroySurfaceKHR(context->instance, surface, nullptr);
         --context->liveChildren;
@@ -44,6 +46,10 @@ struct Swapchain::Impl {
     void destroySwapchain() {
         for (VkSemaphore s : rendered) vkDestroySemaphore(context->device, s, nullptr);
         rendered.clear();
+        for (VkFramebuffer f : framebuffers) vkDestroyFramebuffer(context->device, f, nullptr);
+        framebuffers.clear();
+        for (VkImageView v : views) vkDestroyImageView(context->device, v, nullptr);
+        views.clear();
         images.clear();
         if (swapchain) vkDestroySwapchainKHR(context->device, swapchain, nullptr);
         swapchain = VK_NULL_HANDLE;
@@ -51,6 +57,11 @@ struct Swapchain::Impl {
     }
 
     Result<void> build();
+    Result<void> createRenderPass();
+    // Acquires an image, records `record(cmd, image index)` into the frame's command buffer, submits it
+    // (waiting for the acquire at `waitStage`) and presents. The shared body of both presents.
+    using Recorder = std::function<void(VkCommandBuffer, std::uint32_t)>;
+    Result<PresentResult> frame(VkPipelineStageFlags2 waitStage, const Recorder& record);
 
     Context::Impl* context;
     VkSurfaceKHR surface = VK_NULL_HANDLE;
@@ -59,7 +70,10 @@ struct Swapchain::Impl {
     VkSwapchainKHR swapchain = VK_NULL_HANDLE;
     VkExtent2D extent{0, 0};
     std::vector<VkImage> images;
-    std::vector<VkSemaphore> rendered;  // per image: the copy into it has finished (present waits)
+    std::vector<VkImageView> views;            // per image, for the framebuffers
+    std::vector<VkFramebuffer> framebuffers;   // per image, of renderPass
+    VkRenderPass renderPass = VK_NULL_HANDLE;  // the recorded (editor) path; kept across rebuilds
+    std::vector<VkSemaphore> rendered;         // per image: the copy into it has finished (present waits)
     std::array<VkSemaphore, render::kFramesInFlight> acquired{};  // per frame slot: the image is ours
     std::uint32_t wantWidth = 0;
     std::uint32_t wantHeight = 0;
@@ -94,7 +108,7 @@ Result<void> Swapchain::Impl::build() {
     create.imageColorSpace = format.colorSpace;
     create.imageExtent = size;
     create.imageArrayLayers = 1;
-    create.imageUsage = VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    create.imageUsage = VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
     create.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
     create.preTransform = (caps.supportedTransforms & VK_SURFACE_TRANSFORM_IDENTITY_BIT_KHR)
                               ? VK_SURFACE_TRANSFORM_IDENTITY_BIT_KHR
@@ -131,8 +145,78 @@ Result<void> Swapchain::Impl::build() {
         if (r != VK_SUCCESS) return vkFail("vkCreateSemaphore", r);
         rendered.push_back(s);
     }
+    for (VkImage image : images) {
+        VkImageViewCreateInfo view{};
+        view.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;
+        view.image = image;
+        view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+        view.format = format.format;
+        view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        VkImageView v = VK_NULL_HANDLE;
+        r = vkCreateImageView(context->device, &view, nullptr, &v);
+        if (r != VK_SUCCESS) return vkFail("vkCreateImageView", r);
+        views.push_back(v);
+        VkFramebufferCreateInfo fb{};
+        fb.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
+        fb.renderPass = renderPass;
+        fb.attachmentCount = 1;
+        fb.pAttachments = &v;
+        fb.width = size.width;
+        fb.height = size.height;
+        fb.layers = 1;
+        VkFramebuffer f = VK_NULL_HANDLE;
+        r = vkCreateFramebuffer(context->device, &fb, nullptr, &f);
+        if (r != VK_SUCCESS) return vkFail("vkCreateFramebuffer", r);
+        framebuffers.push_back(f);
+    }
     stale = false;
     ++builds;
+    return {};
+}
+
+// One colour attachment in the swapchain's format: loaded (presentRecorded has cleared it and copied the
+// underlays in, and left it in COLOR_ATTACHMENT_OPTIMAL), drawn by the caller (Dear ImGui), left ready to
+// present. The barrier before the pass orders it after the copies; the exit dependency makes the writes
+// available before presentation.
+Result<void> Swapchain::Impl::createRenderPass() {
+    VkAttachmentDescription colour{};
+    colour.format = format.format;
+    colour.samples = VK_SAMPLE_COUNT_1_BIT;
+    colour.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    colour.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    colour.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    colour.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    colour.initialLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    colour.finalLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+    VkAttachmentReference reference{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    VkSubpassDescription subpass{};
+    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    subpass.colorAttachmentCount = 1;
+    subpass.pColorAttachments = &reference;
+    VkSubpassDependency dependencies[2]{};
+    dependencies[0].srcSubpass = VK_SUBPASS_EXTERNAL;
+    dependencies[0].dstSubpass = 0;
+    dependencies[0].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+    dependencies[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+    dependencies[0].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+    dependencies[0].dstAccessMask =
+        VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+    dependencies[1].srcSubpass = 0;
+    dependencies[1].dstSubpass = VK_SUBPASS_EXTERNAL;
+    dependencies[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+    dependencies[1].dstStageMask = VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT;
+    dependencies[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+    dependencies[1].dstAccessMask = 0;
+    VkRenderPassCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO;
+    info.attachmentCount = 1;
+    info.pAttachments = &colour;
+    info.subpassCount = 1;
+    info.pSubpasses = &subpass;
+    info.dependencyCount = 2;
+    info.pDependencies = dependencies;
+    const VkResult r = vkCreateRenderPass(context->device, &info, nullptr, &renderPass);
+    if (r != VK_SUCCESS) return vkFail("vkCreateRenderPass", r);
     return {};
 }
 
@@ -179,7 +263,9 @@ Result<Swapchain> Swapchain::create(Context& context, std::uint64_t surfaceHandl
     const auto blittable = [&](VkFormat f) {
         VkFormatProperties props;
         vkGetPhysicalDeviceFormatProperties(ctx.physical, f, &props);
-        return (props.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_DST_BIT) != 0;
+        constexpr VkFormatFeatureFlags needed =
+            VK_FORMAT_FEATURE_BLIT_DST_BIT | VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT;
+        return (props.optimalTilingFeatures & needed) == needed;
     };
     std::optional<VkSurfaceFormatKHR> chosen;
     for (const VkSurfaceFormatKHR& f : formats) {
@@ -198,8 +284,9 @@ Result<Swapchain> Swapchain::create(Context& context, std::uint64_t surfaceHandl
     VkSurfaceCapabilitiesKHR caps;
     r = vkGetPhysicalDeviceSurfaceCapabilitiesKHR(ctx.physical, surface, &caps);
     if (r != VK_SUCCESS) return vkFail("vkGetPhysicalDeviceSurfaceCapabilitiesKHR", r);
-    if (!(caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT)) {
-        return fail("the window's surface does not allow copies into its images (TRANSFER_DST)");
+    if (!(caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT) ||
+        !(caps.supportedUsageFlags & VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT)) {
+        return fail("the window's surface does not allow drawing or copying into its images");
     }
 
     if (!info.vsync) {
@@ -220,6 +307,7 @@ Result<Swapchain> Swapchain::create(Context& context, std::uint64_t surfaceHandl
         r = vkCreateSemaphore(ctx.device, &semaphore, nullptr, &s);
         if (r != VK_SUCCESS) return vkFail("vkCreateSemaphore", r);
     }
+    if (Result<void> pass = impl->createRenderPass(); !pass) return pass.error();
     ctx.waitIdle();
     if (Result<void> built = impl->build(); !built) return built.error();
     return Swapchain(std::move(impl));
@@ -251,29 +339,24 @@ std::uint32_t Swapchain::builds() const {
     return impl_->builds;
 }
 
-Result<PresentResult> Swapchain::present(RenderTarget& source) {
-    Impl& s = *impl_;
-    Context::Impl& ctx = *s.context;
-    RenderTarget::Impl& t = source.impl();
-    if (t.context != s.context) return fail("render target belongs to another Vulkan context");
-    if (!t.rendered) return fail("nothing has been rendered into this render target yet");
-    if (s.wantWidth == 0 || s.wantHeight == 0) return PresentResult::Minimised;
-
+Result<PresentResult> Swapchain::Impl::frame(VkPipelineStageFlags2 waitStage, const Recorder& record) {
+    Context::Impl& ctx = *context;
+    if (wantWidth == 0 || wantHeight == 0) return PresentResult::Minimised;
     for (int attempt = 0; attempt < 2; ++attempt) {
-        if (s.stale || !s.swapchain) {
+        if (stale || !swapchain) {
             ctx.waitIdle();
-            if (Result<void> built = s.build(); !built) return built.error();
-            if (!s.swapchain) return PresentResult::Minimised;  // the surface itself is 0 x 0
+            if (Result<void> built = build(); !built) return built.error();
+            if (!swapchain) return PresentResult::Minimised;  // the surface itself is 0 x 0
         }
         Result<std::uint32_t> slot = ctx.beginFrame();
         if (!slot) return slot.error();
-        const VkSemaphore acquired = s.acquired[*slot];
+        const VkSemaphore acquiredNow = acquired[*slot];
         std::uint32_t index = 0;
         VkResult r =
-            vkAcquireNextImageKHR(ctx.device, s.swapchain, UINT64_MAX, acquired, VK_NULL_HANDLE, &index);
+            vkAcquireNextImageKHR(ctx.device, swapchain, UINT64_MAX, acquiredNow, VK_NULL_HANDLE, &index);
         if (r == VK_ERROR_OUT_OF_DATE_KHR) {
             // Nothing was acquired (the semaphore stays unsignalled); close the empty frame and rebuild.
-            s.stale = true;
+            stale = true;
             if (Result<void> submitted = ctx.submitFrame(*slot); !submitted) return submitted.error();
             continue;
         }
@@ -281,9 +364,44 @@ Result<PresentResult> Swapchain::present(RenderTarget& source) {
             (void)ctx.submitFrame(*slot);
             return vkFail("vkAcquireNextImageKHR", r);
         }
-        if (r == VK_SUBOPTIMAL_KHR) s.stale = true;  // show this one, rebuild for the next
+        if (r == VK_SUBOPTIMAL_KHR) stale = true;  // show this one, rebuild for the next
 
-        VkCommandBuffer cmd = ctx.frames[*slot].commands;
+        record(ctx.frames[*slot].commands, index);
+
+        render::FrameSync sync;
+        sync.wait = acquiredNow;
+        sync.waitStage = waitStage;
+        sync.signal = rendered[index];
+        if (Result<void> submitted = ctx.submitFrame(*slot, sync); !submitted) return submitted.error();
+
+        VkPresentInfoKHR presentInfo{};
+        presentInfo.sType = VK_STRUCTURE_TYPE_PRESENT_INFO_KHR;
+        presentInfo.waitSemaphoreCount = 1;
+        presentInfo.pWaitSemaphores = &rendered[index];
+        presentInfo.swapchainCount = 1;
+        presentInfo.pSwapchains = &swapchain;
+        presentInfo.pImageIndices = &index;
+        r = vkQueuePresentKHR(ctx.queue, &presentInfo);
+        if (r == VK_ERROR_OUT_OF_DATE_KHR) {
+            stale = true;
+            return PresentResult::OutOfDate;
+        }
+        if (r == VK_SUBOPTIMAL_KHR) {
+            stale = true;
+        } else if (r != VK_SUCCESS) {
+            return vkFail("vkQueuePresentKHR", r);
+        }
+        return PresentResult::Presented;
+    }
+    return PresentResult::OutOfDate;
+}
+
+Result<PresentResult> Swapchain::present(RenderTarget& source) {
+    Impl& s = *impl_;
+    RenderTarget::Impl& t = source.impl();
+    if (t.context != s.context) return fail("render target belongs to another Vulkan context");
+    if (!t.rendered) return fail("nothing has been rendered into this render target yet");
+    return s.frame(VK_PIPELINE_STAGE_2_BLIT_BIT, [&](VkCommandBuffer cmd, std::uint32_t index) {
         const VkImage image = s.images[index];
         VkImageMemoryBarrier2 before[2]{};
         before[0].sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2;
@@ -339,33 +457,7 @@ Result<PresentResult> Swapchain::present(RenderTarget& source) {
         after[1].newLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
         dependency.pImageMemoryBarriers = after;
         vkCmdPipelineBarrier2(cmd, &dependency);
-
-        render::FrameSync sync;
-        sync.wait = acquired;
-        sync.waitStage = VK_PIPELINE_STAGE_2_BLIT_BIT;
-        sync.signal = s.rendered[index];
-        if (Result<void> submitted = ctx.submitFrame(*slot, sync); !submitted) return submitted.error();
-
-        VkPresentInfoKHR presentInfo{};
-        presentInfo.sType = VK_STRUCTURE_TYPE_PRESENT_INFO_KHR;
-        presentInfo.waitSemaphoreCount = 1;
-        presentInfo.pWaitSemaphores = &s.rendered[index];
-        presentInfo.swapchainCount = 1;
-        presentInfo.pSwapchains = &s.swapchain;
-        presentInfo.pImageIndices = &index;
-        r = vkQueuePresentKHR(ctx.queue, &presentInfo);
-        if (r == VK_ERROR_OUT_OF_DATE_KHR) {
-            s.stale = true;
-            return PresentResult::OutOfDate;
-        }
-        if (r == VK_SUBOPTIMAL_KHR) {
-            s.stale = true;
-        } else if (r != VK_SUCCESS) {
-            return vkFail("vkQueuePresentKHR", r);
-        }
-        return PresentResult::Presented;
-    }
-    return PresentResult::OutOfDate;
+    });
 }
 
 namespace vulkan {
@@ -384,6 +476,130 @@ VkQueue queue(Context& context) {
 }
 std::uint32_t queueFamily(Context& context) {
     return context.impl().queueFamily;
+}
+VkRenderPass renderPass(Swapchain& swapchain) {
+    return swapchain.impl().renderPass;
+}
+Result<PresentResult> presentRecorded(Swapchain& swapchain,
+                                      const std::function<void(VkCommandBuffer)>& record,
+                                      std::array<float, 4> clear, std::span<const Underlay> underlays) {
+    Swapchain::Impl& s = swapchain.impl();
+    for (const Underlay& u : underlays) {
+        if (!u.target) return fail("an underlay has no render target");
+        RenderTarget::Impl& t = u.target->impl();
+        if (t.context != s.context)
+            return fail("an underlay's render target belongs to another Vulkan context");
+        if (!t.rendered) return fail("an underlay's render target has never been rendered into");
+    }
+    return s.frame(VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, [&](VkCommandBuffer cmd, std::uint32_t index) {
+        const VkImage image = s.images[index];
+        // Everything copied this frame: the swapchain image (discarding its old contents) and the targets.
+        std::vector<VkImageMemoryBarrier2> before;
+        VkImageMemoryBarrier2 toCopy{};
+        toCopy.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2;
+        toCopy.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;  // the acquire's wait stage
+        toCopy.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+        toCopy.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        toCopy.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+        toCopy.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+        toCopy.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        toCopy.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        toCopy.image = image;
+        toCopy.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        before.push_back(toCopy);
+        for (const Underlay& u : underlays) {
+            VkImageMemoryBarrier2 source = toCopy;
+            source.srcStageMask =
+                VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+            source.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+            source.dstStageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;
+            source.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
+            source.oldLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+            source.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+            source.image = u.target->impl().colour.get();
+            before.push_back(source);
+        }
+        VkDependencyInfo dependency{};
+        dependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
+        dependency.imageMemoryBarrierCount = static_cast<std::uint32_t>(before.size());
+        dependency.pImageMemoryBarriers = before.data();
+        vkCmdPipelineBarrier2(cmd, &dependency);
+
+        VkClearColorValue clearValue{};
+        std::memcpy(clearValue.float32, clear.data(), sizeof clearValue.float32);
+        vkCmdClearColorImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &clearValue, 1,
+                             &toCopy.subresourceRange);
+        // The clear and the blits write the same image: order them (a write-after-write hazard).
+        VkMemoryBarrier2 afterClear{};
+        afterClear.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2;
+        afterClear.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+        afterClear.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        afterClear.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+        afterClear.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        VkDependencyInfo clearDependency{};
+        clearDependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
+        clearDependency.memoryBarrierCount = 1;
+        clearDependency.pMemoryBarriers = &afterClear;
+        vkCmdPipelineBarrier2(cmd, &clearDependency);
+
+        const auto extentW = static_cast<std::int64_t>(s.extent.width);
+        const auto extentH = static_cast<std::int64_t>(s.extent.height);
+        for (const Underlay& u : underlays) {
+            const RenderTarget::Impl& t = u.target->impl();
+            // The destination rectangle clipped to the image; the source part that maps onto it.
+            const std::int64_t x0 = std::clamp<std::int64_t>(u.x, 0, extentW);
+            const std::int64_t y0 = std::clamp<std::int64_t>(u.y, 0, extentH);
+            const std::int64_t x1 = std::clamp<std::int64_t>(std::int64_t{u.x} + u.width, 0, extentW);
+            const std::int64_t y1 = std::clamp<std::int64_t>(std::int64_t{u.y} + u.height, 0, extentH);
+            if (x1 <= x0 || y1 <= y0 || u.width == 0 || u.height == 0) continue;
+            const double sx = static_cast<double>(t.width) / u.width;
+            const double sy = static_cast<double>(t.height) / u.height;
+            VkImageBlit region{};
+            region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+            region.dstSubresource = region.srcSubresource;
+            region.srcOffsets[0] = {static_cast<std::int32_t>(static_cast<double>(x0 - u.x) * sx),
+                                    static_cast<std::int32_t>(static_cast<double>(y0 - u.y) * sy), 0};
+            region.srcOffsets[1] = {static_cast<std::int32_t>(static_cast<double>(x1 - u.x) * sx),
+                                    static_cast<std::int32_t>(static_cast<double>(y1 - u.y) * sy), 1};
+            region.dstOffsets[0] = {static_cast<std::int32_t>(x0), static_cast<std::int32_t>(y0), 0};
+            region.dstOffsets[1] = {static_cast<std::int32_t>(x1), static_cast<std::int32_t>(y1), 1};
+            const bool sameSize = t.width == u.width && t.height == u.height;
+            vkCmdBlitImage(cmd, t.colour.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image,
+                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region,
+                           sameSize ? VK_FILTER_NEAREST : VK_FILTER_LINEAR);
+        }
+
+        std::vector<VkImageMemoryBarrier2> after = before;
+        after[0].srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+        after[0].srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        after[0].dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+        after[0].dstAccessMask =
+            VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+        after[0].oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+        after[0].newLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        for (std::size_t i = 1; i < after.size(); ++i) {
+            after[i].srcStageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;
+            after[i].srcAccessMask = 0;
+            after[i].dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+            after[i].dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
+            after[i].oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+            after[i].newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+        }
+        dependency.pImageMemoryBarriers = after.data();
+        vkCmdPipelineBarrier2(cmd, &dependency);
+
+        VkRenderPassBeginInfo begin{};
+        begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
+        begin.renderPass = s.renderPass;
+        begin.framebuffer = s.framebuffers[index];
+        begin.renderArea.extent = s.extent;
+        vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+        record(cmd);
+        vkCmdEndRenderPass(cmd);
+    });
+}
+Result<void> submitAndWait(Context& context, const std::function<void(VkCommandBuffer)>& record) {
+    return context.impl().submitAndWait(record);
 }
 
 }  // namespace vulkan

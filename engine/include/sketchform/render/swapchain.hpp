@@ -9,6 +9,8 @@
 // in ContextInfo::instanceExtensions (VK_KHR_surface plus the platform's, e.g. VK_KHR_xcb_surface, or
 // what glfwGetRequiredInstanceExtensions returns).
 //
+// The editor draws its window with Dear ImGui instead: render/vulkan_interop.hpp's presentRecorded.
+//
 // Frames: present(target) acquires the next swapchain image, copies the target's last frame into it
 // (a blit, scaled to the swapchain's size with linear filtering when the sizes differ, colour-correct:
 // both images are sRGB), and presents it. It goes through the Context's frames in flight like

@@ -10,12 +10,18 @@
 // another thread calls into render: the Context uses the queue from the caller's thread only.
 #pragma once
 
+#include <sketchform/core/result.hpp>
 #include <sketchform/render/context.hpp>
+#include <sketchform/render/render_target.hpp>
+#include <sketchform/render/swapchain.hpp>
 
 #include <vulkan/vulkan.h>
 
+#include <array>
 #include <cstdint>
 #include <cstring>
+#include <functional>
+#include <span>
 
 namespace sf::vulkan {
 
@@ -24,6 +30,45 @@ namespace sf::vulkan {
 [[nodiscard]] VkDevice device(Context& context);
 [[nodiscard]] VkQueue queue(Context& context);  // the one graphics queue (it also presents)
 [[nodiscard]] std::uint32_t queueFamily(Context& context);
+
+// Records `record` into a one-time command buffer, submits it after every frame so far and waits for the
+// queue to go idle (the font upload of Dear ImGui's backend). Fails for a failed Vulkan call.
+[[nodiscard]] Result<void> submitAndWait(Context& context,
+                                         const std::function<void(VkCommandBuffer)>& record);
+
+// --- The editor's window frame: a picture the caller draws (Dear ImGui) over render targets copied in.
+//
+// Why the viewport is copied under the UI rather than sampled as an ImGui image: Debian's Dear ImGui 1.86
+// binds textures as VkDescriptorSets of its own set layout, which has an immutable sampler that the
+// backend does not expose, so a set made from any other layout is not compatible with its pipeline
+// layout (and has no AddTexture to make one). A blit of the target into the window's image, with the
+// viewport's ImGui window left transparent over it, shows the same picture, costs one copy instead of
+// a textured draw, and needs no descriptor sets at all.
+//
+// renderPass(): one colour attachment in the swapchain's format, loaded, ending in PRESENT_SRC_KHR, one
+// subpass. ImGui_ImplVulkan_Init takes it. It lives as long as the Swapchain and stays the same across
+// rebuilds (the format never changes), so pipelines made for it stay valid.
+//
+// An Underlay is a target copied into a rectangle of the window (swapchain pixels, +y down, clipped to
+// the image; scaled with linear filtering when the sizes differ).
+[[nodiscard]] VkRenderPass renderPass(Swapchain& swapchain);
+
+struct Underlay {
+    RenderTarget* target = nullptr;
+    std::int32_t x = 0;
+    std::int32_t y = 0;
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+};
+// Like Swapchain::present (acquire, rebuild on resize or out of date, Minimised at zero size, frames in
+// flight): clears the acquired image to `clear` (RGBA in the image's encoding: linear for an sRGB
+// format), copies each underlay in (later ones on top), then calls `record` once inside renderPass()
+// to draw on top, and presents. `record` must not submit or begin another render pass. Fails, drawing
+// nothing, for an underlay without a target, from another Context, or never rendered into.
+[[nodiscard]] Result<PresentResult> presentRecorded(Swapchain& swapchain,
+                                                    const std::function<void(VkCommandBuffer)>& record,
+                                                    std::array<float, 4> clear,
+                                                    std::span<const Underlay> underlays = {});
 
 // VkSurfaceKHR as the opaque handle Swapchain::create takes (a pointer on 64-bit builds, a 64-bit
 // integer on 32-bit ones: both fit).
