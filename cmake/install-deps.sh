@@ -22,6 +22,9 @@ packages=(
   ffmpeg                        # sketchform render -o OUT.mp4 / OUT.gif pipes frames to it
   # renderer's window path: the swapchain test opens a real X window (xcb) on an Xvfb server it starts
   xvfb libxcb1-dev
+  # the editor: Dear ImGui 1.86 (with its GLFW and Vulkan backends) on GLFW; xdotool drives the real
+  # window in the end-to-end test
+  libimgui-dev libglfw3-dev xdotool
 )
 if [ "${SKETCHFORM_NO_BLENDER:-0}" != 1 ]; then
   packages+=(blender)           # checks that exported OBJ files import as quads

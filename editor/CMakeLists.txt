@@ -9,8 +9,15 @@ target_include_directories(sf_cli_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_cli_args PUBLIC sf_core)
 sketchform_warnings(sf_cli_args)
 
+# Between the Evaluator and the renderer, for the headless commands and the editor's viewport alike: draw
+# items, bounds, the preview level of detail.
+add_library(sf_scene_view STATIC view/scene_view.cpp)
+target_include_directories(sf_scene_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sf_scene_view PUBLIC sf_eval sf_render)
+sketchform_warnings(sf_scene_view)
+
 add_executable(sketchform main.cpp cli/commands.cpp cli/bench.cpp cli/render.cpp)
-target_link_libraries(sketchform PRIVATE sf_cli_args sf_io sf_eval sf_render ${CMAKE_DL_LIBS})
+target_link_libraries(sketchform PRIVATE sf_cli_args sf_editor_window sf_scene_view sf_io sf_eval sf_render ${CMAKE_DL_LIBS})
 # The source dir is baked in so `sketchform` with no FILE finds assets/default.sketchform from any
 # working directory (see cli/commands.hpp, defaultScenePath).
 target_compile_definitions(sketchform PRIVATE SKETCHFORM_VERSION="${PROJECT_VERSION}"
@@ -30,3 +37,18 @@ add_library(sf_editor_core STATIC app/history.cpp app/stroke.cpp app/layers.cpp 
 target_include_directories(sf_editor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_editor_core PUBLIC sf_io sf_anim sf_scene sf_geometry sf_core)
 sketchform_warnings(sf_editor_core)
+
+# The editor's window (issue 5): GLFW, Vulkan and Dear ImGui 1.86 (Debian's libimgui-dev, whose static
+# library holds the GLFW and Vulkan backends). The only code that includes a windowing library; the
+# subcommands link it but never call it, so they run without a display.
+find_package(Vulkan REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+add_library(sf_editor_window STATIC window/app.cpp window/platform.cpp window/viewport.cpp window/input.cpp window/canvas.cpp
+                                    window/components_panel.cpp window/properties_panel.cpp
+                                    window/timeline_panel.cpp window/keymap_panel.cpp window/file_dialog.cpp)
+target_include_directories(sf_editor_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sf_editor_window PUBLIC sf_editor_core sf_scene_view sf_eval sf_pick sf_render
+                                       PRIVATE PkgConfig::IMGUI PkgConfig::GLFW Vulkan::Vulkan)
+sketchform_warnings(sf_editor_window)

@@ -1,11 +1,11 @@
-// The one `sketchform` executable (DESIGN.md). Subcommands run headless from cli/; the no-subcommand
-// mode is where the ImGui editor will start. Until it exists that mode prints the project's summary and
-// exports it, which is what the README's first command shows.
+// The one `sketchform` executable (DESIGN.md). Subcommands run headless from cli/; with no subcommand (or
+// just a FILE) the editor's window opens (window/app.hpp).
 #include "cli/args.hpp"
 #include "cli/bench.hpp"
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
 #include "cli/render.hpp"
+#include "window/app.hpp"
 
 #include <exception>
 #include <iostream>
@@ -55,8 +55,18 @@ int run(int argc, char** argv) {
                  invocation->preview, invocation->width.value_or(1280), invocation->height.value_or(720),
                  invocation->device},
                 std::cout, std::cerr);
-        case sf::cli::Command::Open:
-            return sf::cli::runOpen(invocation->file, std::cout, std::cerr);
+        case sf::cli::Command::Open: {
+            sf::editor::EditorOptions options;
+            options.file = invocation->file;
+            options.defaultScene = sf::cli::defaultScenePath();
+            options.width = invocation->width.value_or(1600);
+            options.height = invocation->height.value_or(900);
+            options.device = invocation->device;
+            options.play = invocation->play;
+            options.benchmarkFrames = invocation->editorBenchmark;
+            options.printLayout = invocation->printLayout;
+            return sf::editor::runEditor(options, std::cout, std::cerr);
+        }
     }
     return sf::cli::kExitUsage;
 }

@@ -41,6 +41,7 @@ enum class ValueOption : std::uint8_t {
     Size,
     Camera,
     Device,
+    Benchmark,
     kCount
 };
 struct ValueOptionSpec {
@@ -56,6 +57,7 @@ constexpr std::array<ValueOptionSpec, static_cast<std::size_t>(ValueOption::kCou
     {"--size", "an image size WxH, such as 1280x720"},
     {"--camera", "a view: front, side, top or orbit:DEG"},
     {"--device", "a device name (see --list-devices)"},
+    {"--benchmark", "a number of frames"},
 }};
 
 // A whole decimal number, all of `text`, in [lo, hi].
@@ -169,6 +171,8 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
     bool readback = false;
     bool preview = false;
     bool listDevices = false;
+    bool play = false;
+    bool printLayout = false;
     bool optionsEnded = false;
     // Whether the first positional came after `--`: then it is a FILE even if it reads like a command.
     bool firstPositionalIsFile = false;
@@ -214,6 +218,8 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
                          : arg == "--readback"     ? &readback
                          : arg == "--preview"      ? &preview
                          : arg == "--list-devices" ? &listDevices
+                         : arg == "--play"         ? &play
+                         : arg == "--print-layout" ? &printLayout
                                                    : nullptr) {
             *flag = true;
             continue;
@@ -311,7 +317,8 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
     // Each option against the command it belongs to.
     const Command command = invocation.command;
     const bool exportOrRender = command == Command::Export || command == Command::Render;
-    const bool renders = command == Command::Render || (bench && render);
+    const bool editor = command == Command::Open;
+    const bool renders = command == Command::Render || (bench && render) || editor;
     auto onlyFor = [](std::string_view option, const char* commands) {
         return fail("option ", option, " is only for ", commands, " (see --help)");
     };
@@ -351,8 +358,8 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
         }
         if (auto text = value(ValueOption::Device)) invocation.device = std::string(*text);
     } else {
-        if (value(ValueOption::Size)) return onlyFor("--size", "render and bench --render");
-        if (value(ValueOption::Device)) return onlyFor("--device", "render and bench --render");
+        if (value(ValueOption::Size)) return onlyFor("--size", "the editor, render and bench --render");
+        if (value(ValueOption::Device)) return onlyFor("--device", "the editor, render and bench --render");
     }
     if (command == Command::Render) {
         if (auto text = value(ValueOption::Camera)) {
@@ -396,14 +403,30 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
         if (readback) return onlyFor("--readback", "bench --render");
         if (preview) return onlyFor("--preview", "bench --render");
     }
+    if (editor) {
+        if (auto text = value(ValueOption::Benchmark)) {
+            Result<int> count = countOption("--benchmark", *text, 1, kMaxBenchFrames, "frames");
+            if (!count) return count.error();
+            invocation.editorBenchmark = *count;
+        }
+        invocation.play = play;
+        invocation.printLayout = printLayout;
+    } else {
+        if (value(ValueOption::Benchmark)) return onlyFor("--benchmark", "the editor (sketchform FILE)");
+        if (play) return onlyFor("--play", "the editor (sketchform FILE)");
+        if (printLayout) return onlyFor("--print-layout", "the editor (sketchform FILE)");
+    }
     return invocation;
 }
 
 std::string usageText(std::string_view program) {
     std::string text = R"(Usage:
-  {p} [FILE]
-      Open a project (.sketchform). Until the editor exists: print its summary and export it
-      to <stem>.obj in the current directory. Without FILE: the default scene from assets/.
+  {p} [FILE] [--size WxH] [--device NAME] [--play] [--benchmark N] [--print-layout]
+      Open the editor on FILE (.sketchform; a file that does not exist yet is a new project
+      that Save writes there). Without FILE: an untitled copy of the default scene. Needs a
+      display. --play starts playing the timeline; --benchmark N draws N frames as fast as
+      possible and prints the frame time split (UI, regeneration, drawing, presenting);
+      --print-layout prints where the canvas and viewport are, for scripts driving the window.
   {p} info FILE
       List FILE's components: kind, vertex and face counts, world bounds, and any generation
       error.

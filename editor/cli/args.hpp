@@ -102,6 +102,12 @@ struct Invocation {
     bool render = false;
     bool readback = false;
     bool preview = false;  // bench --render --preview: the preview level of detail under a frame budget
+    // Open (the editor): --play starts playback, --benchmark N draws N frames and reports their times,
+    // --print-layout prints the panels' positions for scripts. --size is the window and --device the
+    // Vulkan device, as for render.
+    bool play = false;
+    std::optional<int> editorBenchmark;
+    bool printLayout = false;
     bool operator==(const Invocation&) const = default;
 };
 

@@ -3,6 +3,7 @@
 #include "cli/args.hpp"
 #include "cli/progress.hpp"
 #include "cli/render.hpp"
+#include "view/scene_view.hpp"
 
 #include <sketchform/anim/timeline.hpp>
 #include <sketchform/eval/evaluator.hpp>
@@ -10,7 +11,6 @@
 #include <sketchform/io/project.hpp>
 #include <sketchform/render/context.hpp>
 #include <sketchform/render/detail.hpp>
-#include <sketchform/render/frustum.hpp>
 #include <sketchform/render/render_target.hpp>
 
 // rapidjson in a namespace of its own: sf_io compiles rapidjson with RAPIDJSON_ASSERT defined to throw
@@ -136,30 +136,9 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     // --preview: the editor's playback rule (render/detail.hpp). Before each frame, every component gets
     // a level from its size on screen and the pressure of the frames before; one outside the view is
     // deferred (not regenerated until it comes into view). Sizes come from the last frame's meshes.
-    std::vector<std::uint8_t> detail;
-    std::vector<std::uint8_t> sizeLevels(doc.size(), kNoSizeLevel);
-    DetailPressure pressure;
+    PreviewDetail preview;
+    std::span<const std::uint8_t> detail;
     const glm::vec2 viewport(static_cast<float>(options.width), static_cast<float>(options.height));
-    auto chooseLevels = [&] {
-        const Frustum frustum = Frustum::fromViewProjection(camera.viewProjection(viewport.x / viewport.y));
-        detail.assign(doc.size(), 0);
-        DetailFrame moving;
-        moving.pressure = pressure;
-        for (std::size_t k = 0; k < doc.size(); ++k) {
-            const ComponentId id = doc.components()[k].id;
-            const Mesh* mesh = evaluator.mesh(id);
-            const Placement* placed = evaluator.placement(id);
-            if (!mesh || !placed) continue;  // never generated: full detail, to have something to show
-            const Bounds world = transformBounds(computeBounds(*mesh), placed->world);
-            if (!frustum.intersects(world)) {
-                detail[k] = kDeferDetail;
-                continue;
-            }
-            const DetailChoice choice = chooseDetail(world, camera, viewport, moving, sizeLevels[k]);
-            sizeLevels[k] = choice.sizeLevel;
-            detail[k] = choice.level;
-        }
-    };
     std::vector<double> milliseconds;
     std::vector<std::size_t> regenerated, vertices;
     milliseconds.reserve(frames);
@@ -172,7 +151,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         ProgressBar bar(err, options.progress, "bench", frames);
         for (std::size_t k = 1; k <= frames; ++k) {
             const auto frame = static_cast<float>(timeline.startFrame + static_cast<long long>(k % span));
-            if (options.preview) chooseLevels();
+            if (options.preview) detail = preview.choose(doc, evaluator, camera, viewport, DetailFrame{});
             const FrameStats stats = evaluator.evaluate(doc, frame, threads, detail);
             if (renderer) {
                 const auto start = std::chrono::steady_clock::now();
@@ -192,7 +171,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
                 totalMs.push_back(ms + stats.seconds * 1e3);
                 uploaded.push_back(drawn->bytesUploaded);
                 triangles.push_back(drawn->triangles);
-                if (options.preview) pressure = updatePressure(pressure, static_cast<float>(totalMs.back()));
+                if (options.preview) preview.frameFinished(static_cast<float>(totalMs.back()));
             }
             milliseconds.push_back(stats.seconds * 1e3);
             regenerated.push_back(stats.regenerated);

@@ -340,25 +340,4 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
     return code;
 }
 
-int runOpen(const fs::path& file, std::ostream& out, std::ostream& err) {
-    fs::path project = file;
-    if (project.empty()) {
-        project = defaultScenePath();
-        out << "no FILE given: opening the default scene " << project.string() << '\n';
-    }
-    Result<Document> document = load(project);
-    if (!document) {
-        err << "sketchform: " << document.error().message << '\n';
-        return kExitFailure;
-    }
-    const std::size_t failed = printSummary(project, *document, out);
-    const int summaryCode = reportFailedComponents(failed, document->size(), err);
-
-    // Written beside the user, not beside the project: the project's folder may be read-only (an
-    // installed assets/ directory) and this mode is what the README's first command runs.
-    const fs::path output = fs::path(project.stem().string() + ".obj");
-    const int exportCode = exportDocument(project, *document, output, out, err);
-    return std::max(summaryCode, exportCode);
-}
-
 }  // namespace sf::cli

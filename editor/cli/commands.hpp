@@ -46,10 +46,6 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
                                                       const std::filesystem::path& project, int frame,
                                                       int widest, const std::string& extension = ".obj");
 
-// `sketchform [FILE]` until the editor exists: the info summary, then an export to <stem>.obj in the
-// current working directory. An empty `file` means the default scene (defaultScenePath()).
-int runOpen(const std::filesystem::path& file, std::ostream& out, std::ostream& err);
-
 // The default scene: <source dir>/assets/default.sketchform when that exists (the source dir is baked in
 // at build time), else ./assets/default.sketchform (a copied build run from a checkout). Returns the
 // first candidate that exists, or the source-dir one when neither does, so the error names it.

@@ -2,6 +2,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
+#include "view/scene_view.hpp"
 
 #include <sketchform/anim/timeline.hpp>
 #include <sketchform/io/project.hpp>
@@ -223,39 +224,6 @@ ContextInfo contextInfo(const std::string& device) {
     info.validation = validationRequested();
     info.deviceName = device;
     return info;
-}
-
-std::vector<DrawItem> drawItems(const Document& doc, const Evaluator& eval) {
-    std::vector<DrawItem> items;
-    items.reserve(doc.size());
-    for (const Component& c : doc.components()) {
-        const Mesh* mesh = eval.mesh(c.id);
-        const Placement* placement = eval.placement(c.id);
-        if (!mesh || mesh->empty() || !placement || !placement->visible) continue;
-        DrawItem item;
-        item.id = c.id;
-        item.mesh = mesh;
-        item.meshRevision = eval.meshRevision(c.id);
-        item.world = placement->world;
-        item.colour = placement->colour;
-        items.push_back(item);
-    }
-    return items;
-}
-
-Bounds worldBounds(const std::vector<DrawItem>& items) {
-    Bounds total;
-    for (const DrawItem& item : items) {
-        const Bounds local = computeBounds(*item.mesh);
-        if (local.empty) continue;
-        for (int corner = 0; corner < 8; ++corner) {
-            const glm::vec3 p(corner & 1 ? local.hi.x : local.lo.x, corner & 2 ? local.hi.y : local.lo.y,
-                              corner & 4 ? local.hi.z : local.lo.z);
-            const glm::vec3 w(item.world * glm::vec4(p, 1.0f));
-            extend(total, Bounds{w, w, false});
-        }
-    }
-    return total;
 }
 
 int runListDevices(std::ostream& out, std::ostream& err) {

@@ -48,14 +48,6 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
 // Prints every Vulkan device, marks the one a render would use, and says why a device is unusable.
 int runListDevices(std::ostream& out, std::ostream& err);
 
-// The components of `doc` that have a mesh in `eval` and are visible at its last frame, as draw items
-// (placement and meshRevision from the Evaluator). Pointers into `eval` stay valid until its next
-// evaluate().
-[[nodiscard]] std::vector<DrawItem> drawItems(const Document& doc, const Evaluator& eval);
-
-// World bounds of the draw items' meshes (each mesh's local box carried by its world matrix).
-[[nodiscard]] Bounds worldBounds(const std::vector<DrawItem>& items);
-
 // The ContextInfo a command line run uses: validation from SKETCHFORM_VALIDATION=1, the device name.
 [[nodiscard]] ContextInfo contextInfo(const std::string& device);
 

@@ -315,7 +315,8 @@ TEST(Args, RejectsBadRenderArguments) {
     EXPECT_NE(parseError({"render", "a", "-o", "a.png", "--preview"}).find("only for bench"),
               std::string::npos);
     EXPECT_NE(parseError({"bench", "a", "--camera", "top"}).find("only for render"), std::string::npos);
-    EXPECT_NE(parseError({"bench", "a", "--size", "4x4"}).find("only for render"), std::string::npos);
+    EXPECT_NE(parseError({"bench", "a", "--size", "4x4"}).find("only for the editor, render"),
+              std::string::npos);
     EXPECT_NE(parseError({"info", "a", "--render"}).find("only for bench"), std::string::npos);
     EXPECT_NE(parseError({"--list-devices", "a"}).find("no other arguments"), std::string::npos);
 }

@@ -249,30 +249,21 @@ TEST(Cli, ExportWritesOneQuadObjectPerVisibleComponent) {
     }
 }
 
-TEST(Cli, OpeningAFileSummarisesItAndExportsStemObjInTheWorkingDirectory) {
+// Without a display the editor cannot open; it says so, points at the subcommands, and writes nothing.
+// (The editor itself is tested under Xvfb in tests/editor_window.)
+TEST(Cli, TheEditorWithoutADisplaySaysWhyAndWritesNothing) {
     const ScratchDir scratch;
     const fs::path vase = kAssets / "vase.sketchform";
-    const ProcessResult result = sketchform({vase.string()}, scratch.path());
-    EXPECT_EQ(result.exitCode, 0) << result.err;
-    EXPECT_TRUE(contains(result.out, "[1] \"Vase\" lathe: ")) << result.out;
-    EXPECT_TRUE(contains(result.out, "\ntotal: ")) << result.out;
-    EXPECT_TRUE(contains(result.out, "wrote vase.obj: 1 object")) << result.out;
-    ASSERT_TRUE(fs::exists(scratch.path() / "vase.obj"));
-    EXPECT_TRUE(fs::exists(scratch.path() / "vase.mtl"));
-    EXPECT_EQ(readObj(scratch.path() / "vase.obj").objects, 1u);
-}
-
-TEST(Cli, OpeningNothingUsesTheDefaultScene) {
-    const ScratchDir scratch;  // no assets/ here: the scene must be found through the source dir
-    const ProcessResult result = sketchform({}, scratch.path());
-    EXPECT_EQ(result.exitCode, 0) << result.err;
-    EXPECT_TRUE(contains(result.out, "default scene")) << result.out;
-    EXPECT_TRUE(contains(result.out, "default.sketchform")) << result.out;
-    ASSERT_TRUE(fs::exists(scratch.path() / "default.obj"));
-
-    Result<Document> doc = loadProject(kAssets / "default.sketchform");
-    ASSERT_TRUE(doc.ok()) << doc.error().message;
-    EXPECT_EQ(readObj(scratch.path() / "default.obj").objects, visibleCount(*doc));
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{vase.string()}, std::vector<std::string>{}}) {
+        std::vector<std::string> all = {"DISPLAY=", "WAYLAND_DISPLAY=", SKETCHFORM_EXE};
+        all.insert(all.end(), args.begin(), args.end());
+        const ProcessResult result = test::runProcess("/usr/bin/env", all, scratch.path());
+        EXPECT_EQ(result.exitCode, 1) << result.err;
+        EXPECT_TRUE(contains(result.err, "needs a display")) << result.err;
+        EXPECT_TRUE(contains(result.err, "sketchform --help")) << result.err;
+        EXPECT_TRUE(fs::is_empty(scratch.path()));
+    }
 }
 
 TEST(Cli, RejectsUnknownSubcommand) {
@@ -296,8 +287,8 @@ TEST(Cli, ReportsMissingFile) {
     const fs::path missing = scratch.path() / "nowhere.sketchform";
     for (const std::vector<std::string>& args :
          {std::vector<std::string>{"info", missing.string()},
-          std::vector<std::string>{"export", missing.string(), "-o", (scratch.path() / "out.obj").string()},
-          std::vector<std::string>{missing.string()}}) {
+          std::vector<std::string>{"export", missing.string(), "-o",
+                                   (scratch.path() / "out.obj").string()}}) {
         const ProcessResult result = sketchform(args, scratch.path());
         expectFailure(result, "cannot open '" + missing.string() + "': no such file");
         EXPECT_TRUE(result.out.empty()) << result.out;

@@ -1,0 +1,67 @@
+#include "view/scene_view.hpp"
+
+#include <sketchform/render/frustum.hpp>
+
+#include <glm/common.hpp>
+
+namespace sf {
+
+std::vector<DrawItem> drawItems(const Document& doc, const Evaluator& eval) {
+    std::vector<DrawItem> items;
+    items.reserve(doc.size());
+    for (const Component& c : doc.components()) {
+        const Mesh* mesh = eval.mesh(c.id);
+        const Placement* placement = eval.placement(c.id);
+        if (!mesh || mesh->empty() || !placement || !placement->visible) continue;
+        DrawItem item;
+        item.id = c.id;
+        item.mesh = mesh;
+        item.meshRevision = eval.meshRevision(c.id);
+        item.world = placement->world;
+        item.colour = placement->colour;
+        items.push_back(item);
+    }
+    return items;
+}
+
+Bounds worldBounds(const std::vector<DrawItem>& items) {
+    Bounds total;
+    for (const DrawItem& item : items) {
+        const Bounds local = computeBounds(*item.mesh);
+        if (local.empty) continue;
+        const Bounds world = transformBounds(local, item.world);
+        total.lo = total.empty ? world.lo : glm::min(total.lo, world.lo);
+        total.hi = total.empty ? world.hi : glm::max(total.hi, world.hi);
+        total.empty = false;
+    }
+    return total;
+}
+
+std::span<const std::uint8_t> PreviewDetail::choose(const Document& doc, const Evaluator& eval,
+                                                    const Camera& camera, glm::vec2 viewport,
+                                                    const DetailFrame& frame) {
+    levels_.assign(doc.size(), 0);
+    if (frame.viewStill || frame.finalQuality || viewport.x <= 0.0f || viewport.y <= 0.0f) return levels_;
+    DetailFrame moving = frame;
+    moving.pressure = pressure_;
+    const Frustum frustum = Frustum::fromViewProjection(camera.viewProjection(viewport.x / viewport.y));
+    for (std::size_t k = 0; k < doc.size(); ++k) {
+        const ComponentId id = doc.components()[k].id;
+        const Mesh* mesh = eval.mesh(id);
+        const Placement* placed = eval.placement(id);
+        if (!mesh || !placed) continue;  // never generated: full detail, to have something to show
+        const Bounds world = transformBounds(computeBounds(*mesh), placed->world);
+        if (!frustum.intersects(world)) {
+            levels_[k] = kDeferDetail;
+            continue;
+        }
+        const auto previous = sizeLevels_.find(id);
+        const DetailChoice choice = chooseDetail(
+            world, camera, viewport, moving, previous == sizeLevels_.end() ? kNoSizeLevel : previous->second);
+        sizeLevels_[id] = choice.sizeLevel;
+        levels_[k] = choice.level;
+    }
+    return levels_;
+}
+
+}  // namespace sf

@@ -1,0 +1,362 @@
+#include "window/canvas.hpp"
+
+#include "app/edit.hpp"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace sf::editor {
+namespace {
+
+// Colours: the active layer bright, other layers the same hue faint, onion skins in two tints that
+// read as "before" (warm) and "after" (cool), as in 2D animation packages.
+constexpr ImU32 kBackground = IM_COL32(28, 30, 34, 255);
+constexpr ImU32 kGridMinor = IM_COL32(255, 255, 255, 16);
+constexpr ImU32 kGridMajor = IM_COL32(255, 255, 255, 38);
+constexpr ImU32 kAxisY = IM_COL32(120, 130, 150, 110);     // x = 0
+constexpr ImU32 kLatheAxis = IM_COL32(230, 150, 70, 200);  // y = 0 as the axis of revolution
+constexpr ImU32 kFunctionAxis = IM_COL32(120, 200, 230, 170);
+constexpr ImU32 kPreviousSkin = IM_COL32(255, 110, 100, 120);
+constexpr ImU32 kNextSkin = IM_COL32(100, 220, 150, 120);
+constexpr ImU32 kStroke = IM_COL32(255, 235, 90, 255);
+constexpr ImU32 kText = IM_COL32(235, 235, 235, 255);
+constexpr ImU32 kHintText = IM_COL32(235, 235, 235, 150);
+constexpr ImU32 kAnchor = IM_COL32(255, 170, 60, 230);
+
+constexpr float kBoldWidth = 2.5f;
+constexpr float kFaintWidth = 1.25f;
+constexpr float kSkinWidth = 1.5f;
+
+ImU32 layerColour(Layer layer, bool active) {
+    int r = 200, g = 200, b = 200;
+    switch (layer) {
+        case Layer::Profile:
+        case Layer::Bounding:
+            r = 235, g = 240, b = 255;
+            break;
+        case Layer::YOffset:
+            r = 120, g = 230, b = 120;
+            break;
+        case Layer::ZOffset:
+            r = 120, g = 170, b = 255;
+            break;
+        case Layer::Central:
+            r = 240, g = 200, b = 120;
+            break;
+        case Layer::CrossSection:
+            r = 255, g = 160, b = 80;
+            break;
+        case Layer::Easing:
+            r = 230, g = 130, b = 230;
+            break;
+    }
+    return IM_COL32(r, g, b, active ? 255 : 80);
+}
+
+// Maps canvas units to absolute screen pixels (the view works relative to the region).
+struct ToPixels {
+    const CanvasView& view;
+    glm::vec2 origin;
+    ImVec2 operator()(glm::vec2 canvas) const {
+        const glm::vec2 s = view.toScreen(canvas) + origin;
+        return {s.x, s.y};
+    }
+};
+
+// ImDrawList uses 16-bit indices in Debian's build: one AddPolyline of more than ~16k points (four
+// vertices a point when anti-aliased) would overflow them, so long curves go in chunks that share
+// their end points. Points less than half a pixel from the last one drawn add nothing visible and are
+// skipped, which keeps a million-sample stroke cheap at any zoom.
+void drawCurve(ImDrawList* list, const ToPixels& map, const std::vector<glm::vec2>& points, bool closed,
+               ImU32 colour, float thickness) {
+    std::vector<ImVec2> pixels;
+    pixels.reserve(points.size() + 1);
+    for (glm::vec2 p : points) {
+        if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+        const ImVec2 s = map(p);
+        if (!pixels.empty()) {
+            const float dx = s.x - pixels.back().x;
+            const float dy = s.y - pixels.back().y;
+            if (dx * dx + dy * dy < 0.25f) continue;
+        }
+        pixels.push_back(s);
+    }
+    if (pixels.size() == 1) {
+        list->AddCircleFilled(pixels[0], thickness * 1.5f, colour);
+        return;
+    }
+    if (pixels.size() < 2) return;
+    if (closed && pixels.size() > 2) pixels.push_back(pixels.front());
+    constexpr std::size_t kChunk = 4000;
+    for (std::size_t start = 0; start + 1 < pixels.size(); start += kChunk - 1) {
+        const std::size_t count = std::min(kChunk, pixels.size() - start);
+        list->AddPolyline(&pixels[start], static_cast<int>(count), colour, 0, thickness);
+    }
+}
+
+void drawCurve(ImDrawList* list, const ToPixels& map, const Polyline& curve, ImU32 colour, float thickness) {
+    drawCurve(list, map, curve.points, curve.closed, colour, thickness);
+}
+
+std::size_t crossSectionCount(const Component& c) {
+    return c.kind == ComponentKind::Lathe ? c.lathe.crossSections.size() : c.sweep.crossSections.size();
+}
+
+// Every curve the canvas shows for `shown`: its layers, each cross section, and the drawn easing of
+// the active segment while the Easing layer is active (easing curves are drawn anywhere and would
+// clutter the other layers).
+struct ShownCurve {
+    const Polyline* curve = nullptr;
+    LayerTarget target;
+    bool active = false;
+};
+std::vector<ShownCurve> shownCurves(const Component& shown, const LayerTarget& active) {
+    std::vector<ShownCurve> out;
+    for (Layer layer : layersFor(shown.kind)) {
+        LayerTarget target;
+        target.layer = layer;
+        if (layer == Layer::CrossSection) {
+            for (std::size_t i = 0; i < crossSectionCount(shown); ++i) {
+                target.crossSection = i;
+                const bool isActive = active.layer == Layer::CrossSection && active.crossSection == i;
+                if (const Polyline* curve = layerCurve(shown, target))
+                    out.push_back({curve, target, isActive});
+            }
+        } else if (layer == Layer::Easing) {
+            if (active.layer != Layer::Easing) continue;
+            target.key = active.key;
+            if (const Polyline* curve = layerCurve(shown, target)) out.push_back({curve, target, true});
+        } else if (const Polyline* curve = layerCurve(shown, target)) {
+            out.push_back({curve, target, active.layer == layer});
+        }
+    }
+    return out;
+}
+
+void drawAxes(ImDrawList* list, const ToPixels& map, glm::vec2 origin, glm::vec2 size, const Component* shown,
+              Layer active) {
+    const ImVec2 zero = map({0.0f, 0.0f});
+    const float right = origin.x + size.x;
+    const float bottom = origin.y + size.y;
+    if (zero.x >= origin.x && zero.x <= right) {
+        list->AddLine({zero.x, origin.y}, {zero.x, bottom}, kAxisY, 1.0f);
+    }
+    if (zero.y < origin.y || zero.y > bottom) return;
+    const bool function = active == Layer::YOffset || active == Layer::ZOffset || active == Layer::Easing;
+    const bool lathe = !shown || shown->kind == ComponentKind::Lathe;  // a new stroke makes a lathe
+    ImU32 colour = kAxisY;
+    const char* label = nullptr;
+    if (function) {
+        colour = kFunctionAxis;
+        label = active == Layer::Easing ? "easing: read between the curve's ends" : "f(x) = 0";
+    } else if (lathe) {
+        colour = kLatheAxis;
+        label = "axis of revolution (x)";
+    }
+    list->AddLine({origin.x, zero.y}, {right, zero.y}, colour, function || lathe ? 1.5f : 1.0f);
+    if (label) {
+        const ImVec2 textSize = ImGui::CalcTextSize(label);
+        list->AddText({right - textSize.x - 8.0f, zero.y - textSize.y - 2.0f}, colour, label);
+    }
+}
+
+void drawGrid(ImDrawList* list, const CanvasView& view, const ToPixels& map, glm::vec2 origin,
+              glm::vec2 size) {
+    const GridLines grid = gridLines(view);
+    for (const GridLine& line : grid.vertical) {
+        const float x = map({line.at, 0.0f}).x;
+        list->AddLine({x, origin.y}, {x, origin.y + size.y}, line.major ? kGridMajor : kGridMinor, 1.0f);
+    }
+    for (const GridLine& line : grid.horizontal) {
+        const float y = map({0.0f, line.at}).y;
+        list->AddLine({origin.x, y}, {origin.x + size.x, y}, line.major ? kGridMajor : kGridMinor, 1.0f);
+    }
+    char scale[64];
+    std::snprintf(scale, sizeof scale, "grid %g", static_cast<double>(grid.spacing.spacing));
+    const float lineHeight = ImGui::GetTextLineHeight();
+    list->AddText({origin.x + 8.0f, origin.y + size.y - lineHeight - 6.0f}, kHintText, scale);
+}
+
+}  // namespace
+
+void Canvas::frameShown(const EditorState& state) {
+    std::vector<const Polyline*> curves;
+    Component shown;
+    if (const Component* selected = state.selectedComponent()) {
+        shown = shownAt(*selected, state.keyFrame());
+        for (const ShownCurve& c : shownCurves(shown, state.layer)) curves.push_back(c.curve);
+    }
+    view_.frame(curves);
+}
+
+void Canvas::finishStroke(EditorState& state, glm::vec2 mouse) {
+    StrokeEnd end = recorder_.release(view_, mouse, ImGui::GetTime());
+    if (end.event != StrokeEvent::Finished) return;  // a click: nothing to draw
+    Result<StrokeCommit> done = commitStroke(state.session, state.selected, state.layer, state.keyFrame(),
+                                             end.samples, view_.unitsPerPixel());
+    if (!done) {
+        state.report(done.error().message, true);
+        return;
+    }
+    state.selected = done->component;
+    framedFor_ = done->component;  // the lathe was drawn where the artist is looking: keep the view
+    const Component* c = state.session.document().find(done->component);
+    const std::string name = c ? c->name : std::string("the component");
+    if (done->created) {
+        state.report("Drew a profile: made " + name);
+    } else {
+        state.report(std::string("Drew the ") + toString(state.layer.layer) + " of " + name);
+    }
+}
+
+void Canvas::handleInput(EditorState& state, glm::vec2 mouse, bool mouseValid, bool hovered) {
+    ImGuiIO& io = ImGui::GetIO();
+    const double now = ImGui::GetTime();
+
+    // Cancelling comes first, so a second button pressed mid-stroke never reaches the release below.
+    if (recorder_.active()) {
+        const bool otherButton = io.MouseClicked[1] || io.MouseClicked[2];
+        const bool focusLost =
+            io.AppFocusLost || !ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
+        const bool escape = ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false);
+        if (otherButton || focusLost || escape) {
+            recorder_.cancel();
+            if (escape || otherButton) state.report("Stroke cancelled");
+        }
+    }
+
+    // Starting: a left press draws, unless Alt turns it into a pan; a middle press pans.
+    if (hovered && mouseValid && !recorder_.active() && !panning_) {
+        if (io.MouseClicked[0] && io.KeyAlt) {
+            panning_ = true;
+        } else if (io.MouseClicked[0]) {
+            recorder_.press(view_, mouse, now);
+        } else if (io.MouseClicked[2]) {
+            panning_ = true;
+        }
+    }
+    if (hovered && io.MouseDoubleClicked[2]) frameRequest_ = true;
+
+    if (panning_) {
+        if (io.MouseDown[0] || io.MouseDown[2]) {
+            view_.pan({io.MouseDelta.x, io.MouseDelta.y});
+        } else {
+            panning_ = false;
+        }
+    }
+
+    if (recorder_.active()) {
+        // A release may come with a last movement; the release position ends the stroke either way.
+        if (io.MouseReleased[0] || !io.MouseDown[0]) {
+            finishStroke(state, mouseValid ? mouse : glm::vec2(std::nanf("")));
+        } else if (mouseValid) {
+            recorder_.move(view_, mouse, now);
+        }
+    }
+
+    if (hovered && mouseValid && io.MouseWheel != 0.0f) view_.zoomWheel(mouse, io.MouseWheel);
+
+    const bool canvasHasKeys =
+        (hovered || ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows)) && !io.WantTextInput;
+    if (canvasHasKeys && ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) frameRequest_ = true;
+
+    drawing_ = recorder_.active();
+}
+
+void Canvas::draw(EditorState& state) {
+    const ImVec2 cursor = ImGui::GetCursorScreenPos();
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    // InvisibleButton asserts on a zero size (a collapsed or minimised window): keep one pixel.
+    const ImVec2 regionSize{std::max(avail.x, 1.0f), std::max(avail.y, 1.0f)};
+    const glm::vec2 origin{cursor.x, cursor.y};
+    const glm::vec2 size{regionSize.x, regionSize.y};
+    view_.setViewport(size);
+
+    ImGui::InvisibleButton("##canvas", regionSize,
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                               ImGuiButtonFlags_MouseButtonMiddle);
+    const bool hovered = ImGui::IsItemHovered();
+
+    const ImGuiIO& io = ImGui::GetIO();
+    const bool mouseValid = ImGui::IsMousePosValid();
+    const glm::vec2 mouse = glm::vec2(io.MousePos.x, io.MousePos.y) - origin;
+    handleInput(state, mouse, mouseValid, hovered);
+
+    // Selecting a component in another panel brings it into view (it may be anywhere on the canvas).
+    const Component* selected = state.selectedComponent();
+    if (selected && selected->id != framedFor_) {
+        frameRequest_ = true;
+        framedFor_ = selected->id;
+    }
+    if (frameRequest_) {
+        frameShown(state);
+        frameRequest_ = false;
+    }
+
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    const ImVec2 end{cursor.x + regionSize.x, cursor.y + regionSize.y};
+    list->PushClipRect(cursor, end, true);
+    list->AddRectFilled(cursor, end, kBackground);
+    const ToPixels map{view_, origin};
+
+    drawGrid(list, view_, map, origin, size);
+
+    Component shown;
+    if (selected) shown = shownAt(*selected, state.keyFrame());
+    drawAxes(list, map, origin, size, selected ? &shown : nullptr, state.layer.layer);
+
+    if (selected) {
+        if (state.preferences.onionSkins && !selected->track.keys.empty()) {
+            const OnionSkins skins = onionSkins(*selected, state.layer, state.keyFrame());
+            if (skins.previous) drawCurve(list, map, *skins.previous, kPreviousSkin, kSkinWidth);
+            if (skins.next) drawCurve(list, map, *skins.next, kNextSkin, kSkinWidth);
+        }
+        // Faint layers first so the active one is drawn over them.
+        const std::vector<ShownCurve> curves = shownCurves(shown, state.layer);
+        for (const ShownCurve& c : curves) {
+            if (!c.active) drawCurve(list, map, *c.curve, layerColour(c.target.layer, false), kFaintWidth);
+        }
+        for (const ShownCurve& c : curves) {
+            if (c.active) drawCurve(list, map, *c.curve, layerColour(c.target.layer, true), kBoldWidth);
+        }
+        // Where each cross section is keyed along the generating curve, numbered as the layer list
+        // counts them.
+        const std::vector<glm::vec2> anchors = crossSectionAnchors(shown);
+        for (std::size_t i = 0; i < anchors.size(); ++i) {
+            const ImVec2 at = map(anchors[i]);
+            const bool isActive = state.layer.layer == Layer::CrossSection && state.layer.crossSection == i;
+            list->AddCircle(at, isActive ? 6.0f : 4.0f, kAnchor, 0, isActive ? 2.0f : 1.0f);
+            char number[24];
+            std::snprintf(number, sizeof number, "%zu", i + 1);
+            list->AddText({at.x + 6.0f, at.y - 18.0f}, kAnchor, number);
+        }
+    }
+
+    if (recorder_.active() && recorder_.moved()) {
+        const std::vector<StrokeSample>& samples = recorder_.samples();
+        std::vector<glm::vec2> points;
+        points.reserve(samples.size());
+        for (const StrokeSample& s : samples) points.push_back(s.position);
+        drawCurve(list, map, points, false, kStroke, 2.0f);
+    }
+
+    // The legend and the hint, top left.
+    const std::string legend = canvasLegend(selected, state.layer);
+    const std::string hint = canvasHint(selected, state.layer);
+    const ImVec2 legendAt{cursor.x + 8.0f, cursor.y + 6.0f};
+    list->AddText(legendAt, kText, legend.c_str());
+    if (!hint.empty()) {
+        list->AddText({legendAt.x, legendAt.y + ImGui::GetTextLineHeightWithSpacing()}, kHintText,
+                      hint.c_str());
+    }
+    list->PopClipRect();
+}
+
+}  // namespace sf::editor

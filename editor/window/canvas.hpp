@@ -1,0 +1,47 @@
+// window/canvas.hpp: the 2D canvas (issue 5, "Canvas"), drawn with ImGui's draw lists.
+//
+// Who may include: editor/window only.
+//
+// What it shows: the grid, the lathe's axis of revolution (the profile's x axis, y = 0) and the
+// function axis (y = 0) of the offset and easing layers, the selected component posed at the current
+// key frame with the active layer's curve bold and its other layers faint, its cross sections where
+// they were drawn with a mark where each is keyed on the generating curve, onion skins of the previous
+// and next keys while the component has keys (Preferences::onionSkins), the stroke being drawn, and a
+// legend with a hint.
+//
+// Input (through ImGui's io, while the mouse is over the canvas): left drag draws into the active
+// layer (one undo step on release; a refused stroke is reported and changes nothing; with nothing
+// selected a profile stroke makes a new lathe and selects it); middle drag or Alt + left drag pans; the
+// wheel zooms about the cursor; Home or a middle double click frames the shown curves, and so does
+// selecting another component (not the lathe a stroke just made: the view stays where it was drawn). A second
+// button, Escape or the window losing focus cancels a stroke. The logic lives in app/canvas_view.hpp (tested
+// there); this class feeds it and draws.
+#pragma once
+
+#include "app/canvas_view.hpp"
+#include "window/state.hpp"
+
+namespace sf::editor {
+
+class Canvas {
+public:
+    // Draws the canvas into the current ImGui window's content region and handles its mouse input:
+    // strokes into the active layer of the selected component, pan and zoom.
+    void draw(EditorState& state);
+    // True while a stroke is being drawn (the app keeps drawing frames continuously then).
+    [[nodiscard]] bool busy() const { return drawing_; }
+
+private:
+    void handleInput(EditorState& state, glm::vec2 mouse, bool mouseValid, bool hovered);
+    void finishStroke(EditorState& state, glm::vec2 mouse);
+    void frameShown(const EditorState& state);
+
+    bool drawing_ = false;  // recorder_.active(), kept in step for busy()
+    CanvasView view_;
+    StrokeRecorder recorder_;
+    bool panning_ = false;                  // a middle or Alt + left drag is moving the view
+    ComponentId framedFor_ = kNoComponent;  // the selection the view was last framed for
+    bool frameRequest_ = false;             // Home or a middle double click this frame
+};
+
+}  // namespace sf::editor

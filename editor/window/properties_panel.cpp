@@ -1,0 +1,349 @@
+// window/properties_panel.cpp: the selected component's properties and the canvas layer picker
+// (window/panels.hpp, drawPropertiesPanel).
+//
+// Every value is read from shownAt(component, state.keyFrame()) each frame and written back with
+// applyEdit at that frame, so an animated component is keyed where it is edited (app/edit.hpp). The
+// fields that are not keyed (name, constant topology) change the component itself through
+// EditorSession::updateComponent, so editing them on an in-between frame does not add a key.
+//
+// One widget interaction is one undo step: the press opens an edit (session.begin), every change of
+// the drag joins it, the release commits it (nothing is recorded when the value did not change). Some
+// changes come without a press on the widget itself (the colour picker's pop-up, keyboard navigation):
+// they open the edit on their first change, and the end of the panel commits whatever this panel opened
+// once no widget is active any more, so an edit is never left open when its widget disappears (the
+// selection changed mid-drag).
+#include "window/panels.hpp"
+
+#include "app/edit.hpp"
+#include "app/layers.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <glm/common.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <span>
+#include <string>
+#include <utility>
+
+namespace sf::editor {
+namespace {
+
+// Ranges of the drags: wide enough for any model, narrow enough that a drag stays controllable. The
+// session refuses what would not validate inside them (a sample length whose mesh passes the vertex
+// limit, a zero scale), keeping the last good value.
+constexpr float kMinSampleLength = 0.001f;
+constexpr float kMaxSampleLength = 10.0f;
+constexpr float kMaxLean = 5.0f;
+constexpr float kMaxTranslate = 1.0e6f;  // validateComponent's limits
+constexpr float kMaxRotate = 1.0e5f;
+constexpr float kMaxScale = 1.0e3f;
+
+bool g_editOpen = false;  // this panel began the session's open edit
+
+void openEdit(EditorState& state, const char* label) {
+    if (g_editOpen || state.session.editing()) return;
+    g_editOpen = state.session.begin(label).ok();
+}
+
+void closeEdit(EditorState& state) {
+    if (!g_editOpen) return;
+    g_editOpen = false;
+    state.session.commit();
+}
+
+// Records a widget's change of the component (see the top of the file) for the widget just drawn.
+void editWidget(EditorState& state, ComponentId id, const Component& edited, bool changed,
+                const char* label) {
+    if (ImGui::IsItemActivated()) openEdit(state, label);
+    if (changed) {
+        openEdit(state, label);
+        if (Result<void> done = applyEdit(state.session, id, edited, state.keyFrame(), label); !done) {
+            state.report(done.error().message, true);
+        }
+    }
+    if (ImGui::IsItemDeactivated()) closeEdit(state);
+}
+
+// The same for a field that is not keyed: `edited` is the component itself (not its pose).
+void editBase(EditorState& state, ComponentId id, Component edited, bool changed, const char* label) {
+    if (ImGui::IsItemActivated()) openEdit(state, label);
+    if (changed) {
+        openEdit(state, label);
+        if (Result<void> done = state.session.updateComponent(id, std::move(edited), label); !done) {
+            state.report(done.error().message, true);
+        }
+    }
+    if (ImGui::IsItemDeactivated()) closeEdit(state);
+}
+
+bool finite(const glm::vec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+// A number typed into a drag (Ctrl+click) can be "nan"; ImGui's clamp lets NaN through.
+bool refuseNonFinite(EditorState& state, bool changed, bool ok, const char* what) {
+    if (changed && !ok) {
+        state.report(std::string{what} + " must be a finite number; the last good value is kept", true);
+        return false;
+    }
+    return changed;
+}
+
+void drawNothingSelected(EditorState& state) {
+    ImGui::TextDisabled("Nothing selected.");
+    ImGui::TextWrapped("Select a component in the list or the viewport, or make one:");
+    if (ImGui::Button("New lathe")) state.request(Action::NewLathe);
+    ImGui::SameLine();
+    if (ImGui::Button("New sweep")) state.request(Action::NewSweep);
+}
+
+// The name field keeps its text while it is being typed in; otherwise it shows the component's name.
+struct NameField {
+    ComponentId id = kNoComponent;
+    std::string text;
+    bool active = false;  // the field was active last frame
+};
+NameField g_name;
+
+void drawName(EditorState& state, const Component& shown) {
+    if (g_name.id != shown.id || !g_name.active) g_name = NameField{shown.id, shown.name, false};
+    ImGui::InputText("Name", &g_name.text);
+    g_name.active = ImGui::IsItemActive();
+    if (!ImGui::IsItemDeactivatedAfterEdit()) return;
+    const Component* base = state.session.document().find(shown.id);
+    if (!base) return;
+    if (g_name.text.empty()) {
+        state.report("a component needs a name; '" + base->name + "' kept its name", true);
+    } else if (g_name.text != base->name) {
+        Component renamed = *base;
+        renamed.name = g_name.text;
+        if (Result<void> done = state.session.updateComponent(shown.id, std::move(renamed), "Rename");
+            !done) {
+            state.report(done.error().message, true);
+        }
+    }
+}
+
+void drawAppearance(EditorState& state, const Component& shown) {
+    const ComponentId id = shown.id;
+    {
+        Component edited = shown;
+        bool changed = ImGui::ColorEdit3("Colour", &edited.colour.x, ImGuiColorEditFlags_Float);
+        changed = refuseNonFinite(state, changed, finite(edited.colour), "a colour");
+        edited.colour = glm::clamp(edited.colour, glm::vec3{0.0f}, glm::vec3{1.0f});
+        editWidget(state, id, edited, changed, "Colour");
+    }
+    {
+        Component edited = shown;
+        const bool changed = ImGui::Checkbox("Visible", &edited.visible);
+        editWidget(state, id, edited, changed, edited.visible ? "Show" : "Hide");
+    }
+}
+
+void drawShape(EditorState& state, const Component& shown) {
+    const ComponentId id = shown.id;
+    const bool isLathe = shown.kind == ComponentKind::Lathe;
+    {
+        Component edited = shown;
+        float& length = isLathe ? edited.lathe.sampleLength : edited.sweep.sampleLength;
+        bool changed = ImGui::DragFloat("Sample length", &length, 0.0005f, kMinSampleLength, kMaxSampleLength,
+                                        "%.4f", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
+        changed = refuseNonFinite(state, changed, std::isfinite(length), "the sample length");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("Distance between rings along the curve: smaller is finer");
+        editWidget(state, id, edited, changed, "Sample length");
+    }
+    {
+        Component edited = shown;
+        int& points = isLathe ? edited.lathe.pointsPerRing : edited.sweep.pointsPerRing;
+        const bool changed =
+            ImGui::SliderInt("Points per ring", &points, kMinPointsPerRing, kMaxPointsPerRing, "%d",
+                             ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
+        points = std::clamp(points, kMinPointsPerRing, kMaxPointsPerRing);
+        editWidget(state, id, edited, changed, "Points per ring");
+    }
+    if (isLathe) {
+        Component edited = shown;
+        bool changed = ImGui::DragFloat("Lean", &edited.lathe.lean, 0.01f, -kMaxLean, kMaxLean, "%.2f",
+                                        ImGuiSliderFlags_AlwaysClamp);
+        changed = refuseNonFinite(state, changed, std::isfinite(edited.lathe.lean), "the lean");
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip("How far rings tilt with the offset curves' slope (1: square to them)");
+        }
+        editWidget(state, id, edited, changed, "Lean");
+    }
+    {
+        Component edited = shown;
+        bool& cap = isLathe ? edited.lathe.capStart : edited.sweep.capStart;
+        const bool changed = ImGui::Checkbox("Cap start", &cap);
+        editWidget(state, id, edited, changed, "Cap start");
+    }
+    ImGui::SameLine();
+    {
+        Component edited = shown;
+        bool& cap = isLathe ? edited.lathe.capEnd : edited.sweep.capEnd;
+        const bool changed = ImGui::Checkbox("Cap end", &cap);
+        editWidget(state, id, edited, changed, "Cap end");
+    }
+}
+
+void drawTransform(EditorState& state, const Component& shown) {
+    const ComponentId id = shown.id;
+    {
+        Component edited = shown;
+        bool changed = ImGui::DragFloat3("Translate", &edited.transform.translate.x, 0.01f, -kMaxTranslate,
+                                         kMaxTranslate, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+        changed = refuseNonFinite(state, changed, finite(edited.transform.translate), "a translation");
+        editWidget(state, id, edited, changed, "Translate");
+    }
+    {
+        Component edited = shown;
+        bool changed = ImGui::DragFloat3("Rotate (deg)", &edited.transform.rotateDegrees.x, 0.5f, -kMaxRotate,
+                                         kMaxRotate, "%.1f", ImGuiSliderFlags_AlwaysClamp);
+        changed = refuseNonFinite(state, changed, finite(edited.transform.rotateDegrees), "a rotation");
+        editWidget(state, id, edited, changed, "Rotate");
+    }
+    {
+        Component edited = shown;
+        bool changed = ImGui::DragFloat3("Scale", &edited.transform.scale.x, 0.01f, -kMaxScale, kMaxScale,
+                                         "%.3f", ImGuiSliderFlags_AlwaysClamp);
+        changed = refuseNonFinite(state, changed, finite(edited.transform.scale), "a scale");
+        editWidget(state, id, edited, changed, "Scale");
+    }
+}
+
+void drawAnimation(EditorState& state, const Component& shown) {
+    const Component* base = state.session.document().find(shown.id);
+    if (!base) return;
+    Component edited = *base;
+    const bool changed = ImGui::Checkbox("Constant topology", &edited.track.constantTopology);
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip(
+            "Keep the first key's vertex count and layout at every frame (for morph-target export)");
+    }
+    editBase(state, shown.id, std::move(edited), changed, "Constant topology");
+}
+
+void drawCrossSectionTarget(LayerTarget& target, std::span<const CrossSectionKey> sections) {
+    char preview[64];
+    const bool existing = target.crossSection < sections.size();
+    if (existing) {
+        std::snprintf(preview, sizeof preview, "Section %zu at %.2f", target.crossSection + 1,
+                      static_cast<double>(sections[target.crossSection].position));
+    } else {
+        std::snprintf(preview, sizeof preview, "New at position");
+    }
+    if (ImGui::BeginCombo("Cross section", preview)) {
+        for (std::size_t i = 0; i < sections.size(); ++i) {
+            char item[64];
+            std::snprintf(item, sizeof item, "Section %zu at %.2f##%zu", i + 1,
+                          static_cast<double>(sections[i].position), i);
+            if (ImGui::Selectable(item, target.crossSection == i)) target.crossSection = i;
+        }
+        if (ImGui::Selectable("New at position", !existing)) target.crossSection = kNewCrossSection;
+        ImGui::EndCombo();
+    }
+    if (!(target.crossSection < sections.size())) {
+        ImGui::SliderFloat("Position", &target.position, 0.0f, 1.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
+        if (!std::isfinite(target.position)) target.position = 0.5f;
+        target.position = std::clamp(target.position, 0.0f, 1.0f);
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("Where along the curve's length the new section goes (0..1)");
+    }
+}
+
+void drawEasingTarget(LayerTarget& target, const Track& track) {
+    if (track.keys.size() < 2) {
+        ImGui::TextDisabled("A drawn easing needs two keys: add them on the timeline.");
+        return;
+    }
+    const std::size_t segments = track.keys.size() - 1;
+    if (target.key >= segments) target.key = segments - 1;
+    char preview[96];
+    std::snprintf(preview, sizeof preview, "Frames %g to %g",
+                  static_cast<double>(track.keys[target.key].frame),
+                  static_cast<double>(track.keys[target.key + 1].frame));
+    if (ImGui::BeginCombo("Segment", preview)) {
+        for (std::size_t i = 0; i < segments; ++i) {
+            char item[96];
+            std::snprintf(item, sizeof item, "Frames %g to %g (key %zu)##%zu",
+                          static_cast<double>(track.keys[i].frame),
+                          static_cast<double>(track.keys[i + 1].frame), i, i);
+            if (ImGui::Selectable(item, target.key == i)) target.key = i;
+        }
+        ImGui::EndCombo();
+    }
+}
+
+void drawLayerPicker(EditorState& state, const Component& shown) {
+    LayerTarget& target = state.layer;
+    const std::span<const Layer> layers = layersFor(shown.kind);
+    if (!hasLayer(shown.kind, target.layer) && !layers.empty()) target.layer = layers.front();
+    ImGui::TextUnformatted("Draw on the canvas into:");
+    for (const Layer layer : layers) {
+        ImGui::PushID(static_cast<int>(layer));
+        if (ImGui::RadioButton(toString(layer), target.layer == layer)) target.layer = layer;
+        ImGui::PopID();
+    }
+    const bool isLathe = shown.kind == ComponentKind::Lathe;
+    if (target.layer == Layer::CrossSection) {
+        drawCrossSectionTarget(target, isLathe ? shown.lathe.crossSections : shown.sweep.crossSections);
+    } else if (target.layer == Layer::Easing) {
+        drawEasingTarget(target, shown.track);
+    }
+    if (ImGui::Button("Clear layer")) state.request(Action::ClearLayer);
+}
+
+}  // namespace
+
+void drawPropertiesPanel(EditorState& state) {
+    const Component* selected = state.selectedComponent();
+    if (!selected) {
+        drawNothingSelected(state);
+        if (g_editOpen && !ImGui::IsAnyItemActive()) closeEdit(state);
+        return;
+    }
+    // A copy: any edit below replaces the Document's component, and `selected` would dangle.
+    const float frame = state.keyFrame();
+    const Component shown = shownAt(*selected, frame);
+
+    ImGui::Text("%s", toString(shown.kind));
+    ImGui::SameLine();
+    if (shown.track.keys.empty()) {
+        ImGui::TextDisabled("static: edits change it at every frame");
+    } else {
+        ImGui::TextDisabled("animated, %zu keys: edits key frame %g", shown.track.keys.size(),
+                            static_cast<double>(frame));
+    }
+    if (state.evaluator) {
+        if (const std::string* error = state.evaluator->error(shown.id)) {
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.35f, 0.3f, 1.0f));
+            ImGui::TextWrapped("%s", error->c_str());
+            ImGui::PopStyleColor();
+        }
+    }
+
+    ImGui::PushID("properties");
+    // Widgets take what the labels leave: the column is narrow, and "Points per ring" must show whole.
+    ImGui::PushItemWidth(-ImGui::CalcTextSize("Points per ring ").x);
+    drawName(state, shown);
+    drawAppearance(state, shown);
+    ImGui::Separator();
+    drawShape(state, shown);
+    ImGui::Separator();
+    drawTransform(state, shown);
+    ImGui::Separator();
+    drawAnimation(state, shown);
+    ImGui::Separator();
+    drawLayerPicker(state, shown);
+    ImGui::PopItemWidth();
+    ImGui::PopID();
+
+    if (g_editOpen && !ImGui::IsAnyItemActive()) closeEdit(state);
+}
+
+}  // namespace sf::editor

@@ -1,0 +1,89 @@
+// window/state.hpp: what the editor's panels share each frame (issue 5, "Layout").
+//
+// Who may include: editor/window only. No ImGui, GLFW or Vulkan in this header.
+//
+// Panels read and write the Document through `session` each frame and keep no copy of it (DESIGN.md:
+// the Document is the only state that is saved). What is not the Document (the selection, the active
+// layer, the current frame, playback) lives here and is not saved with the project. A panel that needs
+// something done outside itself (save, open a file, quit, start G/S/R) asks with request(): the app runs
+// requests after the panels have drawn, in order, so a panel never re-enters another.
+//
+// Edits of a component's inputs go through app/edit.hpp's applyEdit with `frame`, so animated
+// components are keyed where they are edited. The selection may name a component that an undo removed:
+// check it with selectedComponent().
+#pragma once
+
+#include "app/history.hpp"
+#include "app/keymap.hpp"
+#include "app/layers.hpp"
+#include "app/settings.hpp"
+
+#include <sketchform/eval/evaluator.hpp>
+#include <sketchform/scene/document.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sf::editor {
+
+// The ImGui drag-and-drop payload that carries a ComponentId: the component list's rows are its source;
+// the rows (to parent) and the viewport (to drop onto a surface) are its targets.
+inline constexpr const char* kComponentPayload = "SF_COMPONENT";
+
+// The last frame's time split, milliseconds (the issue's UI / regeneration / drawing / presenting).
+struct FrameTimes {
+    double uiMs = 0.0;       // building the panels (ImGui calls and the edits they make)
+    double regenMs = 0.0;    // Evaluator::evaluate: interpolation and regeneration
+    double drawMs = 0.0;     // recording and submitting the viewport's 3D frame
+    double presentMs = 0.0;  // ImGui's draw data into the window and vkQueuePresentKHR (waits for vsync)
+    double totalMs = 0.0;    // from the start of one frame to the start of the next
+    FrameStats regen;        // what the Evaluator did this frame
+    int detailPressure = 0;  // render/detail.hpp's pressure level (0: full detail)
+};
+
+struct EditorState {
+    EditorSession session;
+    std::filesystem::path path;  // the file the document was opened from or saved to; empty: untitled
+
+    ComponentId selected = kNoComponent;
+    LayerTarget layer;     // what the canvas draws into (app/layers.hpp)
+    float frame = 1.0f;    // the current frame, whole numbers except while playing
+    bool playing = false;  // the timeline advances at its frames per second
+
+    Keymap keymap = Keymap::defaults();
+    Preferences preferences;
+    RecentFiles recent;
+
+    // Set by the app before the panels draw; valid for this frame only.
+    const Evaluator* evaluator = nullptr;  // this frame's meshes and per-component errors
+    FrameTimes times;
+
+    // This frame's key presses, in order (from GLFW's key callback, as keymap.hpp chords), for the
+    // shortcuts and for the keybinding editor while it listens. A panel that consumes them (the keymap
+    // editor capturing a chord) sets keysCaptured, and the app then runs no shortcut this frame. The app
+    // leaves them out while ImGui has a text field active.
+    std::vector<Chord> keysPressed;
+    bool keysCaptured = false;
+
+    // Requests for the app (see the top of this file).
+    std::vector<Action> requests;
+    std::optional<std::filesystem::path> openRequest;  // a recent file or a dialog's choice to open
+    void request(Action action) { requests.push_back(action); }
+
+    // One line for the status bar, and whether it is an error (shown in red, kept longer).
+    std::string status;
+    bool statusIsError = false;
+    void report(std::string message, bool error = false) {
+        status = std::move(message);
+        statusIsError = error;
+    }
+
+    [[nodiscard]] const Component* selectedComponent() const { return session.document().find(selected); }
+    // The current frame as a key frame: whole while paused (keys land on frames the timeline shows).
+    [[nodiscard]] float keyFrame() const { return playing ? frame : std::round(frame); }
+};
+
+}  // namespace sf::editor

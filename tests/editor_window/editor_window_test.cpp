@@ -1,0 +1,478 @@
+// The editor end to end (issue 5, "Tests"): the real `sketchform` executable on its own Xvfb server, on
+// lavapipe with the validation layer on (SKETCHFORM_VALIDATION=1 makes any message exit 1), driven by
+// xdotool as a user would drive it: strokes with the mouse, shortcuts with the keyboard. The editor prints
+// where its canvas and viewport are (--print-layout) and each file it saves, which is how the test finds
+// its way; what it checks comes from the screen (an xcb screenshot of the viewport) and the saved file.
+//
+// Each test gets its own config and state folders (XDG_CONFIG_HOME, XDG_STATE_HOME), so nothing of the
+// user's and nothing of another test leaks in.
+#include "cli/run_process.hpp"
+#include "xvfb.hpp"
+
+#include <sketchform/io/project.hpp>
+#include <sketchform/render/png.hpp>
+
+#include <gtest/gtest.h>
+#include <xcb/xcb.h>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace sf {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using test::ScratchDir;
+
+struct Rect {
+    int x = 0, y = 0, w = 0, h = 0;
+    [[nodiscard]] int cx() const { return x + w / 2; }
+    [[nodiscard]] int cy() const { return y + h / 2; }
+};
+
+// The editor as a child process with its stdout on a pipe (read line by line) and stderr in a file.
+class Editor {
+public:
+    Editor(const std::string& display, const fs::path& scratch, const std::vector<std::string>& args) {
+        const fs::path config = scratch / "config", state = scratch / "state";
+        fs::create_directories(config);
+        fs::create_directories(state);
+        errPath_ = scratch / ("editor-stderr-" + std::to_string(serial_++) + ".txt");
+        std::vector<std::string> env = {"DISPLAY=" + display,
+                                        "SKETCHFORM_VALIDATION=1",
+                                        "XDG_CONFIG_HOME=" + config.string(),
+                                        "XDG_STATE_HOME=" + state.string(),
+                                        "HOME=" + scratch.string(),
+                                        "PATH=/usr/bin:/bin"};
+        std::vector<std::string> argv = {SKETCHFORM_EXE, "--size", "1280x720", "--print-layout"};
+        argv.insert(argv.end(), args.begin(), args.end());
+        int fds[2];
+        if (::pipe(fds) != 0) return;
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_addclose(&actions, fds[0]);
+        posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
+        posix_spawn_file_actions_addopen(&actions, 2, errPath_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        posix_spawn_file_actions_addchdir_np(&actions, scratch.c_str());
+        std::vector<char*> cargv, cenv;
+        for (std::string& a : argv) cargv.push_back(a.data());
+        cargv.push_back(nullptr);
+        for (std::string& e : env) cenv.push_back(e.data());
+        cenv.push_back(nullptr);
+        if (posix_spawn(&pid_, argv[0].c_str(), &actions, nullptr, cargv.data(), cenv.data()) != 0) pid_ = 0;
+        posix_spawn_file_actions_destroy(&actions);
+        ::close(fds[1]);
+        out_ = fds[0];
+    }
+    ~Editor() {
+        if (pid_ > 0 && !exited_) {
+            ::kill(pid_, SIGKILL);
+            int status = 0;
+            ::waitpid(pid_, &status, 0);
+        }
+        if (out_ >= 0) ::close(out_);
+    }
+    Editor(const Editor&) = delete;
+    Editor& operator=(const Editor&) = delete;
+
+    [[nodiscard]] bool started() const { return pid_ > 0; }
+    [[nodiscard]] pid_t pid() const { return pid_; }
+
+    // The next stdout line that starts with `prefix`, waiting up to `timeout`.
+    std::optional<std::string> waitForLine(const std::string& prefix, std::chrono::seconds timeout) {
+        const auto deadline = std::chrono::steady_clock::now() + timeout;
+        while (true) {
+            std::size_t newline;
+            while ((newline = buffer_.find('\n')) != std::string::npos) {
+                std::string line = buffer_.substr(0, newline);
+                buffer_.erase(0, newline + 1);
+                lines_.push_back(line);
+                if (line.rfind(prefix, 0) == 0) return line;
+            }
+            const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                deadline - std::chrono::steady_clock::now());
+            if (left.count() <= 0) return std::nullopt;
+            pollfd p{out_, POLLIN, 0};
+            if (::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 200))) <= 0) continue;
+            char chunk[512];
+            const ssize_t n = ::read(out_, chunk, sizeof chunk);
+            if (n <= 0) return std::nullopt;  // the editor closed its stdout: it exited
+            buffer_.append(chunk, static_cast<std::size_t>(n));
+        }
+    }
+
+    // Waits for the process to end; its exit code, or -1 for a signal or a timeout.
+    int waitForExit(std::chrono::seconds timeout) {
+        const auto deadline = std::chrono::steady_clock::now() + timeout;
+        while (std::chrono::steady_clock::now() < deadline) {
+            int status = 0;
+            const pid_t done = ::waitpid(pid_, &status, WNOHANG);
+            if (done == pid_) {
+                exited_ = true;
+                return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+            }
+            std::this_thread::sleep_for(50ms);
+        }
+        return -1;
+    }
+
+    [[nodiscard]] std::string stderrText() const { return test::readText(errPath_); }
+
+private:
+    pid_t pid_ = 0;
+    int out_ = -1;
+    bool exited_ = false;
+    std::string buffer_;
+    std::vector<std::string> lines_;
+    fs::path errPath_;
+    static inline int serial_ = 0;
+};
+
+// Runs xdotool with DISPLAY set; true when it succeeded.
+bool xdotool(const std::string& display, const std::vector<std::string>& args) {
+    std::vector<std::string> all = {"DISPLAY=" + display, test::findOnPath("xdotool")};
+    all.insert(all.end(), args.begin(), args.end());
+    const test::ProcessResult r = test::runProcess("/usr/bin/env", all);
+    return r.exited && r.exitCode == 0;
+}
+
+// The editor's X window (found by its title), as xdotool sees it.
+std::optional<std::string> editorWindow(const std::string& display) {
+    std::vector<std::string> all = {
+        "DISPLAY=" + display, test::findOnPath("xdotool"), "search", "--sync", "--limit", "1", "--name",
+        "Sketchform"};
+    const test::ProcessResult r = test::runProcess("/usr/bin/env", all);
+    if (!r.exited || r.exitCode != 0 || r.out.empty()) return std::nullopt;
+    return r.out.substr(0, r.out.find('\n'));
+}
+
+// A screenshot of a rectangle of a window, as 0xRRGGBB pixels (a 24-bit TrueColor visual).
+std::vector<std::uint32_t> screenshot(const std::string& display, std::uint32_t window, Rect r) {
+    std::vector<std::uint32_t> pixels;
+    xcb_connection_t* c = xcb_connect(display.c_str(), nullptr);
+    if (!xcb_connection_has_error(c)) {
+        xcb_get_image_reply_t* reply = xcb_get_image_reply(
+            c,
+            xcb_get_image(c, XCB_IMAGE_FORMAT_Z_PIXMAP, window, static_cast<std::int16_t>(r.x),
+                          static_cast<std::int16_t>(r.y), static_cast<std::uint16_t>(r.w),
+                          static_cast<std::uint16_t>(r.h), ~0u),
+            nullptr);
+        if (reply && xcb_get_image_data_length(reply) >= 4 * r.w * r.h) {
+            const std::uint8_t* p = xcb_get_image_data(reply);
+            pixels.resize(static_cast<std::size_t>(r.w) * r.h);
+            for (std::size_t i = 0; i < pixels.size(); ++i) {
+                pixels[i] =
+                    (std::uint32_t{p[4 * i + 2]} << 16) | (std::uint32_t{p[4 * i + 1]} << 8) | p[4 * i];
+            }
+        }
+        free(reply);
+    }
+    xcb_disconnect(c);
+    return pixels;
+}
+
+// The share of pixels that differ between two screenshots by more than `threshold` in some channel.
+double changedFraction(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b,
+                       int threshold = 24) {
+    if (a.size() != b.size() || a.empty()) return -1.0;
+    std::size_t changed = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        for (int shift : {0, 8, 16}) {
+            const int ca = static_cast<int>((a[i] >> shift) & 0xFF),
+                      cb = static_cast<int>((b[i] >> shift) & 0xFF);
+            if (std::abs(ca - cb) > threshold) {
+                ++changed;
+                break;
+            }
+        }
+    }
+    return static_cast<double>(changed) / static_cast<double>(a.size());
+}
+
+// With SKETCHFORM_E2E_SCREENSHOTS=DIR, the whole window at each named step is written to DIR/NAME.png,
+// to see what the test saw (a failing run in CI, or a change to the layout).
+void keepScreenshot(const std::string& display, std::uint32_t window, const std::string& name) {
+    const char* folder = std::getenv("SKETCHFORM_E2E_SCREENSHOTS");
+    if (!folder || !*folder) return;
+    const Rect all{0, 0, 1280, 720};
+    const std::vector<std::uint32_t> pixels = screenshot(display, window, all);
+    if (pixels.empty()) return;
+    RgbaImage image;
+    image.width = static_cast<std::uint32_t>(all.w);
+    image.height = static_cast<std::uint32_t>(all.h);
+    image.pixels.reserve(pixels.size() * 4);
+    for (const std::uint32_t p : pixels) {
+        image.pixels.insert(image.pixels.end(),
+                            {static_cast<std::uint8_t>(p >> 16), static_cast<std::uint8_t>(p >> 8),
+                             static_cast<std::uint8_t>(p), 255});
+    }
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    (void)writePng(fs::path(folder) / (name + ".png"), image);
+}
+
+// "layout canvas X Y W H viewport X Y W H"
+bool parseLayout(const std::string& line, Rect& canvas, Rect& viewport) {
+    std::istringstream in(line);
+    std::string word1, word2, word3;
+    in >> word1 >> word2 >> canvas.x >> canvas.y >> canvas.w >> canvas.h >> word3 >> viewport.x >>
+        viewport.y >> viewport.w >> viewport.h;
+    return word1 == "layout" && word2 == "canvas" && word3 == "viewport" && !in.fail() && canvas.w > 0 &&
+           viewport.w > 0;
+}
+
+class EditorWindowTest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() { server_ = new test::XServer("1280x720x24"); }
+    static void TearDownTestSuite() {
+        delete server_;
+        server_ = nullptr;
+    }
+    void SetUp() override {
+        if (!server_->error().empty()) GTEST_SKIP() << server_->error();
+        ASSERT_FALSE(test::findOnPath("xdotool").empty())
+            << "xdotool is not installed (cmake/install-deps.sh)";
+    }
+    const std::string& display() const { return server_->display(); }
+
+    // Starts the editor and waits for its first frames; fills the layout and the window id.
+    void start(Editor& editor) {
+        ASSERT_TRUE(editor.started());
+        const std::optional<std::string> layout = editor.waitForLine("layout ", 120s);
+        ASSERT_TRUE(layout.has_value()) << "the editor never drew a frame:\n" << editor.stderrText();
+        ASSERT_TRUE(parseLayout(*layout, canvas_, viewport_)) << *layout;
+        const std::optional<std::string> id = editorWindow(display());
+        ASSERT_TRUE(id.has_value()) << "no window titled Sketchform";
+        windowName_ = *id;
+        window_ = static_cast<std::uint32_t>(std::stoul(*id));
+    }
+
+    // Moves the pointer inside the editor's window (window coordinates).
+    bool moveTo(int x, int y) {
+        return xdotool(display(),
+                       {"mousemove", "--window", windowName_, std::to_string(x), std::to_string(y)});
+    }
+    // A stroke through `points` (window coordinates) with the left button held, a few ms apart.
+    void stroke(const std::vector<std::array<int, 2>>& points) {
+        ASSERT_TRUE(moveTo(points.front()[0], points.front()[1]));
+        std::this_thread::sleep_for(100ms);
+        ASSERT_TRUE(xdotool(display(), {"mousedown", "1"}));
+        for (const auto& p : points) {
+            ASSERT_TRUE(moveTo(p[0], p[1]));
+            std::this_thread::sleep_for(30ms);
+        }
+        ASSERT_TRUE(xdotool(display(), {"mouseup", "1"}));
+        std::this_thread::sleep_for(300ms);
+    }
+    // A hump across the middle of the canvas: a lathe profile (x along the axis, y the radius).
+    std::vector<std::array<int, 2>> humpStroke(float height = 0.25f) const {
+        std::vector<std::array<int, 2>> points;
+        for (int i = 0; i <= 24; ++i) {
+            const float t = static_cast<float>(i) / 24.0f;
+            const float x = static_cast<float>(canvas_.x) + static_cast<float>(canvas_.w) * (0.2f + 0.6f * t);
+            const float lift = std::sin(t * 3.14159265f) * height * static_cast<float>(canvas_.h);
+            const float y = static_cast<float>(canvas_.cy()) - 0.05f * static_cast<float>(canvas_.h) - lift;
+            points.push_back({static_cast<int>(x), static_cast<int>(y)});
+        }
+        return points;
+    }
+    bool key(const std::string& chord) {
+        const bool ok = xdotool(display(), {"key", chord});
+        std::this_thread::sleep_for(200ms);
+        return ok;
+    }
+    void keep(const std::string& name) { keepScreenshot(display(), window_, name); }
+    std::vector<std::uint32_t> viewportShot() {
+        // Inset a little: the overlay text runs along the viewport's top and bottom edges.
+        const Rect inner{viewport_.x + 4, viewport_.y + 30, viewport_.w - 8, viewport_.h - 60};
+        return screenshot(display(), window_, inner);
+    }
+
+    static test::XServer* server_;
+    Rect canvas_, viewport_;
+    std::string windowName_;
+    std::uint32_t window_ = 0;
+};
+
+test::XServer* EditorWindowTest::server_ = nullptr;
+
+// The issue's test: a stroke on the canvas of a new project makes a lathe, the viewport shows it, Ctrl+S
+// saves it to the file the editor was started on, and Ctrl+Q then quits at once (nothing unsaved),
+// with no validation message on the way (the exit code would be 1).
+TEST_F(EditorWindowTest, AStrokeMakesALatheTheViewportShowsItAndCtrlSSavesIt) {
+    const ScratchDir scratch;
+    const fs::path file = scratch.path() / "first.sketchform";
+    Editor editor(display(), scratch.path(), {file.string()});
+    ASSERT_NO_FATAL_FAILURE(start(editor));
+    std::this_thread::sleep_for(500ms);
+    const std::vector<std::uint32_t> before = viewportShot();
+    ASSERT_FALSE(before.empty());
+    keep("first-empty");
+
+    ASSERT_NO_FATAL_FAILURE(stroke(humpStroke()));
+    std::this_thread::sleep_for(1500ms);  // a few frames: regenerate, draw, present
+    const std::vector<std::uint32_t> after = viewportShot();
+    keep("first-stroke");
+    const double changed = changedFraction(before, after);
+    EXPECT_GT(changed, 0.03) << "the viewport should show the new lathe";
+
+    ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
+    ASSERT_TRUE(key("ctrl+s"));
+    const std::optional<std::string> saved = editor.waitForLine("saved ", 30s);
+    ASSERT_TRUE(saved.has_value()) << editor.stderrText();
+    EXPECT_EQ(fs::path(saved->substr(6)), fs::absolute(file));
+
+    Result<Document> doc = loadProject(file);
+    ASSERT_TRUE(doc.ok()) << doc.error().message;
+    ASSERT_EQ(doc->size(), 1u);
+    const Component& lathe = doc->components().front();
+    EXPECT_EQ(lathe.kind, ComponentKind::Lathe);
+    ASSERT_GE(lathe.lathe.profile.points.size(), 3u);
+    // The hump: ends low, middle high (the profile's y is the radius).
+    float top = -1e9f;
+    for (const glm::vec2& p : lathe.lathe.profile.points) top = std::max(top, p.y);
+    EXPECT_GT(top, lathe.lathe.profile.points.front().y + 0.1f);
+    EXPECT_GT(top, lathe.lathe.profile.points.back().y + 0.1f);
+
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
+}
+
+// The issue's "done when", without a person: draw a lathe, add a second component, key two frames,
+// undo and redo, play, save, quit, reopen and find everything as it was left.
+TEST_F(EditorWindowTest, DrawAddKeyPlaySaveQuitAndReopen) {
+    const ScratchDir scratch;
+    const fs::path file = scratch.path() / "walk.sketchform";
+    {
+        Editor editor(display(), scratch.path(), {file.string()});
+        ASSERT_NO_FATAL_FAILURE(start(editor));
+        ASSERT_NO_FATAL_FAILURE(stroke(humpStroke(0.25f)));  // Lathe 1, from nothing
+        ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
+        ASSERT_TRUE(key("n"));  // New lathe: Lathe 2, selected
+        ASSERT_NO_FATAL_FAILURE(
+            stroke(humpStroke(0.12f)));  // drawn away from its starter profile: replaces it
+        ASSERT_TRUE(key("i"));           // a key at frame 1
+        for (int i = 0; i < 10; ++i) ASSERT_TRUE(key("Right"));  // frame 11
+        ASSERT_NO_FATAL_FAILURE(stroke(humpStroke(0.35f)));      // keyed at frame 11: Lathe 2 is animated
+        keep("walk-keyed");
+
+        // Undo the last stroke and save: the file has only the first key's shape at frame 11.
+        ASSERT_TRUE(key("ctrl+z"));
+        ASSERT_TRUE(key("ctrl+s"));
+        ASSERT_TRUE(editor.waitForLine("saved ", 30s).has_value()) << editor.stderrText();
+        Result<Document> undone = loadProject(file);
+        ASSERT_TRUE(undone.ok()) << undone.error().message;
+        ASSERT_EQ(undone->size(), 2u);
+        EXPECT_EQ(undone->components()[1].track.keys.size(), 1u);
+
+        ASSERT_TRUE(key("ctrl+shift+z"));  // redo: the frame-11 key is back
+        ASSERT_TRUE(key("space"));         // play for a moment, then pause
+        std::this_thread::sleep_for(1500ms);
+        keep("walk-playing");
+        ASSERT_TRUE(key("space"));
+        ASSERT_TRUE(key("ctrl+s"));
+        ASSERT_TRUE(editor.waitForLine("saved ", 30s).has_value()) << editor.stderrText();
+        ASSERT_TRUE(key("ctrl+q"));
+        ASSERT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
+    }
+
+    Result<Document> doc = loadProject(file);
+    ASSERT_TRUE(doc.ok()) << doc.error().message;
+    ASSERT_EQ(doc->size(), 2u);
+    const Component& first = doc->components()[0];
+    const Component& second = doc->components()[1];
+    EXPECT_TRUE(first.track.keys.empty());
+    ASSERT_EQ(second.track.keys.size(), 2u);
+    EXPECT_EQ(second.track.keys[0].frame, 1.0f);
+    EXPECT_EQ(second.track.keys[1].frame, 11.0f);
+    const auto height = [](const Polyline& profile) {
+        float top = -1e9f;
+        for (const glm::vec2& p : profile.points) top = std::max(top, p.y);
+        return top;
+    };
+    // The frame-11 stroke was drawn higher than the frame-1 one.
+    EXPECT_GT(height(second.track.keys[1].inputs.lathe.profile),
+              height(second.track.keys[0].inputs.lathe.profile) + 0.1f);
+
+    // Reopened, it loads as it was saved: nothing unsaved, so Ctrl+Q quits at once.
+    Editor again(display(), scratch.path(), {file.string()});
+    ASSERT_NO_FATAL_FAILURE(start(again));
+    keep("walk-reopened");
+    ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(again.waitForExit(30s), 0) << again.stderrText();
+    Result<Document> unchanged = loadProject(file);
+    ASSERT_TRUE(unchanged.ok());
+    EXPECT_EQ(unchanged->components()[1].track.keys.size(), 2u);
+}
+
+// SIGTERM with unsaved work writes a recovery autosave and exits cleanly; the next start offers it.
+TEST_F(EditorWindowTest, SigtermKeepsUnsavedWorkForTheNextStart) {
+    const ScratchDir scratch;
+    const fs::path file = scratch.path() / "unsaved.sketchform";
+    const fs::path recovery = scratch.path() / "state" / "sketchform" / "recovery";
+    pid_t firstPid = 0;
+    {
+        Editor editor(display(), scratch.path(), {file.string()});
+        ASSERT_NO_FATAL_FAILURE(start(editor));
+        firstPid = editor.pid();
+        ASSERT_NO_FATAL_FAILURE(stroke(humpStroke()));
+        ASSERT_EQ(::kill(editor.pid(), SIGTERM), 0);
+        EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
+    }
+    EXPECT_FALSE(fs::exists(file)) << "a signal must not save over the user's file";
+    const fs::path autosave = recovery / ("autosave-" + std::to_string(firstPid) + ".sketchform");
+    ASSERT_TRUE(fs::exists(autosave));
+    EXPECT_TRUE(fs::exists(recovery / ("session-" + std::to_string(firstPid) + ".running")));
+    Result<Document> kept = loadProject(autosave);
+    ASSERT_TRUE(kept.ok()) << kept.error().message;
+    EXPECT_EQ(kept->size(), 1u);
+
+    Editor next(display(), scratch.path(), {file.string()});
+    const std::optional<std::string> offer = next.waitForLine("offer-recovery ", 120s);
+    ASSERT_TRUE(offer.has_value()) << next.stderrText();
+    EXPECT_EQ(fs::path(offer->substr(15)), autosave);
+}
+
+// A project that fails to load says why in the window and changes nothing on disk.
+TEST_F(EditorWindowTest, AFileThatFailsToLoadSaysWhyAndIsLeftAlone) {
+    const ScratchDir scratch;
+    const fs::path file = scratch.path() / "broken.sketchform";
+    {
+        std::ofstream out(file, std::ios::binary);
+        out << "{\"format\": \"sketchform\", \"version\": 1, \"components\": [";  // cut off
+    }
+    const std::string bytes = test::readText(file);
+    Editor editor(display(), scratch.path(), {file.string()});
+    const std::optional<std::string> error = editor.waitForLine("error ", 120s);
+    ASSERT_TRUE(error.has_value()) << editor.stderrText();
+    EXPECT_NE(error->find("broken.sketchform"), std::string::npos) << *error;
+    ASSERT_NO_FATAL_FAILURE(start(editor));
+    keep("broken-dialog");
+    ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
+    ASSERT_TRUE(key("Return"));  // closes the message
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
+    EXPECT_EQ(test::readText(file), bytes);
+}
+
+}  // namespace
+}  // namespace sf
