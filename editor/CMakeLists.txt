@@ -17,7 +17,7 @@ target_link_libraries(sf_scene_view PUBLIC sf_eval sf_render)
 sketchform_warnings(sf_scene_view)
 
 add_executable(sketchform main.cpp cli/commands.cpp cli/bench.cpp cli/render.cpp)
-target_link_libraries(sketchform PRIVATE sf_cli_args sf_editor_window sf_scene_view sf_io sf_eval sf_render ${CMAKE_DL_LIBS})
+target_link_libraries(sketchform PRIVATE sf_cli_args sf_editor_window sf_scene_view sf_io sf_eval sf_render)
 # The source dir is baked in so `sketchform` with no FILE finds assets/default.sketchform from any
 # working directory (see cli/commands.hpp, defaultScenePath).
 target_compile_definitions(sketchform PRIVATE SKETCHFORM_VERSION="${PROJECT_VERSION}"

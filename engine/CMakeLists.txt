@@ -71,4 +71,4 @@ sketchform_module(render
           src/render/context.cpp src/render/render_target.cpp src/render/scene_renderer.cpp
           src/render/frustum.cpp src/render/detail.cpp src/render/swapchain.cpp
   DEPS sf_scene
-  PRIVATE_DEPS Vulkan::Vulkan PNG::PNG sf_shaders)
+  PRIVATE_DEPS Vulkan::Vulkan PNG::PNG sf_shaders ${CMAKE_DL_LIBS})

@@ -10,7 +10,6 @@
 #include <sketchform/render/png.hpp>
 #include <sketchform/render/render_target.hpp>
 
-#include <dlfcn.h>
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -35,17 +34,6 @@
 namespace sf::cli {
 namespace fs = std::filesystem;
 namespace {
-
-// Sanitizer builds only: keep lavapipe mapped until exit. The Vulkan loader unloads the driver with the
-// last instance, and Mesa 22.3's lavapipe keeps two small allocations reachable only from its own
-// static data, which LeakSanitizer then reports from "<unknown module>" (see tests/render/
-// lavapipe_resident.cpp, the same fix for the render tests). Release builds do nothing here.
-void keepLavapipeResidentUnderSanitizers() {
-#if defined(__SANITIZE_ADDRESS__)
-    static const bool resident = dlopen("libvulkan_lvp.so", RTLD_NOW | RTLD_NODELETE) != nullptr;
-    (void)resident;
-#endif
-}
 
 bool validationRequested() {
     const char* value = std::getenv("SKETCHFORM_VALIDATION");
@@ -219,7 +207,6 @@ bool ffmpegInstalled() {
 }  // namespace
 
 ContextInfo contextInfo(const std::string& device) {
-    keepLavapipeResidentUnderSanitizers();
     ContextInfo info;
     info.validation = validationRequested();
     info.deviceName = device;
@@ -227,7 +214,6 @@ ContextInfo contextInfo(const std::string& device) {
 }
 
 int runListDevices(std::ostream& out, std::ostream& err) {
-    keepLavapipeResidentUnderSanitizers();
     Result<std::vector<DeviceInfo>> devices = listDevices();
     if (!devices) {
         err << "sketchform: " << devices.error().message << '\n';

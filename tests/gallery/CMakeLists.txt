@@ -7,5 +7,5 @@ sketchform_test(gallery_tests
 
 # Every project rendered on lavapipe (validation on) against a golden image in golden/.
 sketchform_test(gallery_render_tests
-  SOURCES gallery_render_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../render/lavapipe_resident.cpp
+  SOURCES gallery_render_test.cpp
   LIBS sf_io sf_eval sf_render)

@@ -4,7 +4,6 @@
 sketchform_test(render_tests
   SOURCES sub_allocator_test.cpp deferred_test.cpp camera_test.cpp png_test.cpp context_test.cpp
           render_target_test.cpp scene_renderer_test.cpp frustum_test.cpp detail_test.cpp picking_test.cpp
-          lavapipe_resident.cpp
   LIBS sf_render sf_io sf_eval sf_pick)
 
 # The swapchain on a real X window (Xvfb, started by the test; xcb for the window). Its own executable
@@ -13,5 +12,5 @@ find_package(Vulkan REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XCB REQUIRED IMPORTED_TARGET xcb)
 sketchform_test(render_swapchain_tests
-  SOURCES swapchain_test.cpp lavapipe_resident.cpp
+  SOURCES swapchain_test.cpp
   LIBS sf_render sf_scene Vulkan::Vulkan PkgConfig::XCB)

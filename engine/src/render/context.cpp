@@ -1,6 +1,8 @@
 // Instance, device, frames in flight and GPU memory (render/context.hpp, vk_context.hpp).
 #include "vk_context.hpp"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cassert>
 #include <cctype>
@@ -227,7 +229,22 @@ const char* kNoDriver =
     "cmake/install-deps.sh), and check that VK_ICD_FILENAMES / VK_DRIVER_FILES, if set, name a driver";
 
 // Creates the instance into impl (with validation and its messenger when asked).
+// Sanitizer builds only: keep lavapipe mapped until exit. The Vulkan loader unloads the driver with the
+// last instance, and Mesa 22.3's lavapipe keeps two small allocations (56 bytes each, made on the first
+// pipeline compile) reachable only from its own static data, which LeakSanitizer then reports from
+// "<unknown module>". A suppression cannot name an unmapped module, so the driver stays mapped
+// (RTLD_NODELETE): its allocations stay reachable, and any leak of ours is still reported. Done here, the
+// one door to an instance, so every program (tests, command line, editor) gets it. Release builds do
+// nothing; a missing library changes nothing (instance creation reports the missing driver).
+void keepLavapipeResidentUnderSanitizers() {
+#if defined(__SANITIZE_ADDRESS__)
+    static const bool resident = dlopen("libvulkan_lvp.so", RTLD_NOW | RTLD_NODELETE) != nullptr;
+    (void)resident;
+#endif
+}
+
 Result<void> createInstance(Context::Impl& impl, const ContextInfo& info) {
+    keepLavapipeResidentUnderSanitizers();
     std::uint32_t loaderVersion = VK_API_VERSION_1_0;
     vkEnumerateInstanceVersion(&loaderVersion);
     if (loaderVersion < VK_API_VERSION_1_3) {
