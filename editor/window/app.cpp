@@ -412,8 +412,9 @@ int App::run() {
         };
         const Percentiles total = percentiles(totalMs_);
         out_ << "editor benchmark: " << framesDrawn_ << " frames, " << state_.session.document().size()
-             << " components, " << (state_.playing ? "playing" : "idle") << ", device "
-             << context_->device().name << '\n';
+             << " components, " << (state_.playing ? "playing" : "idle") << " at frame " << state_.frame
+             << ", device " << context_->device().name << '\n';
+        out_ << "  " << state_.times.regen.failed << " components failed to generate on the last frame\n";
         line("ui", uiMs_);
         line("regenerate", regenMs_);
         line("draw", drawMs_);
