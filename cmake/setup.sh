@@ -13,7 +13,7 @@ case "${1:-}" in
   run)
     cmake --preset release >/dev/null
     cmake --build --preset release --target sketchform -j "$jobs"
-    ./build/release/editor/sketchform assets/default.sketchform
+    ./build/release/editor/sketchform
     ;;
   test)
     bash cmake/check-format.sh

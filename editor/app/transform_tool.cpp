@@ -1,9 +1,12 @@
 #include "app/transform_tool.hpp"
 
 #include <glm/ext/matrix_transform.hpp>
+#include <glm/ext/scalar_constants.hpp>
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
+#include <glm/vec4.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -189,6 +192,31 @@ ToolEvent TransformTool::click(MouseButton button) {
     if (button == MouseButton::Left) return key(Key::Enter);
     if (button == MouseButton::Right) return key(Key::Escape);
     return ToolEvent::Ignored;
+}
+
+Transform placeOnSurface(const glm::mat4& targetWorld, glm::vec3 hitPosition, glm::vec3 hitNormal,
+                         const Transform& current) {
+    const float det = glm::determinant(glm::mat3(targetWorld));
+    if (!std::isfinite(det) || std::abs(det) < 1e-12f) return current;
+    const glm::mat4 toLocal = glm::inverse(targetWorld);
+    Transform placed = current;
+    placed.translate = glm::vec3(toLocal * glm::vec4(hitPosition, 1.0f));
+    // Normals go to the local frame by the transpose of the world's linear part (the inverse of the
+    // inverse-transpose that took them to world space).
+    glm::vec3 normal = glm::mat3(glm::transpose(targetWorld)) * hitNormal;
+    const float length = glm::length(normal);
+    normal = std::isfinite(length) && length > 1e-12f ? normal / length : glm::vec3(0.0f, 1.0f, 0.0f);
+    const glm::vec3 up(0.0f, 1.0f, 0.0f);
+    const float cosAngle = std::clamp(glm::dot(up, normal), -1.0f, 1.0f);
+    const glm::vec3 axis = glm::cross(up, normal);
+    glm::mat3 rotation(1.0f);
+    if (glm::length(axis) > 1e-6f) {
+        rotation = glm::mat3(glm::rotate(glm::mat4(1.0f), std::acos(cosAngle), glm::normalize(axis)));
+    } else if (cosAngle < 0.0f) {
+        rotation = glm::mat3(glm::rotate(glm::mat4(1.0f), glm::pi<float>(), glm::vec3(1.0f, 0.0f, 0.0f)));
+    }
+    placed.rotateDegrees = eulerDegreesOf(rotation);
+    return placed;
 }
 
 }  // namespace sf::editor

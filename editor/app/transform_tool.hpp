@@ -22,6 +22,7 @@
 #include <sketchform/scene/document.hpp>
 
 #include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -96,5 +97,14 @@ private:
 // The XYZ Euler angles, in degrees, of a rotation matrix in Transform's convention (X first, then Y,
 // then Z: R = Rz * Ry * Rx). Exposed for tests; used by Rotate.
 [[nodiscard]] glm::vec3 eulerDegreesOf(const glm::mat3& rotation);
+
+// Dropping a component onto another's surface (the viewport's drag and drop): the transform, in the
+// frame of the component it lands on (which becomes its parent), that puts its origin at the hit point
+// and its up axis (+y) along the surface normal. `targetWorld` is that component's world matrix;
+// `hitPosition` and `hitNormal` are world space, as the picker reports them. The scale is `current`'s.
+// A normal that is zero or not finite counts as the target's own up; a target matrix that cannot be
+// inverted (a zero scale) leaves `current` as it is.
+[[nodiscard]] Transform placeOnSurface(const glm::mat4& targetWorld, glm::vec3 hitPosition,
+                                       glm::vec3 hitNormal, const Transform& current);
 
 }  // namespace sf::editor

@@ -182,6 +182,7 @@ private:
     std::uint64_t lastChange_ = ~std::uint64_t{0};
     Clock::time_point lastFrame_ = Clock::now();
     bool printedLayout_ = false;
+    ComponentId printedSelection_ = kNoComponent;
     glm::vec2 canvasMin_{0.0f};
     glm::vec2 canvasSize_{0.0f};
     int framesDrawn_ = 0;
@@ -522,7 +523,8 @@ void App::frame() {
     DetailSettings settings = preview_.settings();
     settings.frameBudgetMs = std::clamp(state_.preferences.frameBudgetMs, 4.0f, 1000.0f);
     preview_.setSettings(settings);
-    preview_.frameFinished(static_cast<float>(frameMs));
+    // The first frames compile pipelines and build every mesh: they say nothing about the steady state.
+    if (framesDrawn_ >= 3) preview_.frameFinished(static_cast<float>(frameMs));
     state_.times.detailPressure = preview_.pressure().level;
     ++framesDrawn_;
     if (options_.benchmarkFrames && framesDrawn_ > 1) {  // the first frame builds everything: left out
@@ -531,6 +533,11 @@ void App::frame() {
         drawMs_.push_back(drawMs);
         presentMs_.push_back(presentMs);
         totalMs_.push_back(sinceLast * 1e3);
+    }
+    if (options_.printLayout && printedLayout_ && state_.selected != printedSelection_) {
+        printedSelection_ = state_.selected;
+        const Component* c = state_.selectedComponent();
+        out_ << "selected " << state_.selected << ' ' << (c ? c->name : std::string("(none)")) << std::endl;
     }
     if (options_.printLayout && !printedLayout_ && framesDrawn_ >= 2) {
         printedLayout_ = true;

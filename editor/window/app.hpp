@@ -26,9 +26,9 @@ struct EditorOptions {
     // drawing, presenting and the whole frame) and exit. Quitting asks nothing in this mode.
     std::optional<int> benchmarkFrames;
     // --print-layout: print on stdout "layout canvas X Y W H viewport X Y W H" (window pixels) once the
-    // first frames are drawn, "saved PATH" after each save, "error MESSAGE" when a file fails to open and
-    // "offer-recovery PATH" when a crashed session's autosave is offered: how scripts and the end-to-end
-    // test find their way around the window.
+    // first frames are drawn, "selected ID NAME" when the selection changes, "saved PATH" after each save,
+    // "error MESSAGE" when a file fails to open and "offer-recovery PATH" when a crashed session's autosave
+    // is offered: how scripts and the end-to-end test find their way around the window.
     bool printLayout = false;
 };
 

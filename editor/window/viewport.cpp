@@ -162,24 +162,9 @@ void Viewport::drop(EditorState& state, ComponentId dragged, glm::vec2 local) {
         state.report(parented.error().message, true);
         return;
     }
-    const glm::mat4 toLocal = glm::inverse(target->world);
-    const glm::vec3 position(toLocal * glm::vec4(hit->position, 1.0f));
-    glm::vec3 normal = glm::normalize(glm::mat3(glm::transpose(target->world)) * hit->normal);
-    if (!std::isfinite(normal.x)) normal = {0.0f, 1.0f, 0.0f};
-    // The rotation taking +y onto the normal (about their common perpendicular).
-    const glm::vec3 up(0.0f, 1.0f, 0.0f);
-    const float cosAngle = std::clamp(glm::dot(up, normal), -1.0f, 1.0f);
-    glm::vec3 axis = glm::cross(up, normal);
-    glm::mat3 rotation(1.0f);
-    if (glm::length(axis) > 1e-6f) {
-        rotation = glm::mat3(glm::rotate(glm::mat4(1.0f), std::acos(cosAngle), glm::normalize(axis)));
-    } else if (cosAngle < 0.0f) {
-        rotation = glm::mat3(glm::rotate(glm::mat4(1.0f), glm::pi<float>(), glm::vec3(1.0f, 0.0f, 0.0f)));
-    }
     const Component* parented = state.session.document().find(dragged);
     Component edited = shownAt(*parented, state.keyFrame());
-    edited.transform.translate = position;
-    edited.transform.rotateDegrees = eulerDegreesOf(rotation);
+    edited.transform = placeOnSurface(target->world, hit->position, hit->normal, edited.transform);
     if (Result<void> placed = applyEdit(state.session, dragged, edited, state.keyFrame(), "Drop"); !placed) {
         state.session.cancel();
         state.report(placed.error().message, true);

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 #include <glm/ext/matrix_transform.hpp>
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_access.hpp>
+#include <glm/vec4.hpp>
 
 #include <cmath>
 #include <limits>
@@ -193,6 +195,64 @@ TEST(TransformTool, AGrabThroughTheSessionIsOneUndoStepAndCancelLeavesNoStep) {
     EXPECT_NEAR(session.document().find(id)->transform.translate.x, 1.0f, 1e-5f);
     ASSERT_TRUE(session.undo());
     EXPECT_EQ(session.document().find(id)->transform.translate.x, 0.0f);
+}
+
+}  // namespace
+}  // namespace sf::editor
+
+namespace sf::editor {
+namespace {
+
+glm::vec3 upOf(const Transform& t) {
+    return glm::mat3(t.matrix()) * glm::vec3(0.0f, 1.0f, 0.0f);
+}
+
+TEST(PlaceOnSurface, PutsTheOriginAtTheHitAndUpAlongTheNormal) {
+    Transform current;
+    current.scale = glm::vec3(2.0f);
+    const Transform flat = placeOnSurface(glm::mat4(1.0f), {1.0f, 2.0f, 3.0f}, {0.0f, 1.0f, 0.0f}, current);
+    EXPECT_NEAR(glm::distance(flat.translate, glm::vec3(1.0f, 2.0f, 3.0f)), 0.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(flat.rotateDegrees), 0.0f, 1e-4f);
+    EXPECT_EQ(flat.scale, glm::vec3(2.0f)) << "the scale stays";
+
+    for (const glm::vec3 n :
+         {glm::vec3(1, 0, 0), glm::vec3(0, 0, -1), glm::vec3(0, -1, 0), glm::vec3(1, 1, 1)}) {
+        const Transform t = placeOnSurface(glm::mat4(1.0f), {0.0f, 0.0f, 0.0f}, n, {});
+        const glm::vec3 up = upOf(t);
+        EXPECT_NEAR(glm::distance(up, glm::normalize(n)), 0.0f, 1e-4f) << n.x << " " << n.y << " " << n.z;
+    }
+}
+
+TEST(PlaceOnSurface, WorksInTheFrameOfTheComponentItLandsOn) {
+    // The target is moved, turned a quarter about z and scaled: the hit and its normal are world space.
+    Transform target;
+    target.translate = {5.0f, 0.0f, 0.0f};
+    target.rotateDegrees = {0.0f, 0.0f, 90.0f};
+    target.scale = {2.0f, 2.0f, 2.0f};
+    const glm::mat4 world = target.matrix();
+    const glm::vec3 hit(5.0f, 4.0f, 0.0f);     // local (2, 0, 0) after the turn and scale
+    const glm::vec3 normal(0.0f, 1.0f, 0.0f);  // the local +x side, turned onto world +y
+    const Transform placed = placeOnSurface(world, hit, normal, {});
+    EXPECT_NEAR(glm::distance(placed.translate, glm::vec3(2.0f, 0.0f, 0.0f)), 0.0f, 1e-5f);
+    // Child of the target: its world up is the target's world matrix applied to its own up.
+    const glm::vec3 worldUp = glm::normalize(glm::mat3(world) * upOf(placed));
+    EXPECT_NEAR(glm::distance(worldUp, normal), 0.0f, 1e-4f);
+    const glm::vec3 worldOrigin(world * glm::vec4(placed.translate, 1.0f));
+    EXPECT_NEAR(glm::distance(worldOrigin, hit), 0.0f, 1e-5f);
+}
+
+TEST(PlaceOnSurface, BadInputChangesNothingOrFallsBackToUp) {
+    Transform current;
+    current.translate = {1.0f, 1.0f, 1.0f};
+    const Transform singular =
+        placeOnSurface(glm::mat4(0.0f), {1.0f, 2.0f, 3.0f}, {0.0f, 1.0f, 0.0f}, current);
+    EXPECT_EQ(singular, current);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const Transform noNormal =
+        placeOnSurface(glm::mat4(1.0f), {1.0f, 2.0f, 3.0f}, {nan, 0.0f, 0.0f}, current);
+    EXPECT_NEAR(glm::length(noNormal.rotateDegrees), 0.0f, 1e-4f);
+    const Transform zero = placeOnSurface(glm::mat4(1.0f), {1.0f, 2.0f, 3.0f}, {0.0f, 0.0f, 0.0f}, current);
+    EXPECT_NEAR(glm::length(zero.rotateDegrees), 0.0f, 1e-4f);
 }
 
 }  // namespace

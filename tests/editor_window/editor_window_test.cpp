@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 #include <xcb/xcb.h>
+#include <glm/geometric.hpp>
 
 #include <fcntl.h>
 #include <poll.h>
@@ -504,6 +505,93 @@ TEST_F(EditorWindowTest, EveryExampleOpensAndPlays) {
         EXPECT_EQ(editor.waitForExit(60s), 0) << editor.stderrText();
         // Played, not saved: the shipped file is untouched (the editor writes nothing on its own).
     }
+}
+
+// Picking and G through the window: a click on the crab in the viewport selects the component under
+// the cursor, G and a mouse move and a click move it, and the saved file has it moved by that much.
+TEST_F(EditorWindowTest, ClickSelectsInTheViewportAndGMovesTheSelection) {
+    const ScratchDir scratch;
+    const fs::path file = scratch.path() / "crab.sketchform";
+    fs::copy_file(fs::path(SKETCHFORM_SOURCE_DIR) / "assets" / "crab.sketchform", file);
+    Result<Document> before = loadProject(file);
+    ASSERT_TRUE(before.ok());
+    Editor editor(display(), scratch.path(), {file.string()});
+    ASSERT_NO_FATAL_FAILURE(start(editor));
+    ASSERT_TRUE(editor.waitForLine("selected ", 30s).has_value());  // the first component, at start
+    std::this_thread::sleep_for(500ms);
+
+    // A click on the background clears the selection (the first component is selected at start).
+    ASSERT_TRUE(moveTo(viewport_.x + 20, viewport_.y + 60));
+    ASSERT_TRUE(xdotool(display(), {"click", "1"}));
+    const std::optional<std::string> none = editor.waitForLine("selected ", 30s);
+    ASSERT_TRUE(none.has_value()) << editor.stderrText();
+    EXPECT_EQ(none->rfind("selected 0 ", 0), 0u) << *none;
+
+    // Click the middle of the viewport: the crab's body is framed there.
+    ASSERT_TRUE(moveTo(viewport_.cx(), viewport_.cy()));
+    ASSERT_TRUE(xdotool(display(), {"click", "1"}));
+    const std::optional<std::string> selected = editor.waitForLine("selected ", 30s);
+    ASSERT_TRUE(selected.has_value()) << editor.stderrText();
+    std::istringstream words(selected->substr(9));
+    ComponentId id = kNoComponent;
+    words >> id;
+    const Component* picked = before->find(id);
+    ASSERT_NE(picked, nullptr) << *selected;
+    std::this_thread::sleep_for(700ms);  // the panels show the selection from the next frame on
+    keep("crab-selected");
+
+    // G, then 60 pixels to the right, then a click to confirm; Ctrl+S.
+    ASSERT_TRUE(key("g"));
+    ASSERT_TRUE(moveTo(viewport_.cx() + 60, viewport_.cy()));
+    std::this_thread::sleep_for(300ms);
+    ASSERT_TRUE(xdotool(display(), {"click", "1"}));
+    std::this_thread::sleep_for(300ms);
+    ASSERT_TRUE(key("ctrl+s"));
+    ASSERT_TRUE(editor.waitForLine("saved ", 30s).has_value()) << editor.stderrText();
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
+
+    Result<Document> after = loadProject(file);
+    ASSERT_TRUE(after.ok());
+    const Component* moved = after->find(id);
+    ASSERT_NE(moved, nullptr);
+    // The crab's body is animated (it bounces), so the move is keyed at frame 1; either way the pose at
+    // frame 1 moved, and only that component moved.
+    const auto at1 = [](const Component& c) {
+        return c.track.keys.empty() ? c.transform : c.track.keys.front().inputs.transform;
+    };
+    const glm::vec3 shift = at1(*moved).translate - at1(*picked).translate;
+    EXPECT_GT(glm::length(shift), 0.05f) << "G moved it";
+    for (const Component& c : after->components()) {
+        if (c.id == id) continue;
+        const Component* old = before->find(c.id);
+        ASSERT_NE(old, nullptr);
+        EXPECT_EQ(at1(c).translate, at1(*old).translate) << c.name << " did not move";
+    }
+}
+
+// Key bindings live in the config directory and the window obeys them: with save moved to Ctrl+W,
+// Ctrl+W saves and Ctrl+S (now unbound) does not.
+TEST_F(EditorWindowTest, KeyBindingsFromTheConfigDirectoryAreTheOnesThatWork) {
+    const ScratchDir scratch;
+    fs::create_directories(scratch.path() / "config" / "sketchform");
+    {
+        std::ofstream keymap(scratch.path() / "config" / "sketchform" / "keymap.txt");
+        keymap << "sketchform-keymap 1\nsave = Ctrl+W\n";
+    }
+    const fs::path file = scratch.path() / "rebound.sketchform";
+    Editor editor(display(), scratch.path(), {file.string()});
+    ASSERT_NO_FATAL_FAILURE(start(editor));
+    ASSERT_NO_FATAL_FAILURE(stroke(humpStroke()));
+    ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
+    ASSERT_TRUE(key("ctrl+s"));
+    EXPECT_FALSE(editor.waitForLine("saved ", 3s).has_value()) << "Ctrl+S is no longer Save";
+    EXPECT_FALSE(fs::exists(file));
+    ASSERT_TRUE(key("ctrl+w"));
+    ASSERT_TRUE(editor.waitForLine("saved ", 30s).has_value()) << editor.stderrText();
+    EXPECT_TRUE(fs::exists(file));
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
 }
 
 }  // namespace
