@@ -64,6 +64,7 @@ int run(int argc, char** argv) {
             options.device = invocation->device;
             options.play = invocation->play;
             options.benchmarkFrames = invocation->editorBenchmark;
+            options.benchmarkDraws = invocation->editorDraws;
             options.printLayout = invocation->printLayout;
             return sf::editor::runEditor(options, std::cout, std::cerr);
         }

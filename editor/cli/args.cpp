@@ -173,6 +173,7 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
     bool listDevices = false;
     bool play = false;
     bool printLayout = false;
+    bool draw = false;
     bool optionsEnded = false;
     // Whether the first positional came after `--`: then it is a FILE even if it reads like a command.
     bool firstPositionalIsFile = false;
@@ -220,6 +221,7 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
                          : arg == "--list-devices" ? &listDevices
                          : arg == "--play"         ? &play
                          : arg == "--print-layout" ? &printLayout
+                         : arg == "--draw"         ? &draw
                                                    : nullptr) {
             *flag = true;
             continue;
@@ -409,23 +411,29 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
             if (!count) return count.error();
             invocation.editorBenchmark = *count;
         }
+        if (draw && !invocation.editorBenchmark) {
+            return fail("option --draw needs --benchmark N (sketchform FILE --benchmark N --draw)");
+        }
         invocation.play = play;
         invocation.printLayout = printLayout;
+        invocation.editorDraws = draw;
     } else {
         if (value(ValueOption::Benchmark)) return onlyFor("--benchmark", "the editor (sketchform FILE)");
         if (play) return onlyFor("--play", "the editor (sketchform FILE)");
         if (printLayout) return onlyFor("--print-layout", "the editor (sketchform FILE)");
+        if (draw) return onlyFor("--draw", "the editor's --benchmark");
     }
     return invocation;
 }
 
 std::string usageText(std::string_view program) {
     std::string text = R"(Usage:
-  {p} [FILE] [--size WxH] [--device NAME] [--play] [--benchmark N] [--print-layout]
+  {p} [FILE] [--size WxH] [--device NAME] [--play] [--benchmark N [--draw]] [--print-layout]
       Open the editor on FILE (.sketchform; a file that does not exist yet is a new project
       that Save writes there). Without FILE: an untitled copy of the default scene. Needs a
       display. --play starts playing the timeline; --benchmark N draws N frames as fast as
-      possible and prints the frame time split (UI, regeneration, drawing, presenting);
+      possible and prints the frame time split (UI, regeneration, drawing, presenting), with
+      --draw while strokes are drawn on the canvas;
       --print-layout prints where the canvas and viewport are, for scripts driving the window.
   {p} info FILE
       List FILE's components: kind, vertex and face counts, world bounds, and any generation

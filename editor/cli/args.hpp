@@ -107,6 +107,7 @@ struct Invocation {
     // Vulkan device, as for render.
     bool play = false;
     std::optional<int> editorBenchmark;
+    bool editorDraws = false;  // --draw, only with --benchmark
     bool printLayout = false;
     bool operator==(const Invocation&) const = default;
 };

@@ -118,6 +118,7 @@ private:
     void dialogs();
     void shortcuts();
     void regenerate();
+    void scriptStroke();
 
     // Actions and files.
     void runAction(Action action);
@@ -415,7 +416,8 @@ int App::run() {
         out_ << "editor benchmark: " << framesDrawn_ << " frames, " << state_.session.document().size()
              << " components, " << (state_.playing ? "playing" : "idle") << " at frame " << state_.frame
              << ", device " << context_->device().name << '\n';
-        out_ << "  " << state_.times.regen.failed << " components failed to generate on the last frame\n";
+        out_ << "  " << state_.times.regen.failed << " components failed to generate on the last frame; "
+             << state_.session.undoSteps() << " edits made\n";
         line("ui", uiMs_);
         line("regenerate", regenMs_);
         line("draw", drawMs_);
@@ -549,6 +551,21 @@ void App::frame() {
     }
 }
 
+// --benchmark N --draw: the mouse draws a stroke across the canvas again and again, as an artist
+// oversketching a profile would: 30 frames with the button held along a hump, then a release (which
+// commits the stroke: one undo step, and the selected component regenerates), then 4 frames up.
+void App::scriptStroke() {
+    constexpr int kHeld = 30, kPeriod = 34;
+    if (canvasSize_.x < 8.0f || canvasSize_.y < 8.0f || framesDrawn_ < 2) return;
+    const int phase = framesDrawn_ % kPeriod;
+    const float t = std::min(static_cast<float>(phase) / static_cast<float>(kHeld - 1), 1.0f);
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = {canvasMin_.x + canvasSize_.x * (0.2f + 0.6f * t),
+                   canvasMin_.y + canvasSize_.y * (0.55f - 0.3f * std::sin(t * 3.14159265f))};
+    for (bool& down : io.MouseDown) down = false;
+    io.MouseDown[0] = phase < kHeld;
+}
+
 void App::regenerate() {
     const Document& doc = state_.session.document();
     const unsigned threads = state_.preferences.threads > 0
@@ -568,6 +585,7 @@ void App::regenerate() {
 void App::buildUi() {
     ImGui_ImplVulkan_NewFrame();
     platform_.newFrame();
+    if (options_.benchmarkFrames && options_.benchmarkDraws) scriptStroke();
     ImGui::NewFrame();
     state_.evaluator = &evaluator_;
     state_.keysPressed.clear();

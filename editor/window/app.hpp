@@ -25,6 +25,9 @@ struct EditorOptions {
     // dialogs), then print the frame time split (median and 95th percentile of UI, regeneration,
     // drawing, presenting and the whole frame) and exit. Quitting asks nothing in this mode.
     std::optional<int> benchmarkFrames;
+    // --draw (with --benchmark): meanwhile the mouse draws strokes across the canvas, one every 34 frames,
+    // each committed on release into the selected component's active layer (or a new lathe).
+    bool benchmarkDraws = false;
     // --print-layout: print on stdout "layout canvas X Y W H viewport X Y W H" (window pixels) once the
     // first frames are drawn, "selected ID NAME" when the selection changes, "saved PATH" after each save,
     // "error MESSAGE" when a file fails to open and "offer-recovery PATH" when a crashed session's autosave

@@ -321,5 +321,39 @@ TEST(Args, RejectsBadRenderArguments) {
     EXPECT_NE(parseError({"--list-devices", "a"}).find("no other arguments"), std::string::npos);
 }
 
+TEST(Args, TheEditorTakesItsWindowSizeDevicePlaybackAndBenchmarkOptions) {
+    const Invocation editor = parseOk({"crab.sketchform", "--size", "1600x900", "--device", "llvm", "--play",
+                                       "--benchmark", "300", "--draw", "--print-layout"});
+    EXPECT_EQ(editor.command, Command::Open);
+    EXPECT_EQ(editor.file, "crab.sketchform");
+    EXPECT_EQ(editor.width, 1600u);
+    EXPECT_EQ(editor.height, 900u);
+    EXPECT_EQ(editor.device, "llvm");
+    EXPECT_TRUE(editor.play);
+    EXPECT_EQ(editor.editorBenchmark, 300);
+    EXPECT_TRUE(editor.editorDraws);
+    EXPECT_TRUE(editor.printLayout);
+    const Invocation plain = parseOk({});
+    EXPECT_FALSE(plain.play);
+    EXPECT_FALSE(plain.editorBenchmark.has_value());
+    EXPECT_FALSE(plain.editorDraws);
+    EXPECT_FALSE(plain.printLayout);
+}
+
+TEST(Args, EditorOptionsAreRefusedWhereTheyMeanNothing) {
+    EXPECT_NE(parseError({"a.sketchform", "--benchmark", "0"}).find("--benchmark"), std::string::npos);
+    EXPECT_NE(parseError({"a.sketchform", "--benchmark", "x"}).find("--benchmark"), std::string::npos);
+    EXPECT_NE(parseError({"a.sketchform", "--benchmark"}).find("needs a number of frames"),
+              std::string::npos);
+    EXPECT_NE(parseError({"a.sketchform", "--draw"}).find("needs --benchmark"), std::string::npos);
+    EXPECT_NE(parseError({"a.sketchform", "--size", "0x9"}).find("--size"), std::string::npos);
+    EXPECT_NE(parseError({"info", "a", "--play"}).find("only for the editor"), std::string::npos);
+    EXPECT_NE(parseError({"bench", "a", "--benchmark", "3"}).find("only for the editor"), std::string::npos);
+    EXPECT_NE(parseError({"render", "a", "-o", "a.png", "--print-layout"}).find("only for the editor"),
+              std::string::npos);
+    EXPECT_NE(parseError({"export", "a", "-o", "a.obj", "--draw"}).find("only for the editor"),
+              std::string::npos);
+}
+
 }  // namespace
 }  // namespace sf::cli

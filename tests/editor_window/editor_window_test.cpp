@@ -594,5 +594,21 @@ TEST_F(EditorWindowTest, KeyBindingsFromTheConfigDirectoryAreTheOnesThatWork) {
     EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
 }
 
+// The drawing benchmark's scripted strokes go through the canvas like the mouse's: on a new project, 70
+// frames hold two strokes, and each is one edit (the first makes a lathe, the second redraws it).
+TEST_F(EditorWindowTest, TheDrawingBenchmarksStrokesAreRealEdits) {
+    const ScratchDir scratch;
+    Editor editor(display(), scratch.path(),
+                  {(scratch.path() / "drawn.sketchform").string(), "--benchmark", "70", "--draw"});
+    ASSERT_TRUE(editor.started());
+    const std::optional<std::string> report = editor.waitForLine("editor benchmark: ", 120s);
+    ASSERT_TRUE(report.has_value()) << editor.stderrText();
+    EXPECT_NE(report->find(" 1 components"), std::string::npos) << *report;
+    const std::optional<std::string> edits = editor.waitForLine("  0 components failed", 10s);
+    ASSERT_TRUE(edits.has_value());
+    EXPECT_NE(edits->find("; 2 edits made"), std::string::npos) << *edits;
+    EXPECT_EQ(editor.waitForExit(60s), 0) << editor.stderrText();
+}
+
 }  // namespace
 }  // namespace sf
