@@ -50,6 +50,7 @@
 #include <ctime>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -91,6 +92,30 @@ Percentiles percentiles(std::vector<double> values) {
     return {at(0.5), at(0.95)};
 }
 
+// A hash of everything ImGui will draw: vertices, indices, and each command's clip rectangle, texture and
+// range. Two frames with the same hash draw the same picture (the font atlas does not change).
+std::uint64_t hashDrawData(const ImDrawData* data) {
+    std::uint64_t h = 1469598103934665603ull;
+    const auto mix = [&h](const void* bytes, std::size_t size) {
+        h ^= std::hash<std::string_view>{}(std::string_view(static_cast<const char*>(bytes), size));
+        h *= 1099511628211ull;
+    };
+    if (!data) return 0;
+    for (int n = 0; n < data->CmdListsCount; ++n) {
+        const ImDrawList* list = data->CmdLists[n];
+        mix(list->VtxBuffer.Data, static_cast<std::size_t>(list->VtxBuffer.Size) * sizeof(ImDrawVert));
+        mix(list->IdxBuffer.Data, static_cast<std::size_t>(list->IdxBuffer.Size) * sizeof(ImDrawIdx));
+        for (const ImDrawCmd& cmd : list->CmdBuffer) {
+            mix(&cmd.ClipRect, sizeof cmd.ClipRect);
+            mix(&cmd.TextureId, sizeof cmd.TextureId);
+            mix(&cmd.VtxOffset, sizeof cmd.VtxOffset);
+            mix(&cmd.IdxOffset, sizeof cmd.IdxOffset);
+            mix(&cmd.ElemCount, sizeof cmd.ElemCount);
+        }
+    }
+    return h;
+}
+
 class App {
 public:
     App(const EditorOptions& options, std::ostream& out, std::ostream& err)
@@ -119,6 +144,7 @@ private:
     void shortcuts();
     void regenerate();
     void scriptStroke();
+    void publishTimes(const FrameTimes& frame);
 
     // Actions and files.
     void runAction(Action action);
@@ -183,6 +209,13 @@ private:
     std::uint64_t lastChange_ = ~std::uint64_t{0};
     Clock::time_point lastFrame_ = Clock::now();
     bool printedLayout_ = false;
+    FrameStats lastRegen_;
+    FrameTimes timeSums_;  // of the frames since the figures on screen were last updated
+    int timeFrames_ = 0;
+    Clock::time_point timesShown_ = Clock::now();
+    bool forcePresent_ = true;
+    std::uint64_t presentedHash_ = 0;
+    std::uint64_t framesPresented_ = 0;
     ComponentId printedSelection_ = kNoComponent;
     glm::vec2 canvasMin_{0.0f};
     glm::vec2 canvasSize_{0.0f};
@@ -217,6 +250,9 @@ Result<void> App::openWindow() {
     glfwSetWindowUserPointer(window_, this);
     glfwSetKeyCallback(window_, keyCallback);  // before ImGui's, which calls it after its own
     glfwGetFramebufferSize(window_, &framebufferWidth_, &framebufferHeight_);  // once; then platform_
+    glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) {
+        if (auto* app = static_cast<App*>(glfwGetWindowUserPointer(w))) app->forcePresent_ = true;
+    });
 
     ContextInfo info;
     const char* validation = std::getenv("SKETCHFORM_VALIDATION");
@@ -416,7 +452,7 @@ int App::run() {
         out_ << "editor benchmark: " << framesDrawn_ << " frames, " << state_.session.document().size()
              << " components, " << (state_.playing ? "playing" : "idle") << " at frame " << state_.frame
              << ", device " << context_->device().name << '\n';
-        out_ << "  " << state_.times.regen.failed << " components failed to generate on the last frame; "
+        out_ << "  " << lastRegen_.failed << " components failed to generate on the last frame; "
              << state_.session.undoSteps() << " edits made\n";
         line("ui", uiMs_);
         line("regenerate", regenMs_);
@@ -496,9 +532,24 @@ void App::frame() {
                              viewport_.pixelSize().x, viewport_.pixelSize().y});
     }
     const ImVec4 background = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
-    Result<PresentResult> presented = vulkan::presentRecorded(
-        *swapchain_, [&](VkCommandBuffer cmd) { ImGui_ImplVulkan_RenderDrawData(drawData, cmd); },
-        {background.x, background.y, background.z, 1.0f}, underlays);
+    // A frame identical to the one on screen (the same ImGui geometry, the viewport not redrawn, the
+    // same window size) is not presented again: an idle editor then costs its UI pass and nothing else.
+    // The window system asking for a redraw (an expose) forces one.
+    const std::uint64_t uiHash =
+        hashDrawData(drawData) ^ (std::uint64_t{swapchain_->width()} << 32) ^ swapchain_->height();
+    // --benchmark presents every frame: its figures are the cost of a frame that shows something (a
+    // hover, a blinking cursor), not of one skipped.
+    const bool same =
+        !forcePresent_ && !options_.benchmarkFrames && uiHash == presentedHash_ && !viewport_.drewLastFrame();
+    Result<PresentResult> presented = PresentResult::Presented;
+    if (!same) {
+        presented = vulkan::presentRecorded(
+            *swapchain_, [&](VkCommandBuffer cmd) { ImGui_ImplVulkan_RenderDrawData(drawData, cmd); },
+            {background.x, background.y, background.z, 1.0f}, underlays);
+        presentedHash_ = presented && *presented == PresentResult::Presented ? uiHash : 0;
+        forcePresent_ = false;
+        ++framesPresented_;
+    }
     if (!presented) {
         err_ << "sketchform: " << presented.error().message << '\n';
         running_ = false;
@@ -514,20 +565,16 @@ void App::frame() {
     }
     updateTitle();
 
-    state_.times.uiMs = uiMs;
-    state_.times.regenMs = regenMs;
-    state_.times.drawMs = drawMs;
-    state_.times.presentMs = presentMs;
-    // The frame's own work, without the wait for events before it: what the preview detail budgets and
-    // what the viewport shows. --benchmark measures frame to frame instead (it never waits).
+    // The frame's own work, without the wait for events before it: what the preview detail budgets.
+    // --benchmark measures frame to frame instead (it never waits).
     const double frameMs = msSince(start);
-    state_.times.totalMs = frameMs;
+    publishTimes(
+        FrameTimes{uiMs, regenMs, drawMs, presentMs, frameMs, lastRegen_, preview_.pressure().level});
     DetailSettings settings = preview_.settings();
     settings.frameBudgetMs = std::clamp(state_.preferences.frameBudgetMs, 4.0f, 1000.0f);
     preview_.setSettings(settings);
     // The first frames compile pipelines and build every mesh: they say nothing about the steady state.
     if (framesDrawn_ >= 3) preview_.frameFinished(static_cast<float>(frameMs));
-    state_.times.detailPressure = preview_.pressure().level;
     ++framesDrawn_;
     if (options_.benchmarkFrames && framesDrawn_ > 1) {  // the first frame builds everything: left out
         uiMs_.push_back(uiMs);
@@ -549,6 +596,26 @@ void App::frame() {
              << ' ' << std::lround(cs.y) << " viewport " << std::lround(v0.x) << ' ' << std::lround(v0.y)
              << ' ' << std::lround(vs.x) << ' ' << std::lround(vs.y) << std::endl;
     }
+}
+
+// The frame time figures on screen (state.times) are means over half a second, not the last frame's:
+// they can be read, and an idle editor's picture stays the same from frame to frame, so it is not
+// presented again (see frame()).
+void App::publishTimes(const FrameTimes& frame) {
+    timeSums_.uiMs += frame.uiMs;
+    timeSums_.regenMs += frame.regenMs;
+    timeSums_.drawMs += frame.drawMs;
+    timeSums_.presentMs += frame.presentMs;
+    timeSums_.totalMs += frame.totalMs;
+    ++timeFrames_;
+    if (Clock::now() - timesShown_ < std::chrono::milliseconds(500)) return;
+    const double n = timeFrames_;
+    state_.times = FrameTimes{timeSums_.uiMs / n,      timeSums_.regenMs / n, timeSums_.drawMs / n,
+                              timeSums_.presentMs / n, timeSums_.totalMs / n, frame.regen,
+                              frame.detailPressure};
+    timeSums_ = FrameTimes{};
+    timeFrames_ = 0;
+    timesShown_ = Clock::now();
 }
 
 // --benchmark N --draw: the mouse draws a stroke across the canvas again and again, as an artist
@@ -578,7 +645,7 @@ void App::regenerate() {
         DetailFrame frame;
         detail = preview_.choose(doc, evaluator_, viewport_.camera, viewport_.regionSize(), frame);
     }
-    state_.times.regen = evaluator_.evaluate(doc, state_.frame, threads, detail);
+    lastRegen_ = evaluator_.evaluate(doc, state_.frame, threads, detail);
     state_.evaluator = &evaluator_;
 }
 

@@ -22,7 +22,8 @@ struct EditorOptions {
     std::string device;  // --device: part of a Vulkan device's name; empty: the renderer's choice
     bool play = false;   // --play: start playing the timeline
     // --benchmark N: draw N frames as fast as they come (no waiting for events, no autosave, no
-    // dialogs), then print the frame time split (median and 95th percentile of UI, regeneration,
+    // dialogs; every frame presented, even one identical to the last, which the editor otherwise skips),
+    // then print the frame time split (median and 95th percentile of UI, regeneration,
     // drawing, presenting and the whole frame) and exit. Quitting asks nothing in this mode.
     std::optional<int> benchmarkFrames;
     // --draw (with --benchmark): meanwhile the mouse draws strokes across the canvas, one every 34 frames,

@@ -97,9 +97,13 @@ void ImGuiPlatform::install(GLFWwindow* window) {
 
 void ImGuiPlatform::onKey(GLFWwindow* window, int key, int scancode, int action, int mods) {
     ImGuiIO& io = ImGui::GetIO();
-    if (key >= 0 && key < static_cast<int>(IM_ARRAYSIZE(io.KeysDown))) {
-        if (action == GLFW_PRESS) io.KeysDown[key] = true;
-        if (action == GLFW_RELEASE) io.KeysDown[key] = false;
+    ImGuiPlatform* self = of(window);
+    if (self && key >= 0 && key < kKeys) {
+        if (action == GLFW_PRESS) {
+            self->keyDown_[key] = true;
+            self->keyPressed_[key] = true;
+        }
+        if (action == GLFW_RELEASE) self->keyDown_[key] = false;
     }
     // Modifiers from the event itself (the keys' own press and release included), as X reports them.
     const bool press = action != GLFW_RELEASE;
@@ -117,9 +121,7 @@ void ImGuiPlatform::onKey(GLFWwindow* window, int key, int scancode, int action,
         if (key == GLFW_KEY_LEFT_ALT || key == GLFW_KEY_RIGHT_ALT) io.KeyAlt = false;
         if (key == GLFW_KEY_LEFT_SUPER || key == GLFW_KEY_RIGHT_SUPER) io.KeySuper = false;
     }
-    if (ImGuiPlatform* self = of(window); self && self->previousKey_) {
-        self->previousKey_(window, key, scancode, action, mods);
-    }
+    if (self && self->previousKey_) self->previousKey_(window, key, scancode, action, mods);
 }
 
 void ImGuiPlatform::onChar(GLFWwindow*, unsigned int c) {
@@ -185,6 +187,12 @@ void ImGuiPlatform::newFrame() {
     const double now = glfwGetTime();
     io.DeltaTime = now > time_ ? static_cast<float>(now - time_) : 1.0f / 60.0f;
     time_ = now;
+    // A key pressed and released between two frames (a script, or a quick tap on a slow frame) is down
+    // for one frame, so ImGui still sees the press.
+    for (int k = 0; k < kKeys; ++k) {
+        io.KeysDown[k] = keyDown_[k] || keyPressed_[k];
+        keyPressed_[k] = false;
+    }
     for (int b = 0; b < 5; ++b) {
         io.MouseDown[b] = buttonDown_[b] || buttonPressed_[b];
         buttonPressed_[b] = false;

@@ -57,6 +57,9 @@ private:
     int windowWidth_ = 0, windowHeight_ = 0, framebufferWidth_ = 0, framebufferHeight_ = 0;
     double mouseX_ = -1e9, mouseY_ = -1e9;
     bool mouseInside_ = false;
+    static constexpr int kKeys = 512;  // ImGuiIO::KeysDown's size in 1.86
+    bool keyDown_[kKeys] = {};
+    bool keyPressed_[kKeys] = {};  // pressed since the last frame, as for the buttons below
     bool buttonDown_[5] = {};
     bool buttonPressed_[5] = {};  // pressed since the last frame: a click shorter than a frame still counts
     int cursorShape_ = -2;

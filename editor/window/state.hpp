@@ -33,14 +33,15 @@ namespace sf::editor {
 // the rows (to parent) and the viewport (to drop onto a surface) are its targets.
 inline constexpr const char* kComponentPayload = "SF_COMPONENT";
 
-// The last frame's time split, milliseconds (the UI / regeneration / drawing / presenting).
+// The frame time split, milliseconds (the UI / regeneration / drawing / presenting), as shown:
+// means over the last half second, updated twice a second.
 struct FrameTimes {
     double uiMs = 0.0;       // building the panels (ImGui calls and the edits they make)
     double regenMs = 0.0;    // Evaluator::evaluate: interpolation and regeneration
     double drawMs = 0.0;     // recording and submitting the viewport's 3D frame
     double presentMs = 0.0;  // ImGui's draw data into the window and vkQueuePresentKHR (waits for vsync)
     double totalMs = 0.0;    // from the start of one frame to the start of the next
-    FrameStats regen;        // what the Evaluator did this frame
+    FrameStats regen;        // what the Evaluator did on the last frame of that half second
     int detailPressure = 0;  // render/detail.hpp's pressure level (0: full detail)
 };
 

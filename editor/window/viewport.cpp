@@ -293,6 +293,7 @@ Result<RenderStats> Viewport::render(Context& context, SceneRenderer& renderer, 
                     static_cast<int>(std::lround(regionMin_.y * pixelScale))};
     pixelSize_ = {width, height};
     if (width < 1 || height < 1 || !state.evaluator) {
+        drew_ = target_.has_value();  // the picture goes away: the window must show that
         target_.reset();
         return RenderStats{};
     }
@@ -338,10 +339,12 @@ Result<RenderStats> Viewport::render(Context& context, SceneRenderer& renderer, 
     }
     if (!fresh && signature.value == lastSignature_) {
         ++framesReused_;
+        drew_ = false;
         return RenderStats{};
     }
     Result<RenderStats> drawn = renderer.render(*target_, camera, items, view);
     lastSignature_ = drawn ? signature.value : 0;
+    drew_ = true;
     return drawn;
 }
 

@@ -56,6 +56,8 @@ public:
     Result<RenderStats> render(Context& context, SceneRenderer& renderer, const EditorState& state,
                                float pixelScale, std::uint32_t samples, float resolution = 1.0f);
     [[nodiscard]] std::uint64_t framesReused() const { return framesReused_; }
+    // Whether the last render() changed the picture (drew it, or dropped the target).
+    [[nodiscard]] bool drewLastFrame() const { return drew_; }
     // The last rendered target and where it goes in the window (framebuffer pixels); null target when
     // nothing was rendered (a zero-size region).
     [[nodiscard]] RenderTarget* target() { return target_ ? &*target_ : nullptr; }
@@ -84,6 +86,7 @@ private:
     std::uint32_t requestedSamples_ = 0;
     std::uint64_t lastSignature_ = 0;
     std::uint64_t framesReused_ = 0;
+    bool drew_ = true;
 };
 
 }  // namespace sf::editor
