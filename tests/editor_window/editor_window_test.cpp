@@ -610,5 +610,39 @@ TEST_F(EditorWindowTest, TheDrawingBenchmarksStrokesAreRealEdits) {
     EXPECT_EQ(editor.waitForExit(60s), 0) << editor.stderrText();
 }
 
+// A new user's first save, from the README: `sketchform` opens an untitled copy of the default scene;
+// Ctrl+S asks where to save (the file dialog), a typed path and Enter save there, and the shipped
+// default scene is untouched.
+TEST_F(EditorWindowTest, TheFirstSaveOfTheDefaultSceneAsksWhereThroughTheFileDialog) {
+    const ScratchDir scratch;
+    const fs::path shipped = fs::path(SKETCHFORM_SOURCE_DIR) / "assets" / "default.sketchform";
+    const std::string before = test::readText(shipped);
+    const fs::path file = scratch.path() / "mine.sketchform";
+    Editor editor(display(), scratch.path(), {});
+    ASSERT_NO_FATAL_FAILURE(start(editor));
+    ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
+    ASSERT_TRUE(key("n"));  // a new lathe joins the default scene's components
+    ASSERT_NO_FATAL_FAILURE(stroke(humpStroke()));
+    ASSERT_TRUE(key("ctrl+s"));
+    std::this_thread::sleep_for(800ms);  // the dialog opens and gives its name field the focus
+    keep("first-save-dialog");
+    ASSERT_TRUE(xdotool(display(), {"key", "ctrl+a"}));
+    ASSERT_TRUE(xdotool(display(), {"type", "--delay", "30", file.string()}));
+    std::this_thread::sleep_for(300ms);
+    ASSERT_TRUE(key("Return"));
+    const std::optional<std::string> saved = editor.waitForLine("saved ", 30s);
+    ASSERT_TRUE(saved.has_value()) << editor.stderrText();
+    EXPECT_EQ(fs::path(saved->substr(6)), file);
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
+
+    Result<Document> mine = loadProject(file);
+    ASSERT_TRUE(mine.ok()) << mine.error().message;
+    Result<Document> shippedDoc = loadProject(shipped);
+    ASSERT_TRUE(shippedDoc.ok());
+    EXPECT_EQ(mine->size(), shippedDoc->size() + 1) << "the default scene plus the new lathe";
+    EXPECT_EQ(test::readText(shipped), before) << "the shipped default scene is never written";
+}
+
 }  // namespace
 }  // namespace sf
