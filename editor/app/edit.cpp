@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <string_view>
 #include <utility>
 
 namespace sf::editor {
@@ -76,6 +78,69 @@ Result<void> addKeyAt(EditorSession& session, ComponentId id, float frame) {
     Key key{frame, inputsOf(shown), easingFor(base->track, frame)};
     if (Result<void> keyed = setKey(next.track, std::move(key)); !keyed) return keyed;
     return session.updateComponent(id, std::move(next), "Add key");
+}
+
+namespace {
+
+// name + " mirror", cut (at a UTF-8 character boundary) so the result fits kMaxNameLength.
+std::string mirrorName(const std::string& name) {
+    constexpr std::string_view suffix = " mirror";
+    constexpr std::size_t limit = kMaxNameLength - suffix.size();
+    std::string base = name;
+    if (base.size() > limit) {
+        base.resize(limit);
+        // Drop continuation bytes and then the lead byte of a character that the cut split.
+        std::size_t end = base.size();
+        std::size_t lead = end;
+        while (lead > 0 && (static_cast<unsigned char>(base[lead - 1]) & 0xC0u) == 0x80u) --lead;
+        if (lead > 0) {
+            const auto first = static_cast<unsigned char>(base[lead - 1]);
+            const std::size_t length = first >= 0xF0u ? 4 : first >= 0xE0u ? 3 : first >= 0xC0u ? 2 : 1;
+            if (end - (lead - 1) < length) base.resize(lead - 1);
+        }
+    }
+    return base + std::string(suffix);
+}
+
+}  // namespace
+
+Result<ComponentId> mirrorComponent(EditorSession& session, ComponentId sourceId, int axis) {
+    const Document& doc = session.document();
+    const Component* source = doc.find(sourceId);
+    if (!source) return fail("no component with id ", sourceId);
+    if (source->mirrorOf != kNoComponent) {
+        const Component* original = doc.find(source->mirrorOf);
+        const std::string originalName = original ? original->name : std::string("its source");
+        return fail("'", source->name, "' is a mirror of '", originalName, "': mirror '", originalName,
+                    "' instead");
+    }
+    if (axis < 0 || axis > 2) return fail("mirror axis must be 0 (x), 1 (y) or 2 (z), not ", axis);
+    Component mirror;
+    mirror.name = mirrorName(source->name);
+    mirror.kind = source->kind;
+    mirror.lathe = source->lathe;
+    mirror.sweep = source->sweep;
+    mirror.colour = source->colour;
+    mirror.visible = source->visible;
+    mirror.mirrorOf = sourceId;
+    mirror.mirrorAxis = static_cast<std::uint8_t>(axis);
+    return session.addComponent(std::move(mirror), "Mirror");
+}
+
+Result<void> detachMirror(EditorSession& session, ComponentId mirrorId) {
+    const Document& doc = session.document();
+    const Component* mirror = doc.find(mirrorId);
+    if (!mirror) return fail("no component with id ", mirrorId);
+    if (mirror->mirrorOf == kNoComponent) return fail("'", mirror->name, "' is not a mirror");
+    Component detached = *mirror;
+    if (const Component* source = doc.find(mirror->mirrorOf)) {
+        detached.kind = source->kind;
+        detached.lathe = source->lathe;
+        detached.sweep = source->sweep;
+        detached.transform = mirroredTransform(source->transform, mirror->mirrorAxis);
+    }
+    detached.mirrorOf = kNoComponent;
+    return session.updateComponent(mirrorId, std::move(detached), "Detach mirror");
 }
 
 }  // namespace sf::editor

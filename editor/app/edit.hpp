@@ -37,4 +37,18 @@ Result<void> applyEdit(EditorSession& session, ComponentId id, const Component& 
 // current inputs (so adding a second key elsewhere animates it).
 Result<void> addKeyAt(EditorSession& session, ComponentId id, float frame);
 
+// Adds a mirror of `source` (scene/document.hpp: its shape and animation follow the source, reflected
+// across the world plane perpendicular to `axis`, 0 = x, 1 = y, 2 = z) as one undo step "Mirror": named
+// source's name + " mirror" (shortened to fit kMaxNameLength), with the source's colour and visibility
+// and a copy of its shape, no parent and no keys. Returns the new id. Fails, changing nothing, for an
+// unknown id, a source that is itself a mirror ("'<name>' is a mirror of '<source>': mirror
+// '<source>' instead"), or an axis outside 0..2.
+Result<ComponentId> mirrorComponent(EditorSession& session, ComponentId source, int axis);
+
+// Turns a mirror into an ordinary component, as one undo step "Detach mirror": mirrorOf cleared, the
+// source's current saved shape kept (the Document keeps the mirror's own copy current), its transform
+// set to mirroredTransform of the source's own so it stays where it was shown (exactly when the
+// source has no parent and is not animated). Fails for an unknown id or a component that is no mirror.
+Result<void> detachMirror(EditorSession& session, ComponentId mirror);
+
 }  // namespace sf::editor

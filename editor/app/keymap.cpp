@@ -48,6 +48,7 @@ constexpr std::array<ActionInfo, kActionCount> kActions{{
     {Action::Delete, "delete", "Delete", {Key::Delete, 0}},
     {Action::Duplicate, "duplicate", "Duplicate", {Key::D, kShift}},
     {Action::Hide, "hide", "Hide", {Key::H, 0}},
+    {Action::Mirror, "mirror", "Mirror", {Key::M, kShift}},
 }};
 
 constexpr bool tableInEnumOrder() {

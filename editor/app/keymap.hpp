@@ -72,7 +72,7 @@ enum class Action : std::uint8_t {
     NewFile, Open, Save, SaveAs, ExportObj, RenderPng, Quit,
     PlayPause, NextFrame, PreviousFrame, AddKey,
     FrameSelected, ViewFront, ViewSide, ViewTop,
-    Delete, Duplicate, Hide,
+    Delete, Duplicate, Hide, Mirror,
     Count_,  // not an action: the number of actions
 };
 // clang-format on
@@ -90,7 +90,8 @@ public:
     // The default bindings: N / Shift+N new lathe / sweep, Shift+C clear layer, G S R, Ctrl+Z,
     // Ctrl+Shift+Z, Ctrl+N/O/S, Ctrl+Shift+S, Ctrl+E export OBJ, F12 render PNG, Ctrl+Q, Space play,
     // Right/Left next/previous frame, I add key, F frame selected, 1/3/7 front/side/top (Blender's
-    // numpad keys, on the number row for laptops), Delete, Shift+D duplicate, H hide.
+    // numpad keys, on the number row for laptops), Delete, Shift+D duplicate, H hide,
+    // Shift+M mirror.
     [[nodiscard]] static Keymap defaults();
 
     [[nodiscard]] std::optional<Chord> chordFor(Action action) const;

@@ -143,6 +143,10 @@ std::size_t printSummary(const fs::path& file, const Document& document, std::os
         if (component.parent != kNoComponent) {
             out << ", child of [" << component.parent << ']';
         }
+        if (component.mirrorOf != kNoComponent) {
+            out << ", mirror of [" << component.mirrorOf << "] across "
+                << "xyz"[component.mirrorAxis % 3];
+        }
         if (!component.visible) {
             out << ", hidden";
         }

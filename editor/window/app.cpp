@@ -803,6 +803,7 @@ void App::menuBar() {
         ImGui::Separator();
         const bool selected = state_.selectedComponent() != nullptr;
         item(Action::Duplicate, selected);
+        item(Action::Mirror, selected && state_.selectedComponent()->mirrorOf == kNoComponent);
         item(Action::Delete, selected);
         item(Action::Hide, selected);
         item(Action::ClearLayer, selected);
@@ -1237,7 +1238,9 @@ void App::runAction(Action action) {
             break;
         }
         case Action::ClearLayer:
-            if (selected) {
+            if (selected && selected->mirrorOf != kNoComponent) {
+                state_.report(selected->name + " is a mirror: its curves are its source's", true);
+            } else if (selected) {
                 Result<Component> cleared = clearLayer(shownAt(*selected, frame), state_.layer);
                 if (!cleared) {
                     state_.report(cleared.error().message, true);
@@ -1344,6 +1347,16 @@ void App::runAction(Action action) {
                 Component edited = shownAt(*selected, frame);
                 edited.visible = !edited.visible;
                 report(applyEdit(session, selected->id, edited, frame, edited.visible ? "Show" : "Hide"));
+            }
+            break;
+        case Action::Mirror:
+            if (selected) {
+                Result<ComponentId> mirror = mirrorComponent(session, selected->id, 0);
+                if (mirror) {
+                    state_.selected = *mirror;
+                } else {
+                    state_.report(mirror.error().message, true);
+                }
             }
             break;
         case Action::Count_:

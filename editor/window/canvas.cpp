@@ -196,9 +196,26 @@ void Canvas::frameShown(const EditorState& state) {
     view_.frame(curves);
 }
 
+namespace {
+
+// A mirror's shape is its source's (scene/document.hpp): a stroke on it would be lost, so it is refused
+// with the place to draw instead. True when the selection is a mirror (and the report was made).
+bool refuseMirror(EditorState& state) {
+    const Document& doc = state.session.document();
+    const Component* selected = doc.find(state.selected);
+    if (!selected || selected->mirrorOf == kNoComponent) return false;
+    const Component* source = doc.find(selected->mirrorOf);
+    const std::string sourceName = source ? source->name : std::string("its source");
+    state.report(selected->name + " mirrors " + sourceName + ": draw on " + sourceName, true);
+    return true;
+}
+
+}  // namespace
+
 void Canvas::finishStroke(EditorState& state, glm::vec2 mouse) {
     StrokeEnd end = recorder_.release(view_, mouse, ImGui::GetTime());
     if (end.event != StrokeEvent::Finished) return;  // a click: nothing to draw
+    if (refuseMirror(state)) return;                 // the selection became a mirror mid-stroke (an undo)
     Result<StrokeCommit> done = commitStroke(state.session, state.selected, state.layer, state.keyFrame(),
                                              end.samples, view_.unitsPerPixel());
     if (!done) {
@@ -237,7 +254,7 @@ void Canvas::handleInput(EditorState& state, glm::vec2 mouse, bool mouseValid, b
         if (io.MouseClicked[0] && io.KeyAlt) {
             panning_ = true;
         } else if (io.MouseClicked[0]) {
-            recorder_.press(view_, mouse, now);
+            if (!refuseMirror(state)) recorder_.press(view_, mouse, now);
         } else if (io.MouseClicked[2]) {
             panning_ = true;
         }

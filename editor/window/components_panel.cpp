@@ -197,6 +197,9 @@ void drawComponentsPanel(EditorState& state) {
     ImGui::SameLine();
     if (ImGui::Button("Duplicate")) state.request(Action::Duplicate);
     ImGui::SameLine();
+    if (ImGui::Button("Mirror")) state.request(Action::Mirror);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("A mirrored copy across x that follows its source");
+    ImGui::SameLine();
     if (ImGui::Button("Delete")) state.request(Action::Delete);
     ImGui::EndDisabled();
     ImGui::Separator();

@@ -12,6 +12,10 @@
 // they open the edit on their first change, and the end of the panel commits whatever this panel opened
 // once no widget is active any more, so an edit is never left open when its widget disappears (the
 // selection changed mid-drag).
+//
+// A mirror (scene/document.hpp) shows its name, its appearance and a "Mirror of <source>" section (the
+// axis, edited with updateComponent as one step, and "Detach", app/edit.hpp's detachMirror); its shape,
+// transform, animation and layers are its source's, so those widgets are not drawn for it.
 #include "window/panels.hpp"
 
 #include "app/edit.hpp"
@@ -24,6 +28,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <span>
 #include <string>
@@ -228,6 +233,30 @@ void drawAnimation(EditorState& state, const Component& shown) {
     editBase(state, shown.id, std::move(edited), changed, "Constant topology");
 }
 
+void drawMirror(EditorState& state, const Component& shown) {
+    const Document& doc = state.session.document();
+    const Component* base = doc.find(shown.id);
+    const Component* source = doc.find(shown.mirrorOf);
+    if (!base || !source) return;
+    ImGui::Text("Mirror of %s", source->name.c_str());
+    ImGui::TextDisabled("its shape and animation follow '%s'", source->name.c_str());
+    Component edited = *base;
+    int axis = edited.mirrorAxis;
+    const bool changed =
+        ImGui::Combo("Mirror axis", &axis,
+                     "x (across the y-z plane)\0y (across the x-z plane)\0z (across the x-y plane)\0");
+    if (changed && axis >= 0 && axis <= 2) edited.mirrorAxis = static_cast<std::uint8_t>(axis);
+    editBase(state, shown.id, std::move(edited), changed && axis >= 0 && axis <= 2, "Mirror axis");
+    if (ImGui::Button("Detach")) {
+        if (Result<void> done = detachMirror(state.session, shown.id); !done) {
+            state.report(done.error().message, true);
+        }
+    }
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("Make it an ordinary component with the source's current shape, where it is now");
+    }
+}
+
 void drawCrossSectionTarget(LayerTarget& target, std::span<const CrossSectionKey> sections) {
     char preview[64];
     const bool existing = target.crossSection < sections.size();
@@ -311,9 +340,12 @@ void drawPropertiesPanel(EditorState& state) {
     const float frame = state.keyFrame();
     const Component shown = shownAt(*selected, frame);
 
+    const bool mirror = shown.mirrorOf != kNoComponent;
     ImGui::Text("%s", toString(shown.kind));
     ImGui::SameLine();
-    if (shown.track.keys.empty()) {
+    if (mirror) {
+        ImGui::TextDisabled("mirror: draw on its source to change it");
+    } else if (shown.track.keys.empty()) {
         ImGui::TextDisabled("static: edits change it at every frame");
     } else {
         ImGui::TextDisabled("animated, %zu keys: edits key frame %g", shown.track.keys.size(),
@@ -333,13 +365,17 @@ void drawPropertiesPanel(EditorState& state) {
     drawName(state, shown);
     drawAppearance(state, shown);
     ImGui::Separator();
-    drawShape(state, shown);
-    ImGui::Separator();
-    drawTransform(state, shown);
-    ImGui::Separator();
-    drawAnimation(state, shown);
-    ImGui::Separator();
-    drawLayerPicker(state, shown);
+    if (mirror) {
+        drawMirror(state, shown);
+    } else {
+        drawShape(state, shown);
+        ImGui::Separator();
+        drawTransform(state, shown);
+        ImGui::Separator();
+        drawAnimation(state, shown);
+        ImGui::Separator();
+        drawLayerPicker(state, shown);
+    }
     ImGui::PopItemWidth();
     ImGui::PopID();
 

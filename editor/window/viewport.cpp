@@ -205,6 +205,14 @@ bool Viewport::startTool(EditorState& state, TransformMode mode) {
         return false;
     }
     if (tool_.running()) return false;
+    if (selected->mirrorOf != kNoComponent) {
+        const Component* source = state.session.document().find(selected->mirrorOf);
+        state.report(selected->name + " mirrors " +
+                         (source ? source->name : std::string("another component")) +
+                         ": move, scale or rotate that one (or detach the mirror in Properties)",
+                     true);
+        return false;
+    }
     TransformTool::Item item;
     item.id = selected->id;
     item.original = shownAt(*selected, state.keyFrame()).transform;

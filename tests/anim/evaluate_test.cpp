@@ -239,5 +239,50 @@ TEST(PoseAt, RejectsANonFiniteFrameForEveryAnimatedComponent) {
     EXPECT_EQ(posed->errors.size(), 1u);
 }
 
+TEST(PoseAt, AMirrorGetsThePosedSourcesShapeAndItsReflectedPlace) {
+    Document doc;
+    Component arm = leaned(0.0f);
+    arm.name = "right arm";
+    Component moved = leaned(2.0f);
+    moved.transform.translate = {3, 0, 0};
+    arm.track.keys = {keyAt(10, arm), keyAt(20, moved)};
+    const ComponentId right = *doc.add(arm);
+    Component mirror = latheComponent();
+    mirror.name = "left arm";
+    mirror.colour = {0.1f, 0.2f, 0.3f};
+    mirror.mirrorOf = right;
+    const ComponentId left = *doc.add(mirror);
+
+    const Result<PosedDocument> posed = poseAt(doc, 15.0f);
+    ASSERT_TRUE(posed) << posed.error().message;
+    EXPECT_TRUE(posed->errors.empty());
+    const Document& pose = posed->document;
+    EXPECT_FLOAT_EQ(pose.find(right)->lathe.lean, 1.0f);
+    EXPECT_EQ(pose.find(left)->lathe, pose.find(right)->lathe)
+        << "the posed source's shape, not the saved one";
+    EXPECT_NE(pose.find(left)->lathe, doc.find(left)->lathe);
+    EXPECT_EQ(pose.find(left)->mirrorOf, right);
+    EXPECT_EQ(pose.find(left)->colour, mirror.colour) << "its own colour";
+    const glm::vec4 at = pose.worldMatrix(left) * glm::vec4(0, 0, 0, 1);
+    EXPECT_FLOAT_EQ(at.x, -1.5f) << "the source's posed translation, reflected across x";
+}
+
+TEST(PoseAt, AMirrorOfASourceThatFailsIsHiddenToo) {
+    Document doc;
+    Component broken = leaned(0.0f);
+    broken.name = "tangled";
+    broken.track.keys = {keyAt(20, leaned(1.0f)), keyAt(10, leaned(2.0f))};  // out of order
+    const ComponentId bad = *doc.add(broken);
+    Component mirror = latheComponent();
+    mirror.name = "twin";
+    mirror.mirrorOf = bad;
+    const ComponentId twin = *doc.add(mirror);
+    const Result<PosedDocument> posed = poseAt(doc, 15.0f);
+    ASSERT_TRUE(posed) << posed.error().message;
+    ASSERT_EQ(posed->errors.size(), 2u);
+    EXPECT_EQ(posed->errors[1], "twin: its source 'tangled' could not be evaluated at this frame");
+    EXPECT_FALSE(posed->document.find(twin)->visible);
+}
+
 }  // namespace
 }  // namespace sf

@@ -297,6 +297,59 @@ TEST(Cli, ReportsMissingFile) {
     EXPECT_FALSE(fs::exists(scratch.path() / "nowhere.obj"));
 }
 
+// A mirror in info and export: info says what it mirrors, and its bounds are the source's reflected.
+TEST(Cli, InfoAndExportShowAMirrorAsItsSourceReflected) {
+    const ScratchDir scratch;
+    Result<Document> vase = loadProject(kAssets / "vase.sketchform");
+    ASSERT_TRUE(vase.ok()) << vase.error().message;
+    Component source = vase->components().front();
+    source.transform.translate = {3.0f, 0.0f, 0.0f};  // off the mirror plane, so the two do not overlap
+    Document doc;
+    const ComponentId sourceId = *doc.add(source);
+    Component mirror = source;
+    mirror.name = "Vase mirror";
+    mirror.mirrorOf = sourceId;
+    mirror.mirrorAxis = 0;
+    mirror.parent = kNoComponent;
+    mirror.transform = Transform{};
+    mirror.track = Track{};
+    const Result<ComponentId> mirrorId = doc.add(mirror);
+    ASSERT_TRUE(mirrorId.ok()) << mirrorId.error().message;
+    const fs::path file = scratch.path() / "mirrored.sketchform";
+    ASSERT_TRUE(saveProject(doc, file).ok());
+
+    const ProcessResult info = sketchform({"info", file.string()});
+    ASSERT_EQ(info.exitCode, 0) << info.err;
+    EXPECT_TRUE(
+        contains(info.out, "\"Vase mirror\" lathe, mirror of [" + std::to_string(sourceId) + "] across x"))
+        << info.out;
+
+    const fs::path obj = scratch.path() / "mirrored.obj";
+    const ProcessResult exported = sketchform({"export", file.string(), "-o", obj.string()});
+    ASSERT_EQ(exported.exitCode, 0) << exported.err;
+    // Every vertex of the first object (the source) has x > 0, every one of the second (the mirror) x < 0.
+    std::ifstream in(obj);
+    std::string line;
+    int object = 0;
+    std::size_t positive = 0, negative = 0;
+    while (std::getline(in, line)) {
+        if (line.rfind("o ", 0) == 0) ++object;
+        if (line.rfind("v ", 0) != 0) continue;
+        std::istringstream v(line.substr(2));
+        float x = 0.0f;
+        v >> x;
+        if (object == 1) {
+            EXPECT_GT(x, 0.0f) << line;
+            ++positive;
+        } else {
+            EXPECT_LT(x, 0.0f) << line;
+            ++negative;
+        }
+    }
+    EXPECT_GT(positive, 0u);
+    EXPECT_EQ(positive, negative) << "the mirror has the source's vertices";
+}
+
 TEST(Cli, ReportsADirectoryGivenAsTheProject) {
     const ScratchDir scratch;
     expectFailure(sketchform({"info", scratch.path().string()}), "is a directory");

@@ -327,5 +327,84 @@ TEST(AddKeyAt, RejectsABadFrameAndAnUnknownId) {
     EXPECT_TRUE(in(session, id).track.keys.empty());
 }
 
+TEST(MirrorComponent, AddsAMirrorAsOneUndoStep) {
+    EditorSession session;
+    Component arm = lathe("arm");
+    arm.colour = {0.2f, 0.4f, 0.6f};
+    arm.transform.translate = {2, 0, 0};
+    const ComponentId source = *session.addComponent(arm);
+    const std::size_t steps = session.undoSteps();
+    Result<ComponentId> made = mirrorComponent(session, source, 0);
+    ASSERT_TRUE(made.ok()) << made.error().message;
+    const Component* mirror = session.document().find(*made);
+    ASSERT_NE(mirror, nullptr);
+    EXPECT_EQ(mirror->name, "arm mirror");
+    EXPECT_EQ(mirror->mirrorOf, source);
+    EXPECT_EQ(mirror->mirrorAxis, 0);
+    EXPECT_EQ(mirror->lathe, arm.lathe);
+    EXPECT_EQ(mirror->colour, arm.colour);
+    EXPECT_EQ(mirror->parent, kNoComponent);
+    EXPECT_TRUE(mirror->track.keys.empty());
+    EXPECT_FLOAT_EQ((session.document().worldMatrix(*made) * glm::vec4(0, 0, 0, 1)).x, -2.0f);
+    EXPECT_EQ(session.undoSteps(), steps + 1);
+    EXPECT_EQ(session.undoLabel(), "Mirror");
+    ASSERT_TRUE(session.undo());
+    EXPECT_EQ(session.document().find(*made), nullptr);
+    EXPECT_EQ(session.document().size(), 1u);
+}
+
+TEST(MirrorComponent, RefusesAMirrorSourceAndABadAxis) {
+    EditorSession session;
+    const ComponentId source = *session.addComponent(lathe("arm"));
+    const ComponentId mirror = *mirrorComponent(session, source, 1);
+    const std::size_t steps = session.undoSteps();
+    Result<ComponentId> again = mirrorComponent(session, mirror, 0);
+    ASSERT_FALSE(again.ok());
+    EXPECT_EQ(again.error().message, "'arm mirror' is a mirror of 'arm': mirror 'arm' instead");
+    EXPECT_FALSE(mirrorComponent(session, source, 3).ok());
+    EXPECT_FALSE(mirrorComponent(session, source, -1).ok());
+    EXPECT_FALSE(mirrorComponent(session, 99, 0).ok());
+    EXPECT_EQ(session.undoSteps(), steps) << "nothing refused was recorded";
+    EXPECT_EQ(session.document().size(), 2u);
+}
+
+TEST(MirrorComponent, ANameAtTheLimitIsShortenedToFit) {
+    EditorSession session;
+    const ComponentId source = *session.addComponent(lathe(std::string(kMaxNameLength, 'a')));
+    Result<ComponentId> made = mirrorComponent(session, source, 0);
+    ASSERT_TRUE(made.ok()) << made.error().message;
+    const std::string& name = session.document().find(*made)->name;
+    EXPECT_EQ(name.size(), kMaxNameLength);
+    EXPECT_TRUE(name.ends_with(" mirror"));
+}
+
+TEST(DetachMirror, KeepsTheSourcesCurrentShapeAndPlace) {
+    EditorSession session;
+    Component arm = lathe("arm");
+    arm.transform.translate = {2, 1, 0};
+    arm.transform.rotateDegrees = {0, 0, 30};
+    const ComponentId source = *session.addComponent(arm);
+    const ComponentId mirror = *mirrorComponent(session, source, 0);
+    Component edited = *session.document().find(source);
+    edited.lathe.lean = 0.5f;
+    ASSERT_TRUE(session.updateComponent(source, edited).ok());
+    const glm::mat4 shown = session.document().worldMatrix(mirror);
+    ASSERT_TRUE(detachMirror(session, mirror).ok());
+    const Component* detached = session.document().find(mirror);
+    EXPECT_EQ(detached->mirrorOf, kNoComponent);
+    EXPECT_EQ(detached->lathe, edited.lathe);
+    EXPECT_EQ(session.undoLabel(), "Detach mirror");
+    const glm::mat4 now = session.document().worldMatrix(mirror);
+    for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) EXPECT_NEAR(now[c][r], shown[c][r], 1e-5f);
+    }
+    // Now ordinary: an edit of the old source no longer reaches it.
+    edited.lathe.lean = 0.9f;
+    ASSERT_TRUE(session.updateComponent(source, edited).ok());
+    EXPECT_FLOAT_EQ(session.document().find(mirror)->lathe.lean, 0.5f);
+    EXPECT_FALSE(detachMirror(session, mirror).ok()) << "no longer a mirror";
+    EXPECT_FALSE(detachMirror(session, 99).ok());
+}
+
 }  // namespace
 }  // namespace sf::editor

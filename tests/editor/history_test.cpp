@@ -518,5 +518,29 @@ TEST(Undo, EveryFieldOfAComponentIsAnEditOfItsOwn) {
     EXPECT_EQ(session.undoSteps(), steps + 1);
 }
 
+TEST(Undo, MirrorFieldsAreEditsOfTheirOwn) {
+    // mirrorOf and mirrorAxis are in sameContent() too: a new axis alone is one undo step.
+    EditorSession session;
+    const ComponentId source = *session.addComponent(lathe("source"));
+    Component m = lathe("mirror");
+    m.mirrorOf = source;
+    const ComponentId id = *session.addComponent(m);
+    for (std::uint8_t axis : {std::uint8_t{1}, std::uint8_t{2}}) {
+        Component c = *session.document().find(id);
+        c.mirrorAxis = axis;
+        const std::size_t steps = session.undoSteps();
+        ASSERT_TRUE(session.updateComponent(id, c).ok());
+        EXPECT_EQ(session.undoSteps(), steps + 1) << int{axis};
+    }
+    Component detached = *session.document().find(id);
+    detached.mirrorOf = kNoComponent;
+    const std::size_t steps = session.undoSteps();
+    ASSERT_TRUE(session.updateComponent(id, detached).ok());
+    EXPECT_EQ(session.undoSteps(), steps + 1);
+    ASSERT_TRUE(session.undo());
+    EXPECT_EQ(session.document().find(id)->mirrorOf, source);
+    EXPECT_EQ(session.document().find(id)->mirrorAxis, 2);
+}
+
 }  // namespace
 }  // namespace sf::editor

@@ -69,6 +69,9 @@ TEST(Keymap, DefaultsBindTheCommonActionsWithoutConflicts) {
     EXPECT_EQ(keymap.chordFor(Action::PlayPause), (Chord{Key::Space, 0}));
     EXPECT_EQ(keymap.chordFor(Action::Grab), (Chord{Key::G, 0}));
     EXPECT_EQ(keymap.actionFor(Chord{Key::R, 0}), Action::Rotate);
+    EXPECT_EQ(keymap.chordFor(Action::Mirror), (Chord{Key::M, kShift}));
+    EXPECT_EQ(actionName(Action::Mirror), std::string("mirror"));
+    EXPECT_EQ(actionLabel(Action::Mirror), std::string("Mirror"));
     std::set<std::string> chords;
     for (std::size_t a = 0; a < kActionCount; ++a) {
         const auto chord = keymap.chordFor(static_cast<Action>(a));

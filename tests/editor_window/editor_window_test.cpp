@@ -644,5 +644,30 @@ TEST_F(EditorWindowTest, TheFirstSaveOfTheDefaultSceneAsksWhereThroughTheFileDia
     EXPECT_EQ(test::readText(shipped), before) << "the shipped default scene is never written";
 }
 
+// Shift+M mirrors the selection: the saved file has a mirror of the drawn lathe, and a stroke on the
+// mirror is refused (its curves are its source's), so the file keeps one profile for both.
+TEST_F(EditorWindowTest, ShiftMMirrorsTheSelection) {
+    const ScratchDir scratch;
+    const fs::path file = scratch.path() / "mirrored.sketchform";
+    Editor editor(display(), scratch.path(), {file.string()});
+    ASSERT_NO_FATAL_FAILURE(start(editor));
+    ASSERT_NO_FATAL_FAILURE(stroke(humpStroke()));
+    ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
+    ASSERT_TRUE(key("shift+m"));
+    ASSERT_NO_FATAL_FAILURE(stroke(humpStroke(0.1f)));  // on the mirror: refused
+    ASSERT_TRUE(key("ctrl+s"));
+    ASSERT_TRUE(editor.waitForLine("saved ", 30s).has_value()) << editor.stderrText();
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
+    Result<Document> doc = loadProject(file);
+    ASSERT_TRUE(doc.ok()) << doc.error().message;
+    ASSERT_EQ(doc->size(), 2u);
+    const Component& source = doc->components()[0];
+    const Component& mirror = doc->components()[1];
+    EXPECT_EQ(mirror.mirrorOf, source.id);
+    EXPECT_EQ(mirror.mirrorAxis, 0);
+    EXPECT_EQ(mirror.lathe.profile, source.lathe.profile) << "the refused stroke changed nothing";
+}
+
 }  // namespace
 }  // namespace sf

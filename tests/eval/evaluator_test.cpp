@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <utility>
 #include <vector>
 
 namespace sf {
@@ -400,6 +401,101 @@ TEST(Evaluator, ADeferredComponentKeepsItsMeshUntilItIsAskedForAgain) {
     Evaluator fresh;
     EXPECT_EQ(fresh.evaluate(doc, 3.0f, 1, away).deferred, 2u);
     EXPECT_EQ(fresh.mesh(id), nullptr);
+}
+
+// --- Mirrors (evaluator.hpp, "Mirrors").
+
+Component mirrorOf(ComponentId source, std::uint8_t axis = 0) {
+    Component c = lathe(3.0f);  // its own shape differs; the source's is what it shows
+    c.name = "mirror";
+    c.colour = {0.9f, 0.1f, 0.1f};
+    c.mirrorOf = source;
+    c.mirrorAxis = axis;
+    return c;
+}
+
+void expectNearMatrix(const glm::mat4& a, const glm::mat4& b) {
+    for (int col = 0; col < 4; ++col) {
+        for (int row = 0; row < 4; ++row) EXPECT_NEAR(a[col][row], b[col][row], 1e-5f);
+    }
+}
+
+TEST(EvaluatorMirror, AMirrorsMeshIsItsSourcesAndFollowsAnEdit) {
+    Document doc;
+    Component src = lathe(1.0f);
+    src.transform.translate = {2, 1, 0};
+    src.transform.rotateDegrees = {0, 30, 0};
+    const ComponentId a = *doc.add(src);
+    const ComponentId m = *doc.add(mirrorOf(a));
+    Evaluator eval;
+    FrameStats stats = eval.evaluate(doc, 1);
+    EXPECT_EQ(stats.regenerated, 2u);
+    ASSERT_NE(eval.mesh(m), nullptr);
+    EXPECT_EQ(eval.mesh(m)->positions, eval.mesh(a)->positions);
+    EXPECT_EQ(eval.mesh(m)->normals, eval.mesh(a)->normals);
+
+    const Placement* placed = eval.placement(m);
+    ASSERT_NE(placed, nullptr);
+    expectNearMatrix(placed->world, mirrorMatrix(0) * eval.placement(a)->world);
+    EXPECT_LT(glm::determinant(glm::mat3(placed->world)), 0.0f);
+    EXPECT_EQ(placed->colour, glm::vec3(0.9f, 0.1f, 0.1f)) << "its own colour";
+
+    // Nothing changed: both reused.
+    stats = eval.evaluate(doc, 2);
+    EXPECT_EQ(stats.reused, 2u);
+    EXPECT_EQ(stats.regenerated, 0u);
+
+    // An edit of the source regenerates both, and the mirror shows the new shape.
+    Component edited = *doc.find(a);
+    edited.lathe.profile.points[1].y = 2.5f;
+    ASSERT_TRUE(doc.update(a, edited).ok());
+    const std::vector<glm::vec3> before = eval.mesh(m)->positions;
+    stats = eval.evaluate(doc, 2);
+    EXPECT_EQ(stats.regenerated, 2u);
+    EXPECT_NE(eval.mesh(m)->positions, before);
+    EXPECT_EQ(eval.mesh(m)->positions, eval.mesh(a)->positions);
+
+    // A recolour of the mirror, or a new axis, regenerates nothing; the axis moves it.
+    Component recoloured = *doc.find(m);
+    recoloured.colour = {0.2f, 0.2f, 0.2f};
+    recoloured.mirrorAxis = 2;
+    ASSERT_TRUE(doc.update(m, recoloured).ok());
+    stats = eval.evaluate(doc, 2);
+    EXPECT_EQ(stats.regenerated, 0u);
+    expectNearMatrix(eval.placement(m)->world, mirrorMatrix(2) * eval.placement(a)->world);
+}
+
+TEST(EvaluatorMirror, AMirrorFollowsItsSourcesAnimation) {
+    Document doc;
+    Component src = lathe(1.0f);
+    animateProfile(src);
+    const ComponentId a = *doc.add(src);
+    const ComponentId m = *doc.add(mirrorOf(a, 1));
+    for (unsigned threads : {1u, 3u}) {
+        Evaluator eval;
+        for (float frame : {1.0f, 6.0f, 11.0f}) {
+            eval.evaluate(doc, frame, threads);
+            ASSERT_NE(eval.mesh(m), nullptr);
+            EXPECT_EQ(eval.mesh(m)->positions, eval.mesh(a)->positions) << frame;
+            EXPECT_EQ(eval.error(m), nullptr);
+        }
+        FrameStats stats = eval.evaluate(doc, 11.0f, threads);
+        EXPECT_EQ(stats.reused, 2u) << "the same frame again";
+    }
+}
+
+TEST(EvaluatorMirror, AMirrorOfAFailingSourceIsInError) {
+    Document doc;
+    Component src = lathe(1.0f);
+    animateProfile(src);
+    std::swap(src.track.keys[0].frame, src.track.keys[1].frame);  // out of order: fails to evaluate
+    const ComponentId a = *doc.add(src);
+    const ComponentId m = *doc.add(mirrorOf(a));
+    Evaluator eval;
+    const FrameStats stats = eval.evaluate(doc, 5);
+    EXPECT_EQ(stats.failed, 2u);
+    ASSERT_NE(eval.error(m), nullptr);
+    EXPECT_TRUE(eval.error(m)->starts_with("its source 'lathe': ")) << *eval.error(m);
 }
 
 }  // namespace

@@ -152,6 +152,32 @@ TEST(ObjExport, FacesAreWoundCounterClockwiseFromOutside) {
     }
 }
 
+TEST(ObjExport, AMirrorIsExportedReflectedWithFacesWoundOutward) {
+    Document doc;
+    Component c = test::cappedLathe("Right");
+    c.transform.translate = {3.0f, 1.0f, 0.0f};
+    c.transform.rotateDegrees = {30.0f, 0.0f, 45.0f};
+    const ComponentId right = doc.add(c).value();
+    Component m = test::cappedLathe("Left");
+    m.mirrorOf = right;
+    ASSERT_TRUE(doc.add(m).ok());
+    const ParsedObj obj = parseObj(writeObj(doc));
+    ASSERT_TRUE(obj.problems.empty());
+    ASSERT_EQ(obj.objects.size(), 2u);
+    const std::size_t count = obj.v.size() / 2;
+    for (std::size_t k = 0; k < count; ++k) {
+        EXPECT_NEAR(obj.v[count + k].x, -obj.v[k].x, 1e-4f) << k;
+        EXPECT_NEAR(obj.v[count + k].y, obj.v[k].y, 1e-4f) << k;
+        EXPECT_NEAR(obj.v[count + k].z, obj.v[k].z, 1e-4f) << k;
+    }
+    ASSERT_EQ(obj.objects[1].faces.size(), obj.objects[0].faces.size());
+    for (const auto& face : obj.objects[1].faces) {
+        glm::vec3 vertexNormals{0.0f};
+        for (const auto& corner : face) vertexNormals += obj.vn[corner.vn];
+        EXPECT_GT(glm::dot(newellNormal(obj, face), vertexNormals), 0.0f) << "a mirrored face is inside out";
+    }
+}
+
 TEST(ObjExport, AppliesWorldTransforms) {
     Document doc;
     Component parent = test::cappedLathe("Parent");

@@ -269,6 +269,58 @@ TEST(ProjectFile, RejectsUnknownParentsAndCycles) {
     EXPECT_EQ(loaded->size(), 300u);
 }
 
+TEST(ProjectFile, MirrorsRoundTrip) {
+    Document doc = test::richDocument();
+    const ComponentId source = doc.components().front().id;
+    Component mirror = doc.components().front();
+    mirror.name = "Mirror";
+    mirror.parent = kNoComponent;
+    mirror.track = {};
+    mirror.mirrorOf = source;
+    mirror.mirrorAxis = 2;
+    const ComponentId id = doc.add(mirror).value();
+    const std::string text = serializeProject(doc);
+    EXPECT_NE(text.find(R"("mirrorOf": )" + std::to_string(source)), std::string::npos);
+    EXPECT_NE(text.find(R"("mirrorAxis": "z")"), std::string::npos);
+    auto loaded = parseProject(text);
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    EXPECT_EQ(loaded->find(id)->mirrorOf, source);
+    EXPECT_EQ(loaded->find(id)->mirrorAxis, 2);
+    EXPECT_EQ(serializeProject(*loaded), text);
+    // A document without mirrors writes neither member, so older files and their saves are unchanged.
+    EXPECT_EQ(serializeProject(test::richDocument()).find("mirror"), std::string::npos);
+}
+
+TEST(ProjectFile, RejectsBadMirrorsNamingTheField) {
+    const std::string source = latheJson("", "1");
+    EXPECT_EQ(errorOf(project(source + "," + latheJson(R"("mirrorOf": 9)", "2"))),
+              "input: components[1].mirrorOf: 9 is not the id of any component");
+    EXPECT_EQ(errorOf(project(latheJson(R"("mirrorOf": 1)", "1"))),
+              "input: components[0].mirrorOf: a component cannot be a mirror of itself");
+    EXPECT_EQ(errorOf(project(source + "," + latheJson(R"("mirrorOf": 1)", "2") + "," +
+                              latheJson(R"("mirrorOf": 2)", "3"))),
+              "input: components[2].mirrorOf: 2 is itself a mirror (a mirror cannot mirror a mirror)");
+    EXPECT_EQ(errorOf(project(source + "," + latheJson(R"("mirrorOf": 1, "mirrorAxis": "w")", "2"))),
+              "input: components[1].mirrorAxis: unknown axis \"w\" (expected \"x\", \"y\" or \"z\")");
+    EXPECT_EQ(errorOf(project(source + "," + latheJson(R"("mirrorOf": 1, "mirrorAxis": 1)", "2"))),
+              "input: components[1].mirrorAxis: expected a string");
+    EXPECT_EQ(errorOf(project(source + "," + latheJson(R"("mirrorOf": 1, "parent": 1)", "2"))),
+              "input: components[1].parent: a mirror cannot have a parent");
+    EXPECT_EQ(errorOf(project(latheJson(R"("parent": 2)", "1") + "," + latheJson(R"("mirrorOf": 1)", "2"))),
+              "input: components[0].parent: the parent links form a cycle (a component would be its own "
+              "ancestor)");
+    const std::string sweep = R"({"id": 2, "name": "S", "kind": "sweep", "mirrorOf": 1, "sweep": {
+        "bounding": {"points": [[0, 0], [2, -1], [4, 0], [2, 1]], "closed": true},
+        "central": {"points": [[0.5, 0], [3.5, 0]], "closed": false}, "sampleLength": 0.25, "pointsPerRing": 8}})";
+    EXPECT_EQ(errorOf(project(source + "," + sweep)),
+              "input: components[1].kind: a mirror must have its source's kind (\"lathe\")");
+    EXPECT_EQ(errorOf(project(source + "," + latheJson(R"("mirrorOf": "one")", "2"))),
+              "input: components[1].mirrorOf: expected a whole number >= 0");
+    auto ok = parseProject(project(source + "," + latheJson(R"("mirrorOf": 1, "mirrorAxis": "y")", "2")));
+    ASSERT_TRUE(ok.ok()) << ok.error().message;
+    EXPECT_EQ(ok->find(2)->mirrorAxis, 1);
+}
+
 TEST(ProjectFile, RejectsHugeSizes) {
     std::string points = "[0, 0.5]";
     for (std::size_t i = 0; i < kMaxCurvePoints; ++i) points += ",[1,1]";

@@ -189,5 +189,186 @@ TEST(Document, GenerateComponentUsesItsKind) {
     EXPECT_EQ(mesh.vertexCount() % 6, 0u);
 }
 
+// --- Mirrors (document.hpp, "Mirrors").
+
+Component mirrorOf(ComponentId source, std::uint8_t axis = 0, const char* name = "m") {
+    Component c = lathe(name);
+    c.mirrorOf = source;
+    c.mirrorAxis = axis;
+    return c;
+}
+
+void expectNear(const glm::mat4& a, const glm::mat4& b) {
+    for (int col = 0; col < 4; ++col) {
+        for (int row = 0; row < 4; ++row) EXPECT_NEAR(a[col][row], b[col][row], 1e-5f) << col << "," << row;
+    }
+}
+
+TEST(DocumentMirror, MirrorMatrixReflectsOneAxis) {
+    EXPECT_EQ(mirrorMatrix(0) * glm::vec4(1, 2, 3, 1), glm::vec4(-1, 2, 3, 1));
+    EXPECT_EQ(mirrorMatrix(1) * glm::vec4(1, 2, 3, 1), glm::vec4(1, -2, 3, 1));
+    EXPECT_EQ(mirrorMatrix(2) * glm::vec4(1, 2, 3, 1), glm::vec4(1, 2, -3, 1));
+    EXPECT_EQ(glm::determinant(mirrorMatrix(1)), -1.0f);
+}
+
+TEST(DocumentMirror, WorldMatrixIsTheReflectionOfTheSourcesWorld) {
+    Document doc;
+    Component parent = lathe("body");
+    parent.transform.translate = {0, 5, 0};
+    const ComponentId body = *doc.add(parent);
+    Component arm = lathe("right arm");
+    arm.parent = body;
+    arm.transform.translate = {2, 0, 1};
+    arm.transform.rotateDegrees = {10, 20, 30};
+    const ComponentId right = *doc.add(arm);
+    Component m = mirrorOf(right, 0, "left arm");
+    m.transform.translate = {100, 100, 100};  // not used while it is a mirror
+    const ComponentId left = *doc.add(m);
+    expectNear(doc.worldMatrix(left), mirrorMatrix(0) * doc.worldMatrix(right));
+    const glm::vec4 hand = doc.worldMatrix(left) * glm::vec4(1, 0, 0, 1);
+    const glm::vec4 source = doc.worldMatrix(right) * glm::vec4(1, 0, 0, 1);
+    EXPECT_NEAR(hand.x, -source.x, 1e-5f);
+    EXPECT_NEAR(hand.y, source.y, 1e-5f);
+    EXPECT_NEAR(hand.z, source.z, 1e-5f);
+    EXPECT_LT(glm::determinant(doc.worldMatrix(left)), 0.0f);
+    // A child of a mirror sits in the mirror's (reflected) frame.
+    Component hat = lathe("glove");
+    hat.parent = left;
+    hat.transform.translate = {0, 1, 0};
+    const ComponentId glove = *doc.add(hat);
+    expectNear(doc.worldMatrix(glove), doc.worldMatrix(left) * hat.transform.matrix());
+}
+
+TEST(DocumentMirror, AMirrorTakesAndKeepsItsSourcesShape) {
+    Document doc;
+    Component src = lathe("a");
+    src.lathe.lean = 0.25f;
+    const ComponentId a = *doc.add(src);
+    const ComponentId m = *doc.add(mirrorOf(a));  // its own profile differs: the source's is copied
+    EXPECT_EQ(doc.find(m)->lathe, doc.find(a)->lathe);
+    const std::uint64_t before = doc.find(m)->revision;
+    Component edited = *doc.find(a);
+    edited.lathe.profile.points = {{0, 2}, {3, 2}};
+    ASSERT_TRUE(doc.update(a, edited));
+    EXPECT_EQ(doc.find(m)->lathe, edited.lathe) << "an edit of the source is copied into its mirrors";
+    EXPECT_GT(doc.find(m)->revision, before);
+    // A source may change kind: its mirrors follow.
+    edited.kind = ComponentKind::Sweep;
+    edited.sweep.bounding = Polyline{{{0, 0}, {2, -1}, {4, 0}, {2, 1}}, true};
+    edited.sweep.central = Polyline{{{0.5f, 0}, {3.5f, 0}}, false};
+    ASSERT_TRUE(doc.update(a, edited));
+    EXPECT_EQ(doc.find(m)->kind, ComponentKind::Sweep);
+    EXPECT_EQ(doc.find(m)->sweep, edited.sweep);
+}
+
+TEST(DocumentMirror, RulesAreCheckedWithSentences) {
+    Document doc;
+    const ComponentId a = *doc.add(lathe("a"));
+    const ComponentId b = *doc.add(lathe("b"));
+    const ComponentId m = *doc.add(mirrorOf(a, 0, "m"));
+
+    auto refused = [](const auto& result, const char* says) {
+        ASSERT_FALSE(result.ok()) << says;
+        EXPECT_NE(result.error().message.find(says), std::string::npos) << result.error().message;
+    };
+    refused(doc.add(mirrorOf(99)), "mirrors component 99, which does not exist");
+    refused(doc.add(mirrorOf(m, 0, "mm")), "cannot mirror 'm', which is itself a mirror");
+    Component self = *doc.find(b);
+    self.mirrorOf = b;
+    refused(doc.update(b, self), "'b' cannot be a mirror of itself");
+    Component parented = mirrorOf(a);
+    parented.parent = b;
+    refused(doc.add(parented), "is a mirror and cannot have a parent");
+    refused(doc.setParent(m, b), "is a mirror and cannot have a parent");
+    Component keyed = mirrorOf(a);
+    keyed.track.keys.push_back(Key{});
+    refused(doc.add(keyed), "is a mirror and cannot have keys");
+    Component sweepMirror = mirrorOf(a);
+    sweepMirror.kind = ComponentKind::Sweep;
+    refused(doc.add(sweepMirror), "is a sweep but mirrors 'a', a lathe");
+    Component becomes = *doc.find(a);
+    becomes.mirrorOf = b;
+    refused(doc.update(a, becomes), "'a' has mirrors ('m') and cannot become a mirror itself");
+    // The source under its own mirror would make the world matrix a loop.
+    Component under = *doc.find(a);
+    under.parent = m;
+    refused(doc.update(a, under), "cannot be a child of its own descendant");
+    Component badAxis = mirrorOf(a);
+    badAxis.mirrorAxis = 3;
+    EXPECT_FALSE(validateComponent(badAxis).ok());
+    refused(doc.add(badAxis), "'m' has mirror axis 3 (expected 0, 1 or 2)");
+    EXPECT_NE(validateComponent(badAxis).error().message.find("mirror axis must be 0 (x), 1 (y) or 2 (z)"),
+              std::string::npos);
+    EXPECT_EQ(doc.size(), 3u) << "nothing refused was added";
+    EXPECT_EQ(doc.find(m)->parent, kNoComponent);
+}
+
+TEST(DocumentMirror, RemovingTheSourceMakesItsMirrorsOrdinary) {
+    Document doc;
+    Component src = lathe("right");
+    src.transform.translate = {2, 1, 3};
+    src.transform.rotateDegrees = {15, 25, 35};
+    src.transform.scale = {1, 2, 0.5f};
+    const ComponentId a = *doc.add(src);
+    const ComponentId m = *doc.add(mirrorOf(a, 0, "left"));
+    const ComponentId z = *doc.add(mirrorOf(a, 2, "back"));
+    const glm::mat4 shownLeft = doc.worldMatrix(m);
+    const glm::mat4 shownBack = doc.worldMatrix(z);
+    const LatheParams shape = doc.find(a)->lathe;
+    ASSERT_TRUE(doc.remove(a));
+    const Component* left = doc.find(m);
+    ASSERT_NE(left, nullptr);
+    EXPECT_EQ(left->mirrorOf, kNoComponent);
+    EXPECT_EQ(left->lathe, shape) << "its copied shape stays";
+    EXPECT_EQ(left->name, "left");
+    // The source had no parent: each stays exactly where it was shown.
+    expectNear(doc.worldMatrix(m), shownLeft);
+    expectNear(doc.worldMatrix(z), shownBack);
+    EXPECT_LT(glm::determinant(doc.worldMatrix(m)), 0.0f);
+    // Ordinary now: it may take a parent and keys.
+    const ComponentId p = *doc.add(lathe("p"));
+    EXPECT_TRUE(doc.setParent(m, p));
+}
+
+TEST(DocumentMirror, MirroredTransformMatchesTheReflectedMatrix) {
+    Transform t;
+    t.translate = {1, -2, 3};
+    t.rotateDegrees = {30, -45, 60};
+    t.scale = {2, 0.5f, 1.5f};
+    for (int axis = 0; axis < 3; ++axis) {
+        expectNear(mirroredTransform(t, axis).matrix(), mirrorMatrix(axis) * t.matrix());
+    }
+}
+
+TEST(DocumentMirror, FromComponentsChecksTheSameRules) {
+    Component a = lathe("a");
+    a.id = 1;
+    Component m = mirrorOf(1, 1, "m");
+    m.id = 2;
+    Result<Document> ok = Document::fromComponents({a, m});
+    ASSERT_TRUE(ok.ok()) << ok.error().message;
+    EXPECT_EQ(ok->find(2)->lathe, a.lathe);
+    expectNear(ok->worldMatrix(2), mirrorMatrix(1) * a.transform.matrix());
+
+    Component missing = m;
+    missing.mirrorOf = 7;
+    EXPECT_FALSE(Document::fromComponents({a, missing}).ok());
+    Component mm = mirrorOf(2, 0, "mm");
+    mm.id = 3;
+    Result<Document> chained = Document::fromComponents({a, m, mm});
+    ASSERT_FALSE(chained.ok());
+    EXPECT_NE(chained.error().message.find("'m' has mirrors ('mm') and cannot become a mirror itself"),
+              std::string::npos)
+        << chained.error().message;
+    Component self = mirrorOf(4, 0, "self");
+    self.id = 4;
+    EXPECT_FALSE(Document::fromComponents({a, self}).ok());
+    // The source a child of its own mirror: a loop of parent and mirror links.
+    Component child = a;
+    child.parent = 2;
+    Result<Document> loop = Document::fromComponents({child, m});
+    ASSERT_FALSE(loop.ok());
+}
+
 }  // namespace
 }  // namespace sf

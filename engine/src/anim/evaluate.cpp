@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <unordered_set>
 
 namespace sf {
 
@@ -53,6 +54,7 @@ Result<PosedDocument> poseAt(const Document& doc, float frame) {
     PosedDocument posed;
     std::vector<Component> components;
     components.reserve(doc.size());
+    std::unordered_set<ComponentId> failed;  // ids whose evaluation failed
     for (const Component& c : doc.components()) {
         Result<Component> evaluated = evaluateAt(c, c.track, frame);
         if (evaluated) {
@@ -62,8 +64,18 @@ Result<PosedDocument> poseAt(const Document& doc, float frame) {
                                    evaluated.error().message);
             components.push_back(c);
             components.back().visible = false;
+            failed.insert(c.id);
         }
         components.back().track = {};
+    }
+    // A mirror shows its source's shape, so a source that failed leaves nothing sound to show.
+    for (Component& c : components) {
+        if (c.mirrorOf == kNoComponent || !failed.contains(c.mirrorOf)) continue;
+        c.visible = false;
+        const Component* source = doc.find(c.mirrorOf);
+        posed.errors.push_back((c.name.empty() ? std::string("component") : c.name) + ": its source '" +
+                               (source ? source->name : std::string()) +
+                               "' could not be evaluated at this frame");
     }
     Result<Document> document = Document::fromComponents(std::move(components), doc.timeline());
     if (!document) return fail("frame ", frame, ": ", document.error().message);

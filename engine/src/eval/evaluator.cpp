@@ -74,8 +74,13 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
     auto run = [&](std::size_t k) {
         const Component& c = components[k];
         Entry& entry = *entries[k];
+        // A mirror takes its shape and animation from its source (the Document keeps the link valid).
+        const Component* source = c.mirrorOf != kNoComponent ? doc.find(c.mirrorOf) : nullptr;
+        const Component& shaped = source ? *source : c;
         entry.transform = c.transform;
         entry.parent = c.parent;
+        entry.mirrorOf = source ? c.mirrorOf : kNoComponent;
+        entry.mirrorAxis = c.mirrorAxis;
         entry.placement.colour = c.colour;
         entry.placement.visible = c.visible;
         const std::uint8_t asked = detail.size() == components.size() ? detail[k] : 0;
@@ -83,24 +88,27 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
         const int level = defer ? 0 : std::min<int>(asked, kMaxDetailLevel);
         // A static component is its own inputs (evaluateAt returns it unchanged): compare in place
         // rather than copying the whole component, which is most of a static scene's per-frame cost.
-        if (c.track.keys.empty() && entry.attempted && entry.attempted->kind == c.kind &&
+        if (shaped.track.keys.empty() && entry.attempted && entry.attempted->kind == shaped.kind &&
             (defer || entry.attempted->detail == level) &&
-            (c.kind == ComponentKind::Lathe ? entry.attempted->lathe == c.lathe
-                                            : entry.attempted->sweep == c.sweep)) {
+            (shaped.kind == ComponentKind::Lathe ? entry.attempted->lathe == shaped.lathe
+                                                 : entry.attempted->sweep == shaped.sweep)) {
             entry.evaluationError.reset();
             outcomes[k] = entry.generationError ? Outcome::Failed : Outcome::Reused;
             return;
         }
-        Result<Component> evaluated = evaluateAt(c, c.track, frame);
+        Result<Component> evaluated = evaluateAt(shaped, shaped.track, frame);
         if (!evaluated) {
-            entry.evaluationError = evaluated.error().message;
+            entry.evaluationError = source ? "its source '" + source->name + "': " + evaluated.error().message
+                                           : evaluated.error().message;
             outcomes[k] = Outcome::Failed;
             return;
         }
         entry.evaluationError.reset();
-        entry.transform = evaluated->transform;
-        entry.placement.colour = evaluated->colour;
-        entry.placement.visible = evaluated->visible;
+        if (!source) {  // a mirror's own colour and visibility stay (it has no keys)
+            entry.transform = evaluated->transform;
+            entry.placement.colour = evaluated->colour;
+            entry.placement.visible = evaluated->visible;
+        }
         GeneratorInputs inputs{evaluated->kind, {}, {}, level};
         if (inputs.kind == ComponentKind::Lathe) {
             inputs.lathe = std::move(evaluated->lathe);
@@ -149,9 +157,9 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
         });
     }
 
-    // World matrices, parents first: each entry's own matrix times its parent's world, memoised (a parent
-    // may come after its child in document order). The Document has no cycles (it refuses them), and
-    // the depth bound keeps even a corrupt chain finite.
+    // World matrices, parents (and a mirror's source) first: each entry's own matrix times its parent's
+    // world, memoised (a parent may come after its child in document order). The Document has no cycles (it
+    // refuses them), and the depth bound keeps even a corrupt chain finite.
     {
         std::vector<char> done(components.size(), 0);
         std::unordered_map<ComponentId, std::size_t> index;
@@ -160,10 +168,12 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
         auto world = [&](auto&& self, std::size_t k, std::size_t depth) -> const glm::mat4& {
             Entry& e = *entries[k];
             if (!done[k]) {
-                e.placement.world = e.transform.matrix();
-                auto parent = index.find(e.parent);
-                if (parent != index.end() && depth < components.size()) {
-                    e.placement.world = self(self, parent->second, depth + 1) * e.placement.world;
+                const bool mirror = e.mirrorOf != kNoComponent;
+                e.placement.world = mirror ? mirrorMatrix(e.mirrorAxis) : e.transform.matrix();
+                auto up = index.find(mirror ? e.mirrorOf : e.parent);
+                if (up != index.end() && depth < components.size()) {
+                    e.placement.world = mirror ? e.placement.world * self(self, up->second, depth + 1)
+                                               : self(self, up->second, depth + 1) * e.placement.world;
                 }
                 done[k] = 1;
             }

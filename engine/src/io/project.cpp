@@ -193,6 +193,13 @@ void writeComponent(Out& ar, const Component& c) {
     ar(cereal::make_nvp("name", c.name));
     ar(cereal::make_nvp("kind", std::string(kindName(c.kind))));
     ar(cereal::make_nvp("parent", static_cast<std::uint64_t>(c.parent)));
+    // Only mirrors carry these, so files without mirrors are written exactly as before.
+    if (c.mirrorOf != kNoComponent) {
+        ar(cereal::make_nvp("mirrorOf", static_cast<std::uint64_t>(c.mirrorOf)));
+        ar(cereal::make_nvp("mirrorAxis", std::string(c.mirrorAxis == 1   ? "y"
+                                                      : c.mirrorAxis == 2 ? "z"
+                                                                          : "x")));
+    }
     writeInputFields(ar, c.kind, c);
     // Static components are written without a track, so files from before animation existed (and the
     // committed assets) stay byte-identical when saved again.
@@ -793,6 +800,25 @@ Component readComponent(Reader& r) {
         Reader::Scope scope(r, "parent");
         r.value("parent", c.parent);
     }
+    {
+        Reader::Scope scope(r, "mirrorOf");
+        r.value("mirrorOf", c.mirrorOf);
+    }
+    {
+        Reader::Scope scope(r, "mirrorAxis");
+        std::string axis;
+        if (r.value("mirrorAxis", axis)) {
+            if (axis == "x") {
+                c.mirrorAxis = 0;
+            } else if (axis == "y") {
+                c.mirrorAxis = 1;
+            } else if (axis == "z") {
+                c.mirrorAxis = 2;
+            } else {
+                r.error("unknown axis " + quotedExcerpt(axis) + " (expected \"x\", \"y\" or \"z\")");
+            }
+        }
+    }
     readInputFields(r, c);
     readTrack(r, c.track);
     r.leave();
@@ -877,7 +903,32 @@ void checkHierarchy(const std::vector<Component>& components) {
                             std::to_string(parent) + " is not the id of any component"};
         }
     }
-    // Colouring walk: each component is visited once, so a long chain costs O(n), not O(n * depth).
+    // Mirrors (scene/document.hpp), with the same rules Document::fromComponents checks.
+    for (std::size_t i = 0; i < components.size(); ++i) {
+        const Component& c = components[i];
+        if (c.mirrorOf == kNoComponent) continue;
+        const std::string at = "components[" + std::to_string(i) + "]";
+        auto source = indexOf.find(c.mirrorOf);
+        if (source == indexOf.end()) {
+            throw LoadError{at + ".mirrorOf", std::to_string(c.mirrorOf) + " is not the id of any component"};
+        }
+        if (c.mirrorOf == c.id) throw LoadError{at + ".mirrorOf", "a component cannot be a mirror of itself"};
+        const Component& s = components[source->second];
+        if (s.mirrorOf != kNoComponent) {
+            throw LoadError{at + ".mirrorOf", std::to_string(c.mirrorOf) +
+                                                  " is itself a mirror (a mirror cannot mirror a mirror)"};
+        }
+        if (c.parent != kNoComponent) throw LoadError{at + ".parent", "a mirror cannot have a parent"};
+        if (!c.track.keys.empty()) {
+            throw LoadError{at + ".track", "a mirror cannot have keys (it follows its source's animation)"};
+        }
+        if (c.kind != s.kind) {
+            throw LoadError{at + ".kind", std::string("a mirror must have its source's kind (\"") +
+                                              kindName(s.kind) + "\")"};
+        }
+    }
+    // Colouring walk: each component is visited once, so a long chain costs O(n), not O(n * depth). A
+    // mirror's link is its source (it has no parent): a source that descends from its mirror is a loop.
     enum class Mark : std::uint8_t { Unvisited, OnPath, Done };
     std::vector<Mark> marks(components.size(), Mark::Unvisited);
     std::vector<std::size_t> chain;
@@ -886,14 +937,19 @@ void checkHierarchy(const std::vector<Component>& components) {
         std::size_t at = start;
         for (;;) {
             if (marks[at] == Mark::Done) break;
+            const bool mirror = components[at].mirrorOf != kNoComponent;
             if (marks[at] == Mark::OnPath) {
-                throw LoadError{"components[" + std::to_string(at) + "].parent",
-                                "the parent links form a cycle (a component would be its own ancestor)"};
+                throw LoadError{"components[" + std::to_string(at) + (mirror ? "].mirrorOf" : "].parent"),
+                                mirror ? "its source descends from it (the parent and mirror links form a "
+                                         "cycle)"
+                                       : "the parent links form a cycle (a component would be its own "
+                                         "ancestor)"};
             }
             marks[at] = Mark::OnPath;
             chain.push_back(at);
-            if (components[at].parent == kNoComponent) break;
-            at = indexOf.at(components[at].parent);
+            const ComponentId up = mirror ? components[at].mirrorOf : components[at].parent;
+            if (up == kNoComponent) break;
+            at = indexOf.at(up);
         }
         for (std::size_t visited : chain) marks[visited] = Mark::Done;
     }

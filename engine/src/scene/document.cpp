@@ -56,6 +56,7 @@ Result<void> validateComponent(const Component& c) {
         const float s = std::abs(t.scale[axis]);
         if (!(s >= 1.0e-6f) || s > 1.0e6f) return bad("scale must be between 0.000001 and 1000000 in size");
     }
+    if (c.mirrorAxis > 2) return bad("mirror axis must be 0 (x), 1 (y) or 2 (z)");
     if (!finite(c.colour) || glm::any(glm::lessThan(c.colour, glm::vec3(0.0f))) ||
         glm::any(glm::greaterThan(c.colour, glm::vec3(1.0f)))) {
         return bad("colour components must be between 0 and 1");
@@ -69,6 +70,46 @@ Result<void> generateComponent(const Component& component, Mesh& out) {
     return component.kind == ComponentKind::Lathe ? generateLathe(component.lathe, out)
                                                   : generateSweep(component.sweep, out);
 }
+
+glm::mat4 mirrorMatrix(int axis) {
+    const int k = axis >= 0 && axis <= 2 ? axis : 0;
+    glm::mat4 m(1.0f);
+    m[k][k] = -1.0f;
+    return m;
+}
+
+Transform mirroredTransform(const Transform& t, int axis) {
+    const int k = axis >= 0 && axis <= 2 ? axis : 0;
+    Transform m = t;
+    m.translate[k] = -m.translate[k];
+    for (int a = 0; a < 3; ++a) {
+        if (a != k) m.rotateDegrees[a] = -m.rotateDegrees[a];
+    }
+    m.scale[k] = -m.scale[k];
+    return m;
+}
+
+namespace {
+
+// The link a component's world matrix depends on: its source for a mirror (which has no parent), else
+// its parent. These links form a forest, which is what the cycle checks walk.
+ComponentId upLink(const Component& c) {
+    return c.mirrorOf != kNoComponent ? c.mirrorOf : c.parent;
+}
+
+// The shape a mirror takes from its source (see document.hpp).
+void copyShape(const Component& source, Component& mirror) {
+    mirror.kind = source.kind;
+    mirror.lathe = source.lathe;
+    mirror.sweep = source.sweep;
+}
+
+std::string quoted(const std::string& name) {
+    const std::string shown = name.size() > 40 ? name.substr(0, 37) + "..." : name;
+    return name.empty() ? std::string("an unnamed component") : "'" + shown + "'";
+}
+
+}  // namespace
 
 Component* Document::findMutable(ComponentId id) {
     auto it = index_.find(id);
@@ -93,15 +134,46 @@ bool Document::wouldCycle(ComponentId child, ComponentId parent) const {
     for (ComponentId at = parent; at != kNoComponent && steps <= components_.size(); ++steps) {
         if (at == child) return true;
         const Component* c = find(at);
-        at = c ? c->parent : kNoComponent;
+        at = c ? upLink(*c) : kNoComponent;
     }
     return steps > components_.size();
+}
+
+Result<void> Document::checkMirror(const Component& c, ComponentId id) const {
+    if (c.mirrorOf == kNoComponent) return {};
+    const std::string who = quoted(c.name);
+    if (c.mirrorOf == id) return fail(who, " cannot be a mirror of itself");
+    if (c.mirrorAxis > 2) return fail(who, " has mirror axis ", int{c.mirrorAxis}, " (expected 0, 1 or 2)");
+    const Component* source = find(c.mirrorOf);
+    if (!source) return fail(who, " mirrors component ", c.mirrorOf, ", which does not exist");
+    if (source->mirrorOf != kNoComponent) {
+        return fail(who, " cannot mirror ", quoted(source->name), ", which is itself a mirror");
+    }
+    if (c.parent != kNoComponent) return fail(who, " is a mirror and cannot have a parent");
+    if (!c.track.keys.empty()) {
+        return fail(who, " is a mirror and cannot have keys (it follows its source's animation)");
+    }
+    if (c.kind != source->kind) {
+        return fail(who, " is a ", toString(c.kind), " but mirrors ", quoted(source->name), ", a ",
+                    toString(source->kind));
+    }
+    for (const Component& other : components_) {
+        if (other.mirrorOf == id && other.id != id) {
+            return fail(who, " has mirrors (", quoted(other.name), ") and cannot become a mirror itself");
+        }
+    }
+    if (wouldCycle(id, c.mirrorOf)) return fail(who, " cannot mirror one of its own descendants");
+    return {};
 }
 
 Result<ComponentId> Document::add(Component component) {
     if (component.parent != kNoComponent && !find(component.parent)) {
         return fail("cannot add '", component.name, "': its parent ", component.parent, " does not exist");
     }
+    if (Result<void> ok = checkMirror(component, nextId_); !ok) {
+        return fail("cannot add ", quoted(component.name), ": ", ok.error().message);
+    }
+    if (component.mirrorOf != kNoComponent) copyShape(*find(component.mirrorOf), component);
     component.id = nextId_++;
     component.revision = ++revision_;
     index_.emplace(component.id, components_.size());
@@ -118,9 +190,18 @@ Result<void> Document::update(ComponentId id, Component component) {
             return fail("'", existing->name, "' cannot be a child of its own descendant");
         }
     }
+    if (Result<void> ok = checkMirror(component, id); !ok) return ok;
+    if (component.mirrorOf != kNoComponent) copyShape(*find(component.mirrorOf), component);
     component.id = id;
     component.revision = ++revision_;
     *existing = std::move(component);
+    const Component& source = *existing;
+    for (Component& c : components_) {
+        if (c.mirrorOf == id) {
+            copyShape(source, c);
+            c.revision = revision_;
+        }
+    }
     return {};
 }
 
@@ -128,10 +209,16 @@ Result<void> Document::remove(ComponentId id) {
     Component* existing = findMutable(id);
     if (!existing) return fail("no component with id ", id);
     const ComponentId grandparent = existing->parent;
+    const Transform sourceTransform = existing->transform;
     ++revision_;
     for (Component& c : components_) {
         if (c.parent == id) {
             c.parent = grandparent;
+            c.revision = revision_;
+        }
+        if (c.mirrorOf == id) {
+            c.mirrorOf = kNoComponent;
+            c.transform = mirroredTransform(sourceTransform, c.mirrorAxis);
             c.revision = revision_;
         }
     }
@@ -149,12 +236,22 @@ Result<void> Document::setParent(ComponentId child, ComponentId parent) {
 }
 
 glm::mat4 Document::worldMatrix(ComponentId id) const {
-    glm::mat4 m(1.0f);
+    // world(c) = world(parent) * own, and world(mirror) = reflection * world(source): walking up, own
+    // matrices gather on the right (below) and reflections on the left (above everything), so the
+    // result is left * below.
+    glm::mat4 left(1.0f);
+    glm::mat4 below(1.0f);
     std::size_t steps = 0;
-    for (const Component* c = find(id); c && steps <= components_.size(); c = find(c->parent), ++steps) {
-        m = c->transform.matrix() * m;
+    for (const Component* c = find(id); c && steps <= components_.size(); ++steps) {
+        if (c->mirrorOf != kNoComponent) {
+            left = left * mirrorMatrix(c->mirrorAxis);
+            c = find(c->mirrorOf);
+        } else {
+            below = c->transform.matrix() * below;
+            c = find(c->parent);
+        }
     }
-    return m;
+    return left * below;
 }
 
 void Document::setTimeline(const Timeline& timeline) {
@@ -177,6 +274,12 @@ Result<Document> Document::fromComponents(std::vector<Component> components, con
     }
     doc.components_ = std::move(components);
     doc.reindex();
+    for (const Component& c : doc.components_) {
+        if (Result<void> ok = doc.checkMirror(c, c.id); !ok) return ok.error();
+    }
+    for (Component& c : doc.components_) {
+        if (c.mirrorOf != kNoComponent) copyShape(*doc.find(c.mirrorOf), c);
+    }
     // Cycle check in O(n): walk up from each component, marking the path; meeting the path again is a
     // cycle, meeting a component already known to reach the root ends the walk.
     enum class Walk : std::uint8_t { Unseen, OnPath, Rooted };
@@ -188,12 +291,13 @@ Result<Document> Document::fromComponents(std::vector<Component> components, con
         while (state[at] == Walk::Unseen) {
             state[at] = Walk::OnPath;
             path.push_back(at);
-            const ComponentId parent = doc.components_[at].parent;
+            const ComponentId parent = upLink(doc.components_[at]);
             if (parent == kNoComponent) break;
             at = doc.index_.at(parent);
         }
-        if (state[at] == Walk::OnPath && doc.components_[at].parent != kNoComponent) {
-            return fail("component '", doc.components_[at].name, "' is its own ancestor (a parent cycle)");
+        if (state[at] == Walk::OnPath && upLink(doc.components_[at]) != kNoComponent) {
+            return fail("component '", doc.components_[at].name,
+                        "' is its own ancestor (a cycle of parent and mirror links)");
         }
         for (std::size_t i : path) state[i] = Walk::Rooted;
     }

@@ -32,6 +32,10 @@ namespace sf {
 // (world transforms, colours and visibility are the animated ones). The timeline is kept. A component
 // whose evaluation fails keeps its saved inputs, is hidden (so it is not exported, while its children
 // still are), and its message, prefixed with its name, is added to `errors`.
+// Mirrors (scene/document.hpp) stay mirrors: each takes its posed source's shape (Document::
+// fromComponents copies it), and its world matrix is the reflection of the posed source's. A mirror
+// whose source failed is hidden too, with the message "<mirror>: its source '<source>' could not be
+// evaluated at this frame". evaluateAt itself knows nothing of mirrors (it sees one component).
 struct PosedDocument {
     Document document;
     std::vector<std::string> errors;

@@ -18,6 +18,13 @@
 //     unchanged frame must evaluate the inputs anyway.
 // The cost is one copy of the inputs per component (curves included).
 //
+// Mirrors (scene/document.hpp): a mirror's generator inputs are its source's evaluated ones at the
+// frame (the source's keys, not the mirror's own copied shape), so a mirror regenerates exactly when its
+// source's inputs change and is reused otherwise, by the same comparison. Its mesh bytes therefore equal
+// its source's (both local frames are the generator's). Its placement is mirrorMatrix(axis) * the
+// source's placement world, with its own colour and visibility; when its source fails to evaluate, the
+// mirror is in error too ("its source '<name>': <message>").
+//
 // Constant segments: between two keys whose generator inputs are equal, interpolation returns those
 // inputs exactly (anim/interpolate.hpp), so a key pair that only moves or recolours a component does not
 // regenerate it. Transform, colour and visibility are not the Evaluator's to cache: callers read them
@@ -148,6 +155,8 @@ private:
         std::optional<std::string> generationError;  // generating `attempted` failed
         Transform transform;                         // at the last frame (own, not composed)
         ComponentId parent = kNoComponent;
+        ComponentId mirrorOf = kNoComponent;  // at the last frame; world = mirror * source's world
+        int mirrorAxis = 0;
         Placement placement;  // world composed after every component is evaluated
     };
 

@@ -28,6 +28,14 @@
 // "timeline.framesPerSecond: ...". An unknown easing kind is an error naming it, and a track with more
 // than kMaxKeys keys is refused before its keys are allocated.
 //
+// Mirrors (scene/document.hpp): a mirror has "mirrorOf" (its source's id) and "mirrorAxis" ("x", "y" or
+// "z"); both are written only for mirrors, so a file without mirrors is saved exactly as before, and
+// kProjectVersion stays 1 for the same reason as for animation: older files load with no mirrors, and an
+// older reader, ignoring the members, loads each mirror as the ordinary component its own copied shape
+// makes. Loading refuses, naming the field: "components[2].mirrorOf: 9 is not the id of any component",
+// a mirror of itself, a mirror of a mirror, "components[2].mirrorAxis: unknown axis \"w\" ...", and a
+// mirror with a parent (".parent"), keys (".track") or a kind other than its source's (".kind").
+//
 // Loading also refuses: text that is not UTF-8 or holds a NUL byte, NaN/Infinity (not JSON), nesting
 // deeper than 32 levels, numbers over 1000 characters or a zero with a large exponent (both would
 // reach undefined behaviour in rapidjson 1.1.0), more than kMaxComponents components or
