@@ -25,6 +25,7 @@ packages=(
   # the editor: Dear ImGui 1.86 (with its GLFW and Vulkan backends) on GLFW; xdotool drives the real
   # window in the end-to-end test
   libimgui-dev libglfw3-dev xdotool
+  libxcb-shm0-dev               # the editor puts lavapipe's frames into its X window through MIT-SHM
 )
 if [ "${SKETCHFORM_NO_BLENDER:-0}" != 1 ]; then
   packages+=(blender)           # checks that exported OBJ files import as quads

@@ -45,10 +45,11 @@ find_package(Vulkan REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
-add_library(sf_editor_window STATIC window/app.cpp window/platform.cpp window/viewport.cpp window/input.cpp window/canvas.cpp
+pkg_check_modules(XCB_SHM REQUIRED IMPORTED_TARGET xcb xcb-shm)
+add_library(sf_editor_window STATIC window/app.cpp window/platform.cpp window/shm_present.cpp window/viewport.cpp window/input.cpp window/canvas.cpp
                                     window/components_panel.cpp window/properties_panel.cpp
                                     window/timeline_panel.cpp window/keymap_panel.cpp window/file_dialog.cpp)
 target_include_directories(sf_editor_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_editor_window PUBLIC sf_editor_core sf_scene_view sf_eval sf_pick sf_render
-                                       PRIVATE PkgConfig::IMGUI PkgConfig::GLFW Vulkan::Vulkan)
+                                       PRIVATE PkgConfig::IMGUI PkgConfig::GLFW PkgConfig::XCB_SHM Vulkan::Vulkan)
 sketchform_warnings(sf_editor_window)

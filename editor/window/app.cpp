@@ -23,6 +23,7 @@
 #include "window/keymap_panel.hpp"
 #include "window/panels.hpp"
 #include "window/platform.hpp"
+#include "window/shm_present.hpp"
 #include "window/state.hpp"
 #include "window/viewport.hpp"
 
@@ -42,13 +43,16 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <functional>
 #include <ostream>
+#include <span>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -144,6 +148,10 @@ private:
     void shortcuts();
     void regenerate();
     void scriptStroke();
+    Result<PresentResult> presentThroughShm(const std::function<void(VkCommandBuffer)>& record,
+                                            std::array<float, 4> clear,
+                                            std::span<const vulkan::Underlay> underlays, int width,
+                                            int height);
     void publishTimes(const FrameTimes& frame);
 
     // Actions and files.
@@ -171,7 +179,9 @@ private:
     GLFWwindow* window_ = nullptr;
     bool glfwReady_ = false;
     std::optional<Context> context_;
-    std::optional<Swapchain> swapchain_;
+    std::optional<Swapchain> swapchain_;          // GPUs, and anything without MIT-SHM
+    std::optional<vulkan::HostFrame> hostFrame_;  // CPU devices under X11: drawn offscreen...
+    std::optional<ShmPresenter> shm_;             // ...and put into the window through MIT-SHM
     std::optional<SceneRenderer> renderer_;
     VkDescriptorPool imguiPool_ = VK_NULL_HANDLE;
     bool imguiContext_ = false;
@@ -271,6 +281,30 @@ Result<void> App::openWindow() {
     if (!context) return context.error();
     context_.emplace(std::move(*context));
 
+    // A CPU device under X11 presents through MIT-SHM (window/shm_present.hpp says why);
+    // SKETCHFORM_PRESENT=swapchain keeps Vulkan's presentation.
+    const char* presentChoice = std::getenv("SKETCHFORM_PRESENT");
+    const bool wantShm = context_->device().kind == DeviceKind::Cpu &&
+                         !(presentChoice && std::string(presentChoice) == "swapchain");
+    if (wantShm && framebufferWidth_ > 0 && framebufferHeight_ > 0) {
+        Result<ShmPresenter> shm = ShmPresenter::create(window_);
+        Result<vulkan::HostFrame> frame =
+            shm ? vulkan::HostFrame::create(*context_, static_cast<std::uint32_t>(framebufferWidth_),
+                                            static_cast<std::uint32_t>(framebufferHeight_))
+                : Result<vulkan::HostFrame>(shm.error());
+        if (shm && frame) {
+            shm_.emplace(std::move(*shm));
+            hostFrame_.emplace(std::move(*frame));
+        } else {
+            err_ << "sketchform: presenting through the Vulkan swapchain ("
+                 << (shm ? frame.error().message : shm.error().message) << ")\n";
+        }
+    }
+    Result<SceneRenderer> renderer = SceneRenderer::create(*context_);
+    if (!renderer) return renderer.error();
+    renderer_.emplace(std::move(*renderer));
+    if (hostFrame_) return {};
+
     VkSurfaceKHR surface = VK_NULL_HANDLE;
     const VkResult made = glfwCreateWindowSurface(vulkan::instance(*context_), window_, nullptr, &surface);
     if (made != VK_SUCCESS) return fail("cannot make a Vulkan surface for the window: ", glfwErrorText());
@@ -282,9 +316,6 @@ Result<void> App::openWindow() {
     Result<Swapchain> swapchain = Swapchain::create(*context_, vulkan::surfaceHandle(surface), chain);
     if (!swapchain) return swapchain.error();
     swapchain_.emplace(std::move(*swapchain));
-    Result<SceneRenderer> renderer = SceneRenderer::create(*context_);
-    if (!renderer) return renderer.error();
-    renderer_.emplace(std::move(*renderer));
     return {};
 }
 
@@ -320,9 +351,12 @@ Result<void> App::initImGui() {
     // ImGui keeps one vertex/index buffer pair per "image" and reuses them round robin; the Context has
     // two frames in flight and each editor frame is two submissions, so two is already safe.
     init.MinImageCount = 2;
-    init.ImageCount = std::max(swapchain_->imageCount(), 2u);
+    init.ImageCount = swapchain_ ? std::max(swapchain_->imageCount(), 2u) : 2u;
     init.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
-    if (!ImGui_ImplVulkan_Init(&init, vulkan::renderPass(*swapchain_))) {
+    // Every HostFrame's pass is compatible with the first one's (same format), so the pipeline made
+    // here survives resizes in both modes.
+    if (!ImGui_ImplVulkan_Init(&init,
+                               hostFrame_ ? hostFrame_->renderPass() : vulkan::renderPass(*swapchain_))) {
         return fail("Dear ImGui's Vulkan backend failed to start");
     }
     imguiVulkan_ = true;
@@ -409,6 +443,8 @@ void App::shutdown() {
     viewport_.release();
     renderer_.reset();
     swapchain_.reset();
+    hostFrame_.reset();
+    shm_.reset();
     context_.reset();
     if (window_) glfwDestroyWindow(window_);
     window_ = nullptr;
@@ -495,8 +531,10 @@ void App::frame() {
         requestQuit();
     }
     const int fbWidth = platform_.framebufferWidth(), fbHeight = platform_.framebufferHeight();
-    swapchain_->resize(static_cast<std::uint32_t>(std::max(fbWidth, 0)),
-                       static_cast<std::uint32_t>(std::max(fbHeight, 0)));
+    if (swapchain_) {
+        swapchain_->resize(static_cast<std::uint32_t>(std::max(fbWidth, 0)),
+                           static_cast<std::uint32_t>(std::max(fbHeight, 0)));
+    }
 
     buildUi();
     const double uiMs = msSince(start);
@@ -535,17 +573,21 @@ void App::frame() {
     // A frame identical to the one on screen (the same ImGui geometry, the viewport not redrawn, the
     // same window size) is not presented again: an idle editor then costs its UI pass and nothing else.
     // The window system asking for a redraw (an expose) forces one.
-    const std::uint64_t uiHash =
-        hashDrawData(drawData) ^ (std::uint64_t{swapchain_->width()} << 32) ^ swapchain_->height();
+    const std::uint64_t uiHash = hashDrawData(drawData) ^ (static_cast<std::uint64_t>(fbWidth) << 32) ^
+                                 static_cast<std::uint64_t>(fbHeight);
     // --benchmark presents every frame: its figures are the cost of a frame that shows something (a
     // hover, a blinking cursor), not of one skipped.
     const bool same =
         !forcePresent_ && !options_.benchmarkFrames && uiHash == presentedHash_ && !viewport_.drewLastFrame();
     Result<PresentResult> presented = PresentResult::Presented;
     if (!same) {
-        presented = vulkan::presentRecorded(
-            *swapchain_, [&](VkCommandBuffer cmd) { ImGui_ImplVulkan_RenderDrawData(drawData, cmd); },
-            {background.x, background.y, background.z, 1.0f}, underlays);
+        const auto recordUi = [&](VkCommandBuffer cmd) { ImGui_ImplVulkan_RenderDrawData(drawData, cmd); };
+        const std::array<float, 4> clear{background.x, background.y, background.z, 1.0f};
+        if (swapchain_) {
+            presented = vulkan::presentRecorded(*swapchain_, recordUi, clear, underlays);
+        } else {
+            presented = presentThroughShm(recordUi, clear, underlays, fbWidth, fbHeight);
+        }
         presentedHash_ = presented && *presented == PresentResult::Presented ? uiHash : 0;
         forcePresent_ = false;
         ++framesPresented_;
@@ -590,12 +632,32 @@ void App::frame() {
     }
     if (options_.printLayout && !printedLayout_ && framesDrawn_ >= 2) {
         printedLayout_ = true;
+        out_ << "present " << (hostFrame_ ? "shm" : "swapchain") << std::endl;
         const glm::vec2 c0 = canvasMin_, cs = canvasSize_;
         const glm::vec2 v0 = viewport_.regionMin(), vs = viewport_.regionSize();
         out_ << "layout canvas " << std::lround(c0.x) << ' ' << std::lround(c0.y) << ' ' << std::lround(cs.x)
              << ' ' << std::lround(cs.y) << " viewport " << std::lround(v0.x) << ' ' << std::lround(v0.y)
              << ' ' << std::lround(vs.x) << ' ' << std::lround(vs.y) << std::endl;
     }
+}
+
+// The MIT-SHM path: the frame drawn offscreen at the window's size (a new HostFrame when it changed),
+// then its pixels put into the window.
+Result<PresentResult> App::presentThroughShm(const std::function<void(VkCommandBuffer)>& record,
+                                             std::array<float, 4> clear,
+                                             std::span<const vulkan::Underlay> underlays, int width,
+                                             int height) {
+    if (width <= 0 || height <= 0) return PresentResult::Minimised;
+    const auto w = static_cast<std::uint32_t>(width), h = static_cast<std::uint32_t>(height);
+    if (hostFrame_->width() != w || hostFrame_->height() != h) {
+        Result<vulkan::HostFrame> resized = vulkan::HostFrame::create(*context_, w, h);
+        if (!resized) return resized.error();
+        hostFrame_ = std::move(*resized);
+    }
+    Result<const std::uint8_t*> pixels = hostFrame_->draw(record, clear, underlays);
+    if (!pixels) return pixels.error();
+    if (Result<void> shown = shm_->present(*pixels, w, h); !shown) return shown.error();
+    return PresentResult::Presented;
 }
 
 // The frame time figures on screen (state.times) are means over half a second, not the last frame's:

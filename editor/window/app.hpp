@@ -29,10 +29,11 @@ struct EditorOptions {
     // --draw (with --benchmark): meanwhile the mouse draws strokes across the canvas, one every 34 frames,
     // each committed on release into the selected component's active layer (or a new lathe).
     bool benchmarkDraws = false;
-    // --print-layout: print on stdout "layout canvas X Y W H viewport X Y W H" (window pixels) once the
-    // first frames are drawn, "selected ID NAME" when the selection changes, "saved PATH" after each save,
-    // "error MESSAGE" when a file fails to open and "offer-recovery PATH" when a crashed session's autosave
-    // is offered: how scripts and the end-to-end test find their way around the window.
+    // --print-layout: print on stdout "present shm|swapchain" (how frames reach the window) and "layout
+    // canvas X Y W H viewport X Y W H" (window pixels) once the first frames are drawn, "selected ID NAME"
+    // when the selection changes, "saved PATH" after each save, "error MESSAGE" when a file fails to open and
+    // "offer-recovery PATH" when a crashed session's autosave is offered: how scripts and the end-to-end test
+    // find their way around the window.
     bool printLayout = false;
 };
 

@@ -52,7 +52,8 @@ struct Rect {
 // The editor as a child process with its stdout on a pipe (read line by line) and stderr in a file.
 class Editor {
 public:
-    Editor(const std::string& display, const fs::path& scratch, const std::vector<std::string>& args) {
+    Editor(const std::string& display, const fs::path& scratch, const std::vector<std::string>& args,
+           const std::vector<std::string>& extraEnv = {}) {
         const fs::path config = scratch / "config", state = scratch / "state";
         fs::create_directories(config);
         fs::create_directories(state);
@@ -63,6 +64,7 @@ public:
                                         "XDG_STATE_HOME=" + state.string(),
                                         "HOME=" + scratch.string(),
                                         "PATH=/usr/bin:/bin"};
+        env.insert(env.end(), extraEnv.begin(), extraEnv.end());
         std::vector<std::string> argv = {SKETCHFORM_EXE, "--size", "1280x720", "--print-layout"};
         argv.insert(argv.end(), args.begin(), args.end());
         int fds[2];
@@ -301,6 +303,7 @@ protected:
         return ok;
     }
     void keep(const std::string& name) { keepScreenshot(display(), window_, name); }
+    void strokeShowsAndSaves(const std::vector<std::string>& env);
     std::vector<std::uint32_t> viewportShot() {
         // Inset a little: the overlay text runs along the viewport's top and bottom edges.
         const Rect inner{viewport_.x + 4, viewport_.y + 30, viewport_.w - 8, viewport_.h - 60};
@@ -315,13 +318,14 @@ protected:
 
 test::XServer* EditorWindowTest::server_ = nullptr;
 
-// The test: a stroke on the canvas of a new project makes a lathe, the viewport shows it, Ctrl+S
-// saves it to the file the editor was started on, and Ctrl+Q then quits at once (nothing unsaved),
-// with no validation message on the way (the exit code would be 1).
-TEST_F(EditorWindowTest, AStrokeMakesALatheTheViewportShowsItAndCtrlSSavesIt) {
+// The body of the two tests below: one per way of presenting.
+void EditorWindowTest::strokeShowsAndSaves(const std::vector<std::string>& env) {
     const ScratchDir scratch;
     const fs::path file = scratch.path() / "first.sketchform";
-    Editor editor(display(), scratch.path(), {file.string()});
+    Editor editor(display(), scratch.path(), {file.string()}, env);
+    const std::optional<std::string> present = editor.waitForLine("present ", 120s);
+    ASSERT_TRUE(present.has_value()) << editor.stderrText();
+    EXPECT_EQ(*present, env.empty() ? "present shm" : "present swapchain");
     ASSERT_NO_FATAL_FAILURE(start(editor));
     std::this_thread::sleep_for(500ms);
     const std::vector<std::uint32_t> before = viewportShot();
@@ -355,6 +359,19 @@ TEST_F(EditorWindowTest, AStrokeMakesALatheTheViewportShowsItAndCtrlSSavesIt) {
 
     ASSERT_TRUE(key("ctrl+q"));
     EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
+}
+
+// The test: a stroke on the canvas of a new project makes a lathe, the viewport shows it, Ctrl+S
+// saves it to the file the editor was started on, and Ctrl+Q then quits at once (nothing unsaved), with
+// no validation message on the way (the exit code would be 1). On lavapipe the window is presented
+// through MIT-SHM (window/shm_present.hpp)...
+TEST_F(EditorWindowTest, AStrokeMakesALatheTheViewportShowsItAndCtrlSSavesIt) {
+    strokeShowsAndSaves({});
+}
+
+// ...and the same through the Vulkan swapchain, the path a GPU takes.
+TEST_F(EditorWindowTest, TheSwapchainPathShowsAndSavesTheSame) {
+    strokeShowsAndSaves({"SKETCHFORM_PRESENT=swapchain"});
 }
 
 // The "done when", without a person: draw a lathe, add a second component, key two frames,

@@ -364,5 +364,53 @@ TEST_F(SwapchainTest, PresentRecordedDrawsWhatTheCallerRecordsOverTheClearColour
     EXPECT_EQ(context_->framesSubmitted(), before);
 }
 
+// The editor's frame for MIT-SHM: the same UI pass into an offscreen B8G8R8A8_SRGB image, read back. The
+// pixels come back as B, G, R, A bytes, rows top first: the clear colour, the underlay in its rectangle,
+// and the recorder's drawing on top. No window needed.
+using HostFrameTest = testing::RenderTest;
+
+TEST_F(HostFrameTest, DrawsTheUiPassIntoHostMemoryAsBgra) {
+    Result<vulkan::HostFrame> frame = vulkan::HostFrame::create(context(), 120, 80);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    EXPECT_EQ(frame->width(), 120u);
+    EXPECT_NE(frame->renderPass(), VK_NULL_HANDLE);
+    Result<RenderTarget> target = RenderTarget::create(context(), {40, 40, 1});
+    ASSERT_TRUE(target.ok());
+    renderBall(context(), *target, {0.0f, 0.0f, 1.0f});
+    int calls = 0;
+    const auto record = [&](VkCommandBuffer cmd) {
+        ++calls;
+        VkClearAttachment attachment{};
+        attachment.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
+        attachment.clearValue.color = {{0.0f, 1.0f, 0.0f, 1.0f}};
+        VkClearRect rect{};
+        rect.rect.extent = {30, 80};  // the left quarter, green
+        rect.layerCount = 1;
+        vkCmdClearAttachments(cmd, 1, &attachment, 1, &rect);
+    };
+    const vulkan::Underlay underlay{&*target, 60, 10, 40, 40};
+    Result<const std::uint8_t*> pixels = frame->draw(record, {1.0f, 0.0f, 0.0f, 1.0f}, {&underlay, 1});
+    ASSERT_TRUE(pixels.ok()) << pixels.error().message;
+    EXPECT_EQ(calls, 1);
+    const auto at = [&](int x, int y) {
+        const std::uint8_t* p =
+            *pixels + (static_cast<std::size_t>(y) * 120 + static_cast<std::size_t>(x)) * 4;
+        return std::array<int, 3>{p[2], p[1], p[0]};  // as R, G, B
+    };
+    EXPECT_EQ(at(10, 40), (std::array<int, 3>{0, 255, 0})) << "the recorder's green";
+    EXPECT_EQ(at(110, 5), (std::array<int, 3>{255, 0, 0})) << "the clear colour";
+    EXPECT_EQ(at(62, 12), (std::array<int, 3>{0, 0, 255})) << "the underlay's background";
+    const std::array<int, 3> ball = at(80, 30);
+    EXPECT_GT(ball[0], ball[2]) << "the underlay's red ball";
+
+    // A new size is a new frame; a bad size or a target never rendered into is refused.
+    EXPECT_FALSE(vulkan::HostFrame::create(context(), 0, 10).ok());
+    Result<RenderTarget> blank = RenderTarget::create(context(), {8, 8, 1});
+    ASSERT_TRUE(blank.ok());
+    const vulkan::Underlay bad{&*blank, 0, 0, 8, 8};
+    EXPECT_FALSE(frame->draw(record, {0.0f, 0.0f, 0.0f, 1.0f}, {&bad, 1}).ok());
+    EXPECT_EQ(calls, 1);
+}
+
 }  // namespace
 }  // namespace sf

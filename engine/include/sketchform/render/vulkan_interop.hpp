@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <memory>
 #include <span>
 
 namespace sf::vulkan {
@@ -78,5 +79,42 @@ struct Underlay {
     std::memcpy(&handle, &surface, sizeof surface);
     return handle;
 }
+
+// --- The same frame drawn offscreen and read back to the host, for a window that presents it without
+// Vulkan's window system integration (the editor on a CPU device under X11: lavapipe's X11 presentation
+// in Mesa 22.3 sends each frame through the X socket, and past about 4 MB a frame that costs 20 ms and
+// more; the editor puts the pixels through MIT-SHM itself).
+//
+// The image is VK_FORMAT_B8G8R8A8_SRGB: in memory each pixel is B, G, R, A, the byte order of a 24- or
+// 32-bit X TrueColor ZPixmap on a little-endian machine, sRGB-encoded as the screen expects. Rows are
+// width * 4 bytes, top row first.
+class HostFrame {
+public:
+    // Fails for a size outside 1..maxImageDimension2D, a device that cannot render to or copy from the
+    // format, or failed Vulkan calls.
+    [[nodiscard]] static Result<HostFrame> create(Context& context, std::uint32_t width,
+                                                  std::uint32_t height);
+    HostFrame(HostFrame&&) noexcept;
+    HostFrame& operator=(HostFrame&&) noexcept;
+    ~HostFrame();
+
+    // The pass ImGui_ImplVulkan_Init takes (compatible with every HostFrame's, whatever its size).
+    [[nodiscard]] VkRenderPass renderPass() const;
+    [[nodiscard]] std::uint32_t width() const;
+    [[nodiscard]] std::uint32_t height() const;
+
+    // Draws a frame as presentRecorded does (clear, underlays, `record` inside renderPass()), copies it
+    // to host memory and waits for that frame only. Returns the pixels, valid until the next draw or the
+    // HostFrame's destruction. Same failures as presentRecorded for the underlays.
+    [[nodiscard]] Result<const std::uint8_t*> draw(const std::function<void(VkCommandBuffer)>& record,
+                                                   std::array<float, 4> clear,
+                                                   std::span<const Underlay> underlays = {});
+
+    struct Impl;
+
+private:
+    explicit HostFrame(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace sf::vulkan

@@ -1,0 +1,36 @@
+// engine/src/render/ui_pass.hpp: the editor's UI pass, recorded into the swapchain's images or into a
+// HostFrame's (render/vulkan_interop.hpp). Private to engine/src/render.
+#pragma once
+
+#include <sketchform/render/vulkan_interop.hpp>
+
+#include "vk_context.hpp"
+
+#include <array>
+#include <functional>
+#include <span>
+
+namespace sf::render {
+
+// The render pass of the UI pass: one colour attachment in `format`, loaded, ending in `finalLayout`.
+// Passes made for different final layouts are compatible (Vulkan ignores layouts there), so Dear ImGui's
+// pipeline made for one works in the other.
+[[nodiscard]] Result<VkRenderPass> makeUiRenderPass(VkDevice device, VkFormat format,
+                                                    VkImageLayout finalLayout);
+
+struct UiPassTarget {
+    VkImage image = VK_NULL_HANDLE;
+    VkFramebuffer framebuffer = VK_NULL_HANDLE;
+    VkRenderPass renderPass = VK_NULL_HANDLE;
+    VkExtent2D extent{0, 0};
+};
+
+// Records: `target.image` from `oldLayout` (its contents discarded) cleared to `clear`, each underlay
+// blitted into its rectangle (clipped; the targets go TRANSFER_SRC and back to SHADER_READ_ONLY), then
+// the render pass begun with `record` inside. The image ends in the render pass's final layout.
+// Preconditions: every underlay has a target of this Context that has been rendered into.
+void recordUiPass(VkCommandBuffer cmd, const UiPassTarget& target, VkImageLayout oldLayout,
+                  std::array<float, 4> clear, std::span<const vulkan::Underlay> underlays,
+                  const std::function<void(VkCommandBuffer)>& record);
+
+}  // namespace sf::render
