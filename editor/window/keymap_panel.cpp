@@ -30,98 +30,45 @@ const Keymap& defaultKeymap() {
 
 }  // namespace
 
-void KeymapEditor::stop() {
-    listening_.reset();
-    conflict_.reset();
-}
-
-bool KeymapEditor::offer(EditorState& state, Action action, Chord chord) {
-    const std::optional<Action> owner = state.keymap.actionFor(chord);
-    if (owner && *owner != action) {
-        conflict_ = Conflict{action, chord, *owner};
-        note_.clear();
-        return false;
-    }
-    if (state.keymap.chordFor(action) == chord) {
-        note_ = std::string(actionLabel(action)) + " already has " + toString(chord);
-        return false;
-    }
-    Result<void> bound = state.keymap.bind(action, chord);
-    note_ = bound ? std::string(actionLabel(action)) + " is now " + toString(chord) : bound.error().message;
-    return bound.ok();
-}
-
-bool KeymapEditor::takeKeys(EditorState& state) {
-    if (!listening_ && !conflict_) return false;
-    // Keys pressed while listening or asking are answers, not shortcuts.
-    state.keysCaptured = true;
-    for (const Chord& chord : state.keysPressed) {
-        const bool escape = chord.key == Key::Escape && chord.modifiers == 0;
-        if (conflict_) {
-            if (!escape) continue;
-            conflict_.reset();
-            return false;
-        }
-        if (escape) {
-            listening_.reset();
-            note_.clear();
-            return false;
-        }
-        const Action action = *listening_;
-        listening_.reset();
-        return offer(state, action, chord);
-    }
-    return false;
-}
-
 bool KeymapEditor::draw(EditorState& state, bool* open) {
     if (open != nullptr && !*open) {
-        stop();
+        editing_.stop();
         return false;
     }
     ImGui::SetNextWindowSize(ImVec2(620.0f, 560.0f), ImGuiCond_FirstUseEver);
     const bool visible = ImGui::Begin("Key bindings", open);
     if (!visible || (open != nullptr && !*open)) {
         // Collapsed or just closed: a hidden editor must not keep swallowing keys.
-        stop();
+        editing_.stop();
         ImGui::End();
         return false;
     }
 
-    bool changed = takeKeys(state);
+    // Keys pressed while listening or asking are answers, not shortcuts.
+    if (editing_.capturing()) state.keysCaptured = true;
+    bool changed = editing_.takeKeys(state.keymap, state.keysPressed);
 
     ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x - 190.0f, 120.0f));
     ImGui::InputTextWithHint("##filter", "Filter by action or key", &filter_);
     ImGui::SameLine();
     const bool isDefault = state.keymap == defaultKeymap();
     ImGui::BeginDisabled(isDefault);
-    if (ImGui::Button("Reset all to defaults")) {
-        stop();
-        state.keymap = defaultKeymap();
-        note_ = "Every action has its default key again";
-        changed = true;
-    }
+    if (ImGui::Button("Reset all to defaults")) changed = editing_.resetAll(state.keymap) || changed;
     ImGui::EndDisabled();
 
-    if (listening_) {
+    if (editing_.listening()) {
         ImGui::TextColored(kListeningColour, "Press the new keys for %s (Escape cancels)",
-                           actionLabel(*listening_));
-    } else if (conflict_) {
-        const Conflict question = *conflict_;
+                           actionLabel(*editing_.listening()));
+    } else if (editing_.conflict()) {
+        const KeymapEditing::Conflict question = *editing_.conflict();
         ImGui::TextColored(kQuestionColour, "%s is bound to %s", toString(question.chord).c_str(),
                            actionLabel(question.owner));
         ImGui::SameLine();
-        if (ImGui::Button("Replace")) {
-            const std::optional<Action> lost = state.keymap.bindReplacing(question.action, question.chord);
-            note_ = std::string(actionLabel(question.action)) + " is now " + toString(question.chord);
-            if (lost) note_ += "; " + std::string(actionLabel(*lost)) + " is unbound";
-            conflict_.reset();
-            changed = true;
-        }
+        if (ImGui::Button("Replace")) changed = editing_.replace(state.keymap) || changed;
         ImGui::SameLine();
-        if (ImGui::Button("Cancel")) conflict_.reset();
-    } else if (!note_.empty()) {
-        ImGui::TextDisabled("%s", note_.c_str());
+        if (ImGui::Button("Cancel")) editing_.cancel();
+    } else if (!editing_.note().empty()) {
+        ImGui::TextDisabled("%s", editing_.note().c_str());
     } else {
         ImGui::TextDisabled("Change a binding, then press the keys you want.");
     }
@@ -153,7 +100,7 @@ bool KeymapEditor::draw(EditorState& state, bool* open) {
             ImGui::AlignTextToFramePadding();
             ImGui::TextUnformatted(actionLabel(action));
             ImGui::TableSetColumnIndex(1);
-            const bool listeningHere = listening_ == action;
+            const bool listeningHere = editing_.listening() == action;
             if (listeningHere) {
                 ImGui::TextColored(kListeningColour, "press keys...");
             } else if (chord) {
@@ -163,28 +110,20 @@ bool KeymapEditor::draw(EditorState& state, bool* open) {
             }
             ImGui::TableSetColumnIndex(2);
             if (listeningHere) {
-                if (ImGui::SmallButton("Cancel")) listening_.reset();
+                if (ImGui::SmallButton("Cancel")) editing_.stop();
             } else if (ImGui::SmallButton("Change")) {
                 // Keys are read from the next frame on: this frame's presses came before the click.
-                listening_ = action;
-                conflict_.reset();
-                note_.clear();
+                editing_.listen(action);
             }
             ImGui::SameLine();
             ImGui::BeginDisabled(!chord.has_value());
-            if (ImGui::SmallButton("Clear")) {
-                stop();
-                state.keymap.unbind(action);
-                note_ = std::string(actionLabel(action)) + " is unbound";
-                changed = true;
-            }
+            if (ImGui::SmallButton("Clear")) changed = editing_.clear(state.keymap, action) || changed;
             ImGui::EndDisabled();
             ImGui::SameLine();
             const std::optional<Chord> defaultChord = defaultKeymap().chordFor(action);
             ImGui::BeginDisabled(!defaultChord || chord == defaultChord);
             if (ImGui::SmallButton("Default") && defaultChord) {
-                stop();
-                changed = offer(state, action, *defaultChord) || changed;
+                changed = editing_.restoreDefault(state.keymap, action) || changed;
             }
             ImGui::EndDisabled();
             ImGui::PopID();
