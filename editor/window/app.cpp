@@ -1065,7 +1065,7 @@ void App::dialogs() {
         if (ImGui::Begin("Preferences", &showPreferences_)) {
             Preferences& p = state_.preferences;
             const Preferences before = p;
-            ImGui::SliderInt("Autosave every (minutes)", &p.autosaveMinutes, 1, 60);
+            ImGui::SliderInt("Autosave every (minutes; at next start)", &p.autosaveMinutes, 1, 60);
             ImGui::Checkbox("Grid and axes", &p.showGrid);
             ImGui::Checkbox("Coarser preview while moving", &p.previewDetail);
             ImGui::SliderFloat("Frame budget (ms)", &p.frameBudgetMs, 4.0f, 100.0f, "%.0f");
