@@ -1,6 +1,6 @@
 // editor/cli/render.hpp: `sketchform render` and `--list-devices`: the renderer without a window.
 //
-// A frame is made the way the editor will make it: the document evaluated at the frame (eval Evaluator:
+// A frame is made the way the editor makes it: the document evaluated at the frame (eval Evaluator:
 // animated inputs, transforms and colours; only changed components regenerate between frames of a
 // sequence), turned into draw items (visible components with a mesh, at their placements), drawn into
 // an offscreen target (render SceneRenderer) and read back. Without --frame or --frames the saved scene

@@ -1,5 +1,5 @@
 // sketchform/render/render_target.hpp: an offscreen colour + depth target, the destination of every frame
-// (the headless path now; the editor's viewport texture later, DESIGN.md).
+// (the headless path, and the editor's viewport, which is copied into its window: render/vulkan_interop.hpp).
 //
 // Who may include: render, editor, cli and their tests. Vulkan-free (see context.hpp).
 //
@@ -7,7 +7,7 @@
 // hardware stores it sRGB-encoded, so readback bytes are ready for a PNG (sRGB) and blending/resolving
 // happens in linear space. With samples > 1, frames are drawn into a multisampled colour image and
 // resolved into that one; depth (D32_SFLOAT, else D16_UNORM) has the same sample count. After a frame
-// the colour image is in SHADER_READ_ONLY_OPTIMAL, ready to be sampled by the editor's ImGui image.
+// the colour image is in SHADER_READ_ONLY_OPTIMAL, ready to be sampled or copied.
 //
 // Size: 1..maxImageDimension2D pixels a side (16384 on lavapipe); anything else is an error that says
 // the limit. Samples: a power of two, 1..64; it is lowered to the largest count the device supports for
