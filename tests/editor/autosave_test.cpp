@@ -4,6 +4,8 @@
 #include <sketchform/io/atomic_file.hpp>
 #include <sketchform/io/project.hpp>
 
+#include "editor/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -15,22 +17,9 @@
 namespace sf::editor {
 namespace {
 
+using test::TempDir;
+
 using namespace std::chrono_literals;
-
-class TempDir {
-public:
-    TempDir() {
-        path_ = std::filesystem::temp_directory_path() /
-                ("sf-autosave-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter_++));
-        std::filesystem::remove_all(path_);
-    }
-    ~TempDir() { std::filesystem::remove_all(path_); }
-    const std::filesystem::path& path() const { return path_; }
-
-private:
-    static inline int counter_ = 0;
-    std::filesystem::path path_;
-};
 
 const AutosaveClock::time_point t0{};
 
@@ -50,7 +39,7 @@ void edit(EditorSession& session) {
 }
 
 TEST(Autosave, CreateMakesTheFolderAndTheRunningMarker) {
-    TempDir dir;
+    TempDir dir("autosave", false);
     Autosaver saver = makeSaver(dir.path() / "deep" / "recovery");
     EXPECT_TRUE(std::filesystem::exists(saver.markerFile()));
     EXPECT_EQ(saver.markerFile().filename(), "session-900001.running");
@@ -59,7 +48,7 @@ TEST(Autosave, CreateMakesTheFolderAndTheRunningMarker) {
 }
 
 TEST(Autosave, CreateFailsWithAReasonWhenTheFolderCannotBeMade) {
-    TempDir dir;
+    TempDir dir("autosave", false);
     ASSERT_TRUE(writeFileAtomically(dir.path().string() + "-file", "x").ok());
     Result<Autosaver> saver = Autosaver::create(dir.path().string() + "-file/recovery", {}, t0, 1);
     ASSERT_FALSE(saver.ok());
@@ -68,7 +57,7 @@ TEST(Autosave, CreateFailsWithAReasonWhenTheFolderCannotBeMade) {
 }
 
 TEST(Autosave, SavesEveryIntervalOnlyWhenThereAreNewUnsavedChanges) {
-    TempDir dir;
+    TempDir dir("autosave", false);
     Autosaver saver = makeSaver(dir.path());
     EditorSession session;
     EXPECT_FALSE(*saver.poll(session, t0 + 10min)) << "nothing unsaved";
@@ -87,7 +76,7 @@ TEST(Autosave, SavesEveryIntervalOnlyWhenThereAreNewUnsavedChanges) {
 }
 
 TEST(Autosave, SavingTheDocumentRemovesTheStaleAutosave) {
-    TempDir dir;
+    TempDir dir("autosave", false);
     Autosaver saver = makeSaver(dir.path());
     EditorSession session;
     edit(session);
@@ -99,7 +88,7 @@ TEST(Autosave, SavingTheDocumentRemovesTheStaleAutosave) {
 }
 
 TEST(Autosave, AFailedAutosaveSaysWhyAndRetriesAnIntervalLater) {
-    TempDir dir;
+    TempDir dir("autosave", false);
     Autosaver saver = makeSaver(dir.path());
     EditorSession session;
     Component broken;  // an empty lathe: it does not validate, so saveProject refuses it
@@ -112,7 +101,7 @@ TEST(Autosave, AFailedAutosaveSaysWhyAndRetriesAnIntervalLater) {
 }
 
 TEST(Recovery, AFinishedSessionLeavesNothingToRecover) {
-    TempDir dir;
+    TempDir dir("autosave", false);
     Autosaver saver = makeSaver(dir.path());
     EditorSession session;
     edit(session);
@@ -127,7 +116,7 @@ TEST(Recovery, AFinishedSessionLeavesNothingToRecover) {
 }
 
 TEST(Recovery, ACrashedSessionIsFoundAndItsAutosaveOffered) {
-    TempDir dir;
+    TempDir dir("autosave", false);
     {
         Autosaver saver = makeSaver(dir.path());
         ASSERT_TRUE(saver.setDocumentPath("/work/crab.sketchform").ok());
@@ -152,7 +141,7 @@ TEST(Recovery, ACrashedSessionIsFoundAndItsAutosaveOffered) {
 }
 
 TEST(Recovery, LiveSessionsAndOurOwnAreNotCrashes) {
-    TempDir dir;
+    TempDir dir("autosave", false);
     Autosaver mine = makeSaver(dir.path(), kOtherPid);
     Autosaver theirs = makeSaver(dir.path(), kCrashedPid);
     EXPECT_TRUE(scanRecovery(dir.path(), kOtherPid, [](std::int64_t pid) {
@@ -164,7 +153,7 @@ TEST(Recovery, LiveSessionsAndOurOwnAreNotCrashes) {
 }
 
 TEST(Recovery, OffersTheNewestAutosaveFirst) {
-    TempDir dir;
+    TempDir dir("autosave", false);
     EditorSession one;
     edit(one);
     EditorSession two;
@@ -186,7 +175,7 @@ TEST(Recovery, OffersTheNewestAutosaveFirst) {
 }
 
 TEST(Recovery, StrangeFilesInTheFolderAreIgnoredAndAMissingFolderIsEmpty) {
-    TempDir dir;
+    TempDir dir("autosave", false);
     std::filesystem::create_directories(dir.path());
     for (const char* name : {"session-.running", "session-abc.running", "session--5.running", "notes.txt",
                              "session-12x.running"}) {
@@ -246,7 +235,7 @@ TEST(Signals, UninstallingRestoresThePreviousHandlers) {
 
 TEST(Signals, SignalQuitWritesARecoveryAutosaveThatTheNextStartOffers) {
     // The main loop's handling of a signal, as the window will do it, end to end.
-    TempDir dir;
+    TempDir dir("autosave", false);
     Autosaver saver = makeSaver(dir.path());
     EditorSession session;
     edit(session);

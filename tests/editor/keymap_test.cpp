@@ -2,6 +2,8 @@
 
 #include <sketchform/io/atomic_file.hpp>
 
+#include "editor/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -12,26 +14,8 @@
 namespace sf::editor {
 namespace {
 
-class TempDir {
-public:
-    TempDir() {
-        path_ = std::filesystem::temp_directory_path() /
-                ("sf-keymap-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter_++));
-        std::filesystem::remove_all(path_);
-        std::filesystem::create_directories(path_);
-    }
-    ~TempDir() { std::filesystem::remove_all(path_); }
-    const std::filesystem::path& path() const { return path_; }
-
-private:
-    static inline int counter_ = 0;
-    std::filesystem::path path_;
-};
-
-std::string read(const std::filesystem::path& path) {
-    Result<std::string> text = readFile(path, 1 << 20);
-    return text.ok() ? *text : std::string();
-}
+using test::read;
+using test::TempDir;
 
 TEST(Chord, PrintsAndParsesBack) {
     EXPECT_EQ(toString(Chord{Key::Z, kCtrl | kShift}), "Ctrl+Shift+Z");
@@ -145,14 +129,14 @@ TEST(KeymapFile, RejectsBrokenFilesNamingTheLine) {
 }
 
 TEST(KeymapFile, NoFileMeansDefaultsWithoutComplaint) {
-    TempDir dir;
+    TempDir dir("keymap");
     KeymapLoad load = loadKeymap(dir.path() / "keymap.txt");
     EXPECT_EQ(load.keymap, Keymap::defaults());
     EXPECT_TRUE(load.problem.empty());
 }
 
 TEST(KeymapFile, SavesAtomicallyCreatingTheFolderAndLoadsBack) {
-    TempDir dir;
+    TempDir dir("keymap");
     const std::filesystem::path path = dir.path() / "nested" / "sketchform" / "keymap.txt";
     Keymap keymap = Keymap::defaults();
     ASSERT_TRUE(keymap.bind(Action::PlayPause, Chord{Key::P, 0}).ok());
@@ -166,7 +150,7 @@ TEST(KeymapFile, SavesAtomicallyCreatingTheFolderAndLoadsBack) {
 }
 
 TEST(KeymapFile, ACorruptFileLoadsDefaultsAndIsKeptAsBad) {
-    TempDir dir;
+    TempDir dir("keymap");
     const std::filesystem::path path = dir.path() / "keymap.txt";
     const std::string mine = "sketchform-keymap 1\nundo = Ctrl+U\nteleport = T\n";
     ASSERT_TRUE(writeFileAtomically(path, mine).ok());
@@ -184,7 +168,7 @@ TEST(KeymapFile, ACorruptFileLoadsDefaultsAndIsKeptAsBad) {
 }
 
 TEST(KeymapFile, AnUnreadableFileLoadsDefaultsAndSaysWhy) {
-    TempDir dir;
+    TempDir dir("keymap");
     const std::filesystem::path path = dir.path() / "keymap.txt";
     std::filesystem::create_directories(path);  // a folder where the file should be
     KeymapLoad load = loadKeymap(path);

@@ -2,6 +2,8 @@
 
 #include <sketchform/io/atomic_file.hpp>
 
+#include "editor/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -11,26 +13,8 @@
 namespace sf::editor {
 namespace {
 
-class TempDir {
-public:
-    TempDir() {
-        path_ = std::filesystem::temp_directory_path() /
-                ("sf-settings-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter_++));
-        std::filesystem::remove_all(path_);
-        std::filesystem::create_directories(path_);
-    }
-    ~TempDir() { std::filesystem::remove_all(path_); }
-    const std::filesystem::path& path() const { return path_; }
-
-private:
-    static inline int counter_ = 0;
-    std::filesystem::path path_;
-};
-
-std::string read(const std::filesystem::path& path) {
-    Result<std::string> text = readFile(path, 1 << 20);
-    return text.ok() ? *text : std::string();
-}
+using test::read;
+using test::TempDir;
 
 Preferences changedPreferences() {
     Preferences p;
@@ -168,7 +152,7 @@ TEST(Preferences, RejectsAMissingOrWrongHeader) {
 }
 
 TEST(PreferencesFile, NoFileMeansDefaultsWithoutComplaint) {
-    TempDir dir;
+    TempDir dir("settings");
     PreferencesLoad load = loadPreferences(preferencesFile(dir.path()));
     EXPECT_EQ(load.preferences, Preferences{});
     EXPECT_TRUE(load.problem.empty());
@@ -176,7 +160,7 @@ TEST(PreferencesFile, NoFileMeansDefaultsWithoutComplaint) {
 }
 
 TEST(PreferencesFile, SavesAtomicallyCreatingTheFolderAndLoadsBack) {
-    TempDir dir;
+    TempDir dir("settings");
     const std::filesystem::path config = dir.path() / "nested" / "sketchform";
     const std::filesystem::path path = preferencesFile(config);
     EXPECT_EQ(path, config / "preferences.txt");
@@ -193,7 +177,7 @@ TEST(PreferencesFile, SavesAtomicallyCreatingTheFolderAndLoadsBack) {
 }
 
 TEST(PreferencesFile, UnknownNamesLoadWithNotesAndTheFileStays) {
-    TempDir dir;
+    TempDir dir("settings");
     const std::filesystem::path path = preferencesFile(dir.path());
     ASSERT_TRUE(writeFileAtomically(path, "sketchform-preferences 1\nthreads = 7\nfuture-thing = 1\n").ok());
     PreferencesLoad load = loadPreferences(path);
@@ -206,7 +190,7 @@ TEST(PreferencesFile, UnknownNamesLoadWithNotesAndTheFileStays) {
 }
 
 TEST(PreferencesFile, ABadValueLoadsDefaultsAndIsKeptAsBad) {
-    TempDir dir;
+    TempDir dir("settings");
     const std::filesystem::path path = preferencesFile(dir.path());
     const std::string mine = "sketchform-preferences 1\nthreads = 7\nui-scale = 9\n";
     ASSERT_TRUE(writeFileAtomically(path, mine).ok());
@@ -228,7 +212,7 @@ TEST(PreferencesFile, ABadValueLoadsDefaultsAndIsKeptAsBad) {
 }
 
 TEST(PreferencesFile, AnUnreadableFileLoadsDefaultsAndSaysWhy) {
-    TempDir dir;
+    TempDir dir("settings");
     const std::filesystem::path path = preferencesFile(dir.path());
     std::filesystem::create_directories(path);  // a folder where the file should be
     PreferencesLoad load = loadPreferences(path);
@@ -237,7 +221,7 @@ TEST(PreferencesFile, AnUnreadableFileLoadsDefaultsAndSaysWhy) {
 }
 
 TEST(PreferencesFile, SavingFailsWithAReasonWhenTheFolderCannotBeMade) {
-    TempDir dir;
+    TempDir dir("settings");
     ASSERT_TRUE(writeFileAtomically(dir.path() / "file", "x").ok());
     Result<void> saved = savePreferences(Preferences{}, dir.path() / "file" / "sub" / "preferences.txt");
     ASSERT_FALSE(saved.ok());
@@ -342,7 +326,7 @@ TEST(RecentFiles, ParsingRejectsABadHeaderOrARelativePath) {
 }
 
 TEST(RecentFilesFile, SavesLoadsAndKeepsABadFile) {
-    TempDir dir;
+    TempDir dir("settings");
     const std::filesystem::path path = recentFilesFile(dir.path() / "config");
     EXPECT_EQ(path.filename(), "recent.txt");
     RecentFilesLoad none = loadRecentFiles(path);

@@ -100,13 +100,7 @@ Result<const std::uint8_t*> HostFrame::draw(const std::function<void(VkCommandBu
                                             std::array<float, 4> clear, std::span<const Underlay> underlays) {
     Impl& f = *impl_;
     Context::Impl& ctx = *f.context;
-    for (const Underlay& u : underlays) {
-        if (!u.target) return fail("an underlay has no render target");
-        RenderTarget::Impl& t = u.target->impl();
-        if (t.context != f.context)
-            return fail("an underlay's render target belongs to another Vulkan context");
-        if (!t.rendered) return fail("an underlay's render target has never been rendered into");
-    }
+    if (Result<void> ok = render::checkUnderlays(ctx, underlays); !ok) return ok.error();
     Result<std::uint32_t> slot = ctx.beginFrame();
     if (!slot) return slot.error();
     VkCommandBuffer cmd = ctx.frames[*slot].commands;

@@ -359,67 +359,17 @@ Result<PresentResult> Swapchain::Impl::frame(VkPipelineStageFlags2 waitStage, co
     return PresentResult::OutOfDate;
 }
 
+// The target, scaled to the window, is the frame's one underlay; nothing is drawn over it.
 Result<PresentResult> Swapchain::present(RenderTarget& source) {
     Impl& s = *impl_;
     RenderTarget::Impl& t = source.impl();
     if (t.context != s.context) return fail("render target belongs to another Vulkan context");
     if (!t.rendered) return fail("nothing has been rendered into this render target yet");
-    return s.frame(VK_PIPELINE_STAGE_2_BLIT_BIT, [&](VkCommandBuffer cmd, std::uint32_t index) {
-        const VkImage image = s.images[index];
-        VkImageMemoryBarrier2 before[2]{};
-        before[0].sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2;
-        before[0].srcStageMask =
-            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-        before[0].srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-        before[0].dstStageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;
-        before[0].dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-        before[0].oldLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-        before[0].newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        before[0].srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        before[0].dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        before[0].image = t.colour.get();
-        before[0].subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        // The swapchain image: its layout change waits on the acquire semaphore, which the submission
-        // waits for at the blit stage, so the barrier's source stage is the blit stage too.
-        before[1] = before[0];
-        before[1].srcStageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;
-        before[1].srcAccessMask = 0;
-        before[1].dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        before[1].oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-        before[1].newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-        before[1].image = image;
-        VkDependencyInfo dependency{};
-        dependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
-        dependency.imageMemoryBarrierCount = 2;
-        dependency.pImageMemoryBarriers = before;
-        vkCmdPipelineBarrier2(cmd, &dependency);
-
-        VkImageBlit region{};
-        region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.srcOffsets[1] = {static_cast<std::int32_t>(t.width), static_cast<std::int32_t>(t.height), 1};
-        region.dstSubresource = region.srcSubresource;
-        region.dstOffsets[1] = {static_cast<std::int32_t>(s.extent.width),
-                                static_cast<std::int32_t>(s.extent.height), 1};
-        const bool sameSize = t.width == s.extent.width && t.height == s.extent.height;
-        vkCmdBlitImage(cmd, t.colour.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image,
-                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region,
-                       sameSize ? VK_FILTER_NEAREST : VK_FILTER_LINEAR);
-
-        VkImageMemoryBarrier2 after[2] = {before[0], before[1]};
-        after[0].srcStageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;
-        after[0].srcAccessMask = 0;
-        after[0].dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-        after[0].dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
-        after[0].oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        after[0].newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-        after[1].srcStageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;
-        after[1].srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        after[1].dstStageMask = VK_PIPELINE_STAGE_2_NONE;  // presentation: ordered by the semaphore
-        after[1].dstAccessMask = 0;
-        after[1].oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-        after[1].newLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
-        dependency.pImageMemoryBarriers = after;
-        vkCmdPipelineBarrier2(cmd, &dependency);
+    return s.frame(VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, [&](VkCommandBuffer cmd, std::uint32_t index) {
+        const vulkan::Underlay whole{&source, 0, 0, s.extent.width, s.extent.height};  // the size as built
+        render::recordUiPass(cmd, {s.images[index], s.framebuffers[index], s.renderPass, s.extent},
+                             VK_IMAGE_LAYOUT_UNDEFINED, {0.0f, 0.0f, 0.0f, 1.0f}, {&whole, 1},
+                             [](VkCommandBuffer) {});
     });
 }
 
@@ -447,13 +397,7 @@ Result<PresentResult> presentRecorded(Swapchain& swapchain,
                                       const std::function<void(VkCommandBuffer)>& record,
                                       std::array<float, 4> clear, std::span<const Underlay> underlays) {
     Swapchain::Impl& s = swapchain.impl();
-    for (const Underlay& u : underlays) {
-        if (!u.target) return fail("an underlay has no render target");
-        RenderTarget::Impl& t = u.target->impl();
-        if (t.context != s.context)
-            return fail("an underlay's render target belongs to another Vulkan context");
-        if (!t.rendered) return fail("an underlay's render target has never been rendered into");
-    }
+    if (Result<void> ok = render::checkUnderlays(*s.context, underlays); !ok) return ok.error();
     return s.frame(VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, [&](VkCommandBuffer cmd, std::uint32_t index) {
         render::recordUiPass(cmd, {s.images[index], s.framebuffers[index], s.renderPass, s.extent},
                              VK_IMAGE_LAYOUT_UNDEFINED, clear, underlays, record);

@@ -57,6 +57,17 @@ Result<VkRenderPass> makeUiRenderPass(VkDevice device, VkFormat format, VkImageL
     return pass;
 }
 
+Result<void> checkUnderlays(const Context::Impl& context, std::span<const vulkan::Underlay> underlays) {
+    for (const vulkan::Underlay& u : underlays) {
+        if (!u.target) return fail("an underlay has no render target");
+        const RenderTarget::Impl& t = u.target->impl();
+        if (t.context != &context)
+            return fail("an underlay's render target belongs to another Vulkan context");
+        if (!t.rendered) return fail("an underlay's render target has never been rendered into");
+    }
+    return {};
+}
+
 void recordUiPass(VkCommandBuffer cmd, const UiPassTarget& target, VkImageLayout oldLayout,
                   std::array<float, 4> clear, std::span<const vulkan::Underlay> underlays,
                   const std::function<void(VkCommandBuffer)>& record) {

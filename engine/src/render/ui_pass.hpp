@@ -25,6 +25,11 @@ struct UiPassTarget {
     VkExtent2D extent{0, 0};
 };
 
+// Fails, with the sentence the caller returns, for an underlay without a target, with one of another
+// Context, or never rendered into.
+[[nodiscard]] Result<void> checkUnderlays(const Context::Impl& context,
+                                          std::span<const vulkan::Underlay> underlays);
+
 // Records: `target.image` from `oldLayout` (its contents discarded) cleared to `clear`, each underlay
 // blitted into its rectangle (clipped; the targets go TRANSFER_SRC and back to SHADER_READ_ONLY), then
 // the render pass begun with `record` inside. The image ends in the render pass's final layout.
