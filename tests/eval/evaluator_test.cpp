@@ -338,6 +338,11 @@ TEST(Evaluator, PlacementsFollowAnimatedTransformsThroughTheHierarchy) {
     EXPECT_FLOAT_EQ(cp->world[3].x, 5.0f) << "the child follows its animated parent";
     EXPECT_FLOAT_EQ(cp->world[3].y, 2.0f);
     EXPECT_FLOAT_EQ(pp->colour.r, 0.9f);  // lerp of 0.8 and 1.0
+    ASSERT_NE(eval.localTransform(c), nullptr);
+    EXPECT_FLOAT_EQ(eval.localTransform(p)->translate.x, 5.0f) << "the own transform, animated";
+    EXPECT_FLOAT_EQ(eval.localTransform(c)->translate.x, 0.0f) << "not composed with the parent's";
+    EXPECT_FLOAT_EQ(eval.localTransform(c)->translate.y, 2.0f);
+    EXPECT_EQ(eval.localTransform(9999), nullptr);
     EXPECT_FALSE(pp->visible) << "flags switch to the second key's at t = 0.5";
     eval.evaluate(doc, 5.0f);
     EXPECT_TRUE(eval.placement(p)->visible) << "and hold the first key's before";

@@ -223,6 +223,11 @@ const Placement* Evaluator::placement(ComponentId id) const {
     return it == cache_.end() ? nullptr : &it->second.placement;
 }
 
+const Transform* Evaluator::localTransform(ComponentId id) const {
+    auto it = cache_.find(id);
+    return it == cache_.end() ? nullptr : &it->second.transform;
+}
+
 std::uint64_t Evaluator::meshRevision(ComponentId id) const {
     auto it = cache_.find(id);
     return it == cache_.end() ? 0 : it->second.revision;

@@ -128,6 +128,11 @@ public:
     // the next evaluate().
     [[nodiscard]] const Placement* placement(ComponentId id) const;
 
+    // The component's own transform (not composed with its parents) at the last evaluated frame: the
+    // animated one, or the saved one when its evaluation failed; for a mirror, its own saved transform,
+    // which its placement does not use. Null if it is not in the cache. Valid until the next evaluate().
+    [[nodiscard]] const Transform* localTransform(ComponentId id) const;
+
     // The revision of the cached mesh (see above); 0 if the component has no mesh.
     [[nodiscard]] std::uint64_t meshRevision(ComponentId id) const;
 
