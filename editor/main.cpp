@@ -37,9 +37,11 @@ int run(int argc, char** argv) {
         case sf::cli::Command::Info:
             return sf::cli::runInfo(invocation->file, std::cout, std::cerr);
         case sf::cli::Command::Export:
-            return sf::cli::runExport({invocation->file, invocation->output, invocation->frame,
-                                       invocation->frames, sf::cli::stderrIsInteractive()},
-                                      std::cout, std::cerr);
+            return sf::cli::runExport(
+                {invocation->file, invocation->output, invocation->frame, invocation->frames,
+                 sf::cli::stderrIsInteractive(), invocation->tolerance, invocation->toleranceRelative,
+                 std::string("Sketchform ") + SKETCHFORM_VERSION},
+                std::cout, std::cerr);
         case sf::cli::Command::Render:
             return sf::cli::runRender(
                 {invocation->file, invocation->output, invocation->frame, invocation->frames,

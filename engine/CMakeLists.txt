@@ -6,8 +6,8 @@
 #   sf_generate  lathe, sweep, cross sections, topology      uses geometry
 #   sf_scene     Document, components, transforms           uses generate
 #   sf_anim      keyframes, easing, timeline, evaluation     uses scene
-#   sf_io        project files (cereal), OBJ export          uses scene, anim
 #   sf_eval      per-frame evaluation, dirty tracking, mesh cache  uses anim, scene
+#   sf_io        project files (cereal), OBJ and glTF export uses scene, anim, eval
 #   sf_render    Vulkan device, targets, buffers, camera, PNG     uses scene; Vulkan, libpng (private)
 #   sf_pick      ray picking: an Embree BVH per component   uses eval, scene, geometry; Embree (private)
 
@@ -41,17 +41,19 @@ sketchform_module(anim
   DEPS sf_scene)
 
 find_package(cereal REQUIRED)
-sketchform_module(io
-  SOURCES src/io/atomic_file.cpp src/io/project.cpp src/io/obj.cpp
-  DEPS sf_scene sf_anim
-  PRIVATE_DEPS cereal::cereal)
-
 # oneTBB (Debian's libtbb-dev) is the worker pool: persistent threads and work stealing.
 find_package(TBB REQUIRED)
 sketchform_module(eval
   SOURCES src/eval/evaluator.cpp src/eval/synthetic_scene.cpp
   DEPS sf_anim sf_scene
   PRIVATE_DEPS TBB::tbb)
+
+# glTF export samples the Evaluator (what the renderer draws), so io sits above eval. rapidjson (a
+# header library, also cereal's) writes the glTF JSON.
+sketchform_module(io
+  SOURCES src/io/atomic_file.cpp src/io/project.cpp src/io/obj.cpp src/io/gltf.cpp
+  DEPS sf_scene sf_anim sf_eval
+  PRIVATE_DEPS cereal::cereal)
 
 # CPU picking: one triangle BVH per component over the Evaluator's meshes (pick/picker.hpp says why it
 # is its own module, above eval and beside render).

@@ -42,6 +42,7 @@ enum class ValueOption : std::uint8_t {
     Camera,
     Device,
     Benchmark,
+    Tolerance,
     kCount
 };
 struct ValueOptionSpec {
@@ -58,6 +59,7 @@ constexpr std::array<ValueOptionSpec, static_cast<std::size_t>(ValueOption::kCou
     {"--camera", "a view: front, side, top or orbit:DEG"},
     {"--device", "a device name (see --list-devices)"},
     {"--benchmark", "a number of frames"},
+    {"--tolerance", "a distance in model units or a percentage, such as 0.1%"},
 }};
 
 // A whole decimal number, all of `text`, in [lo, hi].
@@ -102,6 +104,23 @@ Result<FrameRange> rangeOption(std::string_view text) {
     std::optional<long long> b = parseInteger(text.substr(dash + 1), -limit, limit);
     if (!a || !b || *a > *b) return bad();
     return FrameRange{static_cast<int>(*a), static_cast<int>(*b)};
+}
+
+// T (model units) or T% (of each component's largest extent): finite, positive, a percentage <= 100.
+Result<std::pair<float, bool>> toleranceOption(std::string_view text) {
+    const bool percent = text.ends_with('%');
+    const std::string_view digits = percent ? text.substr(0, text.size() - 1) : text;
+    double value = 0.0;
+    const char* end = digits.data() + digits.size();
+    auto [ptr, ec] = std::from_chars(digits.data(), end, value);
+    if (digits.empty() || ec != std::errc() || ptr != end || !std::isfinite(value) || value <= 0.0 ||
+        (percent && value > 100.0) || (!percent && value > 1e6)) {
+        return fail(
+            "option --tolerance needs a positive distance in model units (such as 0.002) or a "
+            "percentage of each component's size up to 100% (such as 0.1%) (got ",
+            quoted(text), ")");
+    }
+    return std::pair{static_cast<float>(percent ? value / 100.0 : value), percent};
 }
 
 Invocation only(Command command) {
@@ -325,9 +344,10 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
         return fail("option ", option, " is only for ", commands, " (see --help)");
     };
     if (exportOrRender) {
-        const char* usage = command == Command::Export
-                                ? "sketchform export FILE -o OUT.obj [--frame N | --frames A-B]"
-                                : "sketchform render FILE -o OUT.png [--frame N | --frames A-B]";
+        const char* usage =
+            command == Command::Export
+                ? "sketchform export FILE -o OUT.obj|OUT.glb|OUT.gltf [--frame N | --frames A-B]"
+                : "sketchform render FILE -o OUT.png [--frame N | --frames A-B]";
         if (!value(ValueOption::Output)) return fail(name, " needs an output file: ", usage);
         invocation.output = std::string(*value(ValueOption::Output));
         if (value(ValueOption::Frame) && value(ValueOption::Frames)) {
@@ -343,7 +363,15 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
             if (!range) return range.error();
             invocation.frames = *range;
         }
+        if (auto text = value(ValueOption::Tolerance)) {
+            if (command != Command::Export) return onlyFor("--tolerance", "export to glTF");
+            Result<std::pair<float, bool>> tolerance = toleranceOption(*text);
+            if (!tolerance) return tolerance.error();
+            invocation.tolerance = tolerance->first;
+            invocation.toleranceRelative = tolerance->second;
+        }
     } else {
+        if (value(ValueOption::Tolerance)) return onlyFor("--tolerance", "export to glTF");
         if (value(ValueOption::Output)) return onlyFor("-o", "export and render");
         if (value(ValueOption::Frame)) return onlyFor("--frame", "export and render");
         if (value(ValueOption::Frames) && !bench) {
@@ -442,6 +470,12 @@ std::string usageText(std::string_view program) {
       Write FILE's visible components to a Wavefront OBJ file (and OUT.mtl with their
       colours). --frame N exports the animation at frame N; --frames A-B writes one file per
       frame, OUT_0001.obj and so on (or into OUT when it is a directory or ends in '/').
+  {p} export FILE -o OUT.glb|OUT.gltf [--frame N | --frames A-B] [--tolerance T]
+      Write FILE as glTF 2.0 (.glb binary, or .gltf with OUT.bin beside it): the hierarchy,
+      meshes and materials, and for an animated project its timeline as glTF animation
+      (transforms, visibility, and shapes as morph targets within --tolerance: model units,
+      or a percentage of each component's size; default 0.1%). --frame N writes the pose at
+      N as a still; --frames A-B animates only those frames.
   {p} render FILE -o OUT.png [--frame N | --frames A-B] [--size WxH] [--camera VIEW]
       Draw FILE with the Vulkan renderer, without a window. --frames A-B writes numbered PNGs
       (OUT_0001.png..., or into OUT/), or a video when OUT ends in .mp4 or .gif (needs ffmpeg).
@@ -455,10 +489,13 @@ std::string usageText(std::string_view program) {
   {p} --help | --version
 
 Options:
-  -o, --output OUT   export: the OBJ file; render: the PNG, folder, .mp4 or .gif; with --frames,
-                     a name (OUT_0001...) or a folder (ending in '/')
+  -o, --output OUT   export: the .obj, .glb or .gltf file; render: the PNG, folder, .mp4 or .gif;
+                     with --frames, a name (OUT_0001...) or a folder (ending in '/')
       --frame N      export, render: the frame (may be fractional)
-      --frames A-B   export, render: whole frames A to B, one numbered file each
+      --frames A-B   export, render: whole frames A to B, one numbered file each (glTF: one
+                     file animating them)
+      --tolerance T  export to glTF: how far blended morph targets may stray from a frame's
+                     true mesh: T model units, or T% of each component's size (default 0.1%)
       --frames N     bench: play N frames (default: the timeline, start to end)
       --size WxH     render, bench --render: image size in pixels (default 1280x720)
       --camera VIEW  render: front, side, top or orbit:DEG (default orbit:30), framed on the scene

@@ -4,7 +4,7 @@
 // Grammar:
 //   sketchform [FILE]                    open FILE, or the default scene when FILE is absent
 //   sketchform info FILE
-//   sketchform export FILE -o OUT.obj [--frame N | --frames A-B]
+//   sketchform export FILE -o (OUT.obj | OUT.glb | OUT.gltf) [--frame N | --frames A-B] [--tolerance T]
 //   sketchform bench (FILE | --synthetic N) [--frames N] [--threads K] [--json]
 //                    [--render [--size WxH] [--readback] [--preview] [--device NAME]]
 //   sketchform render FILE -o OUT.png [--frame N] [--size WxH] [--camera VIEW] [--device NAME]
@@ -84,6 +84,10 @@ struct Invocation {
     // (--frames A-B); neither means the saved scene as it is, without animation. Never both.
     std::optional<float> frame;
     std::optional<FrameRange> frames;
+    // Export to glTF: the morph-target tolerance (--tolerance T in model units, or T% of each
+    // component's largest extent; finite and positive, a percentage at most 100). Absent: 0.1%.
+    std::optional<float> tolerance;
+    bool toleranceRelative = false;  // tolerance is a fraction (T% / 100) of each component's extent
     // Bench: frames to play (--frames N, 1..kMaxBenchFrames; absent: the timeline's length), worker
     // threads (--threads K, 1..kMaxThreads; absent: the machine's cores), JSON output, and the synthetic
     // scene size (--synthetic N, 1..kMaxSyntheticComponents) used in place of FILE.

@@ -9,6 +9,7 @@
 #include <sketchform/anim/evaluate.hpp>
 
 #include <sketchform/geometry/mesh.hpp>
+#include <sketchform/io/gltf.hpp>
 #include <sketchform/io/obj.hpp>
 #include <sketchform/io/project.hpp>
 #include <sketchform/scene/document.hpp>
@@ -24,6 +25,7 @@
 #include <ostream>
 #include <string>
 #include <system_error>
+#include <thread>
 #include <vector>
 
 #ifndef SKETCHFORM_SOURCE_DIR
@@ -260,8 +262,65 @@ fs::path sequenceFramePath(const fs::path& output, const fs::path& project, int 
     return base.string() + "_" + number + extension;
 }
 
+namespace {
+
+std::string lowerExtension(const fs::path& path) {
+    std::string e = path.extension().string();
+    for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return e;
+}
+
+int exportGltfFile(const ExportOptions& options, const Document& document, std::ostream& out,
+                   std::ostream& err) {
+    std::error_code ec;
+    if (fs::equivalent(options.file, options.output, ec)) {
+        err << "sketchform: refusing to write '" << options.output.string() << "': it is the input project\n";
+        return kExitUsage;
+    }
+    GltfOptions gltf;
+    gltf.frame = options.frame;
+    if (options.frames) gltf.frames = GltfFrameRange{options.frames->first, options.frames->last};
+    if (options.tolerance) gltf.tolerance = {*options.tolerance, options.toleranceRelative};
+    gltf.threads = std::max(1u, std::thread::hardware_concurrency());
+    gltf.generator = options.generator;
+    Result<GltfExportReport> report = exportGltf(document, options.output, gltf);
+    if (!report) {
+        err << "sketchform: " << report.error().message << '\n';
+        return kExitFailure;
+    }
+    out << "wrote " << options.output.string() << ": " << plural(report->nodes, "node", "nodes") << ", "
+        << plural(report->meshes, "mesh", "meshes") << ", " << report->vertices << " vertices, "
+        << report->triangles << " triangles";
+    if (report->frames > 1) {
+        out << "; " << plural(report->frames, "frame", "frames") << " as "
+            << plural(report->channels, "animation channel", "animation channels") << " and "
+            << plural(report->morphTargets, "morph target", "morph targets");
+    }
+    out << "; " << report->bytes << " bytes";
+    if (!report->binary.empty()) out << " with " << report->binary.filename().string();
+    out << '\n';
+    for (const std::string& error : report->errors) err << "sketchform: skipped " << error << '\n';
+    return report->errors.empty() ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
 int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err) {
+    const std::string extension = lowerExtension(options.output);
+    const bool gltf = extension == ".glb" || extension == ".gltf";
+    std::error_code ec;
+    const bool folder = options.output.string().ends_with('/') || fs::is_directory(options.output, ec);
+    if (!gltf && !folder && extension != ".obj") {
+        err << "sketchform: cannot tell what to write to '" << options.output.string()
+            << "': export writes .obj (Wavefront OBJ), .glb or .gltf (glTF 2.0)\n";
+        return kExitUsage;
+    }
+    if (!gltf && options.tolerance) {
+        err << "sketchform: option --tolerance is only for glTF export (-o OUT.glb or OUT.gltf)\n";
+        return kExitUsage;
+    }
     Result<Document> document = load(options.file);
+    if (document && gltf) return exportGltfFile(options, *document, out, err);
     if (!document) {
         err << "sketchform: " << document.error().message << '\n';
         return kExitFailure;
@@ -293,7 +352,6 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
 
     const FrameRange range = *options.frames;
     const int widest = std::max(std::abs(range.first), std::abs(range.last));
-    std::error_code ec;
     if (options.output.string().ends_with('/') && !fs::is_directory(options.output, ec)) {
         fs::create_directories(options.output, ec);
         if (ec) {

@@ -24,8 +24,11 @@ struct ExportOptions {
     std::filesystem::path file;
     std::filesystem::path output;
     std::optional<float> frame;        // --frame N: the scene posed at frame N (anim/evaluate.hpp, poseAt)
-    std::optional<FrameRange> frames;  // --frames A-B: one file per whole frame
+    std::optional<FrameRange> frames;  // --frames A-B: one file per whole frame (glTF: one animated file)
     bool progress = false;             // draw a progress bar on `err` (a terminal)
+    std::optional<float> tolerance;    // glTF only: --tolerance, model units or (relative) a fraction
+    bool toleranceRelative = false;
+    std::string generator = "Sketchform";  // glTF asset.generator ("Sketchform <version>")
 };
 
 // `sketchform export FILE -o OUT`: writes the visible components as OBJ (sf::exportObj, atomic) and
@@ -38,6 +41,12 @@ struct ExportOptions {
 // missing), <dir> is OUT and <name> the project's stem; otherwise <dir>/<name> is OUT without its
 // extension. Each file is written atomically, in frame order; on a write error the export stops there,
 // keeping the files already written, and says which frame failed.
+//
+// OUT ending in .glb or .gltf (any case) writes glTF instead (sf::exportGltf): without --frame or
+// --frames an animated project's whole timeline, with --frames A-B those frames (inside the timeline)
+// in one animated file, with --frame N the pose at N. Any other extension than .obj, .glb and .gltf is
+// refused (exit 2), as is --tolerance for OBJ; a bad --frames range for glTF and an unwritable path are
+// exit 1 with nothing written.
 int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err);
 
 // The file --frames writes frame `frame` to (see runExport), for a range whose largest |frame| is

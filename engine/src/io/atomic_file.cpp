@@ -114,6 +114,11 @@ Result<void> keepBackupOf(const fs::path& target) {
 }  // namespace
 
 Result<void> writeFileAtomically(const fs::path& requested, std::string_view bytes, bool keepBackup) {
+    return writeFileAtomically(requested, std::span<const std::string_view>(&bytes, 1), keepBackup);
+}
+
+Result<void> writeFileAtomically(const fs::path& requested, std::span<const std::string_view> pieces,
+                                 bool keepBackup) {
     // Saving through a symbolic link replaces the file it points to, not the link: people link project
     // files into other folders and expect the link to keep working.
     fs::path path = requested;
@@ -142,7 +147,9 @@ Result<void> writeFileAtomically(const fs::path& requested, std::string_view byt
         // Best effort: a file whose owner differs cannot be chmod-ed, and that is no reason to fail.
         (void)::fchmod(fd.get(), existing.st_mode & 07777);
     }
-    if (auto written = writeAll(fd.get(), bytes, temporary); !written) return abandon(written.error());
+    for (const std::string_view bytes : pieces) {
+        if (auto written = writeAll(fd.get(), bytes, temporary); !written) return abandon(written.error());
+    }
     if (::fsync(fd.get()) != 0) {
         return abandon(fail("cannot flush ", temporary.string(), " to disk: ", systemReason(errno)));
     }

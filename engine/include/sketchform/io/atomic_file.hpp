@@ -11,12 +11,18 @@
 #include <sketchform/core/result.hpp>
 
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 
 namespace sf {
 
 [[nodiscard]] Result<void> writeFileAtomically(const std::filesystem::path& path, std::string_view bytes,
+                                               bool keepBackup = false);
+// The same with the file's bytes given as consecutive pieces (a header and a large buffer, say), so a
+// caller need not copy them into one string first.
+[[nodiscard]] Result<void> writeFileAtomically(const std::filesystem::path& path,
+                                               std::span<const std::string_view> pieces,
                                                bool keepBackup = false);
 
 // Reads a whole file, refusing files larger than maxBytes (so a wrong path to a huge file is an error,
