@@ -28,7 +28,14 @@ packages=(
   libxcb-shm0-dev               # the editor puts lavapipe's frames into its X window through MIT-SHM
 )
 if [ "${SKETCHFORM_NO_BLENDER:-0}" != 1 ]; then
-  packages+=(blender)           # checks that exported OBJ files import as quads
+  # checks that exported OBJ files import as quads and glTF files play as they do in Sketchform; its
+  # glTF add-on needs numpy
+  packages+=(blender python3-numpy)
+fi
+# Node.js runs the real glTF clients of the export tests (the Khronos validator, three.js). A machine
+# whose node and npm come from elsewhere (NodeSource) keeps them: Debian's npm would conflict.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  packages+=(nodejs npm)
 fi
 
 missing=()
@@ -37,14 +44,23 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
-[ ${#missing[@]} -eq 0 ] && exit 0
-
-echo "install-deps: installing ${missing[*]}"
-as_root=()
-if [ "$(id -u)" -ne 0 ]; then
-  command -v sudo >/dev/null || { echo "install-deps: run as root (missing: ${missing[*]})" >&2; exit 1; }
-  as_root=(sudo)
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}"
+  as_root=()
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "install-deps: run as root (missing: ${missing[*]})" >&2; exit 1; }
+    as_root=(sudo)
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  "${as_root[@]}" apt-get update -qq
+  "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
-export DEBIAN_FRONTEND=noninteractive
-"${as_root[@]}" apt-get update -qq
-"${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+
+# The glTF clients, at the versions of the committed lockfile, into tests/gltf/node_modules (npm's
+# registry; nothing global). Skipped when that folder already matches the lockfile.
+clients="$(cd "$(dirname "$0")/.." && pwd)/tests/gltf"
+if ! cmp -s "$clients/package-lock.json" "$clients/node_modules/.package-lock.json.installed" 2>/dev/null; then
+  echo "install-deps: installing the glTF clients (npm ci in tests/gltf)"
+  (cd "$clients" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+  cp "$clients/package-lock.json" "$clients/node_modules/.package-lock.json.installed"
+fi

@@ -283,6 +283,7 @@ int exportGltfFile(const ExportOptions& options, const Document& document, std::
     if (options.tolerance) gltf.tolerance = {*options.tolerance, options.toleranceRelative};
     gltf.threads = std::max(1u, std::thread::hardware_concurrency());
     gltf.generator = options.generator;
+    gltf.animationName = options.file.stem().string();
     Result<GltfExportReport> report = exportGltf(document, options.output, gltf);
     if (!report) {
         err << "sketchform: " << report.error().message << '\n';

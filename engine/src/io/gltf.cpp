@@ -580,7 +580,7 @@ public:
             if (s.mirror) s.stretchOf = streams_[s.source].stretchOf;
         }
         buildScene();
-        const std::string text = writeJson(path);
+        const std::string text = writeJson();
         return write(path, text);
     }
 
@@ -851,7 +851,7 @@ private:
         }
     }
 
-    std::string writeJson(const fs::path& path) {
+    std::string writeJson() {
         json::StringBuffer text;
         JsonWriter w(text);
         w.StartObject();
@@ -915,7 +915,7 @@ private:
             w.StartArray();
             w.StartObject();
             key(w, "name");
-            string(w, path.stem().string());
+            string(w, options_.animationName);
             key(w, "channels");
             w.StartArray();
             for (const Channel& c : channels_) {

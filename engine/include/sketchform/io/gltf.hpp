@@ -63,8 +63,9 @@ struct GltfOptions {
     std::optional<float> frame;
     std::optional<GltfFrameRange> frames;
     GltfTolerance tolerance;
-    unsigned threads = 1;                  // Evaluator threads; the output does not depend on them
-    std::string generator = "Sketchform";  // asset.generator
+    unsigned threads = 1;                    // Evaluator threads; the output does not depend on them
+    std::string generator = "Sketchform";    // asset.generator
+    std::string animationName = "timeline";  // the glTF animation's name (the CLI: the project's name)
 };
 
 inline constexpr std::size_t kMaxPendingFrameBytes = std::size_t{256} << 20;
