@@ -3,3 +3,8 @@
 sketchform_test(io_tests
   SOURCES atomic_file_test.cpp project_test.cpp obj_test.cpp gltf_test.cpp fuzz_regression_test.cpp
   LIBS sf_io)
+
+# The glTF export checked by the real clients: the Khronos validator and three.js in Node.js, Blender.
+sketchform_test(gltf_clients_tests
+  SOURCES gltf_clients_test.cpp
+  LIBS sf_io)

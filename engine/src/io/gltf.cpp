@@ -837,11 +837,15 @@ private:
                 nodes_[s.node].children.push_back(node);
                 weightsChannel(stretch, node);
                 if (!animated()) continue;
-                // STEP keys only where the scale switches.
+                // STEP keys only where the scale switches, and half a frame early: a player that asks
+                // for frame f at f / fps in double precision lands just before the float key at f / fps
+                // and would show the switch one frame late.
                 std::vector<float> times, values;
                 for (std::size_t i = 0; i < frames; ++i) {
                     if (i > 0 && scale[i] == scale[i - 1]) continue;
-                    times.push_back(timeOf(static_cast<int>(i)));
+                    times.push_back(
+                        i == 0 ? 0.0f
+                               : 0.5f * (timeOf(static_cast<int>(i) - 1) + timeOf(static_cast<int>(i))));
                     values.insert(values.end(), {scale[i], scale[i], scale[i]});
                 }
                 if (times.size() < 2) continue;  // never switches: the node's own scale says it

@@ -23,7 +23,8 @@
 //     component's own frame); the first key is the base mesh, each later key one target (none when it
 //     equals the base or the key before it). A component that only moves has no targets.
 //   - Visibility, and a topology that changes between stretches: each stretch is then a child node
-//     ("<name> [frames A-B]") whose scale switches between 1 and 0 (STEP).
+//     ("<name> [frames A-B]") whose scale switches between 1 and 0 (STEP, half a frame before the
+//     frame that switches, so a player sampling at the frame's time never lands on the wrong side).
 //   - Colour is the first frame's (core glTF cannot animate it).
 // - Components that fail to generate at every frame are nodes without a mesh; each failure is one line
 //   in the report's errors ("frame F: name: message"). Hidden components' visible children still show.
