@@ -272,11 +272,6 @@ std::string lowerExtension(const fs::path& path) {
 
 int exportGltfFile(const ExportOptions& options, const Document& document, std::ostream& out,
                    std::ostream& err) {
-    std::error_code ec;
-    if (fs::equivalent(options.file, options.output, ec)) {
-        err << "sketchform: refusing to write '" << options.output.string() << "': it is the input project\n";
-        return kExitUsage;
-    }
     GltfOptions gltf;
     gltf.frame = options.frame;
     if (options.frames) gltf.frames = GltfFrameRange{options.frames->first, options.frames->last};
@@ -310,6 +305,11 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
     const std::string extension = lowerExtension(options.output);
     const bool gltf = extension == ".glb" || extension == ".gltf";
     std::error_code ec;
+    // Only an existing output can be the input; said before anything else about the output.
+    if (fs::equivalent(options.file, options.output, ec)) {
+        err << "sketchform: refusing to write '" << options.output.string() << "': it is the input project\n";
+        return kExitUsage;
+    }
     const bool folder = options.output.string().ends_with('/') || fs::is_directory(options.output, ec);
     if (!gltf && !folder && extension != ".obj") {
         err << "sketchform: cannot tell what to write to '" << options.output.string()

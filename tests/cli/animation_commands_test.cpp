@@ -383,3 +383,67 @@ TEST(CliAnimation, BenchRenderAtThePreviewLevelOfDetailPlaysEveryFrame) {
 
 }  // namespace
 }  // namespace sf
+
+namespace sf {
+namespace {
+
+TEST(CliAnimation, ExportGltfWritesTheTimelineAsOneAnimatedFile) {
+    const ScratchDir scratch;
+    const fs::path project = writeAnimatedProject(scratch.path());
+    const fs::path out = scratch.path() / "anim.glb";
+    const ProcessResult result = sketchform({"export", project.string(), "-o", out.string()});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_TRUE(contains(result.out, "wrote " + out.string() + ": 3 nodes, 3 meshes")) << result.out;
+    EXPECT_TRUE(contains(result.out, "11 frames as ")) << result.out;
+    const std::string bytes = test::readText(out);
+    ASSERT_GE(bytes.size(), 20u);
+    EXPECT_EQ(bytes.substr(0, 4), "glTF");
+    EXPECT_TRUE(contains(bytes, "\"generator\":\"Sketchform " SKETCHFORM_EXPECTED_VERSION "\""));
+    EXPECT_TRUE(contains(bytes, "\"animations\":[{\"name\":\"anim\""));
+
+    const fs::path gltf = scratch.path() / "still.gltf";
+    const ProcessResult still = sketchform({"export", project.string(), "--frame", "6", "-o", gltf.string()});
+    ASSERT_EQ(still.exitCode, 0) << still.err;
+    EXPECT_TRUE(contains(still.out, "with still.bin")) << still.out;
+    EXPECT_FALSE(contains(test::readText(gltf), "animations")) << "a still has no animation";
+    EXPECT_TRUE(fs::exists(scratch.path() / "still.bin"));
+}
+
+TEST(CliAnimation, ExportGltfRefusesBadInputAndWritesNothing) {
+    const ScratchDir scratch;
+    const fs::path project = writeAnimatedProject(scratch.path());  // frames 1-11
+    struct Case {
+        std::vector<std::string> args;
+        int exitCode;
+        std::string says;
+    };
+    const fs::path glb = scratch.path() / "out.glb";
+    const std::vector<Case> cases = {
+        {{"-o", glb.string(), "--tolerance", "0"}, 2, "--tolerance"},
+        {{"-o", glb.string(), "--tolerance", "-1%"}, 2, "--tolerance"},
+        {{"-o", glb.string(), "--tolerance", "nan"}, 2, "--tolerance"},
+        {{"-o", (scratch.path() / "out.obj").string(), "--tolerance", "1%"}, 2, "only for glTF"},
+        {{"-o", (scratch.path() / "out.txt").string()}, 2, "export writes .obj"},
+        {{"-o", (scratch.path() / "out").string()}, 2, "export writes .obj"},
+        {{"-o", glb.string(), "--frames", "0-5"}, 1, "outside the timeline (frames 1-11)"},
+        {{"-o", glb.string(), "--frames", "5-40"}, 1, "outside the timeline"},
+        {{"-o", (scratch.path() / "missing" / "out.glb").string()}, 1, "No such file or directory"},
+    };
+    for (const Case& c : cases) {
+        std::vector<std::string> args = {"export", project.string()};
+        args.insert(args.end(), c.args.begin(), c.args.end());
+        SCOPED_TRACE(c.args[1] + (c.args.size() > 2 ? " " + c.args[2] + " " + c.args[3] : ""));
+        const ProcessResult result = sketchform(args);
+        EXPECT_EQ(result.exitCode, c.exitCode) << result.err;
+        EXPECT_TRUE(contains(result.err, c.says)) << result.err;
+        const auto lines = std::count(result.err.begin(), result.err.end(), '\n');
+        EXPECT_TRUE(lines == 1 || (c.exitCode == 2 && lines == 2))
+            << "one line (and a pointer to --help for a wrong command line): " << result.err;
+    }
+    std::vector<std::string> left;
+    for (const auto& entry : fs::directory_iterator(scratch.path())) left.push_back(entry.path().filename());
+    EXPECT_EQ(left, std::vector<std::string>{project.filename().string()}) << "nothing was written";
+}
+
+}  // namespace
+}  // namespace sf

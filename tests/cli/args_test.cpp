@@ -196,6 +196,24 @@ TEST(Args, RejectsBadFrames) {
               std::string::npos);
 }
 
+TEST(Args, ExportTakesAToleranceInModelUnitsOrAsAPercentage) {
+    const Invocation units = parseOk({"export", "a", "-o", "o.glb", "--tolerance", "0.002"});
+    EXPECT_EQ(units.tolerance, 0.002f);
+    EXPECT_FALSE(units.toleranceRelative);
+    const Invocation percent = parseOk({"export", "a", "-o", "o.glb", "--tolerance=0.5%"});
+    EXPECT_FLOAT_EQ(*percent.tolerance, 0.005f);
+    EXPECT_TRUE(percent.toleranceRelative);
+    EXPECT_FALSE(parseOk({"export", "a", "-o", "o.glb"}).tolerance);
+    for (auto value : {"", "0", "-1", "abc", "nan", "inf", "1e9", "0%", "101%", "%", "1%%", "0.1 %"}) {
+        SCOPED_TRACE(value);
+        const std::string message = parseError({"export", "a", "-o", "o.glb", "--tolerance", value});
+        EXPECT_NE(message.find("--tolerance"), std::string::npos) << message;
+    }
+    EXPECT_NE(parseError({"render", "a", "-o", "o.png", "--tolerance", "1"}).find("only for export"),
+              std::string::npos);
+    EXPECT_NE(parseError({"bench", "a", "--tolerance", "1"}).find("only for export"), std::string::npos);
+}
+
 TEST(Args, BenchTakesAFileOrASyntheticScene) {
     Invocation file = parseOk({"bench", "scene.sketchform"});
     EXPECT_EQ(file.command, Command::Bench);
