@@ -1,6 +1,7 @@
 // The editor's frame drawn offscreen and read back (render/vulkan_interop.hpp's HostFrame).
 #include <sketchform/render/vulkan_interop.hpp>
 
+#include "barriers.hpp"
 #include "ui_pass.hpp"
 #include "vk_target.hpp"
 
@@ -109,43 +110,16 @@ Result<const std::uint8_t*> HostFrame::draw(const std::function<void(VkCommandBu
                          clear, underlays, record);
     // The pass left the image in TRANSFER_SRC_OPTIMAL; its exit dependency made the colour writes
     // available to what follows, and this barrier orders the copy after them.
-    VkImageMemoryBarrier2 toCopy{};
-    toCopy.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2;
-    toCopy.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-    toCopy.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-    toCopy.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    toCopy.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-    toCopy.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    toCopy.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    toCopy.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toCopy.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toCopy.image = f.image.get();
-    toCopy.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkDependencyInfo dependency{};
-    dependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
-    dependency.imageMemoryBarrierCount = 1;
-    dependency.pImageMemoryBarriers = &toCopy;
-    vkCmdPipelineBarrier2(cmd, &dependency);
+    render::recordBarrier(cmd, render::imageBarrier(f.image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                                    VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                                    render::use::kColourWrite, render::use::kCopyRead));
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {f.width, f.height, 1};
     vkCmdCopyImageToBuffer(cmd, f.image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, f.readback.get(), 1,
                            &region);
-    VkBufferMemoryBarrier2 toHost{};
-    toHost.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2;
-    toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-    toHost.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toHost.buffer = f.readback.get();
-    toHost.size = VK_WHOLE_SIZE;
-    VkDependencyInfo after{};
-    after.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
-    after.bufferMemoryBarrierCount = 1;
-    after.pBufferMemoryBarriers = &toHost;
-    vkCmdPipelineBarrier2(cmd, &after);
+    render::recordBarrier(
+        cmd, render::bufferBarrier(f.readback.get(), render::use::kCopyWrite, render::use::kHostRead));
     const std::uint64_t serial = ctx.useSerial();
     if (Result<void> submitted = ctx.submitFrame(*slot); !submitted) return submitted.error();
     if (Result<void> waited = ctx.waitFor(serial); !waited) return waited.error();

@@ -1,5 +1,6 @@
 #include <sketchform/render/render_target.hpp>
 
+#include "barriers.hpp"
 #include "vk_target.hpp"
 
 #include <cstring>
@@ -12,24 +13,9 @@ namespace {
 // frame) into `buffer`, returning the image to that layout, and makes the bytes available to the host.
 void recordCopy(VkCommandBuffer cmd, const RenderTarget::Impl& t, VkBuffer buffer) {
     const VkImage image = t.colour.get();
-    VkImageMemoryBarrier2 toCopy{};
-    toCopy.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2;
-    toCopy.srcStageMask =
-        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-    toCopy.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-    toCopy.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    toCopy.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-    toCopy.oldLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-    toCopy.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    toCopy.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toCopy.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toCopy.image = image;
-    toCopy.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkDependencyInfo dependency{};
-    dependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
-    dependency.imageMemoryBarrierCount = 1;
-    dependency.pImageMemoryBarriers = &toCopy;
-    vkCmdPipelineBarrier2(cmd, &dependency);
+    render::recordBarrier(cmd, render::imageBarrier(image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                                    VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                                    render::use::kRenderedColour, render::use::kCopyRead));
 
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
@@ -38,30 +24,12 @@ void recordCopy(VkCommandBuffer cmd, const RenderTarget::Impl& t, VkBuffer buffe
 
     // Back to the documented resting layout, and the copy's writes made available to the host: the
     // fence or queue wait that precedes the host's read then makes them visible (coherent memory).
-    VkImageMemoryBarrier2 back = toCopy;
-    back.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    back.srcAccessMask = 0;
-    back.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-    back.dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
-    back.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    back.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-    VkBufferMemoryBarrier2 toHost{};
-    toHost.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2;
-    toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-    toHost.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toHost.buffer = buffer;
-    toHost.size = VK_WHOLE_SIZE;
-    VkDependencyInfo after{};
-    after.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
-    after.imageMemoryBarrierCount = 1;
-    after.pImageMemoryBarriers = &back;
-    after.bufferMemoryBarrierCount = 1;
-    after.pBufferMemoryBarriers = &toHost;
-    vkCmdPipelineBarrier2(cmd, &after);
+    const VkImageMemoryBarrier2 back = render::imageBarrier(
+        image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+        render::use::kCopyRead.stagesOnly(), render::use::kSampled);
+    const VkBufferMemoryBarrier2 toHost =
+        render::bufferBarrier(buffer, render::use::kCopyWrite, render::use::kHostRead);
+    render::recordBarriers(cmd, {&back, 1}, {&toHost, 1});
 }
 
 }  // namespace

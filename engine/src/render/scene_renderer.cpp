@@ -7,6 +7,7 @@
 
 #include <embedded.hpp>
 
+#include "barriers.hpp"
 #include "gpu_types.hpp"
 #include "vk_target.hpp"
 
@@ -600,27 +601,9 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     }
     stats.meshesUnchanged = static_cast<std::uint32_t>(drawn.size() - uploads.size());
     if (!copies.empty()) {
-        VkMemoryBarrier2 before{};
-        before.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2;
-        before.srcStageMask =
-            VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT;
-        before.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-        before.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        VkDependencyInfo dependency{};
-        dependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
-        dependency.memoryBarrierCount = 1;
-        dependency.pMemoryBarriers = &before;
-        vkCmdPipelineBarrier2(cmd, &dependency);
+        render::recordMemoryBarrier(cmd, render::use::kVertexInput.stagesOnly(), render::use::kCopyWrite);
         for (const Copy& c : copies) vkCmdCopyBuffer(cmd, frame.staging.get(), c.dst, 1, &c.region);
-        VkMemoryBarrier2 after{};
-        after.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2;
-        after.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-        after.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        after.dstStageMask =
-            VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT;
-        after.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT;
-        dependency.pMemoryBarriers = &after;
-        vkCmdPipelineBarrier2(cmd, &dependency);
+        render::recordMemoryBarrier(cmd, render::use::kCopyWrite, render::use::kVertexInput);
     }
 
     // Camera and lights. The rig is tied to the camera's basis so every view reads the same way.
@@ -642,38 +625,21 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     // from UNDEFINED. The colour image may have been sampled or copied since.
     std::vector<VkImageMemoryBarrier2> barriers;
     auto toAttachment = [&](VkImage image, VkImageAspectFlags aspectMask, VkImageLayout layout,
-                            VkPipelineStageFlags2 stages, VkAccessFlags2 access) {
-        VkImageMemoryBarrier2 b{};
-        b.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2;
-        b.srcStageMask = stages | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT;
-        b.dstStageMask = stages;
-        b.dstAccessMask = access;
-        b.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-        b.newLayout = layout;
-        b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        b.image = image;
-        b.subresourceRange = {aspectMask, 0, 1, 0, 1};
-        barriers.push_back(b);
+                            render::Use use) {
+        const render::Use before{use.stages | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+                                 VK_PIPELINE_STAGE_2_COPY_BIT};
+        barriers.push_back(
+            render::imageBarrier(image, VK_IMAGE_LAYOUT_UNDEFINED, layout, before, use, aspectMask));
     };
-    const VkPipelineStageFlags2 colourStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-    const VkAccessFlags2 colourAccess =
-        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT;
     toAttachment(t.colour.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                 colourStage, colourAccess);
+                 render::use::kColourAttachment);
     if (t.multisample) {
         toAttachment(t.multisample.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                     colourStage, colourAccess);
+                     render::use::kColourAttachment);
     }
-    toAttachment(
-        t.depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-        VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
-    VkDependencyInfo dependency{};
-    dependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
-    dependency.imageMemoryBarrierCount = static_cast<std::uint32_t>(barriers.size());
-    dependency.pImageMemoryBarriers = barriers.data();
-    vkCmdPipelineBarrier2(cmd, &dependency);
+    toAttachment(t.depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                 render::use::kDepthAttachment);
+    render::recordBarriers(cmd, barriers);
 
     VkRenderingAttachmentInfo colour{};
     colour.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
@@ -762,23 +728,9 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     }
     vkCmdEndRendering(cmd);
 
-    VkImageMemoryBarrier2 toSampled{};
-    toSampled.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2;
-    toSampled.srcStageMask = colourStage;
-    toSampled.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-    toSampled.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-    toSampled.dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
-    toSampled.oldLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    toSampled.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-    toSampled.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toSampled.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toSampled.image = t.colour.get();
-    toSampled.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkDependencyInfo end{};
-    end.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
-    end.imageMemoryBarrierCount = 1;
-    end.pImageMemoryBarriers = &toSampled;
-    vkCmdPipelineBarrier2(cmd, &end);
+    render::recordBarrier(cmd, render::imageBarrier(t.colour.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                                    render::use::kColourWrite, render::use::kSampled));
 
     if (Result<void> submitted = ctx.submitFrame(*slot); !submitted) return submitted.error();
     t.rendered = true;

@@ -2,6 +2,7 @@
 // in, the caller's drawing on top, in one render pass. Shared by the swapchain and the offscreen frame.
 #include "ui_pass.hpp"
 
+#include "barriers.hpp"
 #include "vk_target.hpp"
 
 #include <algorithm>
@@ -73,52 +74,22 @@ void recordUiPass(VkCommandBuffer cmd, const UiPassTarget& target, VkImageLayout
                   const std::function<void(VkCommandBuffer)>& record) {
     // Everything copied this frame: the swapchain image (discarding its old contents) and the targets.
     std::vector<VkImageMemoryBarrier2> before;
-    VkImageMemoryBarrier2 toCopy{};
-    toCopy.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2;
-    toCopy.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;  // the acquire's wait stage
-    toCopy.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-    toCopy.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    toCopy.oldLayout = oldLayout;
-    toCopy.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-    toCopy.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toCopy.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toCopy.image = target.image;
-    toCopy.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    before.push_back(toCopy);
+    before.push_back(imageBarrier(target.image, oldLayout, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                  use::kTransferWrite.stagesOnly(),  // the acquire's wait stage
+                                  use::kTransferWrite));
     for (const vulkan::Underlay& u : underlays) {
-        VkImageMemoryBarrier2 source = toCopy;
-        source.srcStageMask =
-            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-        source.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-        source.dstStageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;
-        source.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-        source.oldLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-        source.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        source.image = u.target->impl().colour.get();
-        before.push_back(source);
+        before.push_back(imageBarrier(u.target->impl().colour.get(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, use::kRenderedColour,
+                                      use::kBlitRead));
     }
-    VkDependencyInfo dependency{};
-    dependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
-    dependency.imageMemoryBarrierCount = static_cast<std::uint32_t>(before.size());
-    dependency.pImageMemoryBarriers = before.data();
-    vkCmdPipelineBarrier2(cmd, &dependency);
+    recordBarriers(cmd, before);
 
     VkClearColorValue clearValue{};
     std::memcpy(clearValue.float32, clear.data(), sizeof clearValue.float32);
-    vkCmdClearColorImage(cmd, target.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &clearValue, 1,
-                         &toCopy.subresourceRange);
+    const VkImageSubresourceRange range = wholeImage();
+    vkCmdClearColorImage(cmd, target.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &clearValue, 1, &range);
     // The clear and the blits write the same image: order them (a write-after-write hazard).
-    VkMemoryBarrier2 afterClear{};
-    afterClear.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2;
-    afterClear.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-    afterClear.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    afterClear.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-    afterClear.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    VkDependencyInfo clearDependency{};
-    clearDependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
-    clearDependency.memoryBarrierCount = 1;
-    clearDependency.pMemoryBarriers = &afterClear;
-    vkCmdPipelineBarrier2(cmd, &clearDependency);
+    recordMemoryBarrier(cmd, use::kTransferWrite, use::kTransferWrite);
 
     const auto extentW = static_cast<std::int64_t>(target.extent.width);
     const auto extentH = static_cast<std::int64_t>(target.extent.height);
@@ -147,23 +118,16 @@ void recordUiPass(VkCommandBuffer cmd, const UiPassTarget& target, VkImageLayout
                        sameSize ? VK_FILTER_NEAREST : VK_FILTER_LINEAR);
     }
 
-    std::vector<VkImageMemoryBarrier2> after = before;
-    after[0].srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-    after[0].srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    after[0].dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-    after[0].dstAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-    after[0].oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-    after[0].newLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    for (std::size_t i = 1; i < after.size(); ++i) {
-        after[i].srcStageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;
-        after[i].srcAccessMask = 0;
-        after[i].dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-        after[i].dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
-        after[i].oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        after[i].newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    std::vector<VkImageMemoryBarrier2> after;
+    after.push_back(imageBarrier(target.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                 VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, use::kTransferWrite,
+                                 use::kColourAttachment));
+    for (const vulkan::Underlay& u : underlays) {
+        after.push_back(imageBarrier(u.target->impl().colour.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, use::kBlitRead.stagesOnly(),
+                                     use::kSampled));
     }
-    dependency.pImageMemoryBarriers = after.data();
-    vkCmdPipelineBarrier2(cmd, &dependency);
+    recordBarriers(cmd, after);
 
     VkRenderPassBeginInfo begin{};
     begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
