@@ -9,6 +9,21 @@
 
 namespace sf::editor {
 
+// A drag as one undo step: begin() opens the session's edit when a widget is activated (unless an edit is
+// already open), end() commits it on release. Each panel keeps its own, so it closes only what it began.
+struct PanelEdit {
+    bool open = false;  // this panel began the session's open edit
+    void begin(EditorState& state, const char* label) {
+        if (open || state.session.editing()) return;
+        open = state.session.begin(label).ok();
+    }
+    void end(EditorState& state) {
+        if (!open) return;
+        open = false;
+        state.session.commit();
+    }
+};
+
 // The component tree: hierarchy, selection (click), rename (double click), hide (eye toggle), parent
 // by dragging one row onto another (or onto the root), per-component generation errors in red with the
 // message in a tooltip, and buttons for new lathe / new sweep / duplicate / delete.

@@ -47,42 +47,31 @@ constexpr float kMaxTranslate = 1.0e6f;  // validateComponent's limits
 constexpr float kMaxRotate = 1.0e5f;
 constexpr float kMaxScale = 1.0e3f;
 
-bool g_editOpen = false;  // this panel began the session's open edit
-
-void openEdit(EditorState& state, const char* label) {
-    if (g_editOpen || state.session.editing()) return;
-    g_editOpen = state.session.begin(label).ok();
-}
-
-void closeEdit(EditorState& state) {
-    if (!g_editOpen) return;
-    g_editOpen = false;
-    state.session.commit();
-}
+PanelEdit g_edit;  // this panel's drag in progress
 
 // Records a widget's change of the component (see the top of the file) for the widget just drawn.
 void editWidget(EditorState& state, ComponentId id, const Component& edited, bool changed,
                 const char* label) {
-    if (ImGui::IsItemActivated()) openEdit(state, label);
+    if (ImGui::IsItemActivated()) g_edit.begin(state, label);
     if (changed) {
-        openEdit(state, label);
+        g_edit.begin(state, label);
         if (Result<void> done = applyEdit(state.session, id, edited, state.keyFrame(), label); !done) {
             state.report(done.error().message, true);
         }
     }
-    if (ImGui::IsItemDeactivated()) closeEdit(state);
+    if (ImGui::IsItemDeactivated()) g_edit.end(state);
 }
 
 // The same for a field that is not keyed: `edited` is the component itself (not its pose).
 void editBase(EditorState& state, ComponentId id, Component edited, bool changed, const char* label) {
-    if (ImGui::IsItemActivated()) openEdit(state, label);
+    if (ImGui::IsItemActivated()) g_edit.begin(state, label);
     if (changed) {
-        openEdit(state, label);
+        g_edit.begin(state, label);
         if (Result<void> done = state.session.updateComponent(id, std::move(edited), label); !done) {
             state.report(done.error().message, true);
         }
     }
-    if (ImGui::IsItemDeactivated()) closeEdit(state);
+    if (ImGui::IsItemDeactivated()) g_edit.end(state);
 }
 
 bool finite(const glm::vec3& v) {
@@ -333,7 +322,7 @@ void drawPropertiesPanel(EditorState& state) {
     const Component* selected = state.selectedComponent();
     if (!selected) {
         drawNothingSelected(state);
-        if (g_editOpen && !ImGui::IsAnyItemActive()) closeEdit(state);
+        if (g_edit.open && !ImGui::IsAnyItemActive()) g_edit.end(state);
         return;
     }
     // A copy: any edit below replaces the Document's component, and `selected` would dangle.
@@ -379,7 +368,7 @@ void drawPropertiesPanel(EditorState& state) {
     ImGui::PopItemWidth();
     ImGui::PopID();
 
-    if (g_editOpen && !ImGui::IsAnyItemActive()) closeEdit(state);
+    if (g_edit.open && !ImGui::IsAnyItemActive()) g_edit.end(state);
 }
 
 }  // namespace sf::editor

@@ -48,7 +48,7 @@ struct KeyDrag {
 std::optional<KeyDrag> g_drag;
 bool g_scrubbing = false;
 float g_menuFrame = 0.0f;  // the key the right-click menu is for
-bool g_editOpen = false;   // this panel began the session's open edit (a frame-range drag)
+PanelEdit g_edit;          // this panel's drag in progress (a frame-range drag)
 
 std::optional<std::size_t> indexOfFrame(std::span<const sf::Key> keys, float frame) {
     for (std::size_t i = 0; i < keys.size(); ++i) {
@@ -63,31 +63,20 @@ std::optional<std::size_t> selectedKeyIndex(const Component* selected) {
     return indexOfFrame(selected->track.keys, g_key->frame);
 }
 
-void openEdit(EditorState& state, const char* label) {
-    if (g_editOpen || state.session.editing()) return;
-    g_editOpen = state.session.begin(label).ok();
-}
-
-void closeEdit(EditorState& state) {
-    if (!g_editOpen) return;
-    g_editOpen = false;
-    state.session.commit();
-}
-
 // A timeline field's change for the widget just drawn: one undo step per press (see the top).
 void editTimeline(EditorState& state, const Timeline& edited, bool changed, const char* label) {
-    if (ImGui::IsItemActivated()) openEdit(state, label);
+    if (ImGui::IsItemActivated()) g_edit.begin(state, label);
     if (changed) {
         if (Result<void> ok = validateTimeline(edited); !ok) {
             state.report(ok.error().message, true);
         } else {
-            openEdit(state, label);
+            g_edit.begin(state, label);
             if (Result<void> done = state.session.setTimeline(edited, label); !done) {
                 state.report(done.error().message, true);
             }
         }
     }
-    if (ImGui::IsItemDeactivated()) closeEdit(state);
+    if (ImGui::IsItemDeactivated()) g_edit.end(state);
 }
 
 void stepFrame(EditorState& state, const Timeline& timeline, int by) {
@@ -464,7 +453,7 @@ void drawTimelinePanel(EditorState& state) {
     drawTimes(state);
     ImGui::PopID();
 
-    if (g_editOpen && !ImGui::IsAnyItemActive()) closeEdit(state);
+    if (g_edit.open && !ImGui::IsAnyItemActive()) g_edit.end(state);
 }
 
 }  // namespace sf::editor
