@@ -1,55 +1,25 @@
-// sketchform/eval/evaluator.hpp: per-frame evaluation of a Document with dirty tracking and a mesh cache
-// (issue 3, "Per-frame evaluation with dirty tracking"; STYLE.md, "Change tracking by revision").
+// sketchform/eval/evaluator.hpp: per-frame evaluation of a Document that regenerates only the components
+// whose generator inputs changed (issue 3; README, "How it works: the evaluator").
 //
 // Who may include: eval and the modules above it (io, editor, cli, bench).
 //
-// Ownership: the Document owns every component and its animation; the Evaluator owns only derived data,
-// one cache entry per ComponentId: the generator inputs its mesh was built from (kind plus the LatheParams
-// or SweepParams of that kind), the Mesh itself, and the last error. World placement is not cached here:
-// it stays the Document's (Document::worldMatrix), so a component that only moves costs nothing.
+// Ownership: the Document owns the components; the Evaluator owns derived data only, one entry per
+// ComponentId. It matches components by id alone: use one Evaluator per Document.
 //
-// Dirty rule: evaluate() evaluates every component at the frame (evaluateAt, anim/evaluate.hpp) and
-// regenerates a component only when its evaluated generator inputs differ from those of its last
-// generation attempt. Transform, colour and visibility are not generator inputs and never make a
-// component dirty. Inputs are compared exactly with operator== rather than by hash or revision:
-//   - a revision cannot see animation (the same revision gives different inputs at different frames);
-//   - a hash has collisions, which would silently show a stale mesh;
-//   - comparing is O(curve points), far cheaper than regenerating (O(rings x pointsPerRing)), and an
-//     unchanged frame must evaluate the inputs anyway.
-// The cost is one copy of the inputs per component (curves included).
+// Dirty rule: a component regenerates when its generator inputs at the frame (curves, numbers, detail
+// level; not transform, colour or visibility) differ, by operator==, from those of its last attempt. A
+// mirror's generator inputs are its source's, and it is in error when its source is.
 //
-// Mirrors (scene/document.hpp): a mirror's generator inputs are its source's evaluated ones at the
-// frame (the source's keys, not the mirror's own copied shape), so a mirror regenerates exactly when its
-// source's inputs change and is reused otherwise, by the same comparison. Its mesh bytes therefore equal
-// its source's (both local frames are the generator's). Its placement is mirrorMatrix(axis) * the
-// source's placement world, with its own colour and visibility; when its source fails to evaluate, the
-// mirror is in error too ("its source '<name>': <message>").
+// When data is current: after evaluate(doc, frame), every accessor describes that frame until the next
+// evaluate() (which may reuse a mesh's storage) or the Evaluator's destruction. A component in error keeps
+// its last good mesh (null if none) and is not retried until its inputs change. Components no longer in
+// doc are dropped at each evaluate().
 //
-// Constant segments: between two keys whose generator inputs are equal, interpolation returns those
-// inputs exactly (anim/interpolate.hpp), so a key pair that only moves or recolours a component does not
-// regenerate it. Transform, colour and visibility are not the Evaluator's to cache: callers read them
-// from evaluateAt at `frame`.
+// Threads: evaluate() is not thread-safe (one caller, no reads while it runs). With threads > 1 it runs
+// on a persistent oneTBB pool and gives the same bytes as one thread.
 //
-// When data is current: after evaluate(doc, frame) returns, mesh(id) is the mesh of component id at that
-// frame, for every component of doc that is not in error, until the next evaluate() call (which may
-// overwrite it in place, reusing its storage) or the Evaluator's destruction. A component in error keeps
-// its last good mesh (from an earlier frame or edit; null if it never generated) and error(id) says why.
-// A failed attempt is not retried until the inputs change again. Components no longer in doc are dropped
-// from the cache at each evaluate(). The Evaluator is tied to no Document: evaluating a different one
-// treats matching ids as the same component, so use one Evaluator per Document.
-//
-// Threads: with threads > 1, every component's evaluation, dirty check and regeneration run as one task
-// on a oneTBB arena of `threads` workers, created on the first call that asks for that many and kept for
-// the next calls (a persistent pool: no thread is started per frame). Work stealing balances components
-// of different sizes. Each mesh depends only on its own inputs, and every worker has its own scratch,
-// so results are byte-identical to the serial path. evaluate() is not itself thread-safe: one caller at
-// a time, and no mesh() reads while it runs.
-//
-// Mesh revisions: meshRevision(id) is a number that changes every time the component's mesh is
-// regenerated and at no other time (0: no mesh). It is unique across components and across every
-// Evaluator of the process, and never reused, so a consumer that keeps derived data per mesh (GPU buffers, a
-// picking BVH) compares the revision it built from with the current one: equal means the mesh bytes are the
-// same.
+// Mesh revisions: meshRevision(id) changes exactly when the mesh is regenerated (0: no mesh), and is
+// unique across components and Evaluators and never reused: equal revisions mean equal mesh bytes.
 #pragma once
 
 #include <sketchform/generate/params.hpp>
@@ -91,11 +61,9 @@ struct FrameStats {
 };
 
 // Detail levels, one per component in document order, for evaluate(): 0 is full detail; 1..
-// kMaxDetailLevel regenerate the same curves coarser (generate/params.hpp, coarsened), for the preview
-// under a frame budget; kDeferDetail (a component out of view during playback) keeps the mesh it has,
-// from an earlier frame, and regenerates it once it is asked for at a level again. The level is part of
-// the generator inputs, so changing it regenerates the component, and returning to full detail rebuilds
-// the full mesh (exports and renders to file always evaluate at level 0).
+// kMaxDetailLevel regenerate the same curves coarser (generate/params.hpp, coarsened); kDeferDetail keeps
+// the mesh the component has, from an earlier frame, until it is asked for at a level again. The level is
+// a generator input: changing it regenerates the component.
 inline constexpr std::uint8_t kDeferDetail = 255;
 
 class Evaluator {
@@ -105,7 +73,7 @@ public:
     Evaluator(Evaluator&&) noexcept;
     Evaluator& operator=(Evaluator&&) noexcept;
 
-    // Evaluates every component of `doc` at `frame` and regenerates the dirty ones (see above). Never
+    // Evaluates every component of `doc` at `frame` and regenerates the dirty ones. Never
     // fails as a whole: per-component errors are kept and counted. threads == 0 is treated as 1.
     FrameStats evaluate(const Document& doc, float frame, unsigned threads = 1);
     // The same with a detail level per component (see kDeferDetail): `detail` is empty (all full) or has

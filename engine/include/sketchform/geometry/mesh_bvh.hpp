@@ -2,16 +2,15 @@
 //
 // Who may include: geometry and every module above it. Depends on glm and the standard library only.
 //
-// A bounding volume hierarchy over a mesh's triangles: axis-aligned boxes, built top-down by the
-// surface area heuristic evaluated over 16 bins per axis, stored as one flat array of 32-byte nodes.
-// Building costs O(n log n): about 10 ms of CPU for a 200 x 64 lathe's 25k triangles on the 2-core
-// development VM (tests/bench/pick_bench.cpp), so rebuild only what changed. A query visits O(log n)
-// nodes for rays that cross the surface a bounded number of times (about a microsecond).
+// A bounding volume hierarchy over a mesh's triangles (axis-aligned boxes, binned surface area
+// heuristic). Building costs O(n log n): about 10 ms for a 200 x 64 lathe's 25k triangles on the 2-core
+// development VM (tests/bench/pick_bench.cpp), so rebuild only what changed. A query costs about a
+// microsecond (O(log n) nodes for rays that cross the surface a bounded number of times).
 //
 // Space and units: everything is in the mesh's own (local) frame and model units; the BVH knows nothing
 // of transforms. A caller with a world ray transforms it into the local frame (origin as a point,
-// direction as a vector, by the inverse world matrix). Because that map is affine, the ray parameter t
-// of a hit is the same in both frames: the world point is worldOrigin + t * worldDirection.
+// direction as a vector, by the inverse world matrix). The ray parameter t of a hit is the same in both
+// frames: the world point is worldOrigin + t * worldDirection.
 //
 // Triangle numbering: the triangles of a Mesh are numbered as a renderer draws them: first the quads'
 // triangles, topology->triangles (quad q gives triangles 2q and 2q + 1), then Mesh::capTriangles. So
@@ -24,10 +23,8 @@
 // Robustness: building never fails. Triangles with an out-of-range index, a non-finite vertex, or two
 // coincident vertices can never be hit and are left out (counted by skippedTriangleCount()). A query
 // with a non-finite origin, a zero or non-finite direction, or a NaN range gives no hit. Rays that lie
-// in a triangle's plane (parallel to it, touching or not) do not hit that triangle. The ray/triangle
-// test is watertight (Woop, Benthin and Wald, "Watertight Ray/Triangle Intersection", JCGT 2013): a ray
-// through a shared edge or vertex hits at least one of the triangles that share it, so rays never slip
-// through the seams between quads.
+// in a triangle's plane (parallel to it, touching or not) do not hit that triangle. The test is
+// watertight: a ray through a shared edge or vertex hits at least one of the triangles that share it.
 #pragma once
 
 #include <sketchform/geometry/mesh.hpp>

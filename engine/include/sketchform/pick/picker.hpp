@@ -1,38 +1,22 @@
 // sketchform/pick/picker.hpp: which component a world-space ray hits first (issue 4, "Picking"; the
 // paper's 3D raycasting, used by the editor for selection and drag-and-drop).
 //
-// Who may include: pick and the modules above it (editor, cli, render's picking support). The module
-// sits above eval because it reads the Evaluator's meshes, and apart from render because picking is CPU
-// work that must run (and be tested) without Vulkan; render and editor link it rather than own it.
+// Who may include: pick and the modules above it (editor, cli, render's picking support). No Vulkan.
 //
-// What it keeps: one Intel Embree BVH (Debian's libembree-dev) per component, in that component's local
-// frame (tests/bench/pick_bench compares it with our own MeshBvh, geometry/mesh_bvh.hpp, which it beats
-// several times over both to build and to query; MeshBvh stays as the reference the tests check hits with),
-// plus the component's world matrix, its inverse, its normal matrix and its world-space box. Only the
-// BVH is expensive; the rest is recomputed by every update().
+// What it keeps: one Intel Embree BVH per component, in the component's local frame, rebuilt exactly when
+// the Evaluator's meshRevision of that mesh differs from the one it was built from; plus the component's
+// world matrix and box, recomputed by every update(). A rebuild costs milliseconds per component: during
+// playback call update() when a pick is needed (a click, a hover), not every frame.
 //
-// Change tracking: each BVH remembers the Evaluator's meshRevision (eval/evaluator.hpp) of the mesh it
-// was built from, and is rebuilt exactly when the revision differs: O(1) per component, no copy of the
-// mesh. Revisions are unique across Evaluators, so feeding the Picker from another Evaluator (or a
-// cleared one) rebuilds rather than trusting a BVH of a different mesh.
-//
-// Cost: a rebuild is milliseconds per component, so during playback, when animated meshes change every
-// frame, call update() when a pick is needed (a click, a hover) rather than on every frame.
-//
-// Placement: world matrices and visibility come from Evaluator::placement, i.e. the component as it is at
-// the Evaluator's last frame (animated transforms included); a component the Evaluator has not seen
-// falls back to Document::worldMatrix and its saved visibility. Transform edits never rebuild a BVH: the ray
-// is brought into the component's local frame by the inverse world matrix instead. A component whose world
-// matrix is singular or not finite (a zero scale) cannot be picked.
-//
-// Visibility: a component that is hidden (at the frame) is never picked and its BVH is not built while hidden
-// (one built earlier is kept for when it reappears). As in the OBJ exporter, a hidden parent does not
-// hide its visible children.
+// Placement and visibility: as at the Evaluator's last frame (Evaluator::placement); a component the
+// Evaluator has not seen uses Document::worldMatrix and its saved visibility. A hidden component is never
+// picked (a hidden parent does not hide its children), nor is one whose world matrix is singular or not
+// finite.
 //
 // When data is current: pick() answers for the Document and the Evaluator's meshes as they were at the
-// last update(). The Picker copies what it needs; it holds no reference to either, so they may change
-// or go away between calls. Call update() after every Evaluator::evaluate() (or Document edit) and
-// before picking. Components no longer in the Document are dropped by update().
+// last update(). The Picker copies what it needs and holds no reference to either. Call update() after
+// every Evaluator::evaluate() (or Document edit) and before picking; it drops components no longer in the
+// Document.
 //
 // Threads: update() is not thread-safe; pick() is const and may run on several threads at once between
 // updates.

@@ -1,9 +1,8 @@
 // sketchform/render/context.hpp: the Vulkan instance, the chosen device and its queue, the frames in
 // flight and the validation report. The entry point of the renderer.
 //
-// Who may include: render, editor, cli and their tests. Vulkan-free on purpose (DESIGN.md: only render and
-// editor include Vulkan): the Vulkan objects live behind the pointer to Impl, and the renderer's own
-// sources reach them through engine/src/render/vk_context.hpp.
+// Who may include: render, editor, cli and their tests. Vulkan-free (DESIGN.md: only render and editor
+// include Vulkan); the renderer's sources reach the Vulkan objects through engine/src/render/vk_context.hpp.
 //
 // Device choice (DESIGN.md): among the devices that support Vulkan 1.3 and have a graphics queue, the
 // first discrete GPU, else integrated, else virtual, else CPU (Mesa lavapipe), else any other. A name
@@ -15,10 +14,9 @@
 // validation requested but VK_LAYER_KHRONOS_validation not installed, and any failed Vulkan call during
 // creation return an Error whose message says which and what to install or set. Nothing here aborts.
 //
-// Validation: with ContextInfo::validation, the Khronos validation layer is enabled and a debug messenger
-// records every message of warning or error severity (any type: general, validation, performance),
-// including those of instance creation and destruction of objects. Render tests assert that the report
-// stays empty. Messages of lower severity are ignored. The report is thread-safe to read.
+// Validation: with ContextInfo::validation, the Khronos validation layer is enabled and every message of
+// warning or error severity (any type, instance creation and destruction included) is recorded; lower
+// severities are ignored. The report is thread-safe to read.
 //
 // Lifetime: every RenderTarget, SceneRenderer and Swapchain made from a Context must be destroyed before it
 // (asserted). Destroying the Context waits for the device to go idle and then frees everything queued for

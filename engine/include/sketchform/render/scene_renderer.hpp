@@ -1,56 +1,23 @@
 // sketchform/render/scene_renderer.hpp: draws components' meshes (Phong, per-component colour, selection
 // highlight), a ground grid and axes into a RenderTarget, keeping one GPU buffer per component and
-// uploading only what changed.
+// uploading only what changed (README, "How it works: the renderer").
 //
 // Who may include: render, editor, cli and their tests. Vulkan-free (see context.hpp).
 //
-// Immediate-mode input: each render() call gets the whole list of what to draw this frame. A component
-// id that was drawn before and is missing now has its buffer released (freed once the frames using it
-// finish): deleting a component needs nothing more than leaving it out.
+// Input: each render() call gets the whole list of what to draw this frame; an id drawn before and
+// missing now has its buffer released. `mesh` is read only during render() and may change afterwards.
 //
-// Upload rule (STYLE.md, "Change tracking by revision"): a component's mesh is copied to the GPU when
-// its id is new, or when DrawItem::meshRevision differs from the one its buffer was last filled from,
-// or when its vertex or index count differs from that buffer's (a safety net, not a substitute for the
-// revision). Otherwise nothing is copied, whatever `mesh` points to: the caller must change meshRevision
-// whenever the mesh's contents change (a counter bumped on each regeneration works; the eval module's
-// Evaluator rewrites meshes in place, so the pointer alone says nothing). World matrix, colour and
-// selection are per-draw constants, sent every frame at no upload cost: a component that only moves
-// uploads 0 mesh bytes. A re-upload with the same counts rewrites the existing buffer or its spare (see
-// below; buffersReused); different counts create a new one. `mesh` is read only during render() and may
-// change afterwards. A component culled this frame (see below) is not uploaded until it is in view.
+// Uploads (STYLE.md, "Change tracking by revision"): a mesh is copied to the GPU when its id is new, or
+// when DrawItem::meshRevision or its vertex or index count differ from those its buffer was filled from.
+// Otherwise nothing is copied, whatever `mesh` points to: the caller must change meshRevision whenever
+// the mesh's contents change. World matrix, colour and selection are per-draw constants, so a component
+// that only moves uploads nothing. A component culled this frame is not uploaded until it is in view.
+// Uploads never wait for the GPU; on host-writable memory (DeviceKind::Cpu and Integrated) a component
+// that is rewritten keeps a second buffer of the same size for that.
 //
-// How bytes reach the GPU (SceneRendererInfo::upload):
-//   - direct writes, where the mesh buffer's memory is host-visible and coherent (lavapipe, integrated
-//     GPUs: DeviceKind::Cpu and Integrated): the mesh is copied straight into the buffer's mapping during
-//     render(), with no staging buffer and no copy command. A buffer that a frame still in flight may
-//     read is never written: each component that is rewritten gets a second buffer of the same size
-//     (its spare, made on its first rewrite) and alternates between the two, writing the one no
-//     unfinished frame draws from. With two frames in flight that one always exists, so a direct write
-//     never waits for the GPU; the price is twice the memory for components that change (kept until
-//     their counts change or they are left out). Waiting on the in-flight frame's fence instead would
-//     save that memory but serialise the CPU (regenerating the next frame) with lavapipe (drawing this
-//     one), which is most of the frame rate on a 2-core machine.
-//   - staging, everywhere else (device-local memory that the host cannot map): the bytes go into a
-//     per-frame host-visible staging buffer and are copied by vkCmdCopyBuffer at the start of the
-//     frame, after a barrier that orders the copy behind earlier frames' reads of the same buffer.
-// Either way the counters are the same (bytesUploaded, meshBytesUploaded); meshesWrittenDirectly and
-// meshesStaged say which path each took.
-//
-// Frustum culling (ViewOptions::frustumCulling): a component whose world bounds (computeBounds of its
-// mesh, cached per revision, transformed by `world`: render/frustum.hpp) lie wholly outside the camera's
-// frustum is not drawn (RenderStats::culled), and its mesh is not uploaded either while it stays out of
-// view: a changed revision is uploaded when it comes back into view. Its buffer is kept (it is in the
-// list, so not released). The test is conservative: a component straddling the frustum's edge is drawn.
-//
-// Mesh buffers: one VkBuffer per component from the sub-allocated memory (render/sub_allocator.hpp),
-// usable as vertex, index and storage buffer (a compute shader will write rings into it): positions
-// (tightly packed vec3), then normals (vec3), then the uint32 triangle indices (topology->triangles, then
-// capTriangles), each section starting at a multiple of 256 bytes.
-//
-// Culling: Culling::Auto culls back faces of closed meshes, which here means both ends capped
-// (topology->capStart && capEnd); open meshes (a vase's mouth) are drawn two-sided with the inside lit
-// as facing the viewer. A world matrix with a negative determinant (a mirror) flips the winding, and the
-// front face follows it.
+// Culling: frustum culling (ViewOptions::frustumCulling) is conservative: a component straddling the
+// frustum's edge is drawn. Culling::Auto culls back faces of closed meshes (both ends capped); a world
+// matrix with a negative determinant (a mirror) flips the front face.
 //
 // Errors: an item with a null or empty mesh is skipped (a component that never generated); a mesh whose
 // normals do not match its positions, has no topology, or an index beyond its vertices, and a duplicate

@@ -12,11 +12,8 @@
 // The editor draws its window with Dear ImGui instead: render/vulkan_interop.hpp's presentRecorded.
 //
 // Frames: present(target) acquires the next swapchain image, copies the target's last frame into it
-// (a blit, scaled to the swapchain's size with linear filtering when the sizes differ, colour-correct:
-// both images are sRGB), and presents it. It goes through the Context's frames in flight like
-// SceneRenderer::render, so it waits only for the frame two submissions back, never for the device. One
-// semaphore per frame slot orders the copy after the acquire; one per swapchain image orders the
-// presentation after the copy.
+// (scaled with linear filtering when the sizes differ; both images are sRGB), and presents it. Like
+// SceneRenderer::render it waits only for the frame two submissions back, never for the device.
 //
 // Size: resize(w, h) tells the window's new framebuffer size in pixels; the swapchain is rebuilt at the
 // next present (after waiting for the device to go idle, so the old images are out of use). It is also
