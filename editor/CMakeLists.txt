@@ -54,4 +54,6 @@ add_library(sf_editor_window STATIC window/app.cpp window/platform.cpp window/sh
 target_include_directories(sf_editor_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_editor_window PUBLIC sf_editor_core sf_scene_view sf_eval sf_pick sf_render
                                        PRIVATE PkgConfig::IMGUI PkgConfig::GLFW PkgConfig::XCB_SHM Vulkan::Vulkan)
+# The glTF export names the version in asset.generator.
+target_compile_definitions(sf_editor_window PRIVATE SKETCHFORM_VERSION="${PROJECT_VERSION}")
 sketchform_warnings(sf_editor_window)

@@ -35,6 +35,7 @@ constexpr std::array<ActionInfo, kActionCount> kActions{{
     {Action::Save, "save", "Save", {Key::S, kCtrl}},
     {Action::SaveAs, "save-as", "Save as...", {Key::S, kCtrlShift}},
     {Action::ExportObj, "export-obj", "Export OBJ...", {Key::E, kCtrl}},
+    {Action::ExportGltf, "export-gltf", "Export glTF...", {Key::E, kCtrlShift}},
     {Action::RenderPng, "render-png", "Render PNG...", {Key::F12, 0}},
     {Action::Quit, "quit", "Quit", {Key::Q, kCtrl}},
     {Action::PlayPause, "play-pause", "Play / pause", {Key::Space, 0}},

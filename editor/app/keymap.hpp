@@ -69,7 +69,7 @@ enum class Action : std::uint8_t {
     NewLathe, NewSweep, ClearLayer,
     Grab, Scale, Rotate,
     Undo, Redo,
-    NewFile, Open, Save, SaveAs, ExportObj, RenderPng, Quit,
+    NewFile, Open, Save, SaveAs, ExportObj, ExportGltf, RenderPng, Quit,
     PlayPause, NextFrame, PreviousFrame, AddKey,
     FrameSelected, ViewFront, ViewSide, ViewTop,
     Delete, Duplicate, Hide, Mirror,
@@ -88,10 +88,10 @@ public:
     // Every action unbound.
     Keymap() = default;
     // The default bindings: N / Shift+N new lathe / sweep, Shift+C clear layer, G S R, Ctrl+Z,
-    // Ctrl+Shift+Z, Ctrl+N/O/S, Ctrl+Shift+S, Ctrl+E export OBJ, F12 render PNG, Ctrl+Q, Space play,
-    // Right/Left next/previous frame, I add key, F frame selected, 1/3/7 front/side/top (Blender's
-    // numpad keys, on the number row for laptops), Delete, Shift+D duplicate, H hide,
-    // Shift+M mirror.
+    // Ctrl+Shift+Z, Ctrl+N/O/S, Ctrl+Shift+S, Ctrl+E export OBJ, Ctrl+Shift+E export glTF, F12 render PNG,
+    // Ctrl+Q, Space play, Right/Left next/previous frame, I add key, F frame selected, 1/3/7 front/side/top
+    // (Blender's numpad keys, on the number row for laptops), Delete, Shift+D duplicate, H hide, Shift+M
+    // mirror.
     [[nodiscard]] static Keymap defaults();
 
     [[nodiscard]] std::optional<Chord> chordFor(Action action) const;

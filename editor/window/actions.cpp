@@ -89,6 +89,7 @@ void App::runAction(Action action) {
         case Action::Save:
         case Action::SaveAs:
         case Action::ExportObj:
+        case Action::ExportGltf:
         case Action::RenderPng:
             fileAction(action);  // window/file_actions.cpp
             break;

@@ -47,7 +47,7 @@ namespace sf::editor {
 using Clock = std::chrono::steady_clock;
 
 // What a file dialog was opened for.
-enum class DialogPurpose : std::uint8_t { Open, SaveAs, ExportObj, RenderPng };
+enum class DialogPurpose : std::uint8_t { Open, SaveAs, ExportObj, ExportGltf, RenderPng };
 
 // What to do once the unsaved-changes question is answered (and a save, if chosen, succeeded).
 enum class Pending : std::uint8_t { None, Quit, NewFile, OpenFile };
@@ -108,6 +108,7 @@ private:
     void openPath(const std::filesystem::path& path);
     void newFile();
     void exportObj(const std::filesystem::path& path);
+    void exportGltf(const std::filesystem::path& path);
     void renderPng(const std::filesystem::path& path);
 
     // The dialogs of "Never lose work" and the Preferences window (dialogs.cpp).

@@ -1,5 +1,5 @@
-// The File menu and what it does with files: new, open, save, save as, export OBJ, render PNG, and the
-// file dialog each of them opens. Another export is a menu item, a DialogPurpose, its kDialogActions row,
+// The File menu and what it does with files: new, open, save, save as, export OBJ and glTF, render PNG, and
+// the file dialog each of them opens. Another export is a menu item, a DialogPurpose, its kDialogActions row,
 // its openDialog and fileChosen cases and its function here (its Action goes to fileAction in
 // window/actions.cpp).
 #include "app/paths.hpp"
@@ -7,6 +7,7 @@
 #include "window/editor_app.hpp"
 
 #include <sketchform/anim/evaluate.hpp>
+#include <sketchform/io/gltf.hpp>
 #include <sketchform/io/obj.hpp>
 #include <sketchform/render/png.hpp>
 
@@ -17,6 +18,10 @@
 #include <string>
 #include <thread>
 #include <utility>
+
+#ifndef SKETCHFORM_VERSION
+#error "SKETCHFORM_VERSION must be the CMake project version (set by editor/CMakeLists.txt)"
+#endif
 
 namespace sf::editor {
 
@@ -43,6 +48,7 @@ void App::fileMenu() {
         menuItem(Action::SaveAs, true, "Save as...");
         ImGui::Separator();
         menuItem(Action::ExportObj, true, "Export OBJ...");
+        menuItem(Action::ExportGltf, true, "Export glTF...");
         menuItem(Action::RenderPng, true, "Render PNG...");
         ImGui::Separator();
         if (ImGui::MenuItem("Preferences...")) showPreferences_ = true;
@@ -57,9 +63,8 @@ namespace {
 
 // The File menu's actions that open the file dialog, and what for.
 constexpr std::pair<Action, DialogPurpose> kDialogActions[] = {
-    {Action::Open, DialogPurpose::Open},
-    {Action::SaveAs, DialogPurpose::SaveAs},
-    {Action::ExportObj, DialogPurpose::ExportObj},
+    {Action::Open, DialogPurpose::Open},           {Action::SaveAs, DialogPurpose::SaveAs},
+    {Action::ExportObj, DialogPurpose::ExportObj}, {Action::ExportGltf, DialogPurpose::ExportGltf},
     {Action::RenderPng, DialogPurpose::RenderPng},
 };
 
@@ -95,6 +100,10 @@ void App::openDialog(DialogPurpose purpose) {
         case DialogPurpose::ExportObj:
             fileDialog_.open(FileDialogMode::Save, "Export OBJ", dialogFolder(), ".obj", stem + ".obj");
             break;
+        case DialogPurpose::ExportGltf:
+            fileDialog_.open(FileDialogMode::Save, "Export glTF (.glb, or .gltf with a .bin)", dialogFolder(),
+                             ".glb", stem + ".glb");
+            break;
         case DialogPurpose::RenderPng:
             fileDialog_.open(FileDialogMode::Save, "Render PNG", dialogFolder(), ".png", stem + ".png");
             break;
@@ -122,6 +131,9 @@ void App::fileChosen(const fs::path& path) {
             break;
         case DialogPurpose::ExportObj:
             exportObj(path);
+            break;
+        case DialogPurpose::ExportGltf:
+            exportGltf(path);
             break;
         case DialogPurpose::RenderPng:
             renderPng(path);
@@ -206,6 +218,34 @@ void App::exportObj(const fs::path& path) {
     }
     state_.report("Exported " + std::to_string(written->objects) + " objects, " +
                   std::to_string(written->faces) + " faces to " + path.string());
+}
+
+// The whole timeline of an animated project (as `sketchform export -o OUT.glb` does), else the scene
+// as it stands; the default tolerance.
+void App::exportGltf(const fs::path& path) {
+    GltfOptions options;
+    options.threads = std::max(1u, std::thread::hardware_concurrency());
+    options.generator = std::string("Sketchform ") + SKETCHFORM_VERSION;
+    options.animationName = state_.path.empty() ? "untitled" : state_.path.stem().string();
+    Result<GltfExportReport> written = sf::exportGltf(state_.session.document(), path, options);
+    if (!written) {
+        state_.report("Export failed: " + written.error().message, true);
+        return;
+    }
+    std::string summary = "Exported " + std::to_string(written->nodes) + " nodes";
+    if (written->frames > 1) {
+        summary += ", " + std::to_string(written->frames) + " frames with " +
+                   std::to_string(written->morphTargets) + " morph targets";
+    }
+    summary += " to " + path.string();
+    if (!written->errors.empty()) {
+        summary +=
+            " (left out " + written->errors.front() +
+            (written->errors.size() > 1 ? " and " + std::to_string(written->errors.size() - 1) + " more)"
+                                        : ")");
+    }
+    state_.report(summary, !written->errors.empty());
+    if (options_.printLayout) out_ << "exported " << path.string() << std::endl;
 }
 
 void App::renderPng(const fs::path& path) {

@@ -54,6 +54,8 @@ TEST(Keymap, DefaultsBindTheCommonActionsWithoutConflicts) {
     EXPECT_EQ(keymap.chordFor(Action::Grab), (Chord{Key::G, 0}));
     EXPECT_EQ(keymap.actionFor(Chord{Key::R, 0}), Action::Rotate);
     EXPECT_EQ(keymap.chordFor(Action::Mirror), (Chord{Key::M, kShift}));
+    EXPECT_EQ(keymap.chordFor(Action::ExportGltf), (Chord{Key::E, kCtrl | kShift}));
+    EXPECT_EQ(actionName(Action::ExportGltf), std::string("export-gltf"));
     EXPECT_EQ(actionName(Action::Mirror), std::string("mirror"));
     EXPECT_EQ(actionLabel(Action::Mirror), std::string("Mirror"));
     std::set<std::string> chords;

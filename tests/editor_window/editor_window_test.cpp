@@ -661,6 +661,36 @@ TEST_F(EditorWindowTest, TheFirstSaveOfTheDefaultSceneAsksWhereThroughTheFileDia
     EXPECT_EQ(test::readText(shipped), before) << "the shipped default scene is never written";
 }
 
+// File > Export glTF (Ctrl+Shift+E) asks where through the file dialog and writes the animated project's
+// whole timeline as one binary glTF, as `sketchform export -o OUT.glb` does.
+TEST_F(EditorWindowTest, CtrlShiftEExportsTheTimelineAsGltf) {
+    const ScratchDir scratch;
+    const fs::path project = scratch.path() / "porpoise.sketchform";
+    fs::copy_file(fs::path(SKETCHFORM_SOURCE_DIR) / "assets" / "porpoise.sketchform", project);
+    const fs::path out = scratch.path() / "played.glb";
+    Editor editor(display(), scratch.path(), {project.string()});
+    ASSERT_NO_FATAL_FAILURE(start(editor));
+    ASSERT_TRUE(moveTo(viewport_.cx(), viewport_.cy()));
+    ASSERT_TRUE(key("ctrl+shift+e"));
+    std::this_thread::sleep_for(800ms);  // the dialog opens and gives its name field the focus
+    ASSERT_TRUE(xdotool(display(), {"key", "ctrl+a"}));
+    ASSERT_TRUE(xdotool(display(), {"type", "--delay", "30", out.string()}));
+    std::this_thread::sleep_for(300ms);
+    ASSERT_TRUE(key("Return"));
+    const std::optional<std::string> exported = editor.waitForLine("exported ", 60s);
+    ASSERT_TRUE(exported.has_value()) << editor.stderrText();
+    EXPECT_EQ(fs::path(exported->substr(9)), out);
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
+
+    const std::string bytes = test::readText(out);
+    ASSERT_GE(bytes.size(), 20u);
+    EXPECT_EQ(bytes.substr(0, 4), "glTF");
+    EXPECT_NE(bytes.find("\"animations\":[{\"name\":\"porpoise\""), std::string::npos)
+        << "the timeline, animated";
+    EXPECT_NE(bytes.find("\"name\":\"Mouth\""), std::string::npos);
+}
+
 // Shift+M mirrors the selection: the saved file has a mirror of the drawn lathe, and a stroke on the
 // mirror is refused (its curves are its source's), so the file keeps one profile for both.
 TEST_F(EditorWindowTest, ShiftMMirrorsTheSelection) {
