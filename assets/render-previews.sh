@@ -27,3 +27,16 @@ for entry in "crab|1-24" "porpoise|1-36" "run_cycle|1-13"; do
   IFS='|' read -r name frames <<<"$entry"
   "$bin" render "assets/$name.sketchform" --frames "$frames" -o "assets/previews/$name.gif" --size 240x180
 done
+
+# An export playing in another tool: the crab's whole timeline exported as glTF and rendered by Blender
+# (its glTF importer, Cycles on the CPU), made into a GIF like the ones above. Skipped without Blender.
+if command -v blender >/dev/null; then
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+  "$bin" export assets/crab.sketchform -o "$work/crab.glb"
+  blender -b --factory-startup --python-exit-code 1 --python assets/blender_gltf_preview.py -- \
+    "$work/crab.glb" "$work/frame" 240 180 >"$work/blender.log" 2>&1 ||
+    { cat "$work/blender.log" >&2; exit 1; }
+  ffmpeg -v error -y -framerate 24 -i "$work/frame%04d.png" \
+    -vf "split[a][b];[a]palettegen[p];[b][p]paletteuse" -loop 0 assets/previews/crab-blender.gif
+fi

@@ -31,3 +31,12 @@ sketchform_warnings(pick_bench)
 add_test(NAME pick_bench_runs
          COMMAND pick_bench --benchmark_min_time=0.001 --benchmark_filter=Static|Build|Unchanged)
 set_tests_properties(pick_bench_runs PROPERTIES FAIL_REGULAR_EXPRESSION "Failed to match")
+
+add_executable(export_bench export_bench.cpp)
+target_link_libraries(export_bench PRIVATE sf_io benchmark::benchmark)
+target_include_directories(export_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(export_bench PRIVATE SKETCHFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+sketchform_warnings(export_bench)
+add_test(NAME export_bench_runs
+         COMMAND export_bench --benchmark_min_time=0.001 --benchmark_filter=Example/example:2)
+set_tests_properties(export_bench_runs PROPERTIES FAIL_REGULAR_EXPRESSION "Failed to match")
