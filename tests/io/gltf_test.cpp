@@ -680,6 +680,25 @@ TEST(GltfExport, ComponentThatFailsToGenerateIsLeftOutWithAMessage) {
     EXPECT_EQ(e.report.meshes, 1u);
 }
 
+TEST(GltfExport, AStillLeavesOutHiddenComponentsButKeepsTheirChildren) {
+    ScratchDir dir;
+    Document doc;
+    Component hidden = test::cappedLathe("Hidden");
+    hidden.visible = false;
+    const ComponentId parent = *doc.add(hidden);
+    Component child = test::cappedLathe("Child");
+    child.parent = parent;
+    ASSERT_TRUE(doc.add(child).ok());
+    const Exported e = exported(doc, dir / "hidden.glb");
+    ASSERT_TRUE(e.gltf.ok);
+    const auto& node = e.gltf.at("nodes", *e.gltf.node("Hidden"));
+    EXPECT_FALSE(node.HasMember("mesh"));
+    ASSERT_TRUE(node.HasMember("children")) << "the child stays in the hierarchy, shown";
+    EXPECT_TRUE(e.gltf.at("nodes", *e.gltf.node("Child")).HasMember("mesh"));
+    EXPECT_EQ(e.report.meshes, 1u);
+    EXPECT_EQ(e.gltf.count("accessors"), 4u) << "no geometry is written for what is not shown";
+}
+
 TEST(GltfExport, EmptyDocumentIsAValidEmptyFile) {
     ScratchDir dir;
     const Exported e = exported(Document{}, dir / "empty.glb");

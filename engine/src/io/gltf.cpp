@@ -16,6 +16,8 @@
 // when the straight blend from that key to it stays within the tolerance of every frame in between;
 // otherwise the frame before it becomes a key. Each frame is compared with at most the frames since the
 // last key, which are the only ones held in memory.
+#include "export_common.hpp"
+
 #include <sketchform/eval/evaluator.hpp>
 #include <sketchform/io/atomic_file.hpp>
 #include <sketchform/io/gltf.hpp>
@@ -173,19 +175,6 @@ glm::vec3 unit(glm::vec3 n, glm::vec3 fallback) {
     return n / std::sqrt(lengthSquared);
 }
 
-// Outward normal of a polygon by Newell's method (as the OBJ export does for caps).
-glm::vec3 newellNormal(const std::vector<glm::vec3>& p, const std::vector<std::uint32_t>& loop) {
-    glm::vec3 n{0.0f};
-    for (std::size_t i = 0; i < loop.size(); ++i) {
-        const glm::vec3& a = p[loop[i]];
-        const glm::vec3& b = p[loop[(i + 1) % loop.size()]];
-        n.x += (a.y - b.y) * (a.z + b.z);
-        n.y += (a.z - b.z) * (a.x + b.x);
-        n.z += (a.x - b.x) * (a.y + b.y);
-    }
-    return n;
-}
-
 Result<Layout> makeLayout(const Mesh& mesh) {
     const MeshTopology& topology = *mesh.topology;
     Layout l;
@@ -253,7 +242,7 @@ void fill(const Layout& l, const Mesh& mesh, Vertices& out) {
     }
     auto cap = [&](const std::vector<std::uint32_t>& loop, std::uint32_t first, glm::vec3 fallback) {
         if (loop.empty()) return;
-        const glm::vec3 n = unit(newellNormal(mesh.positions, loop), fallback);
+        const glm::vec3 n = unit(io::newellNormal(mesh.positions, loop), fallback);
         for (std::size_t i = 0; i < loop.size(); ++i) {
             out.positions[first + i] = mesh.positions[loop[i]];
             out.normals[first + i] = n;
@@ -474,13 +463,6 @@ void decompose(const glm::mat4& m, int axis, glm::vec3& t, glm::quat& r, glm::ve
     exact = error <= 1e-4f * size;
 }
 
-std::string reportLine(const Component& component, const std::string& message) {
-    if (!component.name.empty() && message.starts_with(component.name + ":")) return message;
-    const std::string name =
-        component.name.empty() ? "component " + std::to_string(component.id) : component.name;
-    return name + ": " + message;
-}
-
 // ---------------------------------------------------------------------------------------------------
 // JSON helpers.
 
@@ -630,7 +612,7 @@ private:
                 // Evaluation errors already name their frame; generation errors do not.
                 const bool named = error->starts_with("frame ") || frames_.size() == 1;
                 report_.errors.push_back((named ? "" : "frame " + formatFrame(frame) + ": ") +
-                                         reportLine(c, *error));
+                                         io::reportLine(c, *error));
             } else if (!error) {
                 s.lastError.clear();
             }
@@ -641,9 +623,10 @@ private:
                 decompose(placement->world, c.mirrorAxis, t, r, sc, exact);
                 if (!exact && !inexactReported_.contains(c.id)) {
                     inexactReported_.insert({c.id, true});
-                    report_.errors.push_back(reportLine(c,
-                                                        "its source's parents shear it, which a glTF node "
-                                                        "cannot hold; it is exported approximately"));
+                    report_.errors.push_back(
+                        io::reportLine(c,
+                                       "its source's parents shear it, which a glTF node "
+                                       "cannot hold; it is exported approximately"));
                 }
                 s.translation.push_back(t);
                 s.rotation.push_back(r);
@@ -662,10 +645,20 @@ private:
             s.visible.push_back(placement->visible ? 1 : 0);
             if (s.mirror) continue;
             const Mesh* mesh = evaluator.mesh(c.id);
-            s.stretchOf.push_back(mesh && mesh->topology && !mesh->empty()
+            // A still leaves out the geometry of what it does not show (over several frames a hidden
+            // component may show later, so its shape is kept).
+            const bool shown = frames_.size() > 1 || placement->visible || shownByMirror(s, evaluator);
+            s.stretchOf.push_back(shown && mesh && mesh->topology && !mesh->empty()
                                       ? offer(s, i, *mesh, evaluator.meshRevision(c.id))
                                       : -1);
         }
+    }
+
+    bool shownByMirror(const Stream& source, const Evaluator& evaluator) const {
+        return std::any_of(streams_.begin(), streams_.end(), [&](const Stream& m) {
+            return m.mirror && streams_[m.source].component == source.component &&
+                   evaluator.placement(m.component->id)->visible;
+        });
     }
 
     static std::string formatFrame(float frame) {
@@ -685,7 +678,7 @@ private:
         if (!current || !sameTopology(current->layout, *current->topology, *mesh.topology, mesh)) {
             Result<Layout> layout = makeLayout(mesh);
             if (!layout) {
-                report_.errors.push_back(reportLine(*s.component, layout.error().message));
+                report_.errors.push_back(io::reportLine(*s.component, layout.error().message));
                 s.latest.reset();
                 return -1;
             }

@@ -1,6 +1,8 @@
 // Wavefront OBJ export (see io/obj.hpp for what is written). Numbers go through std::to_chars, which
 // prints the shortest text that reads back as the same float: exact, and several times faster than
 // iostreams or printf for meshes of millions of vertices.
+#include "export_common.hpp"
+
 #include <sketchform/io/atomic_file.hpp>
 #include <sketchform/io/obj.hpp>
 
@@ -82,21 +84,6 @@ std::string objectName(const Component& component) {
     }
     if (name.empty()) name = "component_" + std::to_string(component.id);
     return name;
-}
-
-// Outward normal of a polygon by Newell's method, which stays well defined for the non-planar rings a
-// lean or a drawn cross section can make.
-glm::vec3 polygonNormal(const std::vector<glm::vec3>& points) {
-    glm::vec3 n{0.0f};
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        const glm::vec3& a = points[i];
-        const glm::vec3& b = points[(i + 1) % points.size()];
-        n.x += (a.y - b.y) * (a.z + b.z);
-        n.y += (a.z - b.z) * (a.x + b.x);
-        n.z += (a.x - b.x) * (a.y + b.y);
-    }
-    const float length = glm::length(n);
-    return length > 0.0f ? n / length : n;
 }
 
 struct Offsets {
@@ -186,16 +173,15 @@ bool appendObject(std::string& out, const Component& component, const Mesh& mesh
         if (loop->empty()) continue;
         std::vector<std::uint32_t> order(loop->begin(), loop->end());
         if (mirrored) std::reverse(order.begin(), order.end());
-        std::vector<glm::vec3> polygon;
-        polygon.reserve(order.size());
         for (std::uint32_t vertex : order) {
             if (vertex >= count) {
                 error = "its mesh has a cap index out of range";
                 return false;
             }
-            polygon.push_back(worldPositions[vertex]);
         }
-        const glm::vec3 n = polygonNormal(polygon);
+        const glm::vec3 newell = io::newellNormal(worldPositions, order);
+        const float length = glm::length(newell);
+        const glm::vec3 n = length > 0.0f ? newell / length : newell;
         appendLine(out, "vn", n);
         // A cap has pointsPerRing corners, too many for one Line.
         out += 'f';
@@ -217,15 +203,6 @@ bool appendObject(std::string& out, const Component& component, const Mesh& mesh
     offsets.vt += rings * (perRing + 1);
     offsets.vn += count + capNormals;
     return true;
-}
-
-// generateComponent's and validateComponent's messages may already start with the component's name;
-// the report's "name: message" form should not say it twice.
-std::string reportLine(const Component& component, const std::string& message) {
-    if (!component.name.empty() && message.starts_with(component.name + ":")) return message;
-    const std::string name =
-        component.name.empty() ? "component " + std::to_string(component.id) : component.name;
-    return name + ": " + message;
 }
 
 }  // namespace
@@ -261,11 +238,11 @@ std::string writeObj(const Document& document, ObjExportReport* report, const st
         try {
             mesh = Mesh{};
             if (auto generated = generateComponent(component, mesh); !generated) {
-                r.errors.push_back(reportLine(component, generated.error().message));
+                r.errors.push_back(io::reportLine(component, generated.error().message));
                 continue;
             }
             if (!mesh.topology || mesh.empty()) {
-                r.errors.push_back(reportLine(component, "it generated an empty mesh"));
+                r.errors.push_back(io::reportLine(component, "it generated an empty mesh"));
                 continue;
             }
             // A mesh that turns out malformed half way is cut off again, so it leaves no partial object.
@@ -275,14 +252,14 @@ std::string writeObj(const Document& document, ObjExportReport* report, const st
             if (!appendObject(out, component, mesh, document.worldMatrix(component.id),
                               !materialLibrary.empty(), offsets, error)) {
                 out.resize(before);
-                r.errors.push_back(reportLine(component, error));
+                r.errors.push_back(io::reportLine(component, error));
                 continue;
             }
             ++r.objects;
             r.vertices += mesh.vertexCount();
             r.faces += mesh.faceCount();
         } catch (const std::bad_alloc&) {
-            r.errors.push_back(reportLine(component, "out of memory while exporting it"));
+            r.errors.push_back(io::reportLine(component, "out of memory while exporting it"));
         }
     }
     return out;
