@@ -680,6 +680,10 @@ TEST_F(EditorWindowTest, CtrlShiftEExportsTheTimelineAsGltf) {
     const std::optional<std::string> exported = editor.waitForLine("exported ", 60s);
     ASSERT_TRUE(exported.has_value()) << editor.stderrText();
     EXPECT_EQ(fs::path(exported->substr(9)), out);
+    // The dialog closes on the frame after the export, and until then its name field has the keyboard:
+    // a Ctrl+Q sent at once (under the sanitizers, while that frame is still drawing) goes to it.
+    std::this_thread::sleep_for(500ms);
+    keep("gltf-exported");
     ASSERT_TRUE(key("ctrl+q"));
     EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
 
