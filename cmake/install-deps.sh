@@ -61,6 +61,10 @@ fi
 clients="$(cd "$(dirname "$0")/.." && pwd)/tests/gltf"
 if ! cmp -s "$clients/package-lock.json" "$clients/node_modules/.package-lock.json.installed" 2>/dev/null; then
   echo "install-deps: installing the glTF clients (npm ci in tests/gltf)"
-  (cd "$clients" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+  (cd "$clients" && npm ci --no-audit --no-fund --loglevel=error >/dev/null) || {
+    echo "install-deps: npm ci in tests/gltf failed: the glTF tests need the npm registry (and its" \
+         "certificate authority, for a registry behind a proxy: npm's cafile or NODE_EXTRA_CA_CERTS)" >&2
+    exit 1
+  }
   cp "$clients/package-lock.json" "$clients/node_modules/.package-lock.json.installed"
 fi
