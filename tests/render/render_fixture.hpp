@@ -1,5 +1,6 @@
 // A Context on lavapipe with validation on, for every render test. Any validation warning or error,
-// including those reported while the Context is destroyed, fails the test.
+// including those reported while the Context is destroyed, fails the test. SyncValidatedRenderTest
+// also turns on the layer's synchronisation validation (hazards between commands).
 #pragma once
 
 #include <sketchform/render/context.hpp>
@@ -19,9 +20,10 @@ struct ValidationLog {
     std::vector<std::string> messages;
 };
 
-inline ContextInfo validatedInfo(const std::shared_ptr<ValidationLog>& log) {
+inline ContextInfo validatedInfo(const std::shared_ptr<ValidationLog>& log, bool synchronization = false) {
     ContextInfo info;
     info.validation = true;
+    info.synchronizationValidation = synchronization;
     info.onValidationMessage = [log](bool error, std::string_view message) {
         std::lock_guard lock(log->mutex);
         log->messages.push_back(std::string(error ? "error: " : "warning: ") + std::string(message));
@@ -32,7 +34,7 @@ inline ContextInfo validatedInfo(const std::shared_ptr<ValidationLog>& log) {
 class RenderTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        Result<Context> c = Context::create(validatedInfo(log_));
+        Result<Context> c = Context::create(validatedInfo(log_, synchronizationValidation_));
         ASSERT_TRUE(c.ok()) << c.error().message;
         context_.emplace(std::move(*c));
     }
@@ -48,6 +50,12 @@ protected:
 
     std::shared_ptr<ValidationLog> log_ = std::make_shared<ValidationLog>();
     std::optional<Context> context_;
+    bool synchronizationValidation_ = false;
+};
+
+class SyncValidatedRenderTest : public RenderTest {
+protected:
+    SyncValidatedRenderTest() { synchronizationValidation_ = true; }
 };
 
 }  // namespace sf::testing

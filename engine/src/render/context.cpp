@@ -260,6 +260,19 @@ Result<void> createInstance(Context::Impl& impl, const ContextInfo& info) {
         }
         layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+        if (info.synchronizationValidation) {
+            std::uint32_t count = 0;
+            vkEnumerateInstanceExtensionProperties(kValidationLayer, &count, nullptr);
+            std::vector<VkExtensionProperties> offered(count);
+            vkEnumerateInstanceExtensionProperties(kValidationLayer, &count, offered.data());
+            if (std::none_of(offered.begin(), offered.end(), [](const VkExtensionProperties& e) {
+                    return std::strcmp(e.extensionName, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME) == 0;
+                })) {
+                return fail("synchronisation validation was requested but ", kValidationLayer, " lacks ",
+                            VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME, " (update vulkan-validationlayers)");
+            }
+            extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
+        }
     }
     if (!info.instanceExtensions.empty()) {
         std::uint32_t count = 0;
@@ -284,7 +297,14 @@ Result<void> createInstance(Context::Impl& impl, const ContextInfo& info) {
     app.pEngineName = "Sketchform";
     app.apiVersion = VK_API_VERSION_1_3;
 
-    const VkDebugUtilsMessengerCreateInfoEXT debug = messengerInfo(&impl);
+    VkDebugUtilsMessengerCreateInfoEXT debug = messengerInfo(&impl);
+    const VkValidationFeatureEnableEXT syncValidation =
+        VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
+    VkValidationFeaturesEXT features{};
+    features.sType = VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT;
+    features.enabledValidationFeatureCount = 1;
+    features.pEnabledValidationFeatures = &syncValidation;
+    if (info.validation && info.synchronizationValidation) debug.pNext = &features;
     VkInstanceCreateInfo create{};
     create.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO;
     create.pNext = info.validation ? &debug : nullptr;  // reports instance creation itself
@@ -302,6 +322,7 @@ Result<void> createInstance(Context::Impl& impl, const ContextInfo& info) {
         auto createMessenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(impl.instance, "vkCreateDebugUtilsMessengerEXT"));
         if (!createMessenger) return fail("the validation layer has no vkCreateDebugUtilsMessengerEXT");
+        debug.pNext = nullptr;  // the validation features belong to the instance's chain only
         const VkResult r = createMessenger(impl.instance, &debug, nullptr, &impl.messenger);
         if (r != VK_SUCCESS) return vkFail("vkCreateDebugUtilsMessengerEXT", r);
     }
@@ -369,6 +390,18 @@ Result<void> createDevice(Context::Impl& impl, bool swapchain) {
     features13.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES;
     features13.dynamicRendering = VK_TRUE;
     features13.synchronization2 = VK_TRUE;
+    // glslang's SPIR-V 1.6 gives compute shaders their workgroup size as LocalSizeId, which needs
+    // maintenance4. Vulkan 1.3 requires every device to support it, but ask rather than assume.
+    {
+        VkPhysicalDeviceVulkan13Features supported{};
+        supported.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES;
+        VkPhysicalDeviceFeatures2 all{};
+        all.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
+        all.pNext = &supported;
+        vkGetPhysicalDeviceFeatures2(impl.physical, &all);
+        features13.maintenance4 = supported.maintenance4;
+        impl.maintenance4 = supported.maintenance4 == VK_TRUE;
+    }
     VkPhysicalDeviceFeatures2 features{};
     features.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
     features.pNext = &features13;

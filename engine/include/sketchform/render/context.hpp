@@ -49,7 +49,12 @@ struct DeviceInfo {
 
 struct ContextInfo {
     bool validation = false;  // enable VK_LAYER_KHRONOS_validation and record its messages
-    std::string deviceName;   // case-insensitive substring; empty: SKETCHFORM_DEVICE, else by kind
+    // With validation: also enable the layer's synchronisation validation (hazards between commands,
+    // VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT), reported like any other message.
+    // Slower; off unless asked. Ignored without validation. A layer without VK_EXT_validation_features
+    // makes create() fail, saying so.
+    bool synchronizationValidation = false;
+    std::string deviceName;  // case-insensitive substring; empty: SKETCHFORM_DEVICE, else by kind
     std::string applicationName = "Sketchform";
     // Also called for every recorded message (on whichever thread the layer reports from), including
     // those of the Context's own destruction, which the report can no longer be read for. Optional.
