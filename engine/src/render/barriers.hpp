@@ -48,7 +48,20 @@ inline constexpr Use kRenderedColour{
 inline constexpr Use kVertexInput{
     VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT,
     VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT};
+// Storage buffers a compute shader writes (the GPU vertex pass, render/ring_expander.hpp) and reads.
+// Its vertex streams are then read as vertex input (kComputeWrite -> kVertexInput) or copied out
+// (kComputeWrite -> kCopyRead); before the next dispatch rewrites them, those reads must be done
+// (kVertexInput.stagesOnly() | kCopyRead.stagesOnly() -> kComputeWrite, see combined()).
+inline constexpr Use kComputeWrite{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                   VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
+inline constexpr Use kComputeRead{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT};
 }  // namespace use
+
+// Both uses at once: their stages and their accesses.
+[[nodiscard]] constexpr Use combined(Use a, Use b) {
+    return {a.stages | b.stages, a.access | b.access};
+}
 
 // Any of the three barrier structs, `sType` and masks set, the rest zero.
 template <class Barrier>

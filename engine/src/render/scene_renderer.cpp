@@ -9,6 +9,7 @@
 
 #include "barriers.hpp"
 #include "gpu_types.hpp"
+#include "mesh_layout.hpp"
 #include "vk_target.hpp"
 
 #include <glm/geometric.hpp>
@@ -26,33 +27,15 @@ namespace {
 
 using render::vkFail;
 
-constexpr VkDeviceSize kSectionAlignment = 256;  // >= every device's minStorageBufferOffsetAlignment
 constexpr VkFormat kColourFormat = VK_FORMAT_R8G8B8A8_SRGB;
 
-VkDeviceSize alignUp(VkDeviceSize v, VkDeviceSize a) {
-    return (v + a - 1) / a * a;
-}
+using render::MeshLayout;
 
-// GPU mesh layout (see the header): positions | normals | indices, sections 256-byte aligned.
-struct MeshLayout {
-    std::uint32_t vertices = 0;
-    std::uint32_t indices = 0;
-    VkDeviceSize normalsOffset = 0;
-    VkDeviceSize indicesOffset = 0;
-    VkDeviceSize size = 0;
-    [[nodiscard]] VkDeviceSize uploadBytes() const {
-        return VkDeviceSize{vertices} * 24 + VkDeviceSize{indices} * 4;
-    }
-};
-
+// GPU mesh layout: render/mesh_layout.hpp.
 MeshLayout layoutOf(const Mesh& mesh) {
-    MeshLayout l;
-    l.vertices = static_cast<std::uint32_t>(mesh.positions.size());
-    l.indices = static_cast<std::uint32_t>(mesh.topology->triangles.size() + mesh.capTriangles.size());
-    l.normalsOffset = alignUp(VkDeviceSize{l.vertices} * 12, kSectionAlignment);
-    l.indicesOffset = alignUp(l.normalsOffset + VkDeviceSize{l.vertices} * 12, kSectionAlignment);
-    l.size = l.indicesOffset + VkDeviceSize{l.indices} * 4;
-    return l;
+    return render::meshLayout(
+        static_cast<std::uint32_t>(mesh.positions.size()),
+        static_cast<std::uint32_t>(mesh.topology->triangles.size() + mesh.capTriangles.size()));
 }
 
 struct GpuMesh {
