@@ -71,6 +71,10 @@ Result<void> generateComponent(const Component& component, Mesh& out) {
                                                   : generateSweep(component.sweep, out);
 }
 
+Result<RingSet> componentRings(const Component& component) {
+    return component.kind == ComponentKind::Lathe ? latheRings(component.lathe) : sweepRings(component.sweep);
+}
+
 glm::mat4 mirrorMatrix(int axis) {
     const int k = axis >= 0 && axis <= 2 ? axis : 0;
     glm::mat4 m(1.0f);

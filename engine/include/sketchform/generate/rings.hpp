@@ -22,6 +22,9 @@
 namespace sf {
 
 // One ring. Axis vectors carry the ring's size: a circle of radius r has |axisA| = |axisB| = r.
+// The GPU vertex pass reads it as (shaders/expand_rings.comp, std430):
+//   struct RingFrame { vec3 centre; float u; vec3 axisA; float sectionBlend;
+//                      vec3 axisB; uint sectionA; vec3 tangent; uint sectionB; };
 struct RingFrame {
     glm::vec3 centre{0};
     float u = 0;  // proportion of the generating curve's arc length (becomes the UV u)

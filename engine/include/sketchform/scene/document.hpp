@@ -26,6 +26,7 @@
 
 #include <sketchform/core/result.hpp>
 #include <sketchform/generate/params.hpp>
+#include <sketchform/generate/rings.hpp>
 #include <sketchform/geometry/mesh.hpp>
 #include <sketchform/scene/animation.hpp>
 
@@ -72,6 +73,11 @@ inline constexpr std::size_t kMaxNameLength = 256;
 // Generates the component's mesh in its local frame (lathe or sweep by kind). Checks only the generator
 // inputs (validateLathe / validateSweep), not the transform or colour: see validateComponent.
 [[nodiscard]] Result<void> generateComponent(const Component& component, Mesh& out);
+
+// The per-ring pass alone (latheRings / sweepRings by kind): the RingSet that generateComponent expands,
+// so expandRings(*componentRings(c), mesh) makes the same bytes as generateComponent(c, mesh). Same
+// checks and errors as generateComponent. For the GPU vertex pass (render/ring_expander.hpp).
+[[nodiscard]] Result<RingSet> componentRings(const Component& component);
 
 // The reflection across the plane through the origin perpendicular to `axis` (0 = x, 1 = y, 2 = z): the
 // identity with -1 on that axis (determinant -1). An axis outside 0..2 is read as x.
