@@ -72,6 +72,6 @@ sketchform_module(render
   SOURCES src/render/sub_allocator.cpp src/render/deferred.cpp src/render/camera.cpp src/render/png.cpp
           src/render/context.cpp src/render/render_target.cpp src/render/scene_renderer.cpp
           src/render/frustum.cpp src/render/detail.cpp src/render/swapchain.cpp
-          src/render/ui_pass.cpp src/render/host_frame.cpp
+          src/render/ui_pass.cpp src/render/host_frame.cpp src/render/ring_expander.cpp
   DEPS sf_scene
   PRIVATE_DEPS Vulkan::Vulkan PNG::PNG sf_shaders ${CMAKE_DL_LIBS})

@@ -10,7 +10,7 @@ endif()
 set(spv_dir ${CMAKE_CURRENT_BINARY_DIR}/spv)
 file(MAKE_DIRECTORY ${spv_dir})
 set(spv_headers)
-foreach(source mesh.vert mesh.frag line.vert line.frag)
+foreach(source mesh.vert mesh.frag line.vert line.frag expand_rings.comp)
   string(REPLACE "." "_" symbol "sf_spv_${source}")
   set(out ${spv_dir}/${source}.h)
   add_custom_command(

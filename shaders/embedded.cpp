@@ -4,6 +4,7 @@
 #include <cstdint>
 
 namespace {
+#include "expand_rings.comp.h"
 #include "line.frag.h"
 #include "line.vert.h"
 #include "mesh.frag.h"
@@ -23,6 +24,9 @@ std::span<const std::uint32_t> lineVert() {
 }
 std::span<const std::uint32_t> lineFrag() {
     return sf_spv_line_frag;
+}
+std::span<const std::uint32_t> expandRingsComp() {
+    return sf_spv_expand_rings_comp;
 }
 
 }  // namespace sf::shaders

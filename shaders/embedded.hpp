@@ -14,5 +14,7 @@ namespace sf::shaders {
 [[nodiscard]] std::span<const std::uint32_t> meshFrag();
 [[nodiscard]] std::span<const std::uint32_t> lineVert();
 [[nodiscard]] std::span<const std::uint32_t> lineFrag();
+// The per-vertex pass of generate/rings as a compute shader (render/ring_expander.hpp).
+[[nodiscard]] std::span<const std::uint32_t> expandRingsComp();
 
 }  // namespace sf::shaders
