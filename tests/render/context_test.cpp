@@ -47,6 +47,27 @@ TEST_F(ContextTest, CreatesOnLavapipeWithValidationOn) {
     EXPECT_TRUE(context().validation().clean());
 }
 
+TEST_F(ContextTest, SynchronisationValidationIsOffUnlessAsked) {
+    EXPECT_FALSE(context().synchronizationValidationEnabled());
+}
+
+using SyncValidatedContextTest = testing::SyncValidatedRenderTest;
+
+TEST_F(SyncValidatedContextTest, TurnsOnSynchronisationValidation) {
+    EXPECT_TRUE(context().validationEnabled());
+    EXPECT_TRUE(context().synchronizationValidationEnabled());
+    EXPECT_TRUE(context().validation().clean());
+}
+
+TEST(Context, SynchronisationValidationNeedsValidation) {
+    ContextInfo info;
+    info.synchronizationValidation = true;
+    Result<Context> c = Context::create(info);
+    ASSERT_TRUE(c.ok()) << c.error().message;
+    EXPECT_FALSE(c->validationEnabled());
+    EXPECT_FALSE(c->synchronizationValidationEnabled());
+}
+
 TEST(Context, ListsLavapipeAsUsable) {
     Result<std::vector<DeviceInfo>> devices = listDevices();
     ASSERT_TRUE(devices.ok()) << devices.error().message;

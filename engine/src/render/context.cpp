@@ -317,6 +317,7 @@ Result<void> createInstance(Context::Impl& impl, const ContextInfo& info) {
     if (result == VK_ERROR_INCOMPATIBLE_DRIVER) return fail(kNoDriver);
     if (result != VK_SUCCESS) return vkFail("vkCreateInstance", result);
     impl.validation = info.validation;
+    impl.synchronizationValidation = info.validation && info.synchronizationValidation;
 
     if (info.validation) {
         auto createMessenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
@@ -486,7 +487,8 @@ const char* toString(DeviceKind kind) {
 }
 
 Context::Impl::~Impl() {
-    assert(liveChildren == 0 && "destroy RenderTargets, SceneRenderers and Swapchains before their Context");
+    assert(liveChildren == 0 &&
+           "destroy RenderTargets, SceneRenderers, Swapchains and RingExpanders before their Context");
     if (device) {
         vkDeviceWaitIdle(device);
         deleter.flushAll();
@@ -847,6 +849,9 @@ const DeviceInfo& Context::device() const {
 }
 bool Context::validationEnabled() const {
     return impl_->validation;
+}
+bool Context::synchronizationValidationEnabled() const {
+    return impl_->synchronizationValidation;
 }
 bool Context::swapchainEnabled() const {
     return impl_->swapchain;

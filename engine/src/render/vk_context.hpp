@@ -181,8 +181,9 @@ struct Context::Impl {
     VkPhysicalDeviceMemoryProperties memory{};
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;
     bool validation = false;
-    bool swapchain = false;     // VK_KHR_swapchain enabled on the device
-    bool maintenance4 = false;  // enabled (compute shaders compiled for SPIR-V 1.6 need it)
+    bool synchronizationValidation = false;  // the layer's synchronisation validation is on
+    bool swapchain = false;                  // VK_KHR_swapchain enabled on the device
+    bool maintenance4 = false;               // enabled (compute shaders compiled for SPIR-V 1.6 need it)
 
     mutable std::mutex reportMutex;
     ValidationReport report;

@@ -18,9 +18,10 @@
 // warning or error severity (any type, instance creation and destruction included) is recorded; lower
 // severities are ignored. The report is thread-safe to read.
 //
-// Lifetime: every RenderTarget, SceneRenderer and Swapchain made from a Context must be destroyed before it
-// (asserted). Destroying the Context waits for the device to go idle and then frees everything queued for
-// deferred destruction. A Context is movable, not copyable; moving it does not move the objects behind it.
+// Lifetime: every RenderTarget, SceneRenderer, Swapchain and RingExpander made from a Context must be
+// destroyed before it (asserted). Destroying the Context waits for the device to go idle and then frees
+// everything queued for deferred destruction. A Context is movable, not copyable; moving it does not move
+// the objects behind it.
 #pragma once
 
 #include <sketchform/core/result.hpp>
@@ -90,6 +91,8 @@ public:
 
     [[nodiscard]] const DeviceInfo& device() const;
     [[nodiscard]] bool validationEnabled() const;
+    // ContextInfo::synchronizationValidation was asked for with validation (and granted).
+    [[nodiscard]] bool synchronizationValidationEnabled() const;
     [[nodiscard]] bool swapchainEnabled() const;  // ContextInfo::swapchain was asked for (and granted)
     // A copy of the messages so far.
     [[nodiscard]] ValidationReport validation() const;
