@@ -4,6 +4,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace sf {
@@ -187,6 +188,38 @@ TEST(Document, GenerateComponentUsesItsKind) {
     c.sweep.pointsPerRing = 6;
     ASSERT_TRUE(generateComponent(c, mesh));
     EXPECT_EQ(mesh.vertexCount() % 6, 0u);
+}
+
+TEST(Document, ComponentRingsExpandToTheBytesGenerateComponentMakes) {
+    Component c = lathe("a");
+    c.lathe.yOffset = Polyline{{{0, 0}, {2, 0.5f}, {4, -0.5f}}, false};
+    c.lathe.lean = 1.0f;
+    for (ComponentKind kind : {ComponentKind::Lathe, ComponentKind::Sweep}) {
+        c.kind = kind;
+        c.sweep.bounding = Polyline{{{0, -1}, {4, -1}, {4, 1}, {0, 1}}, true};
+        c.sweep.sampleLength = 0.5f;
+        c.sweep.pointsPerRing = 6;
+        Mesh generated;
+        ASSERT_TRUE(generateComponent(c, generated));
+        Result<RingSet> rings = componentRings(c);
+        ASSERT_TRUE(rings.ok()) << rings.error().message;
+        Mesh expanded;
+        expandRings(*rings, expanded);
+        ASSERT_EQ(expanded.positions.size(), generated.positions.size());
+        EXPECT_EQ(std::memcmp(expanded.positions.data(), generated.positions.data(),
+                              generated.positions.size() * sizeof(glm::vec3)),
+                  0);
+        EXPECT_EQ(std::memcmp(expanded.normals.data(), generated.normals.data(),
+                              generated.normals.size() * sizeof(glm::vec3)),
+                  0);
+        EXPECT_EQ(expanded.uvs, generated.uvs);
+        ASSERT_TRUE(expanded.topology && generated.topology);
+        EXPECT_EQ(expanded.topology->triangles, generated.topology->triangles);
+        EXPECT_EQ(expanded.capTriangles, generated.capTriangles);
+    }
+    c.kind = ComponentKind::Lathe;
+    c.lathe.profile.points.resize(1);
+    EXPECT_FALSE(componentRings(c).ok()) << "the same checks as generateComponent";
 }
 
 // --- Mirrors (document.hpp, "Mirrors").
