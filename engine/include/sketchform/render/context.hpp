@@ -18,9 +18,10 @@
 // warning or error severity (any type, instance creation and destruction included) is recorded; lower
 // severities are ignored. The report is thread-safe to read.
 //
-// Lifetime: every RenderTarget, SceneRenderer and Swapchain made from a Context must be destroyed before it
-// (asserted). Destroying the Context waits for the device to go idle and then frees everything queued for
-// deferred destruction. A Context is movable, not copyable; moving it does not move the objects behind it.
+// Lifetime: every RenderTarget, SceneRenderer, Swapchain and RingExpander made from a Context must be
+// destroyed before it (asserted). Destroying the Context waits for the device to go idle and then frees
+// everything queued for deferred destruction. A Context is movable, not copyable; moving it does not move
+// the objects behind it.
 #pragma once
 
 #include <sketchform/core/result.hpp>
@@ -49,7 +50,12 @@ struct DeviceInfo {
 
 struct ContextInfo {
     bool validation = false;  // enable VK_LAYER_KHRONOS_validation and record its messages
-    std::string deviceName;   // case-insensitive substring; empty: SKETCHFORM_DEVICE, else by kind
+    // With validation: also enable the layer's synchronisation validation (hazards between commands,
+    // VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT), reported like any other message.
+    // Slower; off unless asked. Ignored without validation. A layer without VK_EXT_validation_features
+    // makes create() fail, saying so.
+    bool synchronizationValidation = false;
+    std::string deviceName;  // case-insensitive substring; empty: SKETCHFORM_DEVICE, else by kind
     std::string applicationName = "Sketchform";
     // Also called for every recorded message (on whichever thread the layer reports from), including
     // those of the Context's own destruction, which the report can no longer be read for. Optional.
@@ -85,6 +91,8 @@ public:
 
     [[nodiscard]] const DeviceInfo& device() const;
     [[nodiscard]] bool validationEnabled() const;
+    // ContextInfo::synchronizationValidation was asked for with validation (and granted).
+    [[nodiscard]] bool synchronizationValidationEnabled() const;
     [[nodiscard]] bool swapchainEnabled() const;  // ContextInfo::swapchain was asked for (and granted)
     // A copy of the messages so far.
     [[nodiscard]] ValidationReport validation() const;
