@@ -18,10 +18,9 @@
 //   - A transform that changes gets translation / rotation / scale channels (LINEAR, one key a frame);
 //     a static component has no channels at all.
 //   - Shape: a stretch of frames with one topology is one mesh with morph targets and a weights channel.
-//     Key frames are chosen greedily, each the farthest frame such that linear blending between it and
-//     the previous key reproduces every frame between them within the tolerance (positions, in the
-//     component's own frame); the first key is the base mesh, each later key one target (none when it
-//     equals the base or the key before it). A component that only moves has no targets.
+//     Linear blending between consecutive key frames reproduces every frame's positions within the
+//     tolerance (in the component's own frame); the first key is the base mesh, each later key one
+//     target (none when it equals the base or the key before it). A component that only moves has none.
 //   - Visibility, and a topology that changes between stretches: each stretch is then a child node
 //     ("<name> [frames A-B]") whose scale switches between 1 and 0 (STEP, half a frame before the
 //     frame that switches, so a player sampling at the frame's time never lands on the wrong side).

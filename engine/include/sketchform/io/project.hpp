@@ -1,48 +1,30 @@
 // sketchform/io/project.hpp: .sketchform project files.
 //
-// Format: JSON written by cereal, an object with "format": "sketchform", a "version" (kProjectVersion),
-// the document's components with all their generator inputs and, for animated documents, each
-// component's "track" and the document's "timeline". Loading accepts any version up to
-// kProjectVersion. Loading a file that is not JSON, is truncated, has wrong types, absurd sizes or
-// numbers, or comes from a newer version returns an error naming what is wrong (and where, when the
-// parser can say); it never crashes, and it never touches a Document the caller already has: the
-// result is a new Document or an error.
+// Format: JSON, an object with "format": "sketchform", a "version" (kProjectVersion) and the document's
+// components with all their generator inputs; for animated documents, each component's "track" and the
+// document's "timeline"; for mirrors, "mirrorOf" (the source's id) and "mirrorAxis" ("x", "y" or "z").
+// Required: "format", "version", and per component "id" (>= 1) and "kind" ("lathe" or "sweep"); every
+// other field may be left out and gets its default from the parameter structs. Unknown members are
+// ignored. Tracks, timeline and mirror fields are written only when they differ from their defaults.
+// Floats round-trip bit-exactly. Component revisions are not saved.
 //
-// Fields: "format" and "version" are required, and each component needs "id" (>= 1) and "kind"
-// ("lathe" or "sweep"); every other field may be left out and gets its default from the parameter
-// structs. Unknown members are ignored. Floats round-trip bit-exactly (saved as the shortest decimal
-// that reads back to the same float). Component revisions are not saved: loaded components start a new
-// edit history.
+// Animation (scene/animation.hpp): "track" is {"keys": [...], "constantTopology": bool}; a key is
+// {"frame": number (required), "easing": {"kind": "linear" | "sine" | "elastic" | "stepped" | "drawn",
+// "drawn": polyline}, "inputs": {...}}, where "inputs" holds the same members, with the same rules and
+// defaults, as a component's "visible", "colour", "transform", "lathe" and "sweep". "timeline" is
+// {"framesPerSecond", "startFrame", "endFrame", "loop"}.
 //
-// Animation (scene/animation.hpp): a component's "track" is {"keys": [...], "constantTopology": bool};
-// a key is {"frame": number (required), "easing": {"kind": "linear" | "sine" | "elastic" | "stepped" |
-// "drawn", "drawn": polyline}, "inputs": {...}}, where "inputs" holds the same members, with the same
-// rules and defaults, as a component's "visible", "colour", "transform", "lathe" and "sweep". The
-// document's "timeline" is {"framesPerSecond", "startFrame", "endFrame", "loop"}. Both are optional and
-// are written only when they differ from their defaults (no keys; Timeline{}), so a static document
-// is saved exactly as before they existed. That is why kProjectVersion is still 1: older files load
-// with no keys and the default timeline, and older readers, which ignore unknown members, load a newer
-// file's static scene. Loading checks every track with validateTrack and the timeline with
-// validateTimeline, naming the place: "components[2].track.keys[1].frame: two keys are at frame 5...",
-// "components[0].track.keys[0].easing: ...", "components[0].track.keys[3].inputs: ...",
-// "timeline.framesPerSecond: ...". An unknown easing kind is an error naming it, and a track with more
-// than kMaxKeys keys is refused before its keys are allocated.
-//
-// Mirrors (scene/document.hpp): a mirror has "mirrorOf" (its source's id) and "mirrorAxis" ("x", "y" or
-// "z"); both are written only for mirrors, so a file without mirrors is saved exactly as before, and
-// kProjectVersion stays 1 for the same reason as for animation: older files load with no mirrors, and an
-// older reader, ignoring the members, loads each mirror as the ordinary component its own copied shape
-// makes. Loading refuses, naming the field: "components[2].mirrorOf: 9 is not the id of any component",
-// a mirror of itself, a mirror of a mirror, "components[2].mirrorAxis: unknown axis \"w\" ...", and a
-// mirror with a parent (".parent"), keys (".track") or a kind other than its source's (".kind").
-//
-// Loading also refuses: text that is not UTF-8 or holds a NUL byte, NaN/Infinity (not JSON), nesting
-// deeper than 32 levels, numbers over 1000 characters or a zero with a large exponent (both would
-// reach undefined behaviour in rapidjson 1.1.0), more than kMaxComponents components or
-// kMaxCurvePoints points per curve or cross sections per list, curve coordinates beyond kMaxCoordinate,
-// duplicate ids, unknown parents, parent cycles, and components that fail validateComponent. Messages
-// read "<source>: components[3].lathe.profile.points[2][0]: expected a number", or for the file as a
-// whole "<source> is not valid JSON (line 4, column 2: ...)".
+// Loading accepts any version up to kProjectVersion, returns a new Document or an error, and never
+// crashes or touches a Document the caller has. It refuses, with a message naming the place
+// ("<source>: components[3].lathe.profile.points[2][0]: expected a number", or for the file as a whole
+// "<source> is not valid JSON (line 4, column 2: ...)"): text that is not JSON, not UTF-8 or holds a NUL
+// byte; NaN/Infinity; nesting deeper than 32 levels; numbers over 1000 characters or a zero with a large
+// exponent; a newer version; more than kMaxComponents components, kMaxCurvePoints points per curve or
+// cross sections per list, or kMaxKeys keys per track (before allocating them); curve coordinates beyond
+// kMaxCoordinate; duplicate ids, unknown parents and parent cycles; tracks failing validateTrack and a
+// timeline failing validateTimeline; unknown easing kinds; a mirror of nothing, of itself or of a
+// mirror, an unknown mirror axis, a mirror with a parent, keys or another kind than its source's; and
+// components that fail validateComponent.
 #pragma once
 
 #include <sketchform/core/result.hpp>
