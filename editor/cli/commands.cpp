@@ -296,6 +296,7 @@ int exportGltfFile(const ExportOptions& options, const Document& document, std::
     if (!report->binary.empty()) out << " with " << report->binary.filename().string();
     out << '\n';
     for (const std::string& error : report->errors) err << "sketchform: skipped " << error << '\n';
+    for (const std::string& warning : report->warnings) err << "sketchform: warning: " << warning << '\n';
     return report->errors.empty() ? kExitOk : kExitFailure;
 }
 
@@ -311,7 +312,9 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
         return kExitUsage;
     }
     const bool folder = options.output.string().ends_with('/') || fs::is_directory(options.output, ec);
-    if (!gltf && !folder && extension != ".obj") {
+    // No extension is an OBJ (as it always was, and the OUT_0001 names of --frames); another one is a
+    // format export does not know.
+    if (!gltf && !folder && !extension.empty() && extension != ".obj") {
         err << "sketchform: cannot tell what to write to '" << options.output.string()
             << "': export writes .obj (Wavefront OBJ), .glb or .gltf (glTF 2.0)\n";
         return kExitUsage;

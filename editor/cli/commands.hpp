@@ -44,9 +44,9 @@ struct ExportOptions {
 //
 // OUT ending in .glb or .gltf (any case) writes glTF instead (sf::exportGltf): without --frame or
 // --frames an animated project's whole timeline, with --frames A-B those frames (inside the timeline)
-// in one animated file, with --frame N the pose at N. Any other extension than .obj, .glb and .gltf is
-// refused (exit 2), as is --tolerance for OBJ; a bad --frames range for glTF and an unwritable path are
-// exit 1 with nothing written.
+// in one animated file, with --frame N the pose at N. An extension other than .obj, .glb and .gltf is
+// refused (exit 2; none at all is OBJ), as is --tolerance for OBJ; a bad --frames range for glTF and an
+// unwritable path are exit 1 with nothing written.
 int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err);
 
 // The file --frames writes frame `frame` to (see runExport), for a range whose largest |frame| is

@@ -424,7 +424,6 @@ TEST(CliAnimation, ExportGltfRefusesBadInputAndWritesNothing) {
         {{"-o", glb.string(), "--tolerance", "nan"}, 2, "--tolerance"},
         {{"-o", (scratch.path() / "out.obj").string(), "--tolerance", "1%"}, 2, "only for glTF"},
         {{"-o", (scratch.path() / "out.txt").string()}, 2, "export writes .obj"},
-        {{"-o", (scratch.path() / "out").string()}, 2, "export writes .obj"},
         {{"-o", glb.string(), "--frames", "0-5"}, 1, "outside the timeline (frames 1-11)"},
         {{"-o", glb.string(), "--frames", "5-40"}, 1, "outside the timeline"},
         {{"-o", (scratch.path() / "missing" / "out.glb").string()}, 1, "No such file or directory"},

@@ -88,6 +88,7 @@ std::vector<float> numbers(const test::rj::Value& array) {
 // POSITION bounds). Empty when none is shown.
 struct Shown {
     std::vector<glm::vec3> positions;
+    std::vector<std::uint32_t> indices;
     float extent = 0.0f;
     std::size_t targets = 0;
 };
@@ -102,6 +103,7 @@ Shown shownAt(const Gltf& g, const std::string& name, float t) {
         const std::size_t position = primitive["attributes"]["POSITION"].GetUint64();
         Shown shown;
         shown.positions = g.vec3s(position);
+        shown.indices = g.indices(primitive["indices"].GetUint64());
         const auto& accessor = g.at("accessors", position);
         shown.extent = largestSide(numbers(accessor["min"]), numbers(accessor["max"]));
         if (primitive.HasMember("targets")) {
@@ -149,8 +151,24 @@ float checkEveryFrame(const Document& doc, const Gltf& g, int first, int last, f
                 error = std::max(error, glm::distance(shown.positions[v], mesh->positions[v]));
             }
             // The bound, and float rounding of base + weight x (key - base).
-            EXPECT_LE(error, tolerance + 1e-6f * std::max(shown.extent, 1.0f)) << c.name << " at frame " << f;
+            const float bound = tolerance + 1e-6f * std::max(shown.extent, 1.0f);
+            EXPECT_LE(error, bound) << c.name << " at frame " << f;
             worst = std::max(worst, error / tolerance);
+            // The faces are the frame's own: triangle by triangle, corner by corner, where the renderer
+            // draws them (the quads' triangles, then the caps', whose ear-clipping follows the shape).
+            const std::vector<std::uint32_t>& quads = mesh->topology->triangles;
+            const std::vector<std::uint32_t>& caps = mesh->capTriangles;
+            EXPECT_EQ(shown.indices.size(), quads.size() + caps.size()) << c.name << " at frame " << f;
+            if (shown.indices.size() != quads.size() + caps.size()) continue;
+            std::size_t wrong = 0;
+            for (std::size_t k = 0; k < shown.indices.size(); ++k) {
+                const std::uint32_t mine = k < quads.size() ? quads[k] : caps[k - quads.size()];
+                if (shown.indices[k] >= shown.positions.size() ||
+                    glm::distance(shown.positions[shown.indices[k]], mesh->positions[mine]) > bound) {
+                    ++wrong;
+                }
+            }
+            EXPECT_EQ(wrong, 0u) << c.name << " at frame " << f << ": corners off the frame's own faces";
         }
     }
     return worst;
@@ -426,7 +444,7 @@ TEST(GltfExport, StaticComponentsHaveNoChannelsAndMovingOnesNoTargets) {
     EXPECT_FALSE(g.channel(movingNode, "weights"));
     EXPECT_EQ(e.report.morphTargets, 0u) << "a component that only moves has no morph targets";
     EXPECT_EQ(e.report.channels, 2u);
-    // Halfway (frame 5.5 is t = 4.5 / 24), the node is where the Evaluator puts it.
+    // At frame 5 (t = 4 / 24), the node is where the Evaluator puts it.
     Evaluator evaluator;
     evaluator.evaluate(doc, 5.0f);
     const std::vector<float> t = g.sample(*g.channel(movingNode, "translation"), 4.0f / 24.0f);
@@ -697,6 +715,135 @@ TEST(GltfExport, AStillLeavesOutHiddenComponentsButKeepsTheirChildren) {
     EXPECT_TRUE(e.gltf.at("nodes", *e.gltf.node("Child")).HasMember("mesh"));
     EXPECT_EQ(e.report.meshes, 1u);
     EXPECT_EQ(e.gltf.count("accessors"), 4u) << "no geometry is written for what is not shown";
+}
+
+// A star-shaped (concave) capped cross section that twists: the caps' ear-clipping changes with the
+// shape, and each frame must still show its own cap triangles.
+TEST(GltfExport, CapsThatChangeTheirTriangulationGetMeshesOfTheirOwn) {
+    ScratchDir dir;
+    Document doc;
+    Component star = test::cappedLathe("Star", 10);
+    Polyline a, b;
+    a.closed = b.closed = true;
+    for (int i = 0; i < 10; ++i) {
+        const float angle = 6.2831853f * static_cast<float>(i) / 10.0f;
+        a.points.emplace_back((i % 2 ? 0.35f : 1.0f) * std::cos(angle),
+                              (i % 2 ? 0.35f : 1.0f) * std::sin(angle));
+        const float twisted = angle + (i % 2 ? 0.45f : 0.0f);
+        b.points.emplace_back((i % 2 ? 0.6f : 1.0f) * std::cos(twisted),
+                              (i % 2 ? 0.6f : 1.0f) * std::sin(twisted));
+    }
+    star.lathe.crossSections = {{0.0f, a}};
+    Key first{1.0f, {star.lathe, star.sweep, star.transform, star.colour, true}, {}};
+    Key last = first;
+    last.frame = 12.0f;
+    last.inputs.lathe.crossSections = {{0.0f, b}};
+    star.track.keys = {first, last};
+    star.track.constantTopology = true;
+    ASSERT_TRUE(doc.add(star).ok());
+    doc.setTimeline({24.0f, 1, 12, false});
+    const Exported e = exported(doc, dir / "star.glb");
+    ASSERT_TRUE(e.gltf.ok);
+    checkEveryFrame(doc, e.gltf, 1, 12, 0.001f);
+    // The evaluator's cap triangulation does change over these frames, so the check above meant it.
+    Evaluator evaluator;
+    std::set<std::vector<std::uint32_t>> triangulations;
+    for (int f = 1; f <= 12; ++f) {
+        evaluator.evaluate(doc, static_cast<float>(f));
+        triangulations.insert(evaluator.mesh(doc.components()[0].id)->capTriangles);
+    }
+    EXPECT_GT(triangulations.size(), 1u);
+    EXPECT_GE(e.gltf.meshNodes("Star").size(), 2u) << "a new triangulation is a new mesh";
+}
+
+// A pose the animation returns to is the same target, not a new one.
+TEST(GltfExport, APoseThatReturnsReusesItsTarget) {
+    ScratchDir dir;
+    Document doc;
+    Component c = test::cappedLathe("Breathing", 12);
+    Key k1{1.0f, {c.lathe, c.sweep, c.transform, c.colour, true}, {}};
+    k1.easing.kind = EasingKind::Stepped;
+    Key k2 = k1, k3 = k1, k4 = k1;
+    k2.frame = 3.0f;
+    k2.inputs.lathe.profile.points[1].y = 1.5f;
+    k3.frame = 5.0f;
+    k3.inputs.lathe.profile.points[1].y = 2.0f;
+    k4.frame = 7.0f;
+    k4.inputs.lathe.profile.points[1].y = 1.5f;  // k2's pose again
+    c.track.keys = {k1, k2, k3, k4};
+    c.track.constantTopology = true;  // one mesh: the poses are targets of it
+    ASSERT_TRUE(doc.add(c).ok());
+    doc.setTimeline({24.0f, 1, 8, false});
+    const Exported e = exported(doc, dir / "breathing.glb");
+    ASSERT_TRUE(e.gltf.ok);
+    EXPECT_EQ(e.report.meshes, 1u);
+    EXPECT_EQ(e.report.morphTargets, 2u) << "two shapes besides the base";
+    checkEveryFrame(doc, e.gltf, 1, 8, 0.001f);
+}
+
+TEST(GltfExport, AFailedGltfWriteLeavesThePreviousPairAsItWas) {
+    ScratchDir dir;
+    const Document doc = example("run_cycle");
+    ASSERT_TRUE(exportGltf(doc, dir / "out.gltf").ok());
+    const std::string gltf = test::readBytes(dir / "out.gltf"), bin = test::readBytes(dir / "out.bin");
+    std::filesystem::create_directory(dir / "out.gltf.staged");  // the .gltf cannot be staged
+    const Result<GltfExportReport> failed = exportGltf(example("crab"), dir / "out.gltf");
+    ASSERT_FALSE(failed.ok());
+    EXPECT_TRUE(test::readBytes(dir / "out.gltf") == gltf);
+    EXPECT_TRUE(test::readBytes(dir / "out.bin") == bin) << "the .bin was not replaced without its .gltf";
+    EXPECT_EQ(dir.entries(), (std::vector<std::string>{"out.bin", "out.gltf", "out.gltf.staged"}));
+}
+
+TEST(GltfExport, AShearedMirrorIsWrittenWithAWarningNotAnError) {
+    ScratchDir dir;
+    Document doc;
+    Component body = test::cappedLathe("Body");
+    body.transform.scale = {3.0f, 1.0f, 1.0f};
+    const ComponentId bodyId = *doc.add(body);
+    Component arm = test::cappedLathe("Arm");
+    arm.parent = bodyId;
+    arm.transform.rotateDegrees = {0.0f, 0.0f, 40.0f};  // under a non-uniform scale: a shear
+    const ComponentId armId = *doc.add(arm);
+    Component mirror;
+    mirror.name = "Other arm";
+    mirror.kind = arm.kind;
+    mirror.lathe = arm.lathe;
+    mirror.mirrorOf = armId;
+    ASSERT_TRUE(doc.add(mirror).ok());
+    const Exported e = exported(doc, dir / "sheared.glb");
+    ASSERT_TRUE(e.gltf.ok);
+    EXPECT_TRUE(e.report.errors.empty());
+    ASSERT_EQ(e.report.warnings.size(), 1u);
+    EXPECT_NE(e.report.warnings[0].find("Other arm"), std::string::npos) << e.report.warnings[0];
+}
+
+TEST(GltfExport, RefusesMoreFramesThanOneAnimationHolds) {
+    ScratchDir dir;
+    Document doc;
+    Component c = test::cappedLathe("Long");
+    Key a{1.0f, {c.lathe, c.sweep, c.transform, c.colour, true}, {}};
+    Key b = a;
+    b.frame = 2'000'000.0f;
+    b.inputs.transform.translate.x = 1.0f;
+    c.track.keys = {a, b};
+    ASSERT_TRUE(doc.add(c).ok());
+    doc.setTimeline({24.0f, 1, 2'000'000, false});
+    const Result<GltfExportReport> r = exportGltf(doc, dir / "long.glb");
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("--frames"), std::string::npos) << r.error().message;
+    EXPECT_TRUE(dir.entries().empty());
+    EXPECT_TRUE(exportGltf(doc, dir / "part.glb", overFrames(1, 600)).ok()) << "a part of it is fine";
+}
+
+TEST(GltfExport, NamesThatAreNotUtf8StillMakeValidJson) {
+    ScratchDir dir;
+    Document doc;
+    ASSERT_TRUE(doc.add(test::cappedLathe("bad \xff\xfe name \xc3")).ok());
+    GltfOptions options;
+    options.animationName = "\xed\xa0\x80";  // a surrogate
+    const Exported e = exported(doc, dir / "names.glb", options);
+    ASSERT_TRUE(e.gltf.ok) << "rapidjson parses it";
+    EXPECT_EQ(std::string(e.gltf.at("nodes", 0)["name"].GetString()), "bad ?? name ?");
 }
 
 TEST(GltfExport, EmptyDocumentIsAValidEmptyFile) {

@@ -59,6 +59,9 @@ constexpr int kUnsignedInt = 5125;
 constexpr int kArrayBuffer = 34962;
 constexpr int kElementArrayBuffer = 34963;
 
+// The most frames one fitted segment holds (see Stretch::offer).
+constexpr std::size_t kMaxSegmentFrames = 512;
+
 // ---------------------------------------------------------------------------------------------------
 // The binary buffer and its accessors. Each accessor has a buffer view of its own, 4-byte aligned (the
 // largest component here is 4 bytes), which keeps every accessor's offset valid without strides.
@@ -123,6 +126,13 @@ public:
         }
         accessors_.push_back(std::move(accessor));
         return accessors_.size() - 1;
+    }
+
+    // Whether accessor `accessor` holds exactly these `count` floats.
+    [[nodiscard]] bool sameFloats(std::size_t accessor, const float* data, std::size_t count) const {
+        const BufferView& view = views_[accessors_[accessor].view];
+        return view.length == count * sizeof(float) &&
+               std::memcmp(bytes_.data() + view.offset, data, view.length) == 0;
     }
 
     [[nodiscard]] const std::string& bytes() const { return bytes_; }
@@ -254,11 +264,15 @@ void fill(const Layout& l, const Mesh& mesh, Vertices& out) {
     cap(l.endLoop, l.endFirst, {1.0f, 0.0f, 0.0f});
 }
 
-bool sameTopology(const Layout& l, const MeshTopology& a, const MeshTopology& b, const Mesh& mesh) {
-    if (&a == &b) return mesh.capTriangles.size() + a.triangles.size() == l.indices.size();
-    return a.rings == b.rings && a.pointsPerRing == b.pointsPerRing && a.triangles == b.triangles &&
-           a.capStartLoop == b.capStartLoop && a.capEndLoop == b.capEndLoop &&
-           mesh.capTriangles.size() + b.triangles.size() == l.indices.size();
+// Whether `mesh` has the faces of the stretch whose topology is `a` and cap triangles `caps`: the cap
+// triangulation depends on the cap's shape (a cap that turns concave is ear-clipped anew), so a change
+// there is a change of faces too.
+bool sameFaces(const MeshTopology& a, const std::vector<std::uint32_t>& caps, const Mesh& mesh) {
+    const MeshTopology& b = *mesh.topology;
+    if (mesh.capTriangles != caps) return false;
+    return &a == &b ||
+           (a.rings == b.rings && a.pointsPerRing == b.pointsPerRing && a.triangles == b.triangles &&
+            a.capStartLoop == b.capStartLoop && a.capEndLoop == b.capEndLoop);
 }
 
 bool sameVertices(const Vertices& a, const Vertices& b) {
@@ -300,8 +314,10 @@ private:
 struct Stretch {
     int first = 0;  // frame indices into the sampled frames, both included
     int last = 0;
-    std::shared_ptr<const MeshTopology> topology;
-    Layout layout;
+    std::shared_ptr<const MeshTopology> topology;  // while the stretch is open (released by finish)
+    std::vector<std::uint32_t> capTriangles;       // likewise
+    Layout layout;                                 // its indices are released once written
+    std::size_t triangles = 0;
     float tolerance = 0.0f;
     std::size_t indices = 0, position = 0, normal = 0, texcoord = 0;  // accessors of the base
     Shared base;
@@ -315,6 +331,8 @@ struct Stretch {
     Shared anchor;
     std::vector<Pending> pending;
     std::size_t pendingBytes = 0;
+    std::unordered_multimap<std::size_t, std::size_t>
+        targetsByHash;  // hash of a target's positions -> target
 
     void start(int frame, const Shared& vertices, Buffer& buffer, const GltfTolerance& tol) {
         first = last = frame;
@@ -323,6 +341,8 @@ struct Stretch {
         keyFrames = {frame};
         keyTargets = {-1};
         indices = buffer.indices(layout.indices, layout.total);
+        triangles = layout.indices.size() / 3;
+        layout.indices = {};
         position = buffer.vec3(vertices->positions, true);
         normal = buffer.vec3(vertices->normals, false);
         texcoord = buffer.vec2(vertices->uvs);
@@ -371,7 +391,9 @@ struct Stretch {
             budget.add(vertices->bytes());
         }
         pending.push_back({frame, vertices});
-        if (budget.exceeded()) {
+        // The budget bounds memory; the segment length bounds the work of fits(), which compares each
+        // new frame with every pending one (a held pose would otherwise grow without end).
+        if (budget.exceeded() || pending.size() >= kMaxSegmentFrames) {
             commit(pending.back(), buffer);
             anchor = pending.back().vertices;
             anchorFrame = pending.back().frame;
@@ -379,10 +401,16 @@ struct Stretch {
         }
     }
 
+    // Closes the stretch: what it still holds of frames and faces goes, so a component whose topology
+    // changes often does not keep every stretch's vertices until the end.
     void finish(Buffer& buffer, PendingBudget& budget) {
         if (!pending.empty()) commit(pending.back(), buffer);
         clearPending(budget);
         anchor.reset();
+        base.reset();
+        topology.reset();
+        capTriangles = {};
+        targetsByHash = {};
     }
 
     void clearPending(PendingBudget& budget) {
@@ -403,11 +431,27 @@ struct Stretch {
                 dp[k] = key.vertices->positions[k] - base->positions[k];
                 dn[k] = key.vertices->normals[k] - base->normals[k];
             }
+            // A pose the animation returns to (a cycle) reuses its target: same bytes, same target.
+            const std::size_t hash = std::hash<std::string_view>{}(
+                std::string_view(reinterpret_cast<const char*>(dp.data()), dp.size() * sizeof(glm::vec3)));
+            auto [match, end] = targetsByHash.equal_range(hash);
+            for (; match != end; ++match) {
+                const Target& t = targets[match->second];
+                if (buffer.sameFloats(t.position, &dp[0].x, dp.size() * 3) &&
+                    buffer.sameFloats(t.normal, &dn[0].x, dn.size() * 3)) {
+                    break;
+                }
+            }
+            if (match != end) {
+                keyTargets.push_back(static_cast<int>(match->second));
+                return;
+            }
             Target target;
             target.position = buffer.vec3(dp, true);
             target.normal = buffer.vec3(dn, false);
             target.frame = key.frame;
             targets.push_back(target);
+            targetsByHash.emplace(hash, targets.size() - 1);
             keyTargets.push_back(static_cast<int>(targets.size()) - 1);
         }
     }
@@ -429,7 +473,8 @@ struct Stream {
     glm::vec3 colour{0.8f};
     std::uint64_t revision = 0;  // of the Evaluator's mesh behind `latest`
     Shared latest;
-    std::string lastError;
+    std::string lastError;  // the last error reported, without its frame
+    bool malformedReported = false;
     std::size_t node = 0;
     std::size_t material = SIZE_MAX;
 };
@@ -474,8 +519,41 @@ void number(JsonWriter& w, float v) {
 void key(JsonWriter& w, const char* name) {
     w.Key(name);
 }
+// JSON strings must be UTF-8; names made in code or a file name may not be. Each byte that does not
+// start a well-formed sequence (overlong forms and surrogates included) becomes '?'.
+std::string validUtf8(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    for (std::size_t i = 0; i < text.size();) {
+        const auto b = static_cast<unsigned char>(text[i]);
+        const std::size_t n = b < 0x80           ? 1
+                              : (b >> 5) == 0x6  ? 2
+                              : (b >> 4) == 0xE  ? 3
+                              : (b >> 3) == 0x1E ? 4
+                                                 : 0;
+        bool ok = n > 0 && i + n <= text.size();
+        std::uint32_t code = n == 1 ? b : n == 2 ? b & 0x1Fu : n == 3 ? b & 0x0Fu : b & 0x07u;
+        for (std::size_t k = 1; ok && k < n; ++k) {
+            const auto c = static_cast<unsigned char>(text[i + k]);
+            ok = (c >> 6) == 0x2;
+            code = (code << 6) | (c & 0x3Fu);
+        }
+        constexpr std::uint32_t kLeast[5] = {0, 0, 0x80, 0x800, 0x10000};
+        ok = ok && code >= kLeast[n] && code <= 0x10FFFF && (code < 0xD800 || code > 0xDFFF);
+        if (ok) {
+            out.append(text, i, n);
+            i += n;
+        } else {
+            out += '?';
+            ++i;
+        }
+    }
+    return out;
+}
+
 void string(JsonWriter& w, const std::string& s) {
-    w.String(s.c_str(), static_cast<json::SizeType>(s.size()));
+    const std::string text = validUtf8(s);
+    w.String(text.c_str(), static_cast<json::SizeType>(text.size()));
 }
 void floats(JsonWriter& w, const float* v, int n) {
     w.StartArray();
@@ -607,9 +685,11 @@ private:
             const Component& c = *s.component;
             const Placement* placement = evaluator.placement(c.id);
             const Transform* local = evaluator.localTransform(c.id);
-            if (const std::string* error = evaluator.error(c.id); error && *error != s.lastError) {
-                s.lastError = *error;
-                // Evaluation errors already name their frame; generation errors do not.
+            // One line per component and message (not per frame): evaluation errors already name their
+            // frame, so they are compared without it; generation errors do not.
+            if (const std::string* error = evaluator.error(c.id);
+                error && withoutFrame(*error) != s.lastError) {
+                s.lastError = withoutFrame(*error);
                 const bool named = error->starts_with("frame ") || frames_.size() == 1;
                 report_.errors.push_back((named ? "" : "frame " + formatFrame(frame) + ": ") +
                                          io::reportLine(c, *error));
@@ -623,7 +703,7 @@ private:
                 decompose(placement->world, c.mirrorAxis, t, r, sc, exact);
                 if (!exact && !inexactReported_.contains(c.id)) {
                     inexactReported_.insert({c.id, true});
-                    report_.errors.push_back(
+                    report_.warnings.push_back(
                         io::reportLine(c,
                                        "its source's parents shear it, which a glTF node "
                                        "cannot hold; it is exported approximately"));
@@ -661,6 +741,13 @@ private:
         });
     }
 
+    // "frame 12: the profile ..." without its "frame 12: ".
+    static std::string withoutFrame(const std::string& message) {
+        if (!message.starts_with("frame ")) return message;
+        const std::size_t colon = message.find(": ");
+        return colon == std::string::npos ? message : message.substr(colon + 2);
+    }
+
     static std::string formatFrame(float frame) {
         char text[32];
         const auto end = std::to_chars(text, text + sizeof text, frame).ptr;
@@ -675,10 +762,12 @@ private:
             current->offer(i, s.latest, buffer_, budget_);
             return static_cast<int>(s.stretches.size()) - 1;
         }
-        if (!current || !sameTopology(current->layout, *current->topology, *mesh.topology, mesh)) {
+        if (!current || !sameFaces(*current->topology, current->capTriangles, mesh)) {
             Result<Layout> layout = makeLayout(mesh);
             if (!layout) {
-                report_.errors.push_back(io::reportLine(*s.component, layout.error().message));
+                if (!s.malformedReported)
+                    report_.errors.push_back(io::reportLine(*s.component, layout.error().message));
+                s.malformedReported = true;
                 s.latest.reset();
                 return -1;
             }
@@ -686,6 +775,7 @@ private:
             s.stretches.emplace_back();
             current = &s.stretches.back();
             current->topology = mesh.topology;
+            current->capTriangles = mesh.capTriangles;
             current->layout = std::move(*layout);
             auto vertices = std::make_shared<Vertices>();
             fill(current->layout, mesh, *vertices);
@@ -1074,7 +1164,7 @@ private:
         for (const Stream& s : streams_) {
             for (const Stretch& st : s.stretches) {
                 report_.vertices += st.layout.total;
-                report_.triangles += st.layout.indices.size() / 3;
+                report_.triangles += st.triangles;
                 report_.morphTargets += st.targets.size();
             }
         }
@@ -1109,17 +1199,47 @@ private:
             report_.bytes = total;
             return report_;
         }
-        fs::path binPath = path;
+        // Both files are staged (each written and flushed under a name of its own) before either replaces
+        // anything, so a failure leaves the old pair as it was; then the .bin goes in, then the .gltf.
+        // A .gltf reached through a link keeps its .bin beside the file it points to.
+        std::error_code ec;
+        const fs::path target = fs::is_symlink(path, ec) ? fs::weakly_canonical(path, ec) : path;
+        fs::path binPath = target;
         binPath.replace_filename(binaryName_);
+        auto staged = [](const fs::path& p) {
+            fs::path s = p;
+            s += ".staged";
+            return s;
+        };
         std::error_code ignored;
-        const bool binExisted = fs::exists(binPath, ignored);
+        bool binStaged = false, gltfStaged = false;  // only what this call wrote is removed again
+        auto unstage = [&] {
+            if (binStaged) fs::remove(staged(binPath), ignored);
+            if (gltfStaged) fs::remove(staged(target), ignored);
+        };
+        if (fs::is_directory(target, ec))
+            return fail("cannot write ", target.string(), ": it is a directory");
         if (!bin.empty()) {
-            if (auto written = writeFileAtomically(binPath, bin); !written) return written.error();
+            if (auto written = writeFileAtomically(staged(binPath), bin); !written) return written.error();
+            binStaged = true;
+        }
+        if (auto written = writeFileAtomically(staged(target), text); !written) {
+            unstage();
+            return written.error();
+        }
+        gltfStaged = true;
+        if (!bin.empty()) {
+            fs::rename(staged(binPath), binPath, ec);
+            if (ec) {
+                unstage();
+                return fail("cannot replace ", binPath.string(), ": ", ec.message());
+            }
             report_.binary = binPath;
         }
-        if (auto written = writeFileAtomically(path, text); !written) {
-            if (!bin.empty() && !binExisted) fs::remove(binPath, ignored);
-            return written.error();
+        fs::rename(staged(target), target, ec);
+        if (ec) {
+            unstage();
+            return fail("cannot replace ", target.string(), ": ", ec.message());
         }
         report_.bytes = text.size() + bin.size();
         return report_;
@@ -1166,8 +1286,17 @@ Result<void> validateGltfOptions(const Document& document, const GltfOptions& op
     if (options.frame && (!std::isfinite(*options.frame) || std::abs(*options.frame) > kMaxFrame)) {
         return fail("the frame must be a finite number within ", kMaxFrame);
     }
+    const Timeline& timeline = document.timeline();
+    const std::int64_t frames =
+        options.frame                ? 1
+        : options.frames             ? std::int64_t{options.frames->last} - options.frames->first + 1
+        : animatedDocument(document) ? std::int64_t{timeline.endFrame} - timeline.startFrame + 1
+                                     : 1;
+    if (frames > static_cast<std::int64_t>(kMaxGltfFrames)) {
+        return fail("cannot export ", frames, " frames as one glTF animation (at most ", kMaxGltfFrames,
+                    ", where its float times stay exact enough); export a part with --frames A-B");
+    }
     if (options.frames) {
-        const Timeline& timeline = document.timeline();
         const GltfFrameRange r = *options.frames;
         if (r.first > r.last) return fail("the frame range ", r.first, "-", r.last, " runs backwards");
         if (r.first < timeline.startFrame || r.last > timeline.endFrame) {

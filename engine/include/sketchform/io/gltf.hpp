@@ -25,8 +25,9 @@
 //     ("<name> [frames A-B]") whose scale switches between 1 and 0 (STEP, half a frame before the
 //     frame that switches, so a player sampling at the frame's time never lands on the wrong side).
 //   - Colour is the first frame's (core glTF cannot animate it).
-// - Components that fail to generate at every frame are nodes without a mesh; each failure is one line
-//   in the report's errors ("frame F: name: message"). Hidden components' visible children still show.
+// - A component that fails to generate (or evaluate) at a frame shows its last good mesh there, as the
+//   renderer does; one that never generates is a node without a mesh. Each failure is one line in the
+//   report's errors ("frame F: name: message"). Hidden components' visible children still show.
 //
 // Memory: the output buffer plus, per animated component, the frames since its last key (capped at
 // kMaxPendingFrameBytes in all; a stretch that reaches the cap gets a key there). Never all frames.
@@ -50,8 +51,8 @@ struct GltfFrameRange {
 };
 
 // The morph-fitting tolerance: `value` model units (in the component's own frame), or with `relative`
-// that fraction of each component's largest extent (the largest side of its first frame's local
-// bounds). Must be finite and positive (relative: at most 1).
+// that fraction of each component's largest extent (the largest side of the local bounds of the first
+// frame of each stretch of one topology). Must be finite and positive (relative: at most 1).
 struct GltfTolerance {
     float value = 0.001f;  // the default: 0.1 % of each component's largest extent
     bool relative = true;
@@ -69,6 +70,8 @@ struct GltfOptions {
 };
 
 inline constexpr std::size_t kMaxPendingFrameBytes = std::size_t{256} << 20;
+// The most frames one file animates (float seconds stay well apart at 24 frames/s up to here).
+inline constexpr std::size_t kMaxGltfFrames = 1'000'000;
 
 struct GltfExportReport {
     std::size_t nodes = 0;
@@ -76,12 +79,13 @@ struct GltfExportReport {
     std::size_t vertices = 0;   // of every mesh, in the glTF layout (seam and cap vertices included)
     std::size_t triangles = 0;  // of every mesh
     std::size_t morphTargets = 0;
-    std::size_t channels = 0;          // animation channels
-    std::size_t frames = 1;            // frames sampled
-    std::size_t bytes = 0;             // the file's size (.glb), or the .gltf's and the .bin's together
-    std::size_t peakPendingBytes = 0;  // the most bytes of frames held for morph fitting at once
-    std::vector<std::string> errors;
-    std::filesystem::path binary;  // the .bin written beside a .gltf; empty for .glb
+    std::size_t channels = 0;           // animation channels
+    std::size_t frames = 1;             // frames sampled
+    std::size_t bytes = 0;              // the file's size (.glb), or the .gltf's and the .bin's together
+    std::size_t peakPendingBytes = 0;   // the most bytes of frames held for morph fitting at once
+    std::vector<std::string> errors;    // components left out (in part): "frame F: name: message"
+    std::vector<std::string> warnings;  // written, but not exactly (a sheared mirror)
+    std::filesystem::path binary;       // the .bin written beside a .gltf; empty for .glb
 };
 
 // The options' own errors (tolerance, a range outside the timeline or backwards), checked before
@@ -89,10 +93,11 @@ struct GltfExportReport {
 [[nodiscard]] Result<void> validateGltfOptions(const Document& document, const GltfOptions& options);
 
 // Writes `document` to `path`: binary glTF when it ends in .glb, JSON glTF plus <stem>.bin beside it when
-// it ends in .gltf (case-insensitive); any other extension is an error. Written atomically (both files
-// for .gltf, the .bin first and removed again if the .gltf cannot be written): a failed export leaves
-// nothing behind. Fails for bad options, an unwritable path or running out of memory; components that
-// fail to generate are listed in the report's errors and the file is still written.
+// it ends in .gltf (case-insensitive); any other extension is an error. Written atomically: for .gltf both
+// files are written and flushed under staging names before the .bin and then the .gltf replace what was
+// there, so a failed export leaves the previous files (or nothing) behind. Fails for bad options, more than
+// kMaxGltfFrames frames, an unwritable path or running out of memory; components that fail to generate are
+// listed in the report's errors and the file is still written.
 [[nodiscard]] Result<GltfExportReport> exportGltf(const Document& document, const std::filesystem::path& path,
                                                   const GltfOptions& options = {});
 
