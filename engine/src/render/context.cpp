@@ -236,10 +236,15 @@ const char* kNoDriver =
 // (RTLD_NODELETE): its allocations stay reachable, and any leak of ours is still reported. Done here, the
 // one door to an instance, so every program (tests, command line, editor) gets it. Release builds do
 // nothing; a missing library changes nothing (instance creation reports the missing driver).
+// The validation layer likewise, so that the leak of its synchronisation validation (Debian 12's 1.3.239
+// loses the state of every command buffer) is reported under its own name, which
+// tests/lsan-suppressions.txt names.
 void keepLavapipeResidentUnderSanitizers() {
 #if defined(__SANITIZE_ADDRESS__)
     static const bool resident = dlopen("libvulkan_lvp.so", RTLD_NOW | RTLD_NODELETE) != nullptr;
+    static const bool layer = dlopen("libVkLayer_khronos_validation.so", RTLD_NOW | RTLD_NODELETE) != nullptr;
     (void)resident;
+    (void)layer;
 #endif
 }
 
