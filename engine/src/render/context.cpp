@@ -879,4 +879,19 @@ void Context::waitIdle() {
     impl_->waitIdle();
 }
 
+namespace render {
+
+Result<UniqueShaderModule> createShaderModule(Context::Impl& context, std::span<const std::uint32_t> spirv) {
+    VkShaderModuleCreateInfo create{};
+    create.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
+    create.codeSize = spirv.size_bytes();
+    create.pCode = spirv.data();
+    VkShaderModule module = VK_NULL_HANDLE;
+    const VkResult r = vkCreateShaderModule(context.device, &create, nullptr, &module);
+    if (r != VK_SUCCESS) return vkFail("vkCreateShaderModule", r);
+    return UniqueShaderModule(context, module);
+}
+
+}  // namespace render
+
 }  // namespace sf

@@ -230,15 +230,11 @@ Result<void> RingExpander::Impl::init() {
     if (r != VK_SUCCESS) return vkFail("vkCreateDescriptorPool", r);
     descriptorPool = render::UniqueDescriptorPool(*context, pool);
 
-    const std::span<const std::uint32_t> code = shaders::expandRingsComp();
-    VkShaderModuleCreateInfo moduleInfo{};
-    moduleInfo.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
-    moduleInfo.codeSize = code.size_bytes();
-    moduleInfo.pCode = code.data();
-    VkShaderModule module = VK_NULL_HANDLE;
-    r = vkCreateShaderModule(device, &moduleInfo, nullptr, &module);
-    if (r != VK_SUCCESS) return vkFail("vkCreateShaderModule", r);
-    render::UniqueShaderModule moduleOwner(*context, module);  // only needed until the pipeline exists
+    // The module is only needed until the pipeline exists.
+    Result<render::UniqueShaderModule> moduleOwner =
+        render::createShaderModule(*context, shaders::expandRingsComp());
+    if (!moduleOwner) return moduleOwner.error();
+    const VkShaderModule module = moduleOwner->get();
 
     VkComputePipelineCreateInfo pipelineInfo{};
     pipelineInfo.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO;

@@ -153,21 +153,9 @@ struct SceneRenderer::Impl {
     std::unordered_map<ComponentId, GpuMesh> meshes;
 
     Result<void> init();
-    Result<render::UniqueShaderModule> shader(std::span<const std::uint32_t> code);
     Result<Pipelines*> pipelinesFor(VkSampleCountFlagBits samples);
     Result<render::UniquePipeline> buildPipeline(VkSampleCountFlagBits samples, bool lines);
 };
-
-Result<render::UniqueShaderModule> SceneRenderer::Impl::shader(std::span<const std::uint32_t> code) {
-    VkShaderModuleCreateInfo create{};
-    create.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
-    create.codeSize = code.size_bytes();
-    create.pCode = code.data();
-    VkShaderModule module = VK_NULL_HANDLE;
-    const VkResult r = vkCreateShaderModule(context->device, &create, nullptr, &module);
-    if (r != VK_SUCCESS) return vkFail("vkCreateShaderModule", r);
-    return render::UniqueShaderModule(*context, module);
-}
 
 Result<void> SceneRenderer::Impl::init() {
     VkDevice device = context->device;
@@ -235,7 +223,7 @@ Result<void> SceneRenderer::Impl::init() {
     for (auto [module, code] :
          {std::pair{&meshVert, shaders::meshVert()}, std::pair{&meshFrag, shaders::meshFrag()},
           std::pair{&lineVert, shaders::lineVert()}, std::pair{&lineFrag, shaders::lineFrag()}}) {
-        Result<render::UniqueShaderModule> m = shader(code);
+        Result<render::UniqueShaderModule> m = render::createShaderModule(*context, code);
         if (!m) return m.error();
         *module = std::move(*m);
     }

@@ -19,6 +19,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <span>
 #include <utility>
 
 namespace sf::render {
@@ -227,5 +228,13 @@ void render::Unique<T, Destroy>::reset() {
     context_->defer([device = context_->device, handle = handle_] { Destroy(device, handle, nullptr); });
     handle_ = VK_NULL_HANDLE;
 }
+
+namespace render {
+
+// A shader module from embedded SPIR-V (shaders/, embedded.hpp), owned like every handle here.
+[[nodiscard]] Result<UniqueShaderModule> createShaderModule(Context::Impl& context,
+                                                            std::span<const std::uint32_t> spirv);
+
+}  // namespace render
 
 }  // namespace sf
