@@ -366,7 +366,9 @@ struct Stretch {
         const Vertices& a = *anchor;
         for (const Pending& p : pending) {
             const Vertices& g = *p.vertices;
-            if (sameVertices(g, a) && sameVertices(g, v)) continue;
+            // A held pose shares one Vertices with the anchor (by pointer): nothing to compare. Equal
+            // bytes under another pointer need no special case, the blend is exact for them too.
+            if (&g == &a && &g == &v) continue;
             const float t =
                 static_cast<float>(p.frame - anchorFrame) / static_cast<float>(frame - anchorFrame);
             for (std::uint32_t k = 0; k < layout.count; ++k) {
