@@ -46,7 +46,8 @@ int run(int argc, char** argv) {
             return sf::cli::runRender(
                 {invocation->file, invocation->output, invocation->frame, invocation->frames,
                  invocation->width.value_or(1280), invocation->height.value_or(720), invocation->camera,
-                 invocation->device, sf::cli::stderrIsInteractive()},
+                 invocation->device, sf::cli::stderrIsInteractive(),
+                 invocation->regen.value_or(sf::cli::RegenMode::Auto)},
                 std::cout, std::cerr);
         case sf::cli::Command::ListDevices:
             return sf::cli::runListDevices(std::cout, std::cerr);
@@ -55,7 +56,7 @@ int run(int argc, char** argv) {
                 {invocation->file, invocation->synthetic, invocation->benchFrames, invocation->threads,
                  invocation->json, sf::cli::stderrIsInteractive(), invocation->render, invocation->readback,
                  invocation->preview, invocation->width.value_or(1280), invocation->height.value_or(720),
-                 invocation->device},
+                 invocation->device, invocation->regen.value_or(sf::cli::RegenMode::Auto)},
                 std::cout, std::cerr);
         case sf::cli::Command::Open: {
             sf::editor::EditorOptions options;
@@ -64,6 +65,11 @@ int run(int argc, char** argv) {
             options.width = invocation->width.value_or(1600);
             options.height = invocation->height.value_or(900);
             options.device = invocation->device;
+            if (invocation->regen) {
+                options.regen = *invocation->regen == sf::cli::RegenMode::Gpu   ? "gpu"
+                                : *invocation->regen == sf::cli::RegenMode::Cpu ? "cpu"
+                                                                                : "auto";
+            }
             options.play = invocation->play;
             options.benchmarkFrames = invocation->editorBenchmark;
             options.benchmarkDraws = invocation->editorDraws;

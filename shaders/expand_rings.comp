@@ -38,7 +38,7 @@ layout(set = 0, binding = 4, std430) writeonly buffer Uvs { vec2 uvs[]; };
 layout(push_constant, std430) uniform Params {
     uint ringCount;      // >= 2
     uint pointsPerRing;  // >= 3
-    uint flags;          // kFlipWinding | kCoaxialCircles
+    uint flags;          // kFlipWinding | kCoaxialCircles | kWriteUvs
     float sinStep;       // sin(2 pi / pointsPerRing) in float, computed as rings.cpp does
     uint vertexCount;    // ringCount * pointsPerRing
     uint pad0;
@@ -48,6 +48,7 @@ layout(push_constant, std430) uniform Params {
 
 const uint kFlipWinding = 1u;
 const uint kCoaxialCircles = 2u;
+const uint kWriteUvs = 4u;
 // rings.cpp kCollapsedNormal2: below this squared length a cross product is rounding noise.
 const float kCollapsedNormal2 = 1e-24;
 
@@ -150,7 +151,7 @@ void main() {
         normals[3u * v] = nrm.x;
         normals[3u * v + 1u] = nrm.y;
         normals[3u * v + 2u] = nrm.z;
-        // rings.cpp ringUvs: (u, j / n).
-        uvs[v] = vec2(rings[i].u, float(j) / float(n));
+        // rings.cpp ringUvs: (u, j / n). The renderer draws no UVs and binds a stand-in buffer here.
+        if ((params.flags & kWriteUvs) != 0u) uvs[v] = vec2(rings[i].u, float(j) / float(n));
     }
 }

@@ -115,7 +115,7 @@ std::string boolText(bool value) {
 }
 
 // One table: the file lists the preferences in this order, and the parser looks names up here.
-const std::array<PreferenceInfo, 9> kPreferences{{
+const std::array<PreferenceInfo, 10> kPreferences{{
     {"autosave-minutes",
      [](Preferences& p, std::string_view v) { return setInt(p.autosaveMinutes, v, 1, 60); },
      [](const Preferences& p) { return std::to_string(p.autosaveMinutes); }},
@@ -146,6 +146,13 @@ const std::array<PreferenceInfo, 9> kPreferences{{
      [](const Preferences& p) { return boolText(p.onionSkins); }},
     {"threads", [](Preferences& p, std::string_view v) { return setInt(p.threads, v, 0, 256); },
      [](const Preferences& p) { return std::to_string(p.threads); }},
+    {"vertex-pass",
+     [](Preferences& p, std::string_view v) -> std::optional<std::string> {
+         if (v != "auto" && v != "cpu" && v != "gpu") return quoted(v) + " is not auto, cpu or gpu";
+         p.vertexPass = std::string(v);
+         return std::nullopt;
+     },
+     [](const Preferences& p) { return p.vertexPass; }},
 }};
 
 Result<void> createParent(const std::filesystem::path& path) {

@@ -43,6 +43,7 @@ enum class ValueOption : std::uint8_t {
     Device,
     Benchmark,
     Tolerance,
+    Regen,
     kCount
 };
 struct ValueOptionSpec {
@@ -60,6 +61,7 @@ constexpr std::array<ValueOptionSpec, static_cast<std::size_t>(ValueOption::kCou
     {"--device", "a device name (see --list-devices)"},
     {"--benchmark", "a number of frames"},
     {"--tolerance", "a distance in model units or a percentage, such as 0.1%"},
+    {"--regen", "a vertex pass: cpu, gpu or auto"},
 }};
 
 // A whole decimal number, all of `text`, in [lo, hi].
@@ -387,9 +389,21 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
             invocation.height = size->second;
         }
         if (auto text = value(ValueOption::Device)) invocation.device = std::string(*text);
+        if (auto text = value(ValueOption::Regen)) {
+            if (*text == "auto") {
+                invocation.regen = RegenMode::Auto;
+            } else if (*text == "cpu") {
+                invocation.regen = RegenMode::Cpu;
+            } else if (*text == "gpu") {
+                invocation.regen = RegenMode::Gpu;
+            } else {
+                return fail("option --regen takes cpu, gpu or auto, not ", quoted(*text));
+            }
+        }
     } else {
         if (value(ValueOption::Size)) return onlyFor("--size", "the editor, render and bench --render");
         if (value(ValueOption::Device)) return onlyFor("--device", "the editor, render and bench --render");
+        if (value(ValueOption::Regen)) return onlyFor("--regen", "the editor, render and bench --render");
     }
     if (command == Command::Render) {
         if (auto text = value(ValueOption::Camera)) {
@@ -476,7 +490,7 @@ std::string usageText(std::string_view program) {
       (transforms, visibility, and shapes as morph targets within --tolerance: model units,
       or a percentage of each component's size; default 0.1%). --frame N writes the pose at
       N as a still; --frames A-B animates only those frames.
-  {p} render FILE -o OUT.png [--frame N | --frames A-B] [--size WxH] [--camera VIEW]
+  {p} render FILE -o OUT.png [--frame N | --frames A-B] [--size WxH] [--camera VIEW] [--regen MODE]
       Draw FILE with the Vulkan renderer, without a window. --frames A-B writes numbered PNGs
       (OUT_0001.png..., or into OUT/), or a video when OUT ends in .mp4 or .gif (needs ffmpeg).
   {p} bench (FILE | --synthetic N) [--frames N] [--threads K] [--json] [--render]
@@ -501,6 +515,9 @@ Options:
       --camera VIEW  render: front, side, top or orbit:DEG (default orbit:30), framed on the scene
       --device NAME  render, bench --render: the Vulkan device whose name contains NAME (also
                      SKETCHFORM_DEVICE); default: a discrete GPU, then integrated, then lavapipe
+      --regen MODE   render, bench --render, the editor: where vertices are made each frame: cpu
+                     (uploaded), gpu (a compute shader expands the rings; only they are uploaded)
+                     or auto (default: gpu on a GPU, cpu on lavapipe, where it is faster)
       --threads K    bench: worker threads (default: the machine's cores)
       --synthetic N  bench: a generated scene of N animated lathes instead of FILE
       --json         bench: print the results as one JSON object

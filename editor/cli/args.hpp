@@ -6,8 +6,9 @@
 //   sketchform info FILE
 //   sketchform export FILE -o (OUT.obj | OUT.glb | OUT.gltf) [--frame N | --frames A-B] [--tolerance T]
 //   sketchform bench (FILE | --synthetic N) [--frames N] [--threads K] [--json]
-//                    [--render [--size WxH] [--readback] [--preview] [--device NAME]]
+//                    [--render [--size WxH] [--readback] [--preview] [--device NAME] [--regen MODE]]
 //   sketchform render FILE -o OUT.png [--frame N] [--size WxH] [--camera VIEW] [--device NAME]
+//                     [--regen MODE]
 //   sketchform render FILE --frames A-B -o (DIR/ | NAME.png | OUT.mp4 | OUT.gif) [...]
 //   sketchform --list-devices
 //   sketchform --help | -h | --version
@@ -62,6 +63,9 @@ enum class Command : std::uint8_t {
 // --camera: front, side, top (the renderer's view presets) or orbit:DEG (yaw DEG around the vertical
 // axis, looking slightly down, as the editor starts). Every view is framed on the scene's bounds.
 enum class CameraView : std::uint8_t { Orbit, Front, Side, Top };
+
+// --regen: where the per-vertex pass runs (render/scene_renderer.hpp, chooseVertexPass).
+enum class RegenMode : std::uint8_t { Auto, Cpu, Gpu };
 struct CameraChoice {
     CameraView view = CameraView::Orbit;
     float yawDegrees = 30.0f;  // Orbit only; any finite value
@@ -102,6 +106,9 @@ struct Invocation {
     std::optional<std::uint32_t> height;
     CameraChoice camera;
     std::string device;
+    // Render, bench --render and the editor: --regen cpu|gpu|auto. Absent: auto (the editor: its
+    // saved preference).
+    std::optional<RegenMode> regen;
     // Bench: also render every frame (--render), and read each picture back to the CPU (--readback).
     bool render = false;
     bool readback = false;

@@ -94,13 +94,13 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     const unsigned threads = options.threads ? static_cast<unsigned>(*options.threads)
                                              : std::max(1u, std::thread::hardware_concurrency());
 
-    Evaluator evaluator;
-    const FrameStats first = evaluator.evaluate(doc, static_cast<float>(timeline.startFrame), threads);
-
     // The renderer, when asked for: created and warmed up (first frame drawn) outside the measurement.
+    // It comes first: its vertex pass decides what the Evaluator makes.
+    Evaluator evaluator;
     std::optional<Context> context;
     std::optional<RenderTarget> target;
     std::optional<SceneRenderer> renderer;
+    VertexPassDecision vertexPass;
     Camera camera;
     if (options.render) {
         Result<Context> c = Context::create(contextInfo(options.device));
@@ -115,12 +115,17 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             return kExitFailure;
         }
         target.emplace(std::move(*t));
-        Result<SceneRenderer> r = SceneRenderer::create(*context);
+        Result<ChosenRenderer> r = makeRenderer(*context, options.regen, err);
         if (!r) {
             err << "sketchform: " << r.error().message << '\n';
             return kExitFailure;
         }
-        renderer.emplace(std::move(*r));
+        evaluator.setVertexPass(vertexPassOf(*r));
+        vertexPass = std::move(r->decision);
+        renderer.emplace(std::move(r->renderer));
+    }
+    const FrameStats first = evaluator.evaluate(doc, static_cast<float>(timeline.startFrame), threads);
+    if (renderer) {
         const std::vector<DrawItem> items = drawItems(doc, evaluator);
         camera.frameAll(worldBounds(items),
                         static_cast<float>(options.width) / static_cast<float>(options.height));
@@ -129,9 +134,10 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             return kExitFailure;
         }
         context->waitIdle();
+        (void)renderer->takeDispatchTimes();  // the warm-up frame's
     }
-    std::vector<double> renderMs, totalMs;
-    std::vector<std::uint64_t> uploaded, triangles;
+    std::vector<double> renderMs, totalMs, dispatchMs;
+    std::vector<std::uint64_t> uploaded, ringBytes, triangles;
 
     // --preview: the editor's playback rule (render/detail.hpp). Before each frame, every component gets
     // a level from its size on screen and the pressure of the frames before; one outside the view is
@@ -170,7 +176,9 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
                 renderMs.push_back(ms);
                 totalMs.push_back(ms + stats.seconds * 1e3);
                 uploaded.push_back(drawn->bytesUploaded);
+                ringBytes.push_back(drawn->ringBytesUploaded);
                 triangles.push_back(drawn->triangles);
+                for (const double t : renderer->takeDispatchTimes()) dispatchMs.push_back(t);
                 if (options.preview) preview.frameFinished(static_cast<float>(totalMs.back()));
             }
             milliseconds.push_back(stats.seconds * 1e3);
@@ -186,6 +194,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     bool validationClean = true;
     if (context) {
         context->waitIdle();
+        for (const double t : renderer->takeDispatchTimes()) dispatchMs.push_back(t);
         validationClean = context->validation().clean();
         for (const std::string& message : context->validation().messages) {
             err << "sketchform: validation " << message << '\n';
@@ -194,6 +203,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     const Summary drawTime = summarize(renderMs);
     const Summary frameTime = summarize(totalMs);
     const Summary upload = summarize(uploaded);
+    const Summary dispatch = summarize(dispatchMs);
     const Summary time = summarize(milliseconds);
     const Summary regen = summarize(regenerated);
     const Summary verts = summarize(vertices);
@@ -259,6 +269,23 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             json.Double(summarize(triangles).median);
             json.Key("preview");
             json.Bool(options.preview);
+            json.Key("vertex_pass");
+            json.String(vertexPass.gpu ? "gpu" : "cpu");
+            json.Key("vertex_pass_reason");
+            json.String(vertexPass.reason.c_str(),
+                        static_cast<sketchform_cli_rapidjson::SizeType>(vertexPass.reason.size()));
+            json.Key("ring_bytes_median");
+            json.Double(summarize(ringBytes).median);
+            // GPU time of the vertex pass's dispatches (timestamps), per frame that dispatched; null
+            // on the CPU path or a queue without timestamps.
+            json.Key("dispatch_frames");
+            json.Uint64(dispatchMs.size());
+            json.Key("dispatch_median_ms");
+            if (dispatchMs.empty()) {
+                json.Null();
+            } else {
+                json.Double(dispatch.median);
+            }
         }
         json.Key("peak_memory_mib");
         json.Double(memory);
@@ -284,6 +311,12 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
                 << fixed(drawTime.min, 3) << " ms, median " << fixed(drawTime.median, 3) << " ms, max "
                 << fixed(drawTime.max, 3) << " ms; uploaded " << fixed(upload.median / 1024.0, 1)
                 << " KiB per frame (median)\n";
+            out << "vertex pass: " << vertexPass.reason;
+            if (!dispatchMs.empty()) {
+                out << "; dispatches: median " << fixed(dispatch.median, 3) << " ms of GPU time per frame, "
+                    << fixed(summarize(ringBytes).median / 1024.0, 1) << " KiB of rings uploaded";
+            }
+            out << '\n';
             out << "triangles drawn per frame: " << fixed(summarize(triangles).median, 0) << " (median)"
                 << (options.preview ? ", preview level of detail (16 ms budget)" : ", full detail") << '\n';
             out << "frame (evaluate + render): median " << fixed(frameTime.median, 3) << " ms";

@@ -9,6 +9,8 @@
 // and per second (all vertices over all frame time), and the process's peak resident memory.
 #pragma once
 
+#include "cli/args.hpp"
+
 #include <cstdint>
 #include <filesystem>
 #include <iosfwd>
@@ -38,6 +40,7 @@ struct BenchOptions {
     std::uint32_t width = 1280;
     std::uint32_t height = 720;
     std::string device;
+    RegenMode regen = RegenMode::Auto;  // --regen (with render): where vertices are made
 };
 
 // Exit code: kExitOk; kExitFailure when the file cannot be loaded (nothing is measured) or when a

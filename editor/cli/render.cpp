@@ -35,9 +35,15 @@ namespace sf::cli {
 namespace fs = std::filesystem;
 namespace {
 
+// SKETCHFORM_VALIDATION=1: the validation layer; =sync: with its synchronisation validation too.
 bool validationRequested() {
     const char* value = std::getenv("SKETCHFORM_VALIDATION");
-    return value && std::string_view(value) == "1";
+    return value && (std::string_view(value) == "1" || std::string_view(value) == "sync");
+}
+
+bool synchronizationValidationRequested() {
+    const char* value = std::getenv("SKETCHFORM_VALIDATION");
+    return value && std::string_view(value) == "sync";
 }
 
 // Prints the validation messages; true when there were none.
@@ -209,8 +215,29 @@ bool ffmpegInstalled() {
 ContextInfo contextInfo(const std::string& device) {
     ContextInfo info;
     info.validation = validationRequested();
+    info.synchronizationValidation = synchronizationValidationRequested();
     info.deviceName = device;
     return info;
+}
+
+Result<ChosenRenderer> makeRenderer(Context& context, RegenMode regen, std::ostream& err) {
+    const VertexPassChoice choice = regen == RegenMode::Gpu   ? VertexPassChoice::Gpu
+                                    : regen == RegenMode::Cpu ? VertexPassChoice::Cpu
+                                                              : VertexPassChoice::Auto;
+    Result<VertexPassDecision> decision = chooseVertexPass(context, choice);
+    if (!decision) return decision.error();
+    if (choice == VertexPassChoice::Auto && !decision->gpu && context.device().kind != DeviceKind::Cpu) {
+        err << "sketchform: using " << decision->reason << '\n';
+    }
+    SceneRendererInfo info;
+    info.gpuVertexPass = decision->gpu;
+    Result<SceneRenderer> renderer = SceneRenderer::create(context, info);
+    if (!renderer) return renderer.error();
+    return ChosenRenderer{std::move(*renderer), std::move(*decision)};
+}
+
+VertexPass vertexPassOf(const ChosenRenderer& chosen) {
+    return chosen.decision.gpu ? VertexPass::Gpu : VertexPass::Cpu;
 }
 
 int runListDevices(std::ostream& out, std::ostream& err) {
@@ -278,11 +305,12 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
         err << "sketchform: " << target.error().message << '\n';
         return kExitFailure;
     }
-    Result<SceneRenderer> renderer = SceneRenderer::create(*context);
-    if (!renderer) {
-        err << "sketchform: " << renderer.error().message << '\n';
+    Result<ChosenRenderer> chosen = makeRenderer(*context, options.regen, err);
+    if (!chosen) {
+        err << "sketchform: " << chosen.error().message << '\n';
         return kExitFailure;
     }
+    SceneRenderer* renderer = &chosen->renderer;
 
     // The frames to draw: the saved scene (no animation), one frame, or a range.
     std::vector<std::optional<float>> frames;
@@ -365,6 +393,7 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
     std::signal(SIGPIPE, SIG_IGN);
 
     Evaluator eval;
+    eval.setVertexPass(vertexPassOf(*chosen));
     std::size_t written = 0;
     std::size_t drawn = 0;
     {

@@ -38,6 +38,7 @@ struct RenderOptions {
     CameraChoice camera;
     std::string device;     // empty: SKETCHFORM_DEVICE or the renderer's choice
     bool progress = false;  // draw a progress bar on `err`
+    RegenMode regen = RegenMode::Auto;
 };
 
 // Exit code: kExitOk; kExitFailure when the file cannot be loaded, the device cannot be created, a file
@@ -50,5 +51,18 @@ int runListDevices(std::ostream& out, std::ostream& err);
 
 // The ContextInfo a command line run uses: validation from SKETCHFORM_VALIDATION=1, the device name.
 [[nodiscard]] ContextInfo contextInfo(const std::string& device);
+
+// A SceneRenderer with the vertex pass `regen` asks for (chooseVertexPass), and that decision. Fails for
+// --regen gpu on a device that cannot run it. When auto falls back to the CPU on a GPU that cannot run
+// the GPU pass, one line on `err` says why (lavapipe taking the CPU path is the plan, not a fallback).
+struct ChosenRenderer {
+    SceneRenderer renderer;
+    VertexPassDecision decision;
+};
+[[nodiscard]] Result<ChosenRenderer> makeRenderer(Context& context, RegenMode regen, std::ostream& err);
+
+// The draw items of a frame for the renderer's path: with the GPU vertex pass, rings and faces from an
+// Evaluator in VertexPass::Gpu (see drawItems).
+[[nodiscard]] VertexPass vertexPassOf(const ChosenRenderer& chosen);
 
 }  // namespace sf::cli

@@ -9,13 +9,17 @@ namespace sf {
 std::vector<DrawItem> drawItems(const Document& doc, const Evaluator& eval) {
     std::vector<DrawItem> items;
     items.reserve(doc.size());
+    const bool gpu = eval.vertexPass() == VertexPass::Gpu;
     for (const Component& c : doc.components()) {
-        const Mesh* mesh = eval.mesh(c.id);
+        // The GPU path draws the faces with the rings' vertices: nothing here expands on the CPU.
+        const Mesh* mesh = gpu ? eval.faces(c.id) : eval.mesh(c.id);
+        const RingSet* rings = gpu ? eval.rings(c.id) : nullptr;
         const Placement* placement = eval.placement(c.id);
-        if (!mesh || mesh->empty() || !placement || !placement->visible) continue;
+        if (!mesh || (gpu ? !rings : mesh->empty()) || !placement || !placement->visible) continue;
         DrawItem item;
         item.id = c.id;
         item.mesh = mesh;
+        item.rings = rings;
         item.meshRevision = eval.meshRevision(c.id);
         item.world = placement->world;
         item.colour = placement->colour;
@@ -27,7 +31,7 @@ std::vector<DrawItem> drawItems(const Document& doc, const Evaluator& eval) {
 Bounds worldBounds(const std::vector<DrawItem>& items) {
     Bounds total;
     for (const DrawItem& item : items) {
-        const Bounds local = computeBounds(*item.mesh);
+        const Bounds local = item.rings ? ringBounds(*item.rings) : computeBounds(*item.mesh);
         if (local.empty) continue;
         const Bounds world = transformBounds(local, item.world);
         total.lo = total.empty ? world.lo : glm::min(total.lo, world.lo);
@@ -47,10 +51,10 @@ std::span<const std::uint8_t> PreviewDetail::choose(const Document& doc, const E
     const Frustum frustum = Frustum::fromViewProjection(camera.viewProjection(viewport.x / viewport.y));
     for (std::size_t k = 0; k < doc.size(); ++k) {
         const ComponentId id = doc.components()[k].id;
-        const Mesh* mesh = eval.mesh(id);
         const Placement* placed = eval.placement(id);
-        if (!mesh || !placed) continue;  // never generated: full detail, to have something to show
-        const Bounds world = transformBounds(computeBounds(*mesh), placed->world);
+        // Never generated: full detail, to have something to show.
+        if (!eval.faces(id) || !placed) continue;
+        const Bounds world = transformBounds(eval.localBounds(id), placed->world);
         if (!frustum.intersects(world)) {
             levels_[k] = kDeferDetail;
             continue;

@@ -64,7 +64,9 @@ Result<void> App::openWindow() {
 
     ContextInfo info;
     const char* validation = std::getenv("SKETCHFORM_VALIDATION");
-    info.validation = validation && std::string(validation) == "1";
+    // SKETCHFORM_VALIDATION=1: the validation layer; =sync: with its synchronisation validation.
+    info.validation = validation && (std::string(validation) == "1" || std::string(validation) == "sync");
+    info.synchronizationValidation = validation && std::string(validation) == "sync";
     info.deviceName = options_.device;
     info.swapchain = true;
     std::uint32_t count = 0;
@@ -114,6 +116,33 @@ Result<void> App::openWindow() {
     Result<Swapchain> swapchain = Swapchain::create(*context_, vulkan::surfaceHandle(surface), chain);
     if (!swapchain) return swapchain.error();
     swapchain_.emplace(std::move(*swapchain));
+    return {};
+}
+
+Result<void> App::applyVertexPass() {
+    const bool fromCommandLine = !options_.regen.empty();
+    const std::optional<VertexPassChoice> asked =
+        parseVertexPassChoice(fromCommandLine ? options_.regen : state_.preferences.vertexPass);
+    const VertexPassChoice choice = asked.value_or(VertexPassChoice::Auto);
+    Result<VertexPassDecision> decision = chooseVertexPass(*context_, choice);
+    if (!decision) {
+        if (fromCommandLine) return decision.error();
+        state_.report(decision.error().message + "; drawing with the CPU vertex pass", true);
+        decision = VertexPassDecision{false, "the CPU vertex pass (" + decision.error().message + ")"};
+    } else if (choice == VertexPassChoice::Auto && !decision->gpu &&
+               context_->device().kind != DeviceKind::Cpu) {
+        err_ << "sketchform: using " << decision->reason << '\n';  // a GPU that cannot: say why, once
+    }
+    vertexPassReason_ = decision->reason;
+    if (renderer_ && renderer_->gpuVertexPass() == decision->gpu) return {};
+    context_->waitIdle();
+    SceneRendererInfo info;
+    info.gpuVertexPass = decision->gpu;
+    Result<SceneRenderer> renderer = SceneRenderer::create(*context_, info);
+    if (!renderer) return renderer.error();
+    renderer_.emplace(std::move(*renderer));
+    // A change of pass drops the cached meshes: the next frame regenerates everything the new way.
+    evaluator_.setVertexPass(decision->gpu ? VertexPass::Gpu : VertexPass::Cpu);
     return {};
 }
 

@@ -20,6 +20,10 @@ struct EditorOptions {
     std::uint32_t width = 1600;          // the window, in screen coordinates
     std::uint32_t height = 900;
     std::string device;  // --device: part of a Vulkan device's name; empty: the renderer's choice
+    // --regen: "auto", "cpu" or "gpu", over the vertex-pass preference for this run; empty: the
+    // preference. "gpu" on a device that cannot run the GPU vertex pass stops the editor saying why;
+    // the preference asking for it falls back to the CPU path with a message instead.
+    std::string regen;
     bool play = false;   // --play: start playing the timeline
     // --benchmark N: draw N frames as fast as they come (no waiting for events, no autosave, no
     // dialogs; every frame presented, even one identical to the last, which the editor otherwise skips),

@@ -145,8 +145,21 @@ void App::preferencesWindow() {
                 p.msaaSamples = 1 << msaa;
             ImGui::Checkbox("Onion skins", &p.onionSkins);
             ImGui::SliderInt("Threads (0: all cores)", &p.threads, 0, 64);
+            int pass = p.vertexPass == "cpu" ? 1 : p.vertexPass == "gpu" ? 2 : 0;
+            if (ImGui::Combo("Vertex pass", &pass,
+                             "auto (GPU on a GPU, CPU on lavapipe)\0"
+                             "CPU (vertices uploaded)\0"
+                             "GPU (compute shader)\0")) {
+                p.vertexPass = pass == 1 ? "cpu" : pass == 2 ? "gpu" : "auto";
+            }
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", vertexPassReason_.c_str());
             ImGui::SliderFloat("Interface scale (at next start)", &p.uiScale, 0.5f, 3.0f, "%.2f");
             ImGui::Checkbox("Vsync (at next start)", &p.vsync);
+            if (p.vertexPass != before.vertexPass) {
+                if (Result<void> applied = applyVertexPass(); !applied) {
+                    state_.report("Vertex pass: " + applied.error().message, true);
+                }
+            }
             if (!(p == before) && configDir_) {
                 if (Result<void> saved = savePreferences(p, preferencesFile(*configDir_)); !saved) {
                     state_.report("Could not save the preferences: " + saved.error().message, true);

@@ -117,6 +117,10 @@ private:
     void openFailedDialog();
     void recoveryDialog();
     void preferencesWindow();
+    // Makes the scene renderer (and sets the Evaluator's vertex pass) for --regen or the preference;
+    // a renderer that already runs the chosen pass is kept. Fails only for --regen gpu on a device
+    // that cannot run it.
+    Result<void> applyVertexPass();
     void requestQuit();
     void ask(Pending then);
     void continuePending();
@@ -132,6 +136,7 @@ private:
     std::optional<vulkan::HostFrame> hostFrame_;  // CPU devices under X11: drawn offscreen...
     std::optional<ShmPresenter> shm_;             // ...and put into the window through MIT-SHM
     std::optional<SceneRenderer> renderer_;
+    std::string vertexPassReason_;  // why the renderer runs the vertex pass it runs (applyVertexPass)
     VkDescriptorPool imguiPool_ = VK_NULL_HANDLE;
     bool imguiContext_ = false;
     bool imguiVulkan_ = false;

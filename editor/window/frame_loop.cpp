@@ -79,6 +79,10 @@ int App::run() {
         return 1;
     }
     loadSettings();
+    if (Result<void> pass = applyVertexPass(); !pass) {
+        err_ << "sketchform: " << pass.error().message << '\n';
+        return 1;
+    }
     if (Result<void> ui = initImGui(); !ui) {
         err_ << "sketchform: " << ui.error().message << '\n';
         return 1;

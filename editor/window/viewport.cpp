@@ -33,10 +33,10 @@ bool finite(glm::vec2 v) {
 
 // The world bounds of one component's last mesh where the Evaluator last placed it (empty if none).
 Bounds componentBounds(const Evaluator& eval, ComponentId id) {
-    const Mesh* mesh = eval.mesh(id);
     const Placement* placed = eval.placement(id);
-    if (!mesh || !placed || mesh->empty()) return {};
-    return transformBounds(computeBounds(*mesh), placed->world);
+    const Bounds local = eval.localBounds(id);  // never expands a GPU-path mesh on the CPU
+    if (!placed || local.empty) return {};
+    return transformBounds(local, placed->world);
 }
 
 const char* modeName(TransformMode mode) {

@@ -11,7 +11,9 @@ namespace {
 
 using namespace sf;
 
-// Arguments: components, threads, components animated (default: all), drawn offsets (0 or 1).
+// Arguments: components, threads, components animated (default: all), drawn offsets (0 or 1), vertex
+// pass (0: CPU, every vertex; 1: GPU, the CPU's share only: ring pass and faces, issue 12's target of at
+// most 0.1 ms a frame for 21 components on one thread).
 void BM_EvaluateAnimatedScene(benchmark::State& state) {
     const int count = static_cast<int>(state.range(0));
     const int animated = state.range(2) < 0 ? count : static_cast<int>(state.range(2));
@@ -22,6 +24,7 @@ void BM_EvaluateAnimatedScene(benchmark::State& state) {
     const Document doc = syntheticScene(info);
     const auto threads = static_cast<unsigned>(state.range(1));
     Evaluator evaluator;
+    evaluator.setVertexPass(state.range(4) != 0 ? VertexPass::Gpu : VertexPass::Cpu);
     evaluator.evaluate(doc, 1.0f, threads);  // the first frame allocates every mesh: not steady state
     float frame = 2.0f;
     std::size_t vertices = 0, regenerated = 0;
@@ -36,13 +39,16 @@ void BM_EvaluateAnimatedScene(benchmark::State& state) {
     state.counters["frames/s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_EvaluateAnimatedScene)
-    ->ArgNames({"components", "threads", "animated", "offsets"})
-    ->Args({21, 1, -1, 0})
-    ->Args({21, 1, 1, 0})  // one of 21 animated: the target is at most 1/10 of the full case
-    ->Args({21, 1, -1, 1})
-    ->Args({21, 2, -1, 0})
-    ->Args({1000, 2, -1, 0})
-    ->Args({1000, 2, -1, 1})
+    ->ArgNames({"components", "threads", "animated", "offsets", "gpu"})
+    ->Args({21, 1, -1, 0, 0})
+    ->Args({21, 1, 1, 0, 0})  // one of 21 animated: the target is at most 1/10 of the full case
+    ->Args({21, 1, -1, 1, 0})
+    ->Args({21, 2, -1, 0, 0})
+    ->Args({1000, 2, -1, 0, 0})
+    ->Args({1000, 2, -1, 1, 0})
+    ->Args({21, 1, -1, 0, 1})  // the GPU path's CPU share
+    ->Args({21, 1, -1, 1, 1})
+    ->Args({1000, 2, -1, 0, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -1,11 +1,12 @@
 # engine/render: the Vulkan-free parts (sub-allocator, deferred destruction, camera, PNG, frustum, level
 # of detail) and the renderer on Mesa lavapipe with validation layers on (render_fixture.hpp fails a
 # test on any validation message). ring_expander_test.cpp, the GPU vertex pass against the CPU's, runs
-# with synchronisation validation on as well.
+# with synchronisation validation on as well, as does gpu_vertex_pass_test.cpp, the renderer drawing
+# from it.
 sketchform_test(render_tests
   SOURCES sub_allocator_test.cpp deferred_test.cpp camera_test.cpp png_test.cpp context_test.cpp
           render_target_test.cpp scene_renderer_test.cpp frustum_test.cpp detail_test.cpp picking_test.cpp
-          ring_expander_test.cpp
+          ring_expander_test.cpp gpu_vertex_pass_test.cpp
   LIBS sf_render sf_io sf_eval sf_pick)
 
 # The swapchain on a real X window (Xvfb, started by the test; xcb for the window). Its own executable

@@ -129,10 +129,27 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
         entry.attempted = std::move(inputs);
         const GeneratorInputs& in = *entry.attempted;
         // The generators validate before writing, so a failure leaves the last good mesh untouched.
-        const Result<void> result =
-            in.kind == ComponentKind::Lathe
-                ? generateLathe(in.detail ? coarsened(in.lathe, in.detail) : in.lathe, entry.mesh)
-                : generateSweep(in.detail ? coarsened(in.sweep, in.detail) : in.sweep, entry.mesh);
+        Result<void> result;
+        if (pass_ == VertexPass::Cpu) {
+            result = in.kind == ComponentKind::Lathe
+                         ? generateLathe(in.detail ? coarsened(in.lathe, in.detail) : in.lathe, entry.mesh)
+                         : generateSweep(in.detail ? coarsened(in.sweep, in.detail) : in.sweep, entry.mesh);
+        } else {
+            Result<RingSet> set = in.kind == ComponentKind::Lathe
+                                      ? latheRings(in.detail ? coarsened(in.lathe, in.detail) : in.lathe)
+                                      : sweepRings(in.detail ? coarsened(in.sweep, in.detail) : in.sweep);
+            if (set) {
+                entry.rings = std::move(*set);
+                attachFaces(entry.rings, entry.mesh);
+                // Cleared, not freed: a later mesh() expands into the same storage.
+                entry.mesh.positions.clear();
+                entry.mesh.normals.clear();
+                entry.mesh.uvs.clear();
+                entry.expanded = false;
+            } else {
+                result = set.error();
+            }
+        }
         if (result) {
             entry.generationError.reset();
             outcomes[k] = Outcome::Regenerated;
@@ -193,7 +210,10 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
                 entries[k]->revision = nextRevision();
                 entries[k]->meshDetail = entries[k]->attempted->detail;
                 ++stats.regenerated;
-                stats.verticesGenerated += entries[k]->mesh.vertexCount();
+                stats.verticesGenerated +=
+                    pass_ == VertexPass::Gpu
+                        ? entries[k]->rings.rings.size() * entries[k]->rings.sections.pointsPerRing
+                        : entries[k]->mesh.vertexCount();
                 break;
             case Outcome::Reused:
                 ++stats.reused;
@@ -208,9 +228,38 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
     return stats;
 }
 
+void Evaluator::setVertexPass(VertexPass pass) {
+    if (pass == pass_) return;
+    pass_ = pass;
+    cache_.clear();
+}
+
 const Mesh* Evaluator::mesh(ComponentId id) const {
     auto it = cache_.find(id);
+    if (it == cache_.end() || it->second.revision == 0) return nullptr;
+    const Entry& e = it->second;
+    if (!e.expanded) {
+        expandRings(e.rings, e.mesh);
+        e.expanded = true;
+    }
+    return &e.mesh;
+}
+
+const Mesh* Evaluator::faces(ComponentId id) const {
+    auto it = cache_.find(id);
     return it == cache_.end() || it->second.revision == 0 ? nullptr : &it->second.mesh;
+}
+
+const RingSet* Evaluator::rings(ComponentId id) const {
+    if (pass_ != VertexPass::Gpu) return nullptr;
+    auto it = cache_.find(id);
+    return it == cache_.end() || it->second.revision == 0 ? nullptr : &it->second.rings;
+}
+
+Bounds Evaluator::localBounds(ComponentId id) const {
+    auto it = cache_.find(id);
+    if (it == cache_.end() || it->second.revision == 0) return {};
+    return pass_ == VertexPass::Gpu ? ringBounds(it->second.rings) : computeBounds(it->second.mesh);
 }
 
 int Evaluator::meshDetail(ComponentId id) const {

@@ -1,6 +1,8 @@
 #include <sketchform/generate/rings.hpp>
 #include <sketchform/generate/topology.hpp>
 
+#include <glm/common.hpp>
+#include <glm/exponential.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 
@@ -385,6 +387,13 @@ void expandRings(const RingSet& set, Mesh& out) {
                     positions, normals);
     }
 
+    attachFaces(set, out);
+}
+
+void attachFaces(const RingSet& set, Mesh& out) {
+    const std::size_t ringCount = set.rings.size();
+    const std::uint32_t n = set.sections.pointsPerRing;
+    const glm::vec2* sections = set.sections.points.data();
     out.topology =
         sharedTopology({static_cast<std::uint32_t>(ringCount), n, set.flipWinding, set.capStart, set.capEnd});
     out.capTriangles.clear();
@@ -403,6 +412,24 @@ void expandRings(const RingSet& set, Mesh& out) {
     };
     triangulateCap(out.topology->capStartLoop, 0);
     triangulateCap(out.topology->capEndLoop, ringCount - 1);
+}
+
+Bounds ringBounds(const RingSet& set) {
+    // Point j of ring i is centre + axisA * s.x + axisB * s.y with |s| <= 1, so along each world axis k
+    // it lies within sqrt(axisA[k]^2 + axisB[k]^2) of the centre (Cauchy-Schwarz): the ring's ellipse's
+    // own extent, exact for a circle.
+    Bounds b;
+    for (const RingFrame& r : set.rings) {
+        // Padded by a few float roundings of the points' own arithmetic, so the box holds every vertex.
+        const glm::vec3 exact = glm::sqrt(r.axisA * r.axisA + r.axisB * r.axisB);
+        const glm::vec3 reach = exact + 1e-5f * (exact + glm::abs(r.centre)) + glm::vec3(1e-30f);
+        const glm::vec3 lo = r.centre - reach;
+        const glm::vec3 hi = r.centre + reach;
+        b.lo = b.empty ? lo : glm::min(b.lo, lo);
+        b.hi = b.empty ? hi : glm::max(b.hi, hi);
+        b.empty = false;
+    }
+    return b;
 }
 
 }  // namespace sf

@@ -18,7 +18,7 @@
 
 #include "barriers.hpp"
 #include "mesh_layout.hpp"
-#include "vk_context.hpp"
+#include "ring_expander_impl.hpp"
 
 #include <glm/gtc/constants.hpp>
 
@@ -48,6 +48,7 @@ struct ExpandConstants {
 static_assert(sizeof(ExpandConstants) == 32);
 inline constexpr std::uint32_t kFlipWinding = 1;
 inline constexpr std::uint32_t kCoaxialCircles = 2;
+inline constexpr std::uint32_t kWriteUvs = 4;  // the renderer draws no UVs: its dispatches leave them out
 
 // RingFrame is read as the std430 struct beside its declaration (generate/rings.hpp).
 static_assert(offsetof(RingFrame, u) == 12 && offsetof(RingFrame, axisA) == 16 &&
@@ -59,14 +60,6 @@ static_assert(sizeof(glm::vec2) == 8 && sizeof(glm::vec3) == 12);
 // within the smallest maxStorageBufferRange Vulkan allows (2^27 bytes), so check() refuses only hand-made
 // sets, or devices below the spec's minimum.
 static_assert(kMaxVerticesPerComponent * 12 <= (std::size_t{1} << 27));
-
-using UniqueQueryPool = Unique<VkQueryPool, vkDestroyQueryPool>;
-
-}  // namespace render
-
-using render::vkFail;
-
-namespace {
 
 constexpr std::uint32_t kBindings = 5;  // rings, sections, positions, normals, uvs
 
@@ -93,65 +86,45 @@ ExpandLayout layoutFor(const RingSet& set, VkDeviceSize offsetAlignment) {
     return l;
 }
 
-}  // namespace
+ExpandConstants constantsFor(const RingSet& set, std::uint32_t vertices, bool writeUvs) {
+    ExpandConstants constants;
+    constants.ringCount = static_cast<std::uint32_t>(set.rings.size());
+    constants.pointsPerRing = set.sections.pointsPerRing;
+    constants.flags = (set.flipWinding ? kFlipWinding : 0u) | (set.coaxialCircles ? kCoaxialCircles : 0u) |
+                      (writeUvs ? kWriteUvs : 0u);
+    // Exactly rings.cpp's expression, so the coaxial collapse test sees the same number.
+    constants.sinStep = std::sin(2.0f * glm::pi<float>() / static_cast<float>(set.sections.pointsPerRing));
+    constants.vertexCount = vertices;
+    return constants;
+}
 
-struct RingExpander::Impl {
-    explicit Impl(Context::Impl& c) : context(&c) { ++context->liveChildren; }
-    ~Impl() {
-        // Members hold handles whose destruction is deferred on the context; they queue before it dies.
-        --context->liveChildren;
-    }
-    Impl(const Impl&) = delete;
-    Impl& operator=(const Impl&) = delete;
+}  // namespace render
 
-    Context::Impl* context;
-    RingExpanderInfo options;
-    VkDeviceSize storageRange = 0;
-    VkDeviceSize maxBufferSize = 0;
-    VkDeviceSize offsetAlignment = render::kSectionAlignment;
-    std::uint32_t maxGroups = 0;
-    double timestampPeriodNs = 0;  // 0: no timestamps
-    std::uint64_t timestampMask = 0;
+using render::kBindings;
+using render::vkFail;
 
-    render::UniqueDescriptorSetLayout setLayout;
-    render::UniquePipelineLayout pipelineLayout;
-    render::UniquePipeline pipeline;
-    render::UniqueDescriptorPool descriptorPool;
-    render::UniqueQueryPool queries;
-    // expandAndRead's buffers, kept between calls and grown as needed.
-    render::Buffer upload;    // rings | sections, host-written
-    render::Buffer mesh;      // positions | normals
-    render::Buffer uvs;       // (u, v) pairs
-    render::Buffer readback;  // positions | normals | uvs, tightly packed
+namespace {
 
-    Result<void> init();
-    Result<void> check(const RingSet& set) const;
-    // Records the dispatch that expands `set` (already in `upload`, laid out as `l`) into the streams.
-    void record(VkCommandBuffer cmd, VkDescriptorSet descriptors, const RingSet& set, const ExpandLayout& l,
-                VkBuffer meshBuffer, VkBuffer uvBuffer, std::uint32_t groups) const;
-};
-
-Result<void> RingExpander::Impl::init() {
-    VkDevice device = context->device;
-    const VkPhysicalDeviceLimits& limits = context->properties.limits;
-    const std::string& name = context->info.name;
-
+// What the GPU vertex pass needs of a device, checked before anything is created.
+Result<void> deviceSupport(Context::Impl& context) {
+    const VkPhysicalDeviceLimits& limits = context.properties.limits;
+    const std::string& name = context.info.name;
     std::uint32_t familyCount = 0;
-    vkGetPhysicalDeviceQueueFamilyProperties(context->physical, &familyCount, nullptr);
+    vkGetPhysicalDeviceQueueFamilyProperties(context.physical, &familyCount, nullptr);
     std::vector<VkQueueFamilyProperties> families(familyCount);
-    vkGetPhysicalDeviceQueueFamilyProperties(context->physical, &familyCount, families.data());
-    const VkQueueFamilyProperties& family = families.at(context->queueFamily);
-    if (!(family.queueFlags & VK_QUEUE_COMPUTE_BIT)) {
+    vkGetPhysicalDeviceQueueFamilyProperties(context.physical, &familyCount, families.data());
+    if (context.queueFamily >= families.size() ||
+        !(families[context.queueFamily].queueFlags & VK_QUEUE_COMPUTE_BIT)) {
         return fail("the GPU vertex pass needs compute on the graphics queue, which device \"", name,
                     "\" does not offer");
     }
-    if (!context->maintenance4) {
+    if (!context.maintenance4) {
         return fail("the GPU vertex pass needs the maintenance4 feature (its shader's workgroup size is a ",
                     "LocalSizeId), which device \"", name, "\" does not offer");
     }
-    if (limits.maxComputeWorkGroupSize[0] < kWorkgroupSize ||
-        limits.maxComputeWorkGroupInvocations < kWorkgroupSize) {
-        return fail("the GPU vertex pass needs compute workgroups of ", kWorkgroupSize,
+    if (limits.maxComputeWorkGroupSize[0] < RingExpander::kWorkgroupSize ||
+        limits.maxComputeWorkGroupInvocations < RingExpander::kWorkgroupSize) {
+        return fail("the GPU vertex pass needs compute workgroups of ", RingExpander::kWorkgroupSize,
                     " invocations; device \"", name, "\" allows ", limits.maxComputeWorkGroupSize[0],
                     " in x and ", limits.maxComputeWorkGroupInvocations, " in all");
     }
@@ -159,6 +132,29 @@ Result<void> RingExpander::Impl::init() {
         return fail("device \"", name, "\" has only ", limits.maxPushConstantsSize,
                     " bytes of push constants");
     }
+    // The renderer binds a mesh buffer's normal stream at its section offset (mesh_layout.hpp).
+    if (limits.minStorageBufferOffsetAlignment > render::kSectionAlignment) {
+        return fail("device \"", name, "\" aligns storage buffers to ", limits.minStorageBufferOffsetAlignment,
+                    " bytes, more than the ", render::kSectionAlignment, " the mesh buffers are laid out for");
+    }
+    if (limits.maxBoundDescriptorSets < 1 || limits.maxPerStageDescriptorStorageBuffers < kBindings) {
+        return fail("the GPU vertex pass needs ", kBindings, " storage buffers in one shader; device \"", name,
+                    "\" allows ", limits.maxPerStageDescriptorStorageBuffers);
+    }
+    return {};
+}
+
+}  // namespace
+
+Result<void> RingExpander::Impl::init() {
+    VkDevice device = context->device;
+    const VkPhysicalDeviceLimits& limits = context->properties.limits;
+    if (Result<void> ok = deviceSupport(*context); !ok) return ok.error();
+    std::uint32_t familyCount = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(context->physical, &familyCount, nullptr);
+    std::vector<VkQueueFamilyProperties> families(familyCount);
+    vkGetPhysicalDeviceQueueFamilyProperties(context->physical, &familyCount, families.data());
+    const VkQueueFamilyProperties& family = families.at(context->queueFamily);
     maxGroups = limits.maxComputeWorkGroupCount[0];
     offsetAlignment = std::max<VkDeviceSize>(limits.minStorageBufferOffsetAlignment, 1);
     storageRange = limits.maxStorageBufferRange;
@@ -182,9 +178,13 @@ Result<void> RingExpander::Impl::init() {
         queryInfo.queryType = VK_QUERY_TYPE_TIMESTAMP;
         queryInfo.queryCount = 2;
         VkQueryPool pool = VK_NULL_HANDLE;
-        const VkResult r = vkCreateQueryPool(device, &queryInfo, nullptr, &pool);
+        VkResult r = vkCreateQueryPool(device, &queryInfo, nullptr, &pool);
         if (r != VK_SUCCESS) return vkFail("vkCreateQueryPool", r);
         queries = render::UniqueQueryPool(*context, pool);
+        queryInfo.queryCount = 2 * render::kFramesInFlight;
+        r = vkCreateQueryPool(device, &queryInfo, nullptr, &pool);
+        if (r != VK_SUCCESS) return vkFail("vkCreateQueryPool", r);
+        frameQueries = render::UniqueQueryPool(*context, pool);
     }
 
     VkDescriptorSetLayoutBinding bindings[kBindings]{};
@@ -218,7 +218,7 @@ Result<void> RingExpander::Impl::init() {
     pipelineLayout = render::UniquePipelineLayout(*context, layout);
 
     // One set: expandAndRead waits for the GPU, so the set is free again at the next call (the pool is
-    // reset there). The renderer's per-frame dispatches will want a pool per frame in flight.
+    // reset there). The renderer's per-frame dispatches have a pool per frame slot (prepareFrame).
     VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindings};
     VkDescriptorPoolCreateInfo poolInfo{};
     poolInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
@@ -298,7 +298,7 @@ Result<void> RingExpander::Impl::check(const RingSet& set) const {
 }
 
 void RingExpander::Impl::record(VkCommandBuffer cmd, VkDescriptorSet descriptors, const RingSet& set,
-                                const ExpandLayout& l, VkBuffer meshBuffer, VkBuffer uvBuffer,
+                                const render::ExpandLayout& l, VkBuffer meshBuffer, VkBuffer uvBuffer,
                                 std::uint32_t groups) const {
     using namespace render;
     const Use readers = combined(use::kVertexInput.stagesOnly(), use::kCopyRead.stagesOnly());
@@ -310,13 +310,7 @@ void RingExpander::Impl::record(VkCommandBuffer cmd, VkDescriptorSet descriptors
         vkCmdResetQueryPool(cmd, queries.get(), 0, 2);
         vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, queries.get(), 0);
     }
-    ExpandConstants constants;
-    constants.ringCount = static_cast<std::uint32_t>(set.rings.size());
-    constants.pointsPerRing = set.sections.pointsPerRing;
-    constants.flags = (set.flipWinding ? kFlipWinding : 0u) | (set.coaxialCircles ? kCoaxialCircles : 0u);
-    // Exactly rings.cpp's expression, so the coaxial collapse test sees the same number.
-    constants.sinStep = std::sin(2.0f * glm::pi<float>() / static_cast<float>(set.sections.pointsPerRing));
-    constants.vertexCount = l.vertices;
+    const ExpandConstants constants = constantsFor(set, l.vertices, true);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout.get(), 0, 1, &descriptors, 0,
                             nullptr);
@@ -347,6 +341,10 @@ Result<void> RingExpander::check(const RingSet& set) const {
     return impl_->check(set);
 }
 
+Result<void> RingExpander::supports(Context& context) {
+    return deviceSupport(context.impl());
+}
+
 std::uint64_t RingExpander::storageRange() const {
     return impl_->storageRange;
 }
@@ -355,7 +353,7 @@ Result<RingExpansionStats> RingExpander::expandAndRead(const RingSet& set, Mesh&
     Impl& im = *impl_;
     Context::Impl& ctx = *im.context;
     if (Result<void> ok = im.check(set); !ok) return ok.error();
-    const ExpandLayout l = layoutFor(set, im.offsetAlignment);
+    const render::ExpandLayout l = render::layoutFor(set, im.offsetAlignment);
 
     // Buffers grow and are kept; a replaced one is freed once the GPU is done with it (deferred).
     auto ensure = [&](render::Buffer& buffer, VkDeviceSize size, VkBufferUsageFlags usage,
@@ -455,6 +453,149 @@ Result<RingExpansionStats> RingExpander::expandAndRead(const RingSet& set, Mesh&
     std::memcpy(out.normals.data(), data + streams, streams);
     std::memcpy(out.uvs.data(), data + 2 * streams, l.uvBytes);
     return stats;
+}
+
+Result<VkDeviceSize> RingExpander::Impl::prepareFrame(std::uint32_t slot,
+                                                     std::span<const render::ExpandJob> jobs) {
+    Frame& frame = frames.at(slot);
+    collectTimes();  // the slot's last batch has finished: read it before this frame resets its queries
+    if (jobs.empty()) return VkDeviceSize{0};
+
+    // Ring data: every job's rings | sections, each range on the device's storage-buffer alignment.
+    VkDeviceSize size = 0;
+    for (const render::ExpandJob& job : jobs) {
+        const render::ExpandLayout l = render::layoutFor(*job.set, offsetAlignment);
+        size = render::alignUp(size, offsetAlignment) + l.uploadSize;
+    }
+    if (!frame.upload || frame.upload.size() < size) {
+        const VkDeviceSize grown = std::max(size, frame.upload ? frame.upload.size() * 2 : size);
+        Result<render::Buffer> created =
+            context->createBuffer(grown, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, render::MemoryUse::Upload);
+        if (!created) return created.error();
+        frame.upload = std::move(*created);  // the old one is freed after the frames that used it
+    }
+
+    // Binding 4 (UVs) gets a slice of a stand-in buffer per dispatch: the shader writes nothing there
+    // (kWriteUvs is off), but the binding is a writable one, and synchronisation validation counts
+    // dispatches sharing a range as writes to it without a barrier between.
+    const VkDeviceSize uvSlice = std::max<VkDeviceSize>(offsetAlignment, 16);
+    if (!noUvs || noUvs.size() < uvSlice * jobs.size()) {
+        Result<render::Buffer> created =
+            context->createBuffer(uvSlice * std::max<std::size_t>(jobs.size(), 16),
+                                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, render::MemoryUse::DeviceLocal);
+        if (!created) return created.error();
+        noUvs = std::move(*created);
+    }
+
+    // Descriptor sets: the pool is reset (its sets' last frame has finished) or, when too small, replaced.
+    const auto count = static_cast<std::uint32_t>(jobs.size());
+    VkResult r = VK_SUCCESS;
+    if (!frame.pool || frame.poolSets < count) {
+        const std::uint32_t sets = std::max(count, 2 * frame.poolSets);
+        VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets * kBindings};
+        VkDescriptorPoolCreateInfo poolInfo{};
+        poolInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
+        poolInfo.maxSets = sets;
+        poolInfo.poolSizeCount = 1;
+        poolInfo.pPoolSizes = &poolSize;
+        VkDescriptorPool pool = VK_NULL_HANDLE;
+        r = vkCreateDescriptorPool(context->device, &poolInfo, nullptr, &pool);
+        if (r != VK_SUCCESS) return vkFail("vkCreateDescriptorPool", r);
+        frame.pool = render::UniqueDescriptorPool(*context, pool);
+        frame.poolSets = sets;
+    } else {
+        r = vkResetDescriptorPool(context->device, frame.pool.get(), 0);
+        if (r != VK_SUCCESS) return vkFail("vkResetDescriptorPool", r);
+    }
+    frame.sets.assign(count, VK_NULL_HANDLE);
+    const std::vector<VkDescriptorSetLayout> layouts(count, setLayout.get());
+    VkDescriptorSetAllocateInfo alloc{};
+    alloc.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
+    alloc.descriptorPool = frame.pool.get();
+    alloc.descriptorSetCount = count;
+    alloc.pSetLayouts = layouts.data();
+    r = vkAllocateDescriptorSets(context->device, &alloc, frame.sets.data());
+    if (r != VK_SUCCESS) return vkFail("vkAllocateDescriptorSets", r);
+
+    std::vector<VkDescriptorBufferInfo> ranges(std::size_t{count} * kBindings);
+    std::vector<VkWriteDescriptorSet> writes(ranges.size());
+    VkDeviceSize cursor = 0;
+    for (std::uint32_t k = 0; k < count; ++k) {
+        const render::ExpandJob& job = jobs[k];
+        const render::ExpandLayout l = render::layoutFor(*job.set, offsetAlignment);
+        cursor = render::alignUp(cursor, offsetAlignment);
+        std::memcpy(frame.upload.mapped() + cursor, job.set->rings.data(), l.ringBytes);
+        std::memcpy(frame.upload.mapped() + cursor + l.sectionsOffset, job.set->sections.points.data(),
+                    l.sectionBytes);
+        const VkDeviceSize streams = job.layout.streamBytes();
+        VkDescriptorBufferInfo* range = &ranges[std::size_t{k} * kBindings];
+        range[0] = {frame.upload.get(), cursor, l.ringBytes};
+        range[1] = {frame.upload.get(), cursor + l.sectionsOffset, l.sectionBytes};
+        range[2] = {job.mesh, 0, streams};
+        range[3] = {job.mesh, job.layout.normalsOffset, streams};
+        range[4] = {noUvs.get(), uvSlice * k, uvSlice};
+        for (std::uint32_t b = 0; b < kBindings; ++b) {
+            VkWriteDescriptorSet& w = writes[std::size_t{k} * kBindings + b];
+            w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+            w.dstSet = frame.sets[k];
+            w.dstBinding = b;
+            w.descriptorCount = 1;
+            w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+            w.pBufferInfo = &range[b];
+        }
+        cursor += l.uploadSize;
+    }
+    vkUpdateDescriptorSets(context->device, static_cast<std::uint32_t>(writes.size()), writes.data(), 0,
+                           nullptr);
+    return cursor;
+}
+
+void RingExpander::Impl::recordFrame(VkCommandBuffer cmd, std::uint32_t slot,
+                                     std::span<const render::ExpandJob> jobs) {
+    if (jobs.empty()) return;
+    Frame& frame = frames.at(slot);
+    if (frameQueries) {
+        vkCmdResetQueryPool(cmd, frameQueries.get(), 2 * slot, 2);
+        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, frameQueries.get(), 2 * slot);
+    }
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.get());
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+        const render::ExpandJob& job = jobs[k];
+        const render::ExpandConstants constants = render::constantsFor(*job.set, job.layout.vertices, false);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout.get(), 0, 1, &frame.sets[k],
+                                0, nullptr);
+        vkCmdPushConstants(cmd, pipelineLayout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants),
+                           &constants);
+        const std::uint32_t groups = std::min((job.layout.vertices + kWorkgroupSize - 1) / kWorkgroupSize,
+                                              std::max<std::uint32_t>(maxGroups, 1));
+        vkCmdDispatch(cmd, groups, 1, 1);
+    }
+    if (frameQueries) {
+        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, frameQueries.get(), 2 * slot + 1);
+        frame.timed = true;
+        frame.serial = context->useSerial();
+    }
+}
+
+void RingExpander::Impl::collectTimes() {
+    if (!frameQueries) return;
+    // Oldest first: slots in the order of their frames.
+    std::array<std::uint32_t, render::kFramesInFlight> order{};
+    for (std::uint32_t k = 0; k < render::kFramesInFlight; ++k) order[k] = k;
+    std::sort(order.begin(), order.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return frames[a].serial < frames[b].serial; });
+    for (const std::uint32_t slot : order) {
+        Frame& frame = frames[slot];
+        if (!frame.timed || frame.serial > context->completed) continue;
+        std::uint64_t stamps[2] = {};
+        const VkResult r = vkGetQueryPoolResults(context->device, frameQueries.get(), 2 * slot, 2,
+                                                 sizeof(stamps), stamps, sizeof(std::uint64_t),
+                                                 VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
+        frame.timed = false;
+        if (r != VK_SUCCESS) continue;  // a lost device: the time is dropped, the frame's error reported
+        const std::uint64_t ticks = (stamps[1] - stamps[0]) & timestampMask;
+        dispatchTimes.push_back(static_cast<double>(ticks) * timestampPeriodNs * 1e-6);
+    }
 }
 
 }  // namespace sf

@@ -10,6 +10,7 @@
 #include "barriers.hpp"
 #include "gpu_types.hpp"
 #include "mesh_layout.hpp"
+#include "ring_expander_impl.hpp"
 #include "vk_target.hpp"
 
 #include <glm/geometric.hpp>
@@ -19,8 +20,10 @@
 #include <algorithm>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 
 namespace sf {
 namespace {
@@ -31,12 +34,33 @@ constexpr VkFormat kColourFormat = VK_FORMAT_R8G8B8A8_SRGB;
 
 using render::MeshLayout;
 
-// GPU mesh layout: render/mesh_layout.hpp.
-MeshLayout layoutOf(const Mesh& mesh) {
-    return render::meshLayout(
-        static_cast<std::uint32_t>(mesh.positions.size()),
-        static_cast<std::uint32_t>(mesh.topology->triangles.size() + mesh.capTriangles.size()));
+// The vertices an item draws: its rings' grid when the GPU expands them, else its mesh's.
+std::size_t vertexCount(const DrawItem& item) {
+    return item.rings ? item.rings->rings.size() * item.rings->sections.pointsPerRing
+                      : item.mesh->positions.size();
 }
+
+std::size_t indexCount(const Mesh& mesh) {
+    return mesh.topology->triangles.size() + mesh.capTriangles.size();
+}
+
+// GPU mesh layout: render/mesh_layout.hpp.
+MeshLayout layoutOf(const DrawItem& item) {
+    return render::meshLayout(static_cast<std::uint32_t>(vertexCount(item)),
+                              static_cast<std::uint32_t>(indexCount(*item.mesh)));
+}
+
+// The faces a mesh buffer's indices were written from, so the GPU path rewrites them only when they
+// change: the shared topology (compared by pointer: topologies are shared and immutable) and the caps.
+struct IndexState {
+    std::shared_ptr<const MeshTopology> topology;
+    std::vector<std::uint32_t> caps;
+    [[nodiscard]] bool holds(const Mesh& m) const { return topology == m.topology && caps == m.capTriangles; }
+    void assign(const Mesh& m) {
+        topology = m.topology;
+        caps = m.capTriangles;
+    }
+};
 
 struct GpuMesh {
     render::Buffer buffer;        // what this frame draws from; null until the component is first in view
@@ -45,6 +69,7 @@ struct GpuMesh {
     std::uint64_t spareUse = 0;   // and from `spare`
     MeshLayout layout;            // of `buffer` (and `spare`)
     std::uint64_t revision = 0;   // the mesh revision `buffer` holds
+    IndexState indices, spareIndices;  // what `buffer`'s and `spare`'s index sections hold
     // Local bounds of the mesh of revision boundsRevision with boundsVertices vertices (the same safety
     // net on counts as uploads).
     Bounds bounds;
@@ -106,17 +131,31 @@ std::vector<render::LineVertex> buildLines(LineRanges& ranges) {
     return v;
 }
 
-Result<void> checkMesh(const DrawItem& item) {
+Result<void> checkMesh(const DrawItem& item, const RingExpander::Impl* expander) {
     const Mesh& m = *item.mesh;
     if (!m.topology) return fail("component ", item.id, ": its mesh has positions but no faces");
-    if (m.normals.size() != m.positions.size()) {
+    if (item.rings) {
+        if (!expander) {
+            return fail("component ", item.id, ": it is drawn from rings, but this renderer has no GPU ",
+                        "vertex pass (SceneRendererInfo::gpuVertexPass)");
+        }
+        if (Result<void> ok = expander->check(*item.rings); !ok) {
+            return fail("component ", item.id, ": ", ok.error().message);
+        }
+        if (m.topology->rings != item.rings->rings.size() ||
+            m.topology->pointsPerRing != item.rings->sections.pointsPerRing) {
+            return fail("component ", item.id, ": its faces are for ", m.topology->rings, " rings of ",
+                        m.topology->pointsPerRing, " points, its ring set has ", item.rings->rings.size(),
+                        " of ", item.rings->sections.pointsPerRing);
+        }
+    } else if (m.normals.size() != m.positions.size()) {
         return fail("component ", item.id, ": its mesh has ", m.normals.size(), " normals for ",
                     m.positions.size(), " positions");
     }
-    if (m.positions.size() > std::size_t{0xFFFFFFFFu} / 24) {
+    if (vertexCount(item) > std::size_t{0xFFFFFFFFu} / 24) {
         return fail("component ", item.id, ": its mesh has too many vertices to draw");
     }
-    const auto count = static_cast<std::uint32_t>(m.positions.size());
+    const auto count = static_cast<std::uint32_t>(vertexCount(item));
     const auto bad = [count](std::uint32_t i) { return i >= count; };
     if (std::any_of(m.topology->triangles.begin(), m.topology->triangles.end(), bad) ||
         std::any_of(m.capTriangles.begin(), m.capTriangles.end(), bad) ||
@@ -151,6 +190,7 @@ struct SceneRenderer::Impl {
     bool direct = false;  // UploadPath::Auto and the mesh memory is host-writable
     SceneRendererInfo options;
     std::unordered_map<ComponentId, GpuMesh> meshes;
+    std::optional<RingExpander> expander;  // SceneRendererInfo::gpuVertexPass
 
     Result<void> init();
     Result<Pipelines*> pipelinesFor(VkSampleCountFlagBits samples);
@@ -357,10 +397,55 @@ Result<Pipelines*> SceneRenderer::Impl::pipelinesFor(VkSampleCountFlagBits sampl
     return &pipelines.emplace(samples, std::move(p)).first->second;
 }
 
+const char* toString(VertexPassChoice choice) {
+    switch (choice) {
+        case VertexPassChoice::Auto:
+            return "auto";
+        case VertexPassChoice::Cpu:
+            return "cpu";
+        case VertexPassChoice::Gpu:
+            return "gpu";
+    }
+    return "?";
+}
+
+std::optional<VertexPassChoice> parseVertexPassChoice(std::string_view text) {
+    for (const VertexPassChoice c : {VertexPassChoice::Auto, VertexPassChoice::Cpu, VertexPassChoice::Gpu}) {
+        if (text == toString(c)) return c;
+    }
+    return std::nullopt;
+}
+
+Result<VertexPassDecision> chooseVertexPass(Context& context, VertexPassChoice choice) {
+    const DeviceInfo& device = context.device();
+    if (choice == VertexPassChoice::Cpu) return VertexPassDecision{false, "the CPU vertex pass, as asked"};
+    const Result<void> supported = RingExpander::supports(context);
+    if (choice == VertexPassChoice::Gpu) {
+        if (!supported) return fail("cannot run the GPU vertex pass: ", supported.error().message);
+        return VertexPassDecision{true, "the GPU vertex pass, as asked"};
+    }
+    if (device.kind == DeviceKind::Cpu) {
+        return VertexPassDecision{false, "the CPU vertex pass: \"" + device.name +
+                                             "\" is a CPU rasteriser, where the GPU vertex pass measured "
+                                             "slower (--regen gpu runs it anyway)"};
+    }
+    if (!supported) {
+        return VertexPassDecision{false, "the CPU vertex pass: " + supported.error().message};
+    }
+    return VertexPassDecision{true, std::string("the GPU vertex pass: \"") + device.name + "\" is a " +
+                                        toString(device.kind)};
+}
+
 Result<SceneRenderer> SceneRenderer::create(Context& context, const SceneRendererInfo& info) {
     auto impl = std::make_unique<Impl>(context.impl());
     impl->options = info;
     if (Result<void> r = impl->init(); !r) return r.error();
+    if (info.gpuVertexPass) {
+        // Timestamps are the renderer's own (per frame slot): expandAndRead's are not used.
+        Result<RingExpander> expander = RingExpander::create(context);
+        if (!expander) return expander.error();
+        impl->expander.emplace(std::move(*expander));
+    }
     return SceneRenderer(std::move(impl));
 }
 
@@ -388,6 +473,17 @@ bool SceneRenderer::writesDirectly() const {
     return impl_->direct;
 }
 
+bool SceneRenderer::gpuVertexPass() const {
+    return impl_->expander.has_value();
+}
+
+std::vector<double> SceneRenderer::takeDispatchTimes() {
+    if (!impl_->expander) return {};
+    RingExpander::Impl& expander = impl_->expander->impl();
+    expander.collectTimes();
+    return std::exchange(expander.dispatchTimes, {});
+}
+
 Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& camera,
                                           std::span<const DrawItem> items, const ViewOptions& view) {
     Impl& s = *impl_;
@@ -404,17 +500,17 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     std::vector<const DrawItem*> drawn;
     for (const DrawItem& item : items) {
         if (!seen.insert(item.id).second) return fail("component ", item.id, " appears twice in one frame");
-        if (!item.mesh || item.mesh->empty()) {
+        if (!item.mesh || (item.rings ? item.rings->rings.empty() : item.mesh->empty())) {
             ++stats.skipped;
             continue;
         }
         if (view.frustumCulling) {
             GpuMesh& gpu = s.meshes[item.id];
             if (!gpu.hasBounds || gpu.boundsRevision != item.meshRevision ||
-                gpu.boundsVertices != item.mesh->positions.size()) {
-                gpu.bounds = computeBounds(*item.mesh);
+                gpu.boundsVertices != vertexCount(item)) {
+                gpu.bounds = item.rings ? ringBounds(*item.rings) : computeBounds(*item.mesh);
                 gpu.boundsRevision = item.meshRevision;
-                gpu.boundsVertices = item.mesh->positions.size();
+                gpu.boundsVertices = vertexCount(item);
                 gpu.hasBounds = true;
             }
             if (!frustum.intersects(transformBounds(gpu.bounds, item.world))) {
@@ -427,12 +523,13 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     std::vector<const DrawItem*> pending;  // drawn items whose buffer must be (re)filled
     for (const DrawItem* item : drawn) {
         auto it = s.meshes.find(item->id);
-        const bool counts = it != s.meshes.end() && it->second.buffer &&
-                            it->second.layout.vertices == item->mesh->positions.size() &&
-                            it->second.layout.indices ==
-                                item->mesh->topology->triangles.size() + item->mesh->capTriangles.size();
+        const bool counts = it != s.meshes.end() && it->second.buffer && item->mesh->topology &&
+                            it->second.layout.vertices == vertexCount(*item) &&
+                            it->second.layout.indices == indexCount(*item->mesh);
         if (counts && it->second.revision == item->meshRevision) continue;
-        if (Result<void> ok = checkMesh(*item); !ok) return ok.error();
+        if (Result<void> ok = checkMesh(*item, s.expander ? &s.expander->impl() : nullptr); !ok) {
+            return ok.error();
+        }
         pending.push_back(item);
     }
 
@@ -471,36 +568,46 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
         const DrawItem* item;
         GpuMesh* gpu;
         bool direct;
+        bool indices;  // GPU path: the index section must be (re)written
     };
     std::vector<Upload> uploads;
+    std::vector<render::ExpandJob> jobs;  // GPU path: one dispatch per component
     VkDeviceSize stagingBytes = 0;
     const bool linesDirect = s.direct && s.lines.writable();
     if (!s.linesUploaded && !linesDirect) stagingBytes += s.lines.size();
     for (const DrawItem* item : pending) {
         GpuMesh& gpu = s.meshes[item->id];
-        const MeshLayout layout = layoutOf(*item->mesh);
+        const MeshLayout layout = layoutOf(*item);
+        const bool expand = item->rings != nullptr;
         const bool sameCounts =
             gpu.buffer && gpu.layout.vertices == layout.vertices && gpu.layout.indices == layout.indices;
         if (sameCounts) {
             ++stats.buffersReused;
-            // Direct writes must not touch a buffer an unfinished frame reads: use (or make) the spare.
-            if (s.direct && gpu.buffer.writable() && gpu.bufferUse > ctx.completed) {
+            // Never write a buffer an unfinished frame reads: use (or make) the spare. Direct writes
+            // need that (the host cannot wait on the GPU's reads); the GPU path takes it too, so its
+            // dispatch does not wait behind the frame in flight. Staged CPU copies wait at a barrier.
+            const bool busy = gpu.bufferUse > ctx.completed;
+            if (busy && (expand || (s.direct && gpu.buffer.writable()))) {
                 if (!gpu.spare || gpu.spareUse > ctx.completed) {
                     // No spare yet (or, with more than two frames in flight, a busy one): a new one.
-                    Result<render::Buffer> spare =
-                        ctx.createBuffer(layout.size, kMeshUsage, render::MemoryUse::DeviceLocalHostWritable);
+                    Result<render::Buffer> spare = ctx.createBuffer(
+                        layout.size, kMeshUsage,
+                        s.direct ? render::MemoryUse::DeviceLocalHostWritable : render::MemoryUse::DeviceLocal);
                     if (!spare) return abandon(spare.error());
                     gpu.spare = std::move(*spare);
                     gpu.spareUse = 0;
+                    gpu.spareIndices = {};
                     ++stats.spareBuffersCreated;
                 }
                 std::swap(gpu.buffer, gpu.spare);
                 std::swap(gpu.bufferUse, gpu.spareUse);
+                std::swap(gpu.indices, gpu.spareIndices);
             }
         } else {
             if (gpu.buffer) ++stats.buffersReleased;
             gpu.spare.reset();
             gpu.spareUse = 0;
+            gpu.spareIndices = {};
             Result<render::Buffer> buffer = ctx.createBuffer(
                 layout.size, kMeshUsage,
                 s.direct ? render::MemoryUse::DeviceLocalHostWritable : render::MemoryUse::DeviceLocal);
@@ -511,11 +618,14 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
             gpu.buffer = std::move(*buffer);
             gpu.bufferUse = 0;
             gpu.layout = layout;
+            gpu.indices = {};
             ++stats.buffersCreated;
         }
-        const bool direct = s.direct && gpu.buffer.writable();
-        if (!direct) stagingBytes += layout.uploadBytes();
-        uploads.push_back({item, &gpu, direct});
+        const bool direct = s.direct && gpu.buffer.writable() && gpu.bufferUse <= ctx.completed;
+        const bool indices = !expand || !gpu.indices.holds(*item->mesh);
+        if (!direct) stagingBytes += expand ? (indices ? VkDeviceSize{layout.indices} * 4 : 0) : layout.uploadBytes();
+        uploads.push_back({item, &gpu, direct, indices});
+        if (expand) jobs.push_back({item->rings, gpu.buffer.get(), gpu.layout});
     }
 
     if (stagingBytes > 0 && frame.staging.size() < stagingBytes) {
@@ -559,22 +669,46 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
         const render::Buffer& dst = u.gpu->buffer;
         const VkDeviceSize vertexBytes = VkDeviceSize{layout.vertices} * 12;
         const VkDeviceSize before = stats.bytesUploaded;
-        write(dst, u.direct, 0, m.positions.data(), vertexBytes);
-        write(dst, u.direct, layout.normalsOffset, m.normals.data(), vertexBytes);
-        write(dst, u.direct, layout.indicesOffset, m.topology->triangles.data(),
-              m.topology->triangles.size() * 4);
-        write(dst, u.direct, layout.indicesOffset + m.topology->triangles.size() * 4, m.capTriangles.data(),
-              m.capTriangles.size() * 4);
+        const bool expand = u.item->rings != nullptr;
+        if (!expand) {
+            write(dst, u.direct, 0, m.positions.data(), vertexBytes);
+            write(dst, u.direct, layout.normalsOffset, m.normals.data(), vertexBytes);
+        }
+        if (u.indices) {
+            write(dst, u.direct, layout.indicesOffset, m.topology->triangles.data(),
+                  m.topology->triangles.size() * 4);
+            write(dst, u.direct, layout.indicesOffset + m.topology->triangles.size() * 4, m.capTriangles.data(),
+                  m.capTriangles.size() * 4);
+            u.gpu->indices.assign(m);
+        }
         stats.meshBytesUploaded += stats.bytesUploaded - before;
         u.gpu->revision = u.item->meshRevision;
-        ++stats.meshesUploaded;
-        ++(u.direct ? stats.meshesWrittenDirectly : stats.meshesStaged);
+        if (expand) {
+            ++stats.meshesExpanded;
+        } else {
+            ++stats.meshesUploaded;
+            ++(u.direct ? stats.meshesWrittenDirectly : stats.meshesStaged);
+        }
+    }
+    if (!jobs.empty()) {
+        Result<VkDeviceSize> ringBytes = s.expander->impl().prepareFrame(*slot, jobs);
+        if (!ringBytes) return abandon(ringBytes.error());
+        stats.ringBytesUploaded = *ringBytes;
+        stats.bytesUploaded += *ringBytes;
+    } else if (s.expander) {
+        (void)s.expander->impl().prepareFrame(*slot, jobs);  // collects the slot's last time
     }
     stats.meshesUnchanged = static_cast<std::uint32_t>(drawn.size() - uploads.size());
-    if (!copies.empty()) {
-        render::recordMemoryBarrier(cmd, render::use::kVertexInput.stagesOnly(), render::use::kCopyWrite);
+    if (!copies.empty() || !jobs.empty()) {
+        // Rewrites wait for earlier frames' reads of the buffers (and, for the same ranges, earlier
+        // writes); draws wait for the rewrites. The GPU path's streams are written by the dispatches,
+        // its indices (when they changed) by copies or directly, like a CPU mesh.
+        using namespace render;
+        const Use writes = combined(use::kCopyWrite, use::kComputeWrite);
+        recordMemoryBarrier(cmd, combined(use::kVertexInput.stagesOnly(), writes), writes);
         for (const Copy& c : copies) vkCmdCopyBuffer(cmd, frame.staging.get(), c.dst, 1, &c.region);
-        render::recordMemoryBarrier(cmd, render::use::kCopyWrite, render::use::kVertexInput);
+        if (!jobs.empty()) s.expander->impl().recordFrame(cmd, *slot, jobs);
+        recordMemoryBarrier(cmd, writes, use::kVertexInput);
     }
 
     // Camera and lights. The rig is tied to the camera's basis so every view reads the same way.

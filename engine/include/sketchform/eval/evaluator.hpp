@@ -20,9 +20,18 @@
 //
 // Mesh revisions: meshRevision(id) changes exactly when the mesh is regenerated (0: no mesh), and is
 // unique across components and Evaluators and never reused: equal revisions mean equal mesh bytes.
+//
+// Vertex pass (setVertexPass): with VertexPass::Cpu a regeneration writes every vertex. With
+// VertexPass::Gpu it runs the ring pass and the faces only (generate/rings.hpp, attachFaces): rings(id)
+// is what the renderer's GPU vertex pass expands (render/scene_renderer.hpp, DrawItem::rings), faces(id)
+// the topology and cap triangles it draws them with, and localBounds(id) comes from the rings. mesh(id)
+// still answers with the whole mesh, expanding it on the CPU the first time it is asked for after a
+// regeneration (what picking, export and info need, for the components they read and no others); that
+// makes mesh() a writing call in this mode: call it from one thread, like evaluate().
 #pragma once
 
 #include <sketchform/generate/params.hpp>
+#include <sketchform/generate/rings.hpp>
 #include <sketchform/geometry/mesh.hpp>
 #include <sketchform/scene/document.hpp>
 
@@ -57,6 +66,7 @@ struct FrameStats {
     std::size_t failed = 0;             // in error after this call (evaluation or generation failed)
     std::size_t deferred = 0;           // asked to wait (kDeferDetail): inputs changed, not regenerated
     std::size_t verticesGenerated = 0;  // sum of vertexCount() of the meshes regenerated this call
+                                        // (VertexPass::Gpu: of the vertices their rings make)
     double seconds = 0.0;               // wall time of the whole call (std::chrono::steady_clock)
 };
 
@@ -65,6 +75,12 @@ struct FrameStats {
 // the mesh the component has, from an earlier frame, until it is asked for at a level again. The level is
 // a generator input: changing it regenerates the component.
 inline constexpr std::uint8_t kDeferDetail = 255;
+
+// Where a regenerated component's vertices are made (see "Vertex pass" above).
+enum class VertexPass : std::uint8_t {
+    Cpu,  // every vertex on the CPU: mesh() is complete after evaluate()
+    Gpu,  // the ring pass and faces on the CPU, the vertices by whoever expands rings() (or by mesh())
+};
 
 class Evaluator {
 public:
@@ -81,12 +97,31 @@ public:
     FrameStats evaluate(const Document& doc, float frame, unsigned threads,
                         std::span<const std::uint8_t> detail);
 
+    // Chooses the vertex pass (see above). A change drops every cached mesh, as clear() does, so the next
+    // evaluate() regenerates everything in the new mode. The default is VertexPass::Cpu.
+    void setVertexPass(VertexPass pass);
+    [[nodiscard]] VertexPass vertexPass() const { return pass_; }
+
     // The detail level the cached mesh was generated at (0: full); 0 when there is no mesh.
     [[nodiscard]] int meshDetail(ComponentId id) const;
 
     // The cached mesh in the component's local frame; null if the component never generated (or is not
-    // in the cache). Valid until the next evaluate() or the Evaluator's destruction.
+    // in the cache). Valid until the next evaluate() or the Evaluator's destruction. With VertexPass::Gpu
+    // the first call after a regeneration expands the rings on the CPU (see "Vertex pass").
     [[nodiscard]] const Mesh* mesh(ComponentId id) const;
+
+    // The mesh as evaluate() left it: with VertexPass::Cpu the same as mesh(); with VertexPass::Gpu its
+    // topology and capTriangles, and vertex streams only if mesh() expanded them since (empty otherwise).
+    // Null when mesh() is. Never expands.
+    [[nodiscard]] const Mesh* faces(ComponentId id) const;
+
+    // With VertexPass::Gpu, the ring set the cached mesh is expanded from (expandRings(*rings(id), m)
+    // makes mesh(id)'s bytes); null with VertexPass::Cpu or when there is no mesh.
+    [[nodiscard]] const RingSet* rings(ComponentId id) const;
+
+    // A box around the cached mesh in its local frame: computeBounds(*mesh(id)) with VertexPass::Cpu,
+    // ringBounds(*rings(id)) (O(rings), never expands) with VertexPass::Gpu; empty when there is no mesh.
+    [[nodiscard]] Bounds localBounds(ComponentId id) const;
 
     // The error of the component's last evaluation or generation; null if it succeeded (or the component
     // is not in the cache). Valid until the next evaluate().
@@ -121,7 +156,11 @@ private:
     };
     struct Entry {
         std::optional<GeneratorInputs> attempted;    // inputs of the last generation attempt
-        Mesh mesh;                                   // the last good mesh
+        // The last good mesh. With VertexPass::Gpu its vertex streams are written by mesh() on demand
+        // (`expanded`), so both are mutable: mesh() is const to its callers.
+        mutable Mesh mesh;
+        mutable bool expanded = true;  // VertexPass::Gpu: mesh's streams are those of `rings`
+        RingSet rings;                 // VertexPass::Gpu: what `mesh` is expanded from
         std::uint64_t revision = 0;                  // of `mesh`; 0 until it first generates
         int meshDetail = 0;                          // the level `mesh` was generated at
         std::optional<std::string> evaluationError;  // evaluateAt failed at the last frame
@@ -137,6 +176,7 @@ private:
 
     std::unordered_map<ComponentId, Entry> cache_;
     std::unique_ptr<Workers> workers_;
+    VertexPass pass_ = VertexPass::Cpu;
 };
 
 }  // namespace sf

@@ -84,4 +84,14 @@ void assignSections(RingFrame& ring, const std::vector<float>& positions, std::u
 // valid for every ring's indices.
 void expandRings(const RingSet& set, Mesh& out);
 
+// The faces part of expandRings alone: attaches the shared topology and writes out.capTriangles (the caps
+// are triangulated in their sections' own plane, so no vertex is needed); the vertex streams are left as
+// they are. What a GPU vertex pass (render/ring_expander.hpp) needs from the CPU besides the rings.
+void attachFaces(const RingSet& set, Mesh& out);
+
+// A box holding every vertex expandRings makes of `set` (section points lie within the unit disc): per
+// ring, its centre +- sqrt(axisA^2 + axisB^2) along each axis, padded for rounding. Exact for circles, a
+// little loose for drawn sections. Cost O(rings), where computeBounds of the mesh is O(vertices).
+[[nodiscard]] Bounds ringBounds(const RingSet& set);
+
 }  // namespace sf

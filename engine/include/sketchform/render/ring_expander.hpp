@@ -56,6 +56,12 @@ public:
 
     [[nodiscard]] static Result<RingExpander> create(Context& context, const RingExpanderInfo& info = {});
 
+    // Whether the device can run the GPU vertex pass at all (what create() checks before it builds
+    // anything): compute on the graphics queue, maintenance4, workgroups of kWorkgroupSize, push
+    // constants, five storage buffers, a storage-buffer offset alignment the mesh layout meets. The
+    // error says which is missing.
+    [[nodiscard]] static Result<void> supports(Context& context);
+
     RingExpander(RingExpander&&) noexcept;
     RingExpander& operator=(RingExpander&&) noexcept;
     ~RingExpander();
@@ -74,6 +80,7 @@ public:
     [[nodiscard]] std::uint64_t storageRange() const;
 
     struct Impl;
+    [[nodiscard]] Impl& impl() { return *impl_; }  // the renderer's side (engine/src/render)
 
 private:
     explicit RingExpander(std::unique_ptr<Impl> impl);

@@ -19,9 +19,19 @@
 // frustum's edge is drawn. Culling::Auto culls back faces of closed meshes (both ends capped); a world
 // matrix with a negative determinant (a mirror) flips the front face.
 //
+// GPU vertex pass (SceneRendererInfo::gpuVertexPass; README, "How it works: the two vertex passes"): an
+// item with `rings` has its positions and normals written by a compute dispatch (render/ring_expander.hpp)
+// straight into its mesh buffer; only the ring data crosses to the GPU, and the indices when its faces
+// change. `mesh` then gives the faces (topology, capTriangles) and its vertex streams are not read. The
+// same revision rule holds: an unchanged revision dispatches nothing. A buffer a frame in flight may still
+// read is never rewritten: the component takes its second buffer. Bounds for culling come from the
+// rings (ringBounds). Items without `rings` are uploaded from their mesh as above, in the same frame.
+//
 // Errors: an item with a null or empty mesh is skipped (a component that never generated); a mesh whose
 // normals do not match its positions, has no topology, or an index beyond its vertices, and a duplicate
-// id, make render() fail before anything is submitted, naming the component. render() also fails for a
+// id, make render() fail before anything is submitted, naming the component; so do an item with `rings` on a
+// renderer without the GPU vertex pass, a ring set the device cannot hold (RingExpander::check), and
+// faces made for other counts than the rings'. render() also fails for a
 // target from another Context.
 #pragma once
 
@@ -38,11 +48,17 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
+#include <string>
+#include <string_view>
+#include <vector>
 
 namespace sf {
 
 enum class Culling : std::uint8_t { Auto, Back, None };
+
+struct RingSet;  // generate/rings.hpp
 
 struct DrawItem {
     ComponentId id = kNoComponent;  // any value, unique within one render() call
@@ -52,6 +68,7 @@ struct DrawItem {
     glm::vec3 colour{0.8f, 0.8f, 0.8f};  // linear RGB, 0..1
     bool selected = false;
     Culling culling = Culling::Auto;
+    const RingSet* rings = nullptr;  // set: the GPU expands these into the vertices (see above)
 };
 
 struct ViewOptions {
@@ -68,18 +85,23 @@ enum class UploadPath : std::uint8_t {
 
 struct SceneRendererInfo {
     UploadPath upload = UploadPath::Auto;
+    // Expand items' rings on the GPU (see above). create() fails, saying why, on a device that cannot
+    // (RingExpander::supports).
+    bool gpuVertexPass = false;
 };
 
 // Counters of one render() call.
 struct RenderStats {
     std::uint64_t bytesUploaded = 0;          // everything copied to the GPU: meshes, grid (first frame)
-    std::uint64_t meshBytesUploaded = 0;      // mesh positions, normals and indices only
-    std::uint32_t meshesUploaded = 0;         // components whose mesh was copied
+    std::uint64_t meshBytesUploaded = 0;      // mesh positions, normals and indices only (GPU path: indices)
+    std::uint32_t meshesUploaded = 0;         // components whose mesh was copied (CPU vertices)
+    std::uint32_t meshesExpanded = 0;         // components whose vertices a GPU dispatch wrote
+    std::uint64_t ringBytesUploaded = 0;      // of bytesUploaded: ring frames and sections for those
     std::uint32_t meshesUnchanged = 0;        // components drawn from their existing buffer as is
     std::uint32_t buffersCreated = 0;         // new mesh buffers (new component or new counts)
     std::uint32_t buffersReused = 0;          // re-uploads with unchanged counts (buffer or its spare)
     std::uint32_t buffersReleased = 0;        // components left out (or whose counts changed)
-    std::uint32_t spareBuffersCreated = 0;    // direct writes: second buffers for components rewritten
+    std::uint32_t spareBuffersCreated = 0;    // direct writes, GPU path: second buffers for rewrites
     std::uint32_t meshesWrittenDirectly = 0;  // of meshesUploaded: written into mapped memory
     std::uint32_t meshesStaged = 0;           // of meshesUploaded: staging buffer + vkCmdCopyBuffer
     std::uint64_t stagingBytes = 0;           // of bytesUploaded: what went through a staging buffer
@@ -88,6 +110,25 @@ struct RenderStats {
     std::uint32_t draws = 0;                  // mesh draw calls (components drawn)
     std::uint64_t triangles = 0;              // mesh triangles drawn
 };
+
+// Which vertex pass to run (`--regen`, the editor's preference).
+enum class VertexPassChoice : std::uint8_t { Auto, Cpu, Gpu };
+[[nodiscard]] const char* toString(VertexPassChoice choice);  // "auto", "cpu", "gpu"
+// The inverse of toString; nullopt for any other text.
+[[nodiscard]] std::optional<VertexPassChoice> parseVertexPassChoice(std::string_view text);
+
+struct VertexPassDecision {
+    bool gpu = false;
+    std::string reason;  // one line: why this path (for Auto, also why not the other)
+};
+
+// Decides the vertex pass for a device: Cpu always; Gpu where RingExpander::supports the device, else an
+// error saying why; Auto takes the GPU path on a discrete, integrated or virtual GPU that supports it and
+// the CPU path on a CPU rasteriser (lavapipe), where the GPU path was measured slower (README, "The two
+// vertex passes"): there the "GPU" is the same cores running the shader through an emulated pipeline,
+// plus a dispatch per component, while the CPU path writes the same vertices at memory speed. A GPU
+// device that cannot run the pass falls back to the CPU path, the reason saying why.
+[[nodiscard]] Result<VertexPassDecision> chooseVertexPass(Context& context, VertexPassChoice choice);
 
 class SceneRenderer {
 public:
@@ -107,6 +148,12 @@ public:
     // Whether mesh uploads write mapped memory directly: UploadPath::Auto on a device whose mesh memory
     // is host-visible and coherent (decided in create()).
     [[nodiscard]] bool writesDirectly() const;
+    // Whether items' rings are expanded on the GPU (SceneRendererInfo::gpuVertexPass).
+    [[nodiscard]] bool gpuVertexPass() const;
+    // The GPU time of each finished frame's vertex-pass dispatches, in milliseconds from timestamp
+    // queries, oldest first, since the last call: one per frame that dispatched, once the GPU has finished
+    // it (after Context::waitIdle, all of them). Empty without the GPU vertex pass or timestamps.
+    [[nodiscard]] std::vector<double> takeDispatchTimes();
 
     struct Impl;
 
