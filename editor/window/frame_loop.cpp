@@ -134,6 +134,7 @@ void App::printBenchmark() {
     std::snprintf(fps, sizeof fps, "  %.1f frames per second (median)\n",
                   total.median > 0.0 ? 1000.0 / total.median : 0.0);
     out_ << fps;
+    out_ << "  vertex pass: " << vertexPassReason_ << '\n';
 }
 
 void App::frame() {

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -222,6 +223,84 @@ TEST(CliRender, AnUnknownDeviceOrNoDriverIsAClearError) {
     EXPECT_TRUE(result.exited);
     EXPECT_FALSE(result.err.empty());
     EXPECT_FALSE(fs::exists(png));
+}
+
+// --regen (issue 12): the GPU vertex pass draws the CPU's picture, with synchronisation validation on.
+TEST(CliRender, RegenGpuDrawsWhatRegenCpuDrawsWithSynchronisationValidationClean) {
+    const ScratchDir scratch;
+    std::vector<RgbaImage> pictures;
+    for (const char* regen : {"cpu", "gpu"}) {
+        const fs::path out = scratch.path() / (std::string(regen) + ".png");
+        const ProcessResult result =
+            sketchform({"render", (kAssets / "crab.sketchform").string(), "--frame", "7", "-o", out.string(),
+                        "--size", "160x90", "--regen", regen},
+                       {"SKETCHFORM_VALIDATION=sync"});
+        ASSERT_EQ(result.exitCode, 0) << regen << ": " << result.err;
+        EXPECT_TRUE(result.err.empty()) << regen << ": " << result.err;
+        Result<RgbaImage> image = readPng(out);
+        ASSERT_TRUE(image) << image.error().message;
+        pictures.push_back(std::move(*image));
+    }
+    ASSERT_EQ(pictures[0].pixels.size(), pictures[1].pixels.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < pictures[0].pixels.size(); i += 4) {
+        int worst = 0;
+        for (int c = 0; c < 3; ++c)
+            worst = std::max(worst, std::abs(int(pictures[0].pixels[i + c]) - int(pictures[1].pixels[i + c])));
+        differing += worst > 12 ? 1 : 0;
+    }
+    EXPECT_LE(differing, 160u * 90u / 200) << "the golden-image tolerance";
+    EXPECT_GT(foregroundPixels(pictures[1]), 160u * 90u / 50) << "the crab is drawn";
+}
+
+// The number after "key": in a one-line JSON object (bench --json), or -1.
+double jsonNumber(const std::string& json, const std::string& key) {
+    const std::string quoted = "\"" + key + "\":";
+    const std::size_t at = json.find(quoted);
+    if (at == std::string::npos) return -1.0;
+    return std::strtod(json.c_str() + at + quoted.size(), nullptr);
+}
+
+// The issue's "done when": bench --synthetic 21 --render --regen gpu runs validation-clean (with
+// synchronisation validation), says which path ran, and uploads a twentieth of the CPU path's bytes.
+TEST(CliBench, RegenGpuRunsCleanSaysSoAndUploadsATwentiethOfTheCpuPath) {
+    std::map<std::string, std::string> reports;
+    for (const char* regen : {"cpu", "gpu", "auto"}) {
+        const ProcessResult result =
+            sketchform({"bench", "--synthetic", "21", "--frames", "3", "--threads", "1", "--render", "--size",
+                        "64x48", "--json", "--regen", regen},
+                       {"SKETCHFORM_VALIDATION=sync"});
+        ASSERT_EQ(result.exitCode, 0) << regen << ": " << result.err;
+        EXPECT_TRUE(result.err.empty()) << regen << ": " << result.err;
+        reports[regen] = result.out;
+    }
+    EXPECT_TRUE(contains(reports["gpu"], "\"vertex_pass\":\"gpu\"")) << reports["gpu"];
+    EXPECT_TRUE(contains(reports["cpu"], "\"vertex_pass\":\"cpu\"")) << reports["cpu"];
+    EXPECT_TRUE(contains(reports["auto"], "\"vertex_pass\":\"cpu\"")) << "lavapipe: " << reports["auto"];
+    EXPECT_TRUE(contains(reports["auto"], "CPU rasteriser")) << reports["auto"];
+    const double gpuBytes = jsonNumber(reports["gpu"], "uploaded_bytes_median");
+    const double cpuBytes = jsonNumber(reports["cpu"], "uploaded_bytes_median");
+    EXPECT_GT(cpuBytes, 12e6) << reports["cpu"];
+    EXPECT_GT(gpuBytes, 0.0) << reports["gpu"];
+    EXPECT_LE(gpuBytes * 20.0, cpuBytes) << "GPU path " << gpuBytes << " bytes, CPU path " << cpuBytes;
+    EXPECT_EQ(jsonNumber(reports["gpu"], "ring_bytes_median"), gpuBytes) << "only rings cross to the GPU";
+    EXPECT_EQ(jsonNumber(reports["gpu"], "dispatch_frames"), 3.0) << "a timed batch per frame";
+    EXPECT_GE(jsonNumber(reports["gpu"], "dispatch_median_ms"), 0.0) << reports["gpu"];
+    EXPECT_TRUE(contains(reports["cpu"], "\"dispatch_median_ms\":null")) << reports["cpu"];
+    // The CPU-side share of the GPU path: the ring pass only, less than the CPU path's whole vertex pass.
+    EXPECT_LT(jsonNumber(reports["gpu"], "median_ms"), jsonNumber(reports["cpu"], "median_ms") * 2.0);
+}
+
+TEST(CliBench, RegenTakesOnlyItsThreeValuesAndOnlyWhereSomethingRenders) {
+    const ProcessResult bad = sketchform({"bench", "--synthetic", "2", "--render", "--regen", "fast"});
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_TRUE(contains(bad.err, "--regen takes cpu, gpu or auto")) << bad.err;
+    const ProcessResult noRender = sketchform({"bench", "--synthetic", "2", "--regen", "gpu"});
+    EXPECT_EQ(noRender.exitCode, 2);
+    EXPECT_TRUE(contains(noRender.err, "--regen is only for")) << noRender.err;
+    const ProcessResult info = sketchform({"info", (kAssets / "vase.sketchform").string(), "--regen", "cpu"});
+    EXPECT_EQ(info.exitCode, 2);
+    EXPECT_TRUE(contains(info.err, "--regen is only for")) << info.err;
 }
 
 TEST(CliRender, ListDevicesMarksTheOneRenderUses) {

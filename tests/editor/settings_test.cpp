@@ -27,6 +27,7 @@ Preferences changedPreferences() {
     p.uiScale = 1.25f;
     p.onionSkins = false;
     p.threads = 3;
+    p.vertexPass = "gpu";
     return p;
 }
 
@@ -48,6 +49,7 @@ TEST(Preferences, WritesTheHeaderAndOneNamedLineEach) {
     EXPECT_NE(text.find("\nframe-budget-ms = 16.6\n"), std::string::npos) << text;
     EXPECT_NE(text.find("\nui-scale = 1.25\n"), std::string::npos) << text;
     EXPECT_NE(text.find("\nthreads = 3\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("\nvertex-pass = gpu\n"), std::string::npos) << text;
 }
 
 TEST(Preferences, MissingNamesKeepTheirDefaultsAndLooseSpellingReads) {
@@ -125,6 +127,9 @@ TEST(Preferences, RejectsBadValuesNamingTheLine) {
         {"threads = +4", "threads: '+4' is not a whole number"},
         {"threads = 4 4", "threads: '4 4' is not a whole number"},
         {"threads = 4\nthreads = 5", "line 4: threads is set twice"},
+        {"vertex-pass = fast", "line 3: vertex-pass: 'fast' is not auto, cpu or gpu"},
+        {"vertex-pass = GPU", "vertex-pass: 'GPU' is not auto, cpu or gpu"},
+        {"vertex-pass = ", "vertex-pass: '' is not auto, cpu or gpu"},
         {"threads 4", "line 3: expected 'name = value', found 'threads 4'"},
         {"= 4", "line 3: expected 'name = value', found '= 4'"},
     };

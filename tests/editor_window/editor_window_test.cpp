@@ -524,6 +524,46 @@ TEST_F(EditorWindowTest, EveryExampleOpensAndPlays) {
     }
 }
 
+// Issue 12: the GPU vertex pass in the editor, from --regen and from the preference, plays the crab
+// with synchronisation validation on; a click then picks on the CPU mesh expanded for it.
+TEST_F(EditorWindowTest, TheGpuVertexPassPlaysFromTheFlagOrThePreference) {
+    const ScratchDir scratch;
+    const fs::path crab = fs::path(SKETCHFORM_SOURCE_DIR) / "assets" / "crab.sketchform";
+    {
+        Editor editor(display(), scratch.path(), {crab.string(), "--play", "--benchmark", "12", "--regen", "gpu"},
+                      {"SKETCHFORM_VALIDATION=sync"});
+        ASSERT_TRUE(editor.started());
+        ASSERT_TRUE(editor.waitForLine("editor benchmark: ", 120s).has_value()) << editor.stderrText();
+        const std::optional<std::string> failed = editor.waitForLine("  0 components failed", 10s);
+        EXPECT_TRUE(failed.has_value()) << editor.stderrText();
+        const std::optional<std::string> pass = editor.waitForLine("  vertex pass: ", 10s);
+        ASSERT_TRUE(pass.has_value());
+        EXPECT_NE(pass->find("the GPU vertex pass, as asked"), std::string::npos) << *pass;
+        EXPECT_EQ(editor.waitForExit(60s), 0) << editor.stderrText();
+    }
+    {
+        // The preference, as the Preferences window saves it; auto would take the CPU on lavapipe.
+        const fs::path config = scratch.path() / "config" / "sketchform";
+        fs::create_directories(config);
+        std::ofstream(config / "preferences.txt") << "sketchform-preferences 1\nvertex-pass = gpu\n";
+        Editor editor(display(), scratch.path(), {crab.string(), "--play", "--benchmark", "12"});
+        ASSERT_TRUE(editor.started());
+        ASSERT_TRUE(editor.waitForLine("editor benchmark: ", 120s).has_value()) << editor.stderrText();
+        const std::optional<std::string> pass = editor.waitForLine("  vertex pass: ", 10s);
+        ASSERT_TRUE(pass.has_value()) << editor.stderrText();
+        EXPECT_NE(pass->find("the GPU vertex pass"), std::string::npos) << *pass;
+        EXPECT_EQ(editor.waitForExit(60s), 0) << editor.stderrText();
+    }
+    {
+        Editor editor(display(), scratch.path(), {crab.string(), "--benchmark", "3", "--regen", "cpu"});
+        ASSERT_TRUE(editor.started());
+        const std::optional<std::string> pass = editor.waitForLine("  vertex pass: ", 120s);
+        ASSERT_TRUE(pass.has_value()) << editor.stderrText();
+        EXPECT_NE(pass->find("the CPU vertex pass, as asked"), std::string::npos) << "the flag wins: " << *pass;
+        EXPECT_EQ(editor.waitForExit(60s), 0) << editor.stderrText();
+    }
+}
+
 // Picking and G through the window: a click on the crab in the viewport selects the component under
 // the cursor, G and a mouse move and a click move it, and the saved file has it moved by that much.
 TEST_F(EditorWindowTest, ClickSelectsInTheViewportAndGMovesTheSelection) {

@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
+
+#include <algorithm>
 #include <cstring>
 #include <utility>
 #include <vector>
@@ -501,6 +505,99 @@ TEST(EvaluatorMirror, AMirrorOfAFailingSourceIsInError) {
     EXPECT_EQ(stats.failed, 2u);
     ASSERT_NE(eval.error(m), nullptr);
     EXPECT_TRUE(eval.error(m)->starts_with("its source 'lathe': ")) << *eval.error(m);
+}
+
+// VertexPass::Gpu (issue 12): evaluate() runs the ring pass and faces only; the vertices come from the
+// rings (on the GPU, or by mesh() on the CPU) and are the CPU path's bytes.
+TEST(EvaluatorGpuPass, KeepsRingsAndFacesAndExpandsTheCpuPathsBytesOnDemand) {
+    Document doc;
+    std::vector<ComponentId> ids = addStatic(doc, 6);
+    Component animated = lathe(1.0f);
+    animateProfile(animated);
+    Result<ComponentId> moving = doc.add(animated);
+    ASSERT_TRUE(moving.ok());
+    ids.push_back(*moving);
+    Evaluator cpu, gpu;
+    gpu.setVertexPass(VertexPass::Gpu);
+    EXPECT_EQ(gpu.vertexPass(), VertexPass::Gpu);
+    EXPECT_EQ(cpu.vertexPass(), VertexPass::Cpu);
+    for (const float frame : {1.0f, 4.5f, 11.0f}) {
+        const FrameStats a = cpu.evaluate(doc, frame);
+        const FrameStats b = gpu.evaluate(doc, frame);
+        EXPECT_EQ(a.regenerated, b.regenerated) << "frame " << frame;
+        EXPECT_EQ(a.verticesGenerated, b.verticesGenerated) << "the vertices the rings make";
+        for (const ComponentId id : ids) {
+            EXPECT_EQ(cpu.rings(id), nullptr) << "the CPU path keeps no rings";
+            const RingSet* rings = gpu.rings(id);
+            const Mesh* faces = gpu.faces(id);
+            ASSERT_NE(rings, nullptr);
+            ASSERT_NE(faces, nullptr);
+            const Mesh& reference = *cpu.mesh(id);
+            if (frame == 1.0f || id == *moving) {
+                EXPECT_TRUE(faces->positions.empty()) << "nothing expanded on the CPU yet";
+            }
+            EXPECT_EQ(faces->topology, reference.topology) << "the same shared topology";
+            EXPECT_EQ(faces->capTriangles, reference.capTriangles);
+            EXPECT_EQ(rings->rings.size() * rings->sections.pointsPerRing, reference.positions.size());
+            // The box from the rings holds every vertex and is not much larger.
+            const Bounds box = gpu.localBounds(id);
+            const Bounds exact = cpu.localBounds(id);
+            ASSERT_FALSE(box.empty);
+            for (const glm::vec3& p : reference.positions) {
+                EXPECT_TRUE(glm::all(glm::lessThanEqual(box.lo, p)) && glm::all(glm::lessThanEqual(p, box.hi)));
+            }
+            const glm::vec3 slack = (box.hi - box.lo) - (exact.hi - exact.lo);
+            EXPECT_LE(std::max({slack.x, slack.y, slack.z}), 0.2f * glm::length(exact.hi - exact.lo));
+            // mesh() expands on the CPU, once: the same bytes as the CPU path.
+            const Mesh* expanded = gpu.mesh(id);
+            ASSERT_NE(expanded, nullptr);
+            EXPECT_EQ(expanded, faces) << "expanded in place";
+            ASSERT_EQ(expanded->positions.size(), reference.positions.size());
+            EXPECT_EQ(std::memcmp(expanded->positions.data(), reference.positions.data(),
+                                  reference.positions.size() * sizeof(glm::vec3)),
+                      0);
+            EXPECT_EQ(std::memcmp(expanded->normals.data(), reference.normals.data(),
+                                  reference.normals.size() * sizeof(glm::vec3)),
+                      0);
+            EXPECT_EQ(expanded->uvs, reference.uvs);
+            EXPECT_EQ(gpu.faces(id)->positions.size(), reference.positions.size()) << "kept until the next change";
+        }
+    }
+    // Revisions follow the same rule: an unchanged component keeps its revision.
+    const std::uint64_t still = gpu.meshRevision(ids[0]);
+    const std::uint64_t before = gpu.meshRevision(*moving);
+    gpu.evaluate(doc, 6.0f);
+    EXPECT_EQ(gpu.meshRevision(ids[0]), still);
+    EXPECT_NE(gpu.meshRevision(*moving), before);
+    EXPECT_TRUE(gpu.faces(*moving)->positions.empty()) << "a regeneration drops the old vertices";
+}
+
+TEST(EvaluatorGpuPass, ChangingThePassRegeneratesEverythingAndKeepsErrors) {
+    Document doc;
+    const std::vector<ComponentId> ids = addStatic(doc, 3);
+    const ComponentId last = ids.back();
+    Evaluator eval;
+    EXPECT_EQ(eval.evaluate(doc, 1).regenerated, 3u);
+    eval.setVertexPass(VertexPass::Cpu);  // no change: the cache stays
+    EXPECT_EQ(eval.evaluate(doc, 1).reused, 3u);
+    eval.setVertexPass(VertexPass::Gpu);
+    const FrameStats after = eval.evaluate(doc, 1);
+    EXPECT_EQ(after.regenerated, 3u) << "a new pass starts from nothing";
+    // A failing ring pass keeps the last good rings, faces and revision, as a failing generation does.
+    const std::uint64_t good = eval.meshRevision(last);
+    const RingSet goodRings = *eval.rings(last);
+    Component broken = *doc.find(last);
+    broken.lathe.pointsPerRing = 1;  // out of range: the ring pass refuses it as generation does
+    if (broken.kind != ComponentKind::Lathe) broken.sweep.pointsPerRing = 1;
+    ASSERT_TRUE(doc.update(last, broken));
+    EXPECT_EQ(eval.evaluate(doc, 1).failed, 1u);
+    ASSERT_NE(eval.error(last), nullptr);
+    EXPECT_EQ(eval.meshRevision(last), good);
+    ASSERT_NE(eval.rings(last), nullptr);
+    EXPECT_EQ(eval.rings(last)->rings.size(), goodRings.rings.size());
+    ASSERT_NE(eval.mesh(last), nullptr) << "the last good mesh, expanded from the last good rings";
+    EXPECT_EQ(eval.mesh(last)->positions.size(), goodRings.rings.size() * goodRings.sections.pointsPerRing);
+    for (const ComponentId id : ids) EXPECT_NE(eval.rings(id), nullptr);
 }
 
 }  // namespace
