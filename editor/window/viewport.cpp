@@ -137,8 +137,9 @@ void Viewport::draw(EditorState& state) {
 
 void Viewport::pick(EditorState& state, glm::vec2 local) {
     if (!state.evaluator || regionSize_.x <= 0.0f || regionSize_.y <= 0.0f || !finite(local)) return;
-    picker_.update(state.session.document(), *state.evaluator);
-    const std::optional<PickHit> hit = picker_.pick(camera.screenRay(local, regionSize_));
+    const Ray ray = camera.screenRay(local, regionSize_);
+    picker_.update(state.session.document(), *state.evaluator, &ray);  // only what the click can reach
+    const std::optional<PickHit> hit = picker_.pick(ray);
     state.selected = hit ? hit->component : kNoComponent;
     if (hit) {
         if (const Component* c = state.selectedComponent()) state.report("Selected " + c->name);
@@ -151,8 +152,9 @@ void Viewport::pick(EditorState& state, glm::vec2 local) {
 void Viewport::drop(EditorState& state, ComponentId dragged, glm::vec2 local) {
     const Component* source = state.session.document().find(dragged);
     if (!source || !state.evaluator || !finite(local)) return;
-    picker_.update(state.session.document(), *state.evaluator);
-    const std::optional<PickHit> hit = picker_.pick(camera.screenRay(local, regionSize_));
+    const Ray ray = camera.screenRay(local, regionSize_);
+    picker_.update(state.session.document(), *state.evaluator, &ray);
+    const std::optional<PickHit> hit = picker_.pick(ray);
     if (!hit || hit->component == dragged) return;
     const Placement* target = state.evaluator->placement(hit->component);
     if (!target) return;

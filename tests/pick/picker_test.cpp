@@ -344,6 +344,41 @@ TEST(Picker, AnAnimatedComponentIsPickedWhereItIsAtTheEvaluatedFrameWithoutARebu
     EXPECT_TRUE(s.picker.pick({{1, 5, 8}, {0, -1, 0}}));
 }
 
+// Issue 12: with the GPU vertex pass, a click's update brings up only the components its ray can reach,
+// so only those are expanded on the CPU; the pick is the one a full update gives.
+TEST(Picker, AnUpdateAlongAClicksRayExpandsOnlyTheComponentsItCanReach) {
+    Document doc;
+    const ComponentId near = *doc.add(tube(1.0f, 2.0f, {0, 0, 0}));
+    const ComponentId far = *doc.add(tube(1.0f, 2.0f, {0, 10, 0}));
+    const ComponentId behind = *doc.add(tube(1.0f, 2.0f, {0, 0, -5}));
+    Evaluator eval;
+    eval.setVertexPass(VertexPass::Gpu);
+    eval.evaluate(doc, 1.0f);
+    Picker picker;
+    const Ray ray{{1, 0, 10}, {0, 0, -1}};  // through `near` and then `behind`, nowhere near `far`
+    const PickStats stats = picker.update(doc, eval, &ray);
+    EXPECT_EQ(stats.missed, 1u);
+    EXPECT_EQ(stats.rebuilt, 2u);
+    EXPECT_EQ(stats.rebuilt + stats.reused + stats.hidden + stats.withoutMesh + stats.missed, doc.size());
+    EXPECT_TRUE(eval.faces(far)->positions.empty()) << "the component off the ray was not expanded";
+    EXPECT_FALSE(eval.faces(near)->positions.empty());
+    const std::optional<PickHit> hit = picker.pick(ray);
+    ASSERT_TRUE(hit);
+    EXPECT_EQ(hit->component, near);
+    EXPECT_NEAR(hit->distance, 9.0f, kSagitta);
+    EXPECT_FALSE(picker.pick({{1, 10, 10}, {0, 0, -1}})) << "not brought up, so not pickable yet";
+    // A full update brings the rest, reusing what the click built.
+    const PickStats full = picker.update(doc, eval);
+    EXPECT_EQ(full.missed, 0u);
+    EXPECT_EQ(full.reused, 2u);
+    EXPECT_EQ(full.rebuilt, 1u);
+    const std::optional<PickHit> up = picker.pick({{1, 10, 10}, {0, 0, -1}});
+    ASSERT_TRUE(up);
+    EXPECT_EQ(up->component, far);
+    EXPECT_EQ(picker.pick(ray)->component, near);
+    (void)behind;
+}
+
 TEST(EmbreeMesh, AgreesWithTheBruteForceReferenceOnRandomRays) {
     Component c = tube(1.0f, 2.0f);
     c.lathe.profile.points = {{0.0f, 0.2f}, {0.5f, 1.0f}, {1.2f, 0.6f}, {2.0f, 1.1f}};

@@ -38,7 +38,7 @@ float enterBox(glm::vec3 origin, glm::vec3 invDirection, glm::vec3 lo, glm::vec3
 
 }  // namespace
 
-PickStats Picker::update(const Document& doc, const Evaluator& eval) {
+PickStats Picker::update(const Document& doc, const Evaluator& eval, const Ray* along) {
     const auto start = std::chrono::steady_clock::now();
     PickStats stats;
 
@@ -66,6 +66,34 @@ PickStats Picker::update(const Document& doc, const Evaluator& eval) {
         if (!(placed ? placed->visible : c.visible)) {
             ++stats.hidden;
             continue;
+        }
+        if (along) {
+            // The ray against the box from the Evaluator's bounds (rings' bounds on the GPU path: no
+            // vertex is made for a component the click cannot reach).
+            const Bounds local = eval.localBounds(c.id);
+            const glm::mat4 world = placed ? placed->world : doc.worldMatrix(c.id);
+            if (eval.faces(c.id) && !local.empty && finite(world)) {
+                glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+                for (int corner = 0; corner < 8; ++corner) {
+                    const glm::vec3 p(corner & 1 ? local.hi.x : local.lo.x, corner & 2 ? local.hi.y : local.lo.y,
+                                      corner & 4 ? local.hi.z : local.lo.z);
+                    const glm::vec3 w = glm::vec3(world * glm::vec4(p, 1.0f));
+                    lo = glm::min(lo, w);
+                    hi = glm::max(hi, w);
+                }
+                const glm::vec3 pad = 1e-4f * (glm::abs(lo) + glm::abs(hi) + (hi - lo)) + 1e-30f;
+                const glm::vec3 d = along->direction;
+                auto reciprocal = [](float v) {
+                    constexpr float kMax = std::numeric_limits<float>::max();
+                    return v == 0.0f ? std::copysign(kMax, v) : std::clamp(1.0f / v, -kMax, kMax);
+                };
+                const glm::vec3 inv(reciprocal(d.x), reciprocal(d.y), reciprocal(d.z));
+                if (finite(lo) && finite(hi) && finite(along->origin) &&
+                    enterBox(along->origin, inv, lo - pad, hi + pad, std::numeric_limits<float>::max()) < 0.0f) {
+                    ++stats.missed;
+                    continue;
+                }
+            }
         }
         const Mesh* mesh = eval.mesh(c.id);
         if (!mesh || mesh->empty() || !mesh->topology) {

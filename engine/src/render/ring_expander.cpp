@@ -556,6 +556,9 @@ void RingExpander::Impl::recordFrame(VkCommandBuffer cmd, std::uint32_t slot,
     Frame& frame = frames.at(slot);
     if (frameQueries) {
         vkCmdResetQueryPool(cmd, frameQueries.get(), 2 * slot, 2);
+        // At the compute stage, after the caller's barrier, so a GPU's figure is the dispatches' own.
+        // lavapipe's stamps here do not cover llvmpipe's compute work (about 0.05 ms for the 21-lathe
+        // frame, which the dispatches make 20 ms longer); there, compare whole frames (README).
         vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, frameQueries.get(), 2 * slot);
     }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.get());

@@ -54,12 +54,13 @@ struct PickHit {
 };
 
 // Counters of one update(). Every component of the document is counted in exactly one of rebuilt,
-// reused, hidden and withoutMesh, so they sum to doc.size().
+// reused, hidden, withoutMesh and missed, so they sum to doc.size().
 struct PickStats {
     std::size_t rebuilt = 0;         // visible, its mesh changed (or new): BVH built this call
     std::size_t reused = 0;          // visible, mesh unchanged since its BVH was built: no BVH work
     std::size_t hidden = 0;          // visible == false: not pickable, BVH untouched
     std::size_t withoutMesh = 0;     // the Evaluator has no mesh for it (never generated), or an empty one
+    std::size_t missed = 0;          // update(..., &ray): its box is off the ray, so it was not brought up
     std::size_t removed = 0;         // cache entries dropped because their component left the document
     std::size_t singular = 0;        // of rebuilt + reused: world matrix not invertible, so not pickable
     std::size_t trianglesBuilt = 0;  // triangles in the BVHs rebuilt this call
@@ -70,7 +71,14 @@ class Picker {
 public:
     // Brings the cache up to date with `doc` and the meshes of `eval` (see the top of this file). Never
     // fails: components without a usable mesh or placement are counted and left unpickable.
-    PickStats update(const Document& doc, const Evaluator& eval);
+    //
+    // With `along` (the ray a click is about to pick with), only the components whose box
+    // (Evaluator::localBounds at their placement) the ray crosses are brought up to date; the others
+    // keep what they had but are not pickable until an update that includes them, and are counted as
+    // missed. What a click needs and no more: with the GPU vertex pass (eval/evaluator.hpp,
+    // VertexPass::Gpu) reading a mesh expands it on the CPU, and a click then expands only the
+    // components under the cursor. pick() with that same ray answers as a full update would.
+    PickStats update(const Document& doc, const Evaluator& eval, const Ray* along = nullptr);
 
     // The nearest hit of the world ray within maxDistance world units, over every pickable component,
     // or none. The ray's direction need not be unit length (distances are in world units regardless). A
