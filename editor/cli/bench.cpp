@@ -145,7 +145,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     PreviewDetail preview;
     std::span<const std::uint8_t> detail;
     const glm::vec2 viewport(static_cast<float>(options.width), static_cast<float>(options.height));
-    std::vector<double> milliseconds;
+    std::vector<double> milliseconds, generateMs;
     std::vector<std::size_t> regenerated, vertices;
     milliseconds.reserve(frames);
     regenerated.reserve(frames);
@@ -182,6 +182,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
                 if (options.preview) preview.frameFinished(static_cast<float>(totalMs.back()));
             }
             milliseconds.push_back(stats.seconds * 1e3);
+            generateMs.push_back(stats.generateSeconds * 1e3);
             regenerated.push_back(stats.regenerated);
             vertices.push_back(stats.verticesGenerated);
             totalSeconds += stats.seconds;
@@ -205,6 +206,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     const Summary upload = summarize(uploaded);
     const Summary dispatch = summarize(dispatchMs);
     const Summary time = summarize(milliseconds);
+    const Summary generateTime = summarize(generateMs);
     const Summary regen = summarize(regenerated);
     const Summary verts = summarize(vertices);
     const double verticesPerSecond =
@@ -233,6 +235,9 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         json.Double(time.max);
         json.Key("mean_ms");
         json.Double(time.mean);
+        // Of the frame time, the generators' (with --regen gpu, the ring pass and faces only).
+        json.Key("generate_median_ms");
+        json.Double(generateTime.median);
         json.Key("regenerated_min");
         json.Double(regen.min);
         json.Key("regenerated_median");
@@ -301,6 +306,8 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             << " ms, max " << fixed(time.max, 3) << " ms, mean " << fixed(time.mean, 3) << " ms";
         if (time.median > 0.0) out << " (" << fixed(1e3 / time.median, 1) << " frames/s at the median)";
         out << '\n';
+        out << "of which generating: median " << fixed(generateTime.median, 3) << " ms"
+            << (vertexPass.gpu ? " (the ring pass and faces; the vertices are the GPU's)" : "") << '\n';
         out << "regenerated per frame: min " << regen.min << ", median " << regen.median << ", max "
             << regen.max << " of " << doc.size() << '\n';
         out << "vertices: " << fixed(verts.median, 0) << " per frame (median), "

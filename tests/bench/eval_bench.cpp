@@ -28,15 +28,20 @@ void BM_EvaluateAnimatedScene(benchmark::State& state) {
     evaluator.evaluate(doc, 1.0f, threads);  // the first frame allocates every mesh: not steady state
     float frame = 2.0f;
     std::size_t vertices = 0, regenerated = 0;
+    double generateSeconds = 0.0;
     for (auto _ : state) {
         const FrameStats stats = evaluator.evaluate(doc, frame, threads);
         vertices = stats.verticesGenerated;
         regenerated = stats.regenerated;
+        generateSeconds += stats.generateSeconds;
         frame = frame >= 47.0f ? 2.0f : frame + 1.0f;  // between the keys (1 and 48): every frame differs
     }
     state.counters["components regenerated"] = static_cast<double>(regenerated);
     state.counters["vertices/frame"] = static_cast<double>(vertices);
     state.counters["frames/s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+    // The generators' share of a frame (the ring pass alone with gpu:1), in milliseconds.
+    state.counters["generate ms"] =
+        benchmark::Counter(generateSeconds * 1e3, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_EvaluateAnimatedScene)
     ->ArgNames({"components", "threads", "animated", "offsets", "gpu"})

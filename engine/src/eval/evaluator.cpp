@@ -70,6 +70,7 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
     std::vector<Entry*> entries(components.size());
     for (std::size_t k = 0; k < components.size(); ++k) entries[k] = &cache_[components[k].id];
     std::vector<Outcome> outcomes(components.size(), Outcome::Reused);
+    std::vector<double> generateSeconds(components.size(), 0.0);  // per task, summed after
 
     auto run = [&](std::size_t k) {
         const Component& c = components[k];
@@ -128,6 +129,7 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
         }
         entry.attempted = std::move(inputs);
         const GeneratorInputs& in = *entry.attempted;
+        const auto generateStart = std::chrono::steady_clock::now();
         // The generators validate before writing, so a failure leaves the last good mesh untouched.
         Result<void> result;
         if (pass_ == VertexPass::Cpu) {
@@ -135,24 +137,26 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
                          ? generateLathe(in.detail ? coarsened(in.lathe, in.detail) : in.lathe, entry.mesh)
                          : generateSweep(in.detail ? coarsened(in.sweep, in.detail) : in.sweep, entry.mesh);
         } else {
-            Result<RingSet> set = in.kind == ComponentKind::Lathe
-                                      ? latheRings(in.detail ? coarsened(in.lathe, in.detail) : in.lathe)
-                                      : sweepRings(in.detail ? coarsened(in.sweep, in.detail) : in.sweep);
-            if (set) {
-                entry.rings = std::move(*set);
+            // Into the spare set, swapped in on success: the last good rings survive a failure, and in
+            // steady state neither set reallocates.
+            result = in.kind == ComponentKind::Lathe
+                         ? latheRings(in.detail ? coarsened(in.lathe, in.detail) : in.lathe, entry.spareRings)
+                         : sweepRings(in.detail ? coarsened(in.sweep, in.detail) : in.sweep, entry.spareRings);
+            if (result) {
+                std::swap(entry.rings, entry.spareRings);
                 attachFaces(entry.rings, entry.mesh);
                 // Cleared, not freed: a later mesh() expands into the same storage.
                 entry.mesh.positions.clear();
                 entry.mesh.normals.clear();
                 entry.mesh.uvs.clear();
                 entry.expanded = false;
-            } else {
-                result = set.error();
             }
         }
         if (result) {
             entry.generationError.reset();
             outcomes[k] = Outcome::Regenerated;
+            generateSeconds[k] =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - generateStart).count();
         } else {
             entry.generationError = result.error().message;
             outcomes[k] = Outcome::Failed;
@@ -207,6 +211,7 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
                 ++stats.deferred;
                 break;
             case Outcome::Regenerated:
+                stats.generateSeconds += generateSeconds[k];
                 entries[k]->revision = nextRevision();
                 entries[k]->meshDetail = entries[k]->attempted->detail;
                 ++stats.regenerated;

@@ -12,7 +12,11 @@
 
 namespace sf {
 
-Result<void> validateLathe(const LatheParams& params) {
+namespace {
+
+// validateLathe's checks but the vertex budget, which needs the profile's length: latheRings measures
+// that once, for the budget and the resampling both.
+Result<void> validateLatheInputs(const LatheParams& params) {
     if (Result<void> ok = validateCurve(params.profile, "profile"); !ok) return ok;
     if (Result<void> ok =
             detail::validateCommon(params.sampleLength, params.pointsPerRing, params.crossSections);
@@ -29,26 +33,49 @@ Result<void> validateLathe(const LatheParams& params) {
             return fail(name, ": ", f.error().message);
         }
     }
+    return {};
+}
+
+Result<void> checkLatheBudget(const LatheParams& params, std::size_t samples) {
     // A closed profile repeats its first ring at the end (see latheRings).
-    const std::size_t rings =
-        sampleCountForSpacing(params.profile, params.sampleLength) + (params.profile.closed ? 1 : 0);
+    const std::size_t rings = samples + (params.profile.closed ? 1 : 0);
     return detail::checkVertexBudget(rings, params.pointsPerRing, "profile", params.sampleLength);
 }
 
+}  // namespace
+
+Result<void> validateLathe(const LatheParams& params) {
+    if (Result<void> ok = validateLatheInputs(params); !ok) return ok;
+    return checkLatheBudget(params, sampleCountForSpacing(params.profile, params.sampleLength));
+}
+
 Result<RingSet> latheRings(const LatheParams& params) {
-    if (Result<void> ok = validateLathe(params); !ok) return ok.error();
+    RingSet set;
+    if (Result<void> ok = latheRings(params, set); !ok) return ok.error();
+    return set;
+}
+
+Result<void> latheRings(const LatheParams& params, RingSet& set) {
+    if (Result<void> ok = validateLatheInputs(params); !ok) return ok.error();
+    const std::vector<double> cumulative = cumulativeLengths(params.profile);
+    if (Result<void> ok = checkLatheBudget(params, sampleCountForSpacing(params.profile, cumulative,
+                                                                          params.sampleLength));
+        !ok) {
+        return ok.error();
+    }
     std::optional<PiecewiseFunction> fy, fz;
     if (!params.yOffset.empty()) fy = std::move(PiecewiseFunction::create(params.yOffset).value());
     if (!params.zOffset.empty()) fz = std::move(PiecewiseFunction::create(params.zOffset).value());
 
-    Polyline samples = resampleBySpacing(params.profile, params.sampleLength);
+    Polyline samples = resampleBySpacing(params.profile, cumulative, params.sampleLength);
     // A closed profile (a torus) repeats its first sample at the end so the tube closes on itself; the
     // ring grid has no wrap across rings, so the seam has duplicate vertices and the caps make no sense.
     const bool closedProfile = params.profile.closed;
     if (closedProfile) samples.points.push_back(samples.points.front());
     const std::size_t count = samples.size();
 
-    RingSet set;
+    // Every field of every ring is written below (the sections by buildSections), so a reused set of the
+    // same size is not cleared first.
     set.rings.resize(count);
     for (std::size_t i = 0; i < count; ++i) {
         const glm::vec2 s = samples.points[i];
@@ -100,10 +127,7 @@ Result<RingSet> latheRings(const LatheParams& params) {
     // without a square root per vertex (rings.hpp). Cross sections change the shape, so they do not.
     set.coaxialCircles = !fy && !fz && params.crossSections.empty();
 
-    if (Result<void> ok = detail::buildSections(set, params.pointsPerRing, params.crossSections); !ok) {
-        return ok.error();
-    }
-    return set;
+    return detail::buildSections(set, params.pointsPerRing, params.crossSections);
 }
 
 Result<void> generateLathe(const LatheParams& params, Mesh& out) {

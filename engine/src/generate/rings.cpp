@@ -111,13 +111,19 @@ void triangulatePolygon(const std::vector<glm::vec2>& shape, const std::vector<s
     auto turn = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
         return orient * cross2(shape[b] - shape[a], shape[c] - shape[b]);
     };
-    bool convex = true;
-    for (std::size_t k = 0; k < n && convex; ++k) {
-        convex = turn(order[k], order[(k + 1) % n], order[(k + 2) % n]) >= 0.0f;
-    }
+    // Every corner turns the same way: a fan. (The wrap-around corners apart, so the common loop has
+    // no modulo: this runs for both caps of every capped component on every regeneration.)
+    bool convex = n < 3 || (turn(order[n - 2], order[n - 1], order[0]) >= 0.0f &&
+                            turn(order[n - 1], order[0], order[1]) >= 0.0f);
+    for (std::size_t k = 0; k + 2 < n && convex; ++k) convex = turn(order[k], order[k + 1], order[k + 2]) >= 0.0f;
     if (convex) {
-        for (std::size_t k = 1; k + 1 < n; ++k) {
-            out.insert(out.end(), {base + order[0], base + order[k], base + order[k + 1]});
+        const std::size_t at = out.size();
+        out.resize(at + 3 * (n >= 2 ? n - 2 : 0));
+        std::uint32_t* fan = out.data() + at;
+        for (std::size_t k = 1; k + 1 < n; ++k, fan += 3) {
+            fan[0] = base + order[0];
+            fan[1] = base + order[k];
+            fan[2] = base + order[k + 1];
         }
         return;
     }
@@ -401,12 +407,15 @@ void attachFaces(const RingSet& set, Mesh& out) {
         if (loop.empty()) return;
         const RingFrame& r = set.rings[ring];
         // Triangulate in the section's own 2D coordinates: the ring is an affine image of them, so a
-        // valid triangulation there is valid on the ring.
-        std::vector<glm::vec2> shape(n);
+        // valid triangulation there is valid on the ring. Scratch per thread, as expandRings' is.
+        thread_local std::vector<glm::vec2> shape;
+        thread_local std::vector<std::uint32_t> order;
+        shape.resize(n);
+        order.resize(n);
         const glm::vec2* a = sections + static_cast<std::size_t>(r.sectionA) * n;
         const glm::vec2* b = sections + static_cast<std::size_t>(r.sectionB) * n;
         for (std::uint32_t j = 0; j < n; ++j) shape[j] = a[j] + (b[j] - a[j]) * r.sectionBlend;
-        std::vector<std::uint32_t> order(n);  // shape indices in loop order
+        // `order`: shape indices in loop order.
         for (std::uint32_t k = 0; k < n; ++k) order[k] = loop[k] - static_cast<std::uint32_t>(ring) * n;
         triangulatePolygon(shape, order, static_cast<std::uint32_t>(ring) * n, out.capTriangles);
     };

@@ -75,6 +75,12 @@ Result<void> validateSweep(const SweepParams& params) {
 }
 
 Result<RingSet> sweepRings(const SweepParams& params) {
+    RingSet set;
+    if (Result<void> ok = sweepRings(params, set); !ok) return ok.error();
+    return set;
+}
+
+Result<void> sweepRings(const SweepParams& params, RingSet& set) {
     if (Result<void> ok = validateSweep(params); !ok) return ok.error();
     Polyline central = params.central.empty() ? foldedCentre(params.bounding) : params.central;
     central.closed = false;  // a centre line is a path with two ends, however it was drawn
@@ -83,8 +89,8 @@ Result<RingSet> sweepRings(const SweepParams& params) {
     outline.closed = true;
     const SegmentBvh bvh(outline);
 
-    RingSet set;
     const std::size_t count = samples.size();
+    set.rings.clear();
     set.rings.reserve(count);
     for (std::size_t k = 0; k < count; ++k) {
         const glm::vec2 p = samples.points[k];
@@ -119,10 +125,7 @@ Result<RingSet> sweepRings(const SweepParams& params) {
     set.flipWinding = true;
     set.capStart = params.capStart;
     set.capEnd = params.capEnd;
-    if (Result<void> ok = detail::buildSections(set, params.pointsPerRing, params.crossSections); !ok) {
-        return ok.error();
-    }
-    return set;
+    return detail::buildSections(set, params.pointsPerRing, params.crossSections);
 }
 
 Result<void> generateSweep(const SweepParams& params, Mesh& out) {

@@ -54,7 +54,14 @@ Result<void> validateCurve(const Polyline& line, const char* what, std::size_t m
     if (line.size() > kMaxCurvePoints) {
         return fail(what, " has ", line.size(), " points, more than the limit of ", kMaxCurvePoints);
     }
-    for (std::size_t i = 0; i < line.size(); ++i) {
+    // One branch-free pass (NaN fails every comparison, infinity the bound) that the compiler can
+    // vectorise; only a curve that fails is walked again to name its first bad point.
+    bool inRange = true;
+    for (const glm::vec2& p : line.points) {
+        inRange &= std::abs(p.x) <= kMaxCoordinate;
+        inRange &= std::abs(p.y) <= kMaxCoordinate;
+    }
+    for (std::size_t i = 0; !inRange && i < line.size(); ++i) {
         const glm::vec2 p = line.points[i];
         if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
             return fail(what, " point ", i, " is not a finite number");
@@ -64,7 +71,19 @@ Result<void> validateCurve(const Polyline& line, const char* what, std::size_t m
                         " units from the origin");
         }
     }
-    if (!(arcLength(line) > 0.0f)) return fail(what, " has zero length (all its points are the same)");
+    // arcLength(line) > 0 exactly when some segment's squared length is above zero (the square root of a
+    // positive float is positive, and a sum of those is too): the first such segment ends the search,
+    // with no square root, where validation used to measure the whole curve on every regeneration.
+    bool length = false;
+    for (std::size_t i = 1; i < line.size() && !length; ++i) {
+        const glm::vec2 d = line.points[i] - line.points[i - 1];
+        length = glm::dot(d, d) > 0.0f;
+    }
+    if (!length && line.closed && line.size() >= 2) {
+        const glm::vec2 d = line.points.front() - line.points.back();
+        length = glm::dot(d, d) > 0.0f;
+    }
+    if (!length) return fail(what, " has zero length (all its points are the same)");
     return {};
 }
 
@@ -89,7 +108,7 @@ namespace {
 
 // Samples at proportions i * step for i in [0, count), walking the segments once (O(n + count)) instead
 // of a binary search per sample.
-void sampleEvenly(const Polyline& line, const std::vector<double>& cumulative, std::size_t count, double step,
+void sampleEvenly(const Polyline& line, std::span<const double> cumulative, std::size_t count, double step,
                   std::vector<glm::vec2>& out) {
     const std::size_t n = line.size();
     const double total = cumulative.back();
@@ -111,7 +130,7 @@ void sampleEvenly(const Polyline& line, const std::vector<double>& cumulative, s
     }
 }
 
-void resampleWithLengths(const Polyline& line, const std::vector<double>& cumulative, std::size_t count,
+void resampleWithLengths(const Polyline& line, std::span<const double> cumulative, std::size_t count,
                          std::vector<glm::vec2>& out) {
     if (line.closed) {
         sampleEvenly(line, cumulative, count, 1.0 / static_cast<double>(count), out);
@@ -152,10 +171,20 @@ std::size_t sampleCountForSpacing(const Polyline& line, float spacing) {
 Polyline resampleBySpacing(const Polyline& line, float spacing) {
     // One pass over the segments serves both the count and the samples: the cumulative total is the
     // same sum as arcLength(), to the bit.
+    if (line.empty()) return Polyline{{}, line.closed};
+    const std::vector<double> cumulative = cumulativeLengths(line);
+    return resampleBySpacing(line, cumulative, spacing);
+}
+
+std::size_t sampleCountForSpacing(const Polyline& line, std::span<const double> cumulative, float spacing) {
+    return sampleCountForLength(line, cumulative.empty() ? 0.0f : static_cast<float>(cumulative.back()),
+                                spacing);
+}
+
+Polyline resampleBySpacing(const Polyline& line, std::span<const double> cumulative, float spacing) {
     Polyline out;
     out.closed = line.closed;
-    if (line.empty()) return out;
-    const std::vector<double> cumulative = cumulativeLengths(line);
+    if (line.empty() || cumulative.empty()) return out;
     const std::size_t count = sampleCountForLength(line, static_cast<float>(cumulative.back()), spacing);
     resampleWithLengths(line, cumulative, count, out.points);
     return out;

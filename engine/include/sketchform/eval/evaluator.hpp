@@ -68,6 +68,10 @@ struct FrameStats {
     std::size_t verticesGenerated = 0;  // sum of vertexCount() of the meshes regenerated this call
                                         // (VertexPass::Gpu: of the vertices their rings make)
     double seconds = 0.0;               // wall time of the whole call (std::chrono::steady_clock)
+    // Of that, the generators' time, summed over the components regenerated (on several threads it
+    // can exceed `seconds`): both passes with VertexPass::Cpu, the ring pass and faces with
+    // VertexPass::Gpu. The rest is evaluating the animation, the dirty checks and placements.
+    double generateSeconds = 0.0;
 };
 
 // Detail levels, one per component in document order, for evaluate(): 0 is full detail; 1..
@@ -161,6 +165,7 @@ private:
         mutable Mesh mesh;
         mutable bool expanded = true;  // VertexPass::Gpu: mesh's streams are those of `rings`
         RingSet rings;                 // VertexPass::Gpu: what `mesh` is expanded from
+        RingSet spareRings;            // VertexPass::Gpu: the next regeneration's, swapped in on success
         std::uint64_t revision = 0;                  // of `mesh`; 0 until it first generates
         int meshDetail = 0;                          // the level `mesh` was generated at
         std::optional<std::string> evaluationError;  // evaluateAt failed at the last frame

@@ -25,6 +25,9 @@ namespace sf {
 
 // The per-ring pass alone.
 [[nodiscard]] Result<RingSet> latheRings(const LatheParams& params);
+// The same into `out`, reusing its storage (pass the previous frame's set: no allocation, no clearing).
+// On error `out` may be partly written: keep a good set elsewhere (the Evaluator keeps two).
+[[nodiscard]] Result<void> latheRings(const LatheParams& params, RingSet& out);
 
 // The whole lathe. `out` is overwritten; its storage is reused (pass the previous frame's mesh to avoid
 // reallocating). On error `out` is left unchanged.

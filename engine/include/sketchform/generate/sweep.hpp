@@ -28,6 +28,8 @@ namespace sf {
 
 [[nodiscard]] Result<void> validateSweep(const SweepParams& params);
 [[nodiscard]] Result<RingSet> sweepRings(const SweepParams& params);
+// The same into `out`, reusing its storage; on error `out` may be partly written (see latheRings).
+[[nodiscard]] Result<void> sweepRings(const SweepParams& params, RingSet& out);
 [[nodiscard]] Result<void> generateSweep(const SweepParams& params, Mesh& out);
 [[nodiscard]] Result<Mesh> generateSweep(const SweepParams& params);
 

@@ -69,6 +69,13 @@ inline constexpr std::size_t kMaxCurvePoints = std::size_t{1} << 20;
 // L / spacing crosses a half-integer, so small edits do not flicker the topology.
 [[nodiscard]] Polyline resampleBySpacing(const Polyline& line, float spacing);
 
+// The same two, from the line's cumulativeLengths() (computed once by a caller that needs both the count
+// and the samples, as the lathe's ring pass does); the same results to the bit.
+[[nodiscard]] std::size_t sampleCountForSpacing(const Polyline& line, std::span<const double> cumulative,
+                                                float spacing);
+[[nodiscard]] Polyline resampleBySpacing(const Polyline& line, std::span<const double> cumulative,
+                                         float spacing);
+
 // The paper's curve interpolation: both curves are reparameterised by proportion of arc length and
 // resampled to `count` points, then interpolated point by point: (1-t)*a + t*b. t is not clamped (easing
 // may overshoot). count = 0 means max(a.size(), b.size()). For closed curves, both are first put in
