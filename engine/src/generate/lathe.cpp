@@ -57,7 +57,11 @@ Result<RingSet> latheRings(const LatheParams& params) {
 
 Result<void> latheRings(const LatheParams& params, RingSet& set) {
     if (Result<void> ok = validateLatheInputs(params); !ok) return ok.error();
-    const std::vector<double> cumulative = cumulativeLengths(params.profile);
+    // Scratch per thread (the Evaluator runs components in parallel): the ring pass allocates nothing in
+    // steady state.
+    thread_local std::vector<double> cumulative;
+    thread_local Polyline samples;
+    cumulativeLengths(params.profile, cumulative);
     if (Result<void> ok = checkLatheBudget(params, sampleCountForSpacing(params.profile, cumulative,
                                                                           params.sampleLength));
         !ok) {
@@ -67,7 +71,7 @@ Result<void> latheRings(const LatheParams& params, RingSet& set) {
     if (!params.yOffset.empty()) fy = std::move(PiecewiseFunction::create(params.yOffset).value());
     if (!params.zOffset.empty()) fz = std::move(PiecewiseFunction::create(params.zOffset).value());
 
-    Polyline samples = resampleBySpacing(params.profile, cumulative, params.sampleLength);
+    resampleBySpacing(params.profile, cumulative, params.sampleLength, samples);
     // A closed profile (a torus) repeats its first sample at the end so the tube closes on itself; the
     // ring grid has no wrap across rings, so the seam has duplicate vertices and the caps make no sense.
     const bool closedProfile = params.profile.closed;
@@ -101,7 +105,7 @@ Result<void> latheRings(const LatheParams& params, RingSet& set) {
         const glm::vec3 d =
             set.rings[std::min(i + 1, count - 1)].centre - set.rings[i == 0 ? 0 : i - 1].centre;
         const float len = glm::length(d);
-        if (len > 0.0f) set.rings[i].tangent = d / len;
+        if (len > 0.0f) set.rings[i].tangent = d * (1.0f / len);  // one division a ring, not three
     }
 
     // Winding: normals must point away from the region the profile encloses with the axis. The sign of

@@ -405,6 +405,19 @@ void attachFaces(const RingSet& set, Mesh& out) {
     out.capTriangles.clear();
     auto triangulateCap = [&](const std::vector<std::uint32_t>& loop, std::size_t ring) {
         if (loop.empty()) return;
+        if (set.coaxialCircles) {
+            // The cap is the circle section, a convex polygon: the fan triangulatePolygon would find,
+            // without measuring the shape (what the GPU path's ring pass pays every frame).
+            const std::size_t at = out.capTriangles.size();
+            out.capTriangles.resize(at + 3 * (loop.size() - 2));
+            std::uint32_t* fan = out.capTriangles.data() + at;
+            for (std::size_t k = 1; k + 1 < loop.size(); ++k, fan += 3) {
+                fan[0] = loop[0];
+                fan[1] = loop[k];
+                fan[2] = loop[k + 1];
+            }
+            return;
+        }
         const RingFrame& r = set.rings[ring];
         // Triangulate in the section's own 2D coordinates: the ring is an affine image of them, so a
         // valid triangulation there is valid on the ring. Scratch per thread, as expandRings' is.

@@ -16,9 +16,15 @@ std::size_t segmentCount(const Polyline& line) {
 }
 
 std::vector<double> cumulativeLengths(const Polyline& line) {
-    const std::size_t n = line.size();
     std::vector<double> out;
-    if (n == 0) return out;
+    cumulativeLengths(line, out);
+    return out;
+}
+
+void cumulativeLengths(const Polyline& line, std::vector<double>& out) {
+    const std::size_t n = line.size();
+    out.clear();
+    if (n == 0) return;
     out.reserve(n + 1);
     out.push_back(0.0);
     double total = 0.0;
@@ -30,7 +36,6 @@ std::vector<double> cumulativeLengths(const Polyline& line) {
         total += static_cast<double>(glm::distance(line.points[n - 1], line.points[0]));
         out.push_back(total);
     }
-    return out;
 }
 
 float arcLength(const Polyline& line) {
@@ -183,11 +188,16 @@ std::size_t sampleCountForSpacing(const Polyline& line, std::span<const double> 
 
 Polyline resampleBySpacing(const Polyline& line, std::span<const double> cumulative, float spacing) {
     Polyline out;
+    resampleBySpacing(line, cumulative, spacing, out);
+    return out;
+}
+
+void resampleBySpacing(const Polyline& line, std::span<const double> cumulative, float spacing, Polyline& out) {
     out.closed = line.closed;
-    if (line.empty() || cumulative.empty()) return out;
+    out.points.clear();
+    if (line.empty() || cumulative.empty()) return;
     const std::size_t count = sampleCountForLength(line, static_cast<float>(cumulative.back()), spacing);
     resampleWithLengths(line, cumulative, count, out.points);
-    return out;
 }
 
 double signedArea(const Polyline& line) {

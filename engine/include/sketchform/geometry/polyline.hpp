@@ -38,6 +38,8 @@ struct Polyline {
 // polyline one more entry is appended: the full length, at the return to points[0].
 // Accumulated in double so long strokes keep precision. Returns an empty vector for no points.
 [[nodiscard]] std::vector<double> cumulativeLengths(const Polyline& line);
+// The same into `out`, reusing its storage.
+void cumulativeLengths(const Polyline& line, std::vector<double>& out);
 
 // Checks that a curve can be used as generator input: at least `minPoints` and at most kMaxCurvePoints
 // points, all finite, with |coordinate| <= kMaxCoordinate, and non-zero total length. `what` names the curve
@@ -75,6 +77,8 @@ inline constexpr std::size_t kMaxCurvePoints = std::size_t{1} << 20;
                                                 float spacing);
 [[nodiscard]] Polyline resampleBySpacing(const Polyline& line, std::span<const double> cumulative,
                                          float spacing);
+// The same into `out`, reusing its storage (per-frame callers keep one).
+void resampleBySpacing(const Polyline& line, std::span<const double> cumulative, float spacing, Polyline& out);
 
 // The paper's curve interpolation: both curves are reparameterised by proportion of arc length and
 // resampled to `count` points, then interpolated point by point: (1-t)*a + t*b. t is not clamped (easing
