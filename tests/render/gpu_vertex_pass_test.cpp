@@ -332,5 +332,82 @@ TEST_F(GpuVertexPassTest, AutoTakesTheCpuPathOnLavapipeAndGpuIsHonoured) {
     EXPECT_STREQ(toString(VertexPassChoice::Gpu), "gpu");
 }
 
+// The rule on other devices than lavapipe: a GPU takes the GPU path, and falls back to the CPU path,
+// saying why, when it cannot run it; asking for the GPU path there is an error that says why.
+TEST(VertexPassChoice, AGpuThatCannotRunThePassFallsBackSayingWhyAndGpuIsThenAnError) {
+    const Result<void> ok;
+    const Result<void> missing = fail("the GPU vertex pass needs the maintenance4 feature");
+    Result<VertexPassDecision> discrete = decideVertexPass(VertexPassChoice::Auto, DeviceKind::Discrete, "RTX", ok);
+    ASSERT_TRUE(discrete.ok());
+    EXPECT_TRUE(discrete->gpu);
+    EXPECT_NE(discrete->reason.find("\"RTX\" is a discrete GPU"), std::string::npos) << discrete->reason;
+    Result<VertexPassDecision> integrated =
+        decideVertexPass(VertexPassChoice::Auto, DeviceKind::Integrated, "iGPU", ok);
+    ASSERT_TRUE(integrated.ok());
+    EXPECT_TRUE(integrated->gpu);
+    Result<VertexPassDecision> fallback =
+        decideVertexPass(VertexPassChoice::Auto, DeviceKind::Discrete, "old", missing);
+    ASSERT_TRUE(fallback.ok()) << "auto never fails";
+    EXPECT_FALSE(fallback->gpu);
+    EXPECT_NE(fallback->reason.find("maintenance4"), std::string::npos) << fallback->reason;
+    Result<VertexPassDecision> asked = decideVertexPass(VertexPassChoice::Gpu, DeviceKind::Discrete, "old", missing);
+    ASSERT_FALSE(asked.ok());
+    EXPECT_NE(asked.error().message.find("cannot run the GPU vertex pass: "), std::string::npos);
+    EXPECT_NE(asked.error().message.find("maintenance4"), std::string::npos);
+    Result<VertexPassDecision> cpu = decideVertexPass(VertexPassChoice::Cpu, DeviceKind::Discrete, "RTX", ok);
+    ASSERT_TRUE(cpu.ok());
+    EXPECT_FALSE(cpu->gpu);
+    EXPECT_EQ(parseVertexPassChoice("gpu"), VertexPassChoice::Gpu);
+    EXPECT_EQ(parseVertexPassChoice("auto"), VertexPassChoice::Auto);
+    EXPECT_FALSE(parseVertexPassChoice("GPU").has_value());
+    EXPECT_FALSE(parseVertexPassChoice("").has_value());
+}
+
+// A real device without what the pass needs (lavapipe with maintenance4 left off): refused by name,
+// never a crash, and the CPU path still draws.
+class DeviceWithoutMaintenance4 : public testing::RenderTest {
+protected:
+    void SetUp() override {
+        ContextInfo info = testing::validatedInfo(log_, true);
+        info.maintenance4 = false;
+        Result<Context> c = Context::create(info);
+        ASSERT_TRUE(c.ok()) << c.error().message;
+        context_.emplace(std::move(*c));
+    }
+};
+
+TEST_F(DeviceWithoutMaintenance4, IsRefusedForTheGpuPassAndDrawsOnTheCpuPath) {
+    const Result<void> support = RingExpander::supports(context());
+    ASSERT_FALSE(support.ok());
+    EXPECT_NE(support.error().message.find("maintenance4"), std::string::npos) << support.error().message;
+    Result<VertexPassDecision> asked = chooseVertexPass(context(), VertexPassChoice::Gpu);
+    ASSERT_FALSE(asked.ok());
+    EXPECT_NE(asked.error().message.find("maintenance4"), std::string::npos) << asked.error().message;
+    SceneRendererInfo info;
+    info.gpuVertexPass = true;
+    Result<SceneRenderer> refused = SceneRenderer::create(context(), info);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.error().message.find("maintenance4"), std::string::npos) << refused.error().message;
+    Result<RingExpander> expander = RingExpander::create(context());
+    EXPECT_FALSE(expander.ok());
+
+    Result<VertexPassDecision> automatic = chooseVertexPass(context(), VertexPassChoice::Auto);
+    ASSERT_TRUE(automatic.ok());
+    EXPECT_FALSE(automatic->gpu);
+    Result<SceneRenderer> cpu = SceneRenderer::create(context());
+    ASSERT_TRUE(cpu.ok()) << cpu.error().message;
+    Result<RenderTarget> t = RenderTarget::create(context(), {64, 48, 1});
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    SyntheticSceneInfo scene;
+    scene.components = 2;
+    const Document doc = syntheticScene(scene);
+    Evaluator eval;
+    eval.evaluate(doc, 1.0f);
+    const std::vector<DrawItem> items = itemsOf(doc, eval);
+    Result<RenderStats> drawn = cpu->render(*t, framing(items, 64.0f / 48.0f), items);
+    ASSERT_TRUE(drawn.ok()) << drawn.error().message;
+    EXPECT_EQ(drawn->meshesUploaded, 2u);
+}
+
 }  // namespace
 }  // namespace sf

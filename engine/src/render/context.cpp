@@ -381,7 +381,7 @@ Result<std::size_t> pickDevice(const std::vector<DeviceInfo>& infos, const std::
         deviceList(infos));
 }
 
-Result<void> createDevice(Context::Impl& impl, bool swapchain) {
+Result<void> createDevice(Context::Impl& impl, bool swapchain, bool maintenance4) {
     const std::optional<std::uint32_t> family = graphicsQueueFamily(impl.physical);
     assert(family);  // checked by describe()
     impl.queueFamily = *family;
@@ -405,8 +405,8 @@ Result<void> createDevice(Context::Impl& impl, bool swapchain) {
         all.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
         all.pNext = &supported;
         vkGetPhysicalDeviceFeatures2(impl.physical, &all);
-        features13.maintenance4 = supported.maintenance4;
-        impl.maintenance4 = supported.maintenance4 == VK_TRUE;
+        features13.maintenance4 = maintenance4 ? supported.maintenance4 : VK_FALSE;
+        impl.maintenance4 = features13.maintenance4 == VK_TRUE;
     }
     VkPhysicalDeviceFeatures2 features{};
     features.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
@@ -838,7 +838,7 @@ Result<Context> Context::create(const ContextInfo& info) {
     }
     impl->physical = (*devices)[*pick];
     impl->info = infos[*pick];
-    if (Result<void> r = createDevice(*impl, info.swapchain); !r) return r.error();
+    if (Result<void> r = createDevice(*impl, info.swapchain, info.maintenance4); !r) return r.error();
     impl->swapchain = info.swapchain;
     if (impl->depthFormat == VK_FORMAT_UNDEFINED) return fail("the device supports no depth format");
     return Context(std::move(impl));

@@ -418,22 +418,24 @@ std::optional<VertexPassChoice> parseVertexPassChoice(std::string_view text) {
 
 Result<VertexPassDecision> chooseVertexPass(Context& context, VertexPassChoice choice) {
     const DeviceInfo& device = context.device();
+    return decideVertexPass(choice, device.kind, device.name,
+                            choice == VertexPassChoice::Cpu ? Result<void>{} : RingExpander::supports(context));
+}
+
+Result<VertexPassDecision> decideVertexPass(VertexPassChoice choice, DeviceKind kind, const std::string& device,
+                                            const Result<void>& support) {
     if (choice == VertexPassChoice::Cpu) return VertexPassDecision{false, "the CPU vertex pass, as asked"};
-    const Result<void> supported = RingExpander::supports(context);
     if (choice == VertexPassChoice::Gpu) {
-        if (!supported) return fail("cannot run the GPU vertex pass: ", supported.error().message);
+        if (!support) return fail("cannot run the GPU vertex pass: ", support.error().message);
         return VertexPassDecision{true, "the GPU vertex pass, as asked"};
     }
-    if (device.kind == DeviceKind::Cpu) {
-        return VertexPassDecision{false, "the CPU vertex pass: \"" + device.name +
+    if (kind == DeviceKind::Cpu) {
+        return VertexPassDecision{false, "the CPU vertex pass: \"" + device +
                                              "\" is a CPU rasteriser, where the GPU vertex pass measured "
                                              "slower (--regen gpu runs it anyway)"};
     }
-    if (!supported) {
-        return VertexPassDecision{false, "the CPU vertex pass: " + supported.error().message};
-    }
-    return VertexPassDecision{true, std::string("the GPU vertex pass: \"") + device.name + "\" is a " +
-                                        toString(device.kind)};
+    if (!support) return VertexPassDecision{false, "the CPU vertex pass: " + support.error().message};
+    return VertexPassDecision{true, "the GPU vertex pass: \"" + device + "\" is a " + toString(kind)};
 }
 
 Result<SceneRenderer> SceneRenderer::create(Context& context, const SceneRendererInfo& info) {

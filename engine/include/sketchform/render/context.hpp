@@ -68,6 +68,9 @@ struct ContextInfo {
     // Enable VK_KHR_swapchain on the device, which render/swapchain.hpp needs. The chosen device must
     // support it (every device with a display does; lavapipe does), else create() fails, naming it.
     bool swapchain = false;
+    // Enable maintenance4 where the device has it (the GPU vertex pass needs it). false leaves it off:
+    // how the tests see a device that cannot run that pass refused, and the renderer fall back.
+    bool maintenance4 = true;
 };
 
 struct ValidationReport {

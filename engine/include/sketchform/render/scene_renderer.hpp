@@ -129,6 +129,10 @@ struct VertexPassDecision {
 // plus a dispatch per component, while the CPU path writes the same vertices at memory speed. A GPU
 // device that cannot run the pass falls back to the CPU path, the reason saying why.
 [[nodiscard]] Result<VertexPassDecision> chooseVertexPass(Context& context, VertexPassChoice choice);
+// The rule itself, for a device of `kind` named `device` whose support check gave `support`.
+[[nodiscard]] Result<VertexPassDecision> decideVertexPass(VertexPassChoice choice, DeviceKind kind,
+                                                          const std::string& device,
+                                                          const Result<void>& support);
 
 class SceneRenderer {
 public:
