@@ -36,6 +36,30 @@ float enterBox(glm::vec3 origin, glm::vec3 invDirection, glm::vec3 lo, glm::vec3
     return enter <= exit ? enter : -1.0f;
 }
 
+// The world box of a local box's eight corners under `world`, padded by `relativePad` of its size and
+// position so rounding of the transform never puts a surface point outside it.
+Bounds worldBox(const Bounds& local, const glm::mat4& world, float relativePad) {
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 p(corner & 1 ? local.hi.x : local.lo.x, corner & 2 ? local.hi.y : local.lo.y,
+                          corner & 4 ? local.hi.z : local.lo.z);
+        const glm::vec3 w = glm::vec3(world * glm::vec4(p, 1.0f));
+        lo = glm::min(lo, w);
+        hi = glm::max(hi, w);
+    }
+    const glm::vec3 pad = relativePad * (glm::abs(lo) + glm::abs(hi) + (hi - lo)) + 1e-30f;
+    return {lo - pad, hi + pad, false};
+}
+
+// 1 / d per axis, a zero axis giving the largest float of its sign (so a box test stays finite).
+glm::vec3 reciprocal(glm::vec3 d) {
+    auto one = [](float v) {
+        constexpr float kMax = std::numeric_limits<float>::max();
+        return v == 0.0f ? std::copysign(kMax, v) : std::clamp(1.0f / v, -kMax, kMax);
+    };
+    return {one(d.x), one(d.y), one(d.z)};
+}
+
 }  // namespace
 
 PickStats Picker::update(const Document& doc, const Evaluator& eval, const Ray* along) {
@@ -73,23 +97,11 @@ PickStats Picker::update(const Document& doc, const Evaluator& eval, const Ray* 
             const Bounds local = eval.localBounds(c.id);
             const glm::mat4 world = placed ? placed->world : doc.worldMatrix(c.id);
             if (eval.faces(c.id) && !local.empty && finite(world)) {
-                glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-                for (int corner = 0; corner < 8; ++corner) {
-                    const glm::vec3 p(corner & 1 ? local.hi.x : local.lo.x, corner & 2 ? local.hi.y : local.lo.y,
-                                      corner & 4 ? local.hi.z : local.lo.z);
-                    const glm::vec3 w = glm::vec3(world * glm::vec4(p, 1.0f));
-                    lo = glm::min(lo, w);
-                    hi = glm::max(hi, w);
-                }
-                const glm::vec3 pad = 1e-4f * (glm::abs(lo) + glm::abs(hi) + (hi - lo)) + 1e-30f;
-                const glm::vec3 d = along->direction;
-                auto reciprocal = [](float v) {
-                    constexpr float kMax = std::numeric_limits<float>::max();
-                    return v == 0.0f ? std::copysign(kMax, v) : std::clamp(1.0f / v, -kMax, kMax);
-                };
-                const glm::vec3 inv(reciprocal(d.x), reciprocal(d.y), reciprocal(d.z));
-                if (finite(lo) && finite(hi) && finite(along->origin) &&
-                    enterBox(along->origin, inv, lo - pad, hi + pad, std::numeric_limits<float>::max()) < 0.0f) {
+                // Padded more than the pick boxes below: the rings' box and the mesh's differ in rounding.
+                const Bounds box = worldBox(local, world, 1e-4f);
+                if (finite(box.lo) && finite(box.hi) && finite(along->origin) && finite(along->direction) &&
+                    enterBox(along->origin, reciprocal(along->direction), box.lo, box.hi,
+                             std::numeric_limits<float>::max()) < 0.0f) {
                     ++stats.missed;
                     continue;
                 }
@@ -128,17 +140,9 @@ PickStats Picker::update(const Document& doc, const Evaluator& eval, const Ray* 
         e.normalMatrix = glm::transpose(glm::mat3(e.inverse));
         // The world box of the local box's eight corners, padded by a relative margin that covers the
         // rounding of the transform, so the bounds test never rejects a surface point.
-        glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-        for (int corner = 0; corner < 8; ++corner) {
-            const glm::vec3 p(corner & 1 ? local.hi.x : local.lo.x, corner & 2 ? local.hi.y : local.lo.y,
-                              corner & 4 ? local.hi.z : local.lo.z);
-            const glm::vec3 w = glm::vec3(e.world * glm::vec4(p, 1.0f));
-            lo = glm::min(lo, w);
-            hi = glm::max(hi, w);
-        }
-        const glm::vec3 pad = 1e-5f * (glm::abs(lo) + glm::abs(hi) + (hi - lo)) + 1e-30f;
-        e.worldLo = lo - pad;
-        e.worldHi = hi + pad;
+        const Bounds box = worldBox(local, e.world, 1e-5f);
+        e.worldLo = box.lo;
+        e.worldHi = box.hi;
         if (!finite(e.worldLo) || !finite(e.worldHi)) {
             ++stats.singular;
             continue;
@@ -163,11 +167,7 @@ std::optional<PickHit> Picker::pick(const Ray& worldRay, float maxDistance) cons
     // A unit world direction makes the ray parameter the world distance. The local ray is the affine
     // image of this one, so a local hit's t is that same world distance, whatever the scale.
     const glm::vec3 direction = worldRay.direction / length;
-    auto reciprocal = [](float d) {
-        constexpr float kMax = std::numeric_limits<float>::max();
-        return d == 0.0f ? std::copysign(kMax, d) : std::clamp(1.0f / d, -kMax, kMax);
-    };
-    const glm::vec3 invDirection(reciprocal(direction.x), reciprocal(direction.y), reciprocal(direction.z));
+    const glm::vec3 invDirection = reciprocal(direction);
 
     struct Candidate {
         float enter;
