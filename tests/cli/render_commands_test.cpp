@@ -285,7 +285,8 @@ TEST(CliBench, RegenGpuRunsCleanSaysSoAndUploadsATwentiethOfTheCpuPath) {
     EXPECT_LE(gpuBytes * 20.0, cpuBytes) << "GPU path " << gpuBytes << " bytes, CPU path " << cpuBytes;
     EXPECT_EQ(jsonNumber(reports["gpu"], "ring_bytes_median"), gpuBytes) << "only rings cross to the GPU";
     EXPECT_EQ(jsonNumber(reports["gpu"], "dispatch_frames"), 3.0) << "a timed batch per frame";
-    EXPECT_GE(jsonNumber(reports["gpu"], "dispatch_median_ms"), 0.0) << reports["gpu"];
+    EXPECT_FALSE(contains(reports["gpu"], "\"dispatch_median_ms\":null")) << reports["gpu"];
+    EXPECT_GT(jsonNumber(reports["gpu"], "dispatch_median_ms"), 0.0) << reports["gpu"];
     EXPECT_TRUE(contains(reports["cpu"], "\"dispatch_median_ms\":null")) << reports["cpu"];
     // The CPU-side share of the GPU path: the ring pass only, less than the CPU path's whole vertex pass.
     EXPECT_LT(jsonNumber(reports["gpu"], "median_ms"), jsonNumber(reports["cpu"], "median_ms") * 2.0);

@@ -551,7 +551,8 @@ TEST_F(EditorWindowTest, TheGpuVertexPassPlaysFromTheFlagOrThePreference) {
         ASSERT_TRUE(editor.waitForLine("editor benchmark: ", 120s).has_value()) << editor.stderrText();
         const std::optional<std::string> pass = editor.waitForLine("  vertex pass: ", 10s);
         ASSERT_TRUE(pass.has_value()) << editor.stderrText();
-        EXPECT_NE(pass->find("the GPU vertex pass"), std::string::npos) << *pass;
+        // Not "auto" (which on lavapipe reads "... CPU rasteriser, where the GPU vertex pass ...").
+        EXPECT_NE(pass->find("the GPU vertex pass, as asked"), std::string::npos) << *pass;
         EXPECT_EQ(editor.waitForExit(60s), 0) << editor.stderrText();
     }
     {

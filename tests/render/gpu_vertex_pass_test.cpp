@@ -3,6 +3,7 @@
 // (the spare buffers), uploads only rings (and indices when faces change), dispatches nothing for an
 // unchanged revision, and refuses what it cannot draw. Also the choice between the two paths.
 #include <sketchform/eval/evaluator.hpp>
+#include <sketchform/generate/lathe.hpp>
 #include <sketchform/eval/synthetic_scene.hpp>
 #include <sketchform/io/project.hpp>
 #include <sketchform/render/frustum.hpp>
@@ -14,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -217,7 +219,10 @@ TEST_F(GpuVertexPassTest, AnUnchangedRevisionDispatchesNothing) {
     context().waitIdle();
     const std::vector<double> times = r.takeDispatchTimes();
     EXPECT_EQ(times.size(), 2u) << "one timed batch per frame that dispatched";
-    for (const double ms : times) EXPECT_GE(ms, 0.0);
+    for (const double ms : times) {
+        EXPECT_GT(ms, 0.0) << "the second stamp comes after the first";
+        EXPECT_LT(ms, 10'000.0);
+    }
     EXPECT_TRUE(r.takeDispatchTimes().empty()) << "taken once";
 }
 
@@ -330,6 +335,79 @@ TEST_F(GpuVertexPassTest, AutoTakesTheCpuPathOnLavapipeAndGpuIsHonoured) {
     EXPECT_TRUE(RingExpander::supports(context()).ok());
     EXPECT_STREQ(toString(VertexPassChoice::Auto), "auto");
     EXPECT_STREQ(toString(VertexPassChoice::Gpu), "gpu");
+}
+
+// Faces that change while a component alternates between its buffer and its spare (the winding flips
+// with the same counts): each buffer gets the indices it lacks, and the last picture is the CPU's.
+TEST_F(GpuVertexPassTest, FacesThatChangeBetweenFramesInFlightReachEachBuffer) {
+    LatheParams params;
+    for (int i = 0; i <= 12; ++i) {
+        const float x = static_cast<float>(i) * 0.25f;
+        params.profile.points.push_back({x, 0.6f + 0.3f * std::sin(x * 2.0f)});
+    }
+    params.sampleLength = 0.1f;
+    params.pointsPerRing = 24;
+    params.capStart = params.capEnd = true;
+    Result<RingSet> forward = latheRings(params);
+    ASSERT_TRUE(forward.ok()) << forward.error().message;
+    RingSet backward = *forward;
+    backward.flipWinding = !forward->flipWinding;  // other faces (and normals), the same counts
+    Mesh forwardFaces, backwardFaces, forwardMesh, backwardMesh;
+    attachFaces(*forward, forwardFaces);
+    attachFaces(backward, backwardFaces);
+    expandRings(*forward, forwardMesh);
+    expandRings(backward, backwardMesh);
+    ASSERT_NE(forwardFaces.topology, backwardFaces.topology);
+
+    SceneRenderer gpu = renderer(true);
+    SceneRenderer cpu = renderer(false);
+    RenderTarget t = target();
+    Camera camera;
+    camera.frameAll(ringBounds(*forward), 160.0f / 120.0f);
+    std::uint64_t revision = 1;
+    std::vector<std::uint64_t> indexBytes;
+    for (int frame = 0; frame < 5; ++frame) {
+        const bool back = frame % 2 == 1;
+        DrawItem item;
+        item.id = 1;
+        item.mesh = back ? &backwardFaces : &forwardFaces;
+        item.rings = back ? &backward : &*forward;
+        item.meshRevision = revision++;
+        item.culling = Culling::Back;
+        Result<RenderStats> s = gpu.render(t, camera, std::vector<DrawItem>{item});
+        ASSERT_TRUE(s.ok()) << s.error().message;
+        indexBytes.push_back(s->meshBytesUploaded);
+    }
+    // Back faces culled, so indices of the wrong winding would leave the front of the picture empty.
+    // Frames 0 and 1 fill the buffer and the spare; from then on each buffer already holds the faces of
+    // the frame that lands in it (forward in one, backward in the other), so nothing is re-sent.
+    EXPECT_GT(indexBytes[0], 0u);
+    EXPECT_GT(indexBytes[1], 0u);
+    EXPECT_EQ(indexBytes[2] + indexBytes[3] + indexBytes[4], 0u);
+
+    // A second forward frame at once: its buffer is still drawing frame 4, so it swaps to the spare,
+    // which holds frame 3's backward faces, and must re-send.
+    DrawItem again;
+    again.id = 1;
+    again.mesh = &forwardFaces;
+    again.rings = &*forward;
+    again.meshRevision = revision++;
+    again.culling = Culling::Back;
+    Result<RenderStats> same = gpu.render(t, camera, std::vector<DrawItem>{again});
+    ASSERT_TRUE(same.ok()) << same.error().message;
+    EXPECT_GT(same->meshBytesUploaded, 0u) << "the spare held the backward faces";
+
+    Result<RgbaImage> fromGpu = t.readback();
+    ASSERT_TRUE(fromGpu.ok());
+    DrawItem reference;
+    reference.id = 1;
+    reference.mesh = &forwardMesh;
+    reference.meshRevision = 1;
+    reference.culling = Culling::Back;
+    ASSERT_TRUE(cpu.render(t, camera, std::vector<DrawItem>{reference}).ok());
+    Result<RgbaImage> fromCpu = t.readback();
+    ASSERT_TRUE(fromCpu.ok());
+    expectSamePicture(*fromGpu, *fromCpu, "forward faces after five changes");
 }
 
 // The rule on other devices than lavapipe: a GPU takes the GPU path, and falls back to the CPU path,

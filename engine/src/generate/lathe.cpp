@@ -105,7 +105,11 @@ Result<void> latheRings(const LatheParams& params, RingSet& set) {
         const glm::vec3 d =
             set.rings[std::min(i + 1, count - 1)].centre - set.rings[i == 0 ? 0 : i - 1].centre;
         const float len = glm::length(d);
-        if (len > 0.0f) set.rings[i].tangent = d * (1.0f / len);  // one division a ring, not three
+        if (len > 0.0f) {
+            // One division a ring, not three; a subnormal length whose reciprocal overflows divides.
+            const float inverse = 1.0f / len;
+            set.rings[i].tangent = std::isfinite(inverse) ? d * inverse : d / len;
+        }
     }
 
     // Winding: normals must point away from the region the profile encloses with the axis. The sign of

@@ -123,6 +123,7 @@ Result<void> sweepRings(const SweepParams& params, RingSet& set) {
     // With +A on the left of the advance direction and +B towards +z, the quad order (i, j), (i+1, j),
     // (i+1, j+1) faces inward (its normal is t x B, the right side), so the sweep always flips.
     set.flipWinding = true;
+    set.coaxialCircles = false;  // a reused set may have been a lathe's
     set.capStart = params.capStart;
     set.capEnd = params.capEnd;
     return detail::buildSections(set, params.pointsPerRing, params.crossSections);

@@ -549,7 +549,13 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     const std::uint64_t serial = ctx.useSerial();  // this frame's
     // From here on a failure must still submit (or the frame slot stays open): record nothing more
     // and submit what there is.
+    // Nothing pending is then marked as written: a buffer or spare swapped in for it may hold another
+    // revision, so the next frame uploads (or dispatches) it again.
     auto abandon = [&](Error error) -> Result<RenderStats> {
+        for (const DrawItem* item : pending) {
+            if (auto it = s.meshes.find(item->id); it != s.meshes.end()) it->second.revision = 0;
+        }
+        if (s.expander) s.expander->impl().frames.at(*slot).timed = false;
         (void)ctx.submitFrame(*slot);
         return error;
     };
@@ -637,6 +643,14 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
         if (!staging) return abandon(staging.error());
         frame.staging = std::move(*staging);  // the old one is freed after the frames that used it
     }
+    // The GPU path's ring data and descriptor sets, the last step that can fail: nothing is marked as
+    // written before it.
+    if (s.expander) {
+        Result<VkDeviceSize> ringBytes = s.expander->impl().prepareFrame(*slot, jobs);
+        if (!ringBytes) return abandon(ringBytes.error());
+        stats.ringBytesUploaded = *ringBytes;
+        stats.bytesUploaded += *ringBytes;
+    }
 
     // Staged copies are recorded after a barrier that waits for earlier frames' vertex and index reads
     // (the buffers being rewritten may be in use by the frame still in flight). Direct writes need no
@@ -691,14 +705,6 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
             ++stats.meshesUploaded;
             ++(u.direct ? stats.meshesWrittenDirectly : stats.meshesStaged);
         }
-    }
-    if (!jobs.empty()) {
-        Result<VkDeviceSize> ringBytes = s.expander->impl().prepareFrame(*slot, jobs);
-        if (!ringBytes) return abandon(ringBytes.error());
-        stats.ringBytesUploaded = *ringBytes;
-        stats.bytesUploaded += *ringBytes;
-    } else if (s.expander) {
-        (void)s.expander->impl().prepareFrame(*slot, jobs);  // collects the slot's last time
     }
     stats.meshesUnchanged = static_cast<std::uint32_t>(drawn.size() - uploads.size());
     if (!copies.empty() || !jobs.empty()) {
@@ -839,7 +845,11 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
                                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                                                     render::use::kColourWrite, render::use::kSampled));
 
-    if (Result<void> submitted = ctx.submitFrame(*slot); !submitted) return submitted.error();
+    if (Result<void> submitted = ctx.submitFrame(*slot); !submitted) {
+        // Its timestamps were never written: never wait for them.
+        if (s.expander) s.expander->impl().frames.at(*slot).timed = false;
+        return submitted.error();
+    }
     t.rendered = true;
     return stats;
 }
