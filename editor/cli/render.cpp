@@ -468,7 +468,8 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
         if (video) out << " (" << written << " frames at " << doc.timeline().framesPerSecond << " frames/s)";
     }
     out << ": " << options.width << "x" << options.height << ", " << drawn
-        << (drawn == 1 ? " component" : " components") << " drawn on " << context->device().name << '\n';
+        << (drawn == 1 ? " component" : " components") << " drawn on " << context->device().name
+        << (chosen->decision.gpu ? ", vertices by the GPU vertex pass" : "") << '\n';
     return code;
 }
 

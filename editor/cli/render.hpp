@@ -10,8 +10,12 @@
 // sequence, the union of the bounds at up to nine frames spread over the range, so the camera holds
 // still while the model moves).
 //
-// Validation: with the environment variable SKETCHFORM_VALIDATION=1 the Khronos validation layer is on,
-// and any warning or error it reports is printed and makes the exit status 1 (the tests run this way).
+// Vertex pass: RenderOptions::regen (chooseVertexPass); the report line ends in ", vertices by the GPU
+// vertex pass" when that path ran.
+//
+// Validation: with the environment variable SKETCHFORM_VALIDATION=1 the Khronos validation layer is on
+// (=sync adds its synchronisation checks), and any warning or error it reports is printed and makes the
+// exit status 1 (the tests run this way).
 #pragma once
 
 #include "cli/args.hpp"

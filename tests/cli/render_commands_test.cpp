@@ -237,6 +237,8 @@ TEST(CliRender, RegenGpuDrawsWhatRegenCpuDrawsWithSynchronisationValidationClean
                        {"SKETCHFORM_VALIDATION=sync"});
         ASSERT_EQ(result.exitCode, 0) << regen << ": " << result.err;
         EXPECT_TRUE(result.err.empty()) << regen << ": " << result.err;
+        EXPECT_EQ(contains(result.out, ", vertices by the GPU vertex pass"), std::string(regen) == "gpu")
+            << result.out;
         Result<RgbaImage> image = readPng(out);
         ASSERT_TRUE(image) << image.error().message;
         pictures.push_back(std::move(*image));
