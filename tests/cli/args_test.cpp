@@ -379,8 +379,9 @@ TEST(Args, RegenChoosesTheVertexPassForRenderBenchAndTheEditor) {
     EXPECT_EQ(parseOk({"bench", "--synthetic", "21", "--render", "--regen", "auto"}).regen, RegenMode::Auto);
     EXPECT_EQ(parseOk({"crab.sketchform", "--regen", "gpu"}).regen, RegenMode::Gpu);
     EXPECT_FALSE(parseOk({"render", "a.sketchform", "-o", "a.png"}).regen.has_value()) << "absent: auto";
-    EXPECT_NE(parseError({"render", "a.sketchform", "-o", "a.png", "--regen", "GPU"}).find("cpu, gpu or auto"),
-              std::string::npos);
+    EXPECT_NE(
+        parseError({"render", "a.sketchform", "-o", "a.png", "--regen", "GPU"}).find("cpu, gpu or auto"),
+        std::string::npos);
     EXPECT_NE(parseError({"render", "a.sketchform", "-o", "a.png", "--regen", ""}).find("needs"),
               std::string::npos);
     EXPECT_NE(parseError({"bench", "--synthetic", "2", "--regen", "gpu"}).find("--regen is only for"),

@@ -248,7 +248,8 @@ TEST(CliRender, RegenGpuDrawsWhatRegenCpuDrawsWithSynchronisationValidationClean
     for (std::size_t i = 0; i < pictures[0].pixels.size(); i += 4) {
         int worst = 0;
         for (int c = 0; c < 3; ++c)
-            worst = std::max(worst, std::abs(int(pictures[0].pixels[i + c]) - int(pictures[1].pixels[i + c])));
+            worst =
+                std::max(worst, std::abs(int(pictures[0].pixels[i + c]) - int(pictures[1].pixels[i + c])));
         differing += worst > 12 ? 1 : 0;
     }
     EXPECT_LE(differing, 160u * 90u / 200) << "the golden-image tolerance";

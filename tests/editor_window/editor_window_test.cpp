@@ -530,7 +530,8 @@ TEST_F(EditorWindowTest, TheGpuVertexPassPlaysFromTheFlagOrThePreference) {
     const ScratchDir scratch;
     const fs::path crab = fs::path(SKETCHFORM_SOURCE_DIR) / "assets" / "crab.sketchform";
     {
-        Editor editor(display(), scratch.path(), {crab.string(), "--play", "--benchmark", "12", "--regen", "gpu"},
+        Editor editor(display(), scratch.path(),
+                      {crab.string(), "--play", "--benchmark", "12", "--regen", "gpu"},
                       {"SKETCHFORM_VALIDATION=sync"});
         ASSERT_TRUE(editor.started());
         ASSERT_TRUE(editor.waitForLine("editor benchmark: ", 120s).has_value()) << editor.stderrText();
@@ -560,7 +561,8 @@ TEST_F(EditorWindowTest, TheGpuVertexPassPlaysFromTheFlagOrThePreference) {
         ASSERT_TRUE(editor.started());
         const std::optional<std::string> pass = editor.waitForLine("  vertex pass: ", 120s);
         ASSERT_TRUE(pass.has_value()) << editor.stderrText();
-        EXPECT_NE(pass->find("the CPU vertex pass, as asked"), std::string::npos) << "the flag wins: " << *pass;
+        EXPECT_NE(pass->find("the CPU vertex pass, as asked"), std::string::npos)
+            << "the flag wins: " << *pass;
         EXPECT_EQ(editor.waitForExit(60s), 0) << editor.stderrText();
     }
 }

@@ -544,7 +544,8 @@ TEST(EvaluatorGpuPass, KeepsRingsAndFacesAndExpandsTheCpuPathsBytesOnDemand) {
             const Bounds exact = cpu.localBounds(id);
             ASSERT_FALSE(box.empty);
             for (const glm::vec3& p : reference.positions) {
-                EXPECT_TRUE(glm::all(glm::lessThanEqual(box.lo, p)) && glm::all(glm::lessThanEqual(p, box.hi)));
+                EXPECT_TRUE(glm::all(glm::lessThanEqual(box.lo, p)) &&
+                            glm::all(glm::lessThanEqual(p, box.hi)));
             }
             const glm::vec3 slack = (box.hi - box.lo) - (exact.hi - exact.lo);
             EXPECT_LE(std::max({slack.x, slack.y, slack.z}), 0.2f * glm::length(exact.hi - exact.lo));
@@ -560,7 +561,8 @@ TEST(EvaluatorGpuPass, KeepsRingsAndFacesAndExpandsTheCpuPathsBytesOnDemand) {
                                   reference.normals.size() * sizeof(glm::vec3)),
                       0);
             EXPECT_EQ(expanded->uvs, reference.uvs);
-            EXPECT_EQ(gpu.faces(id)->positions.size(), reference.positions.size()) << "kept until the next change";
+            EXPECT_EQ(gpu.faces(id)->positions.size(), reference.positions.size())
+                << "kept until the next change";
         }
     }
     // Revisions follow the same rule: an unchanged component keeps its revision.

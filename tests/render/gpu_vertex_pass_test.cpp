@@ -3,8 +3,8 @@
 // (the spare buffers), uploads only rings (and indices when faces change), dispatches nothing for an
 // unchanged revision, and refuses what it cannot draw. Also the choice between the two paths.
 #include <sketchform/eval/evaluator.hpp>
-#include <sketchform/generate/lathe.hpp>
 #include <sketchform/eval/synthetic_scene.hpp>
+#include <sketchform/generate/lathe.hpp>
 #include <sketchform/io/project.hpp>
 #include <sketchform/render/frustum.hpp>
 #include <sketchform/render/ring_expander.hpp>
@@ -82,7 +82,8 @@ Camera framing(const std::vector<DrawItem>& items, float aspect) {
 void expectSamePicture(const RgbaImage& gpu, const RgbaImage& cpu, const std::string& what) {
     ASSERT_EQ(gpu.pixels.size(), cpu.pixels.size()) << what;
     const testing::Difference d = testing::compare(gpu, cpu, 12);
-    EXPECT_LE(d.differing, gpu.pixels.size() / 4 / 200) << what << ": largest channel difference " << d.maxChannel;
+    EXPECT_LE(d.differing, gpu.pixels.size() / 4 / 200)
+        << what << ": largest channel difference " << d.maxChannel;
     EXPECT_LE(d.maxChannel, 12) << what;
 }
 
@@ -121,7 +122,8 @@ TEST_F(GpuVertexPassTest, DrawsWhatTheCpuPathDrawsForEveryExampleAtSeveralFrames
             expanded += b->meshesExpanded;
             Result<RgbaImage> fromGpu = t.readback();
             ASSERT_TRUE(fromGpu.ok()) << fromGpu.error().message;
-            expectSamePicture(*fromGpu, *fromCpu, entry.path().filename().string() + " frame " + std::to_string(frame));
+            expectSamePicture(*fromGpu, *fromCpu,
+                              entry.path().filename().string() + " frame " + std::to_string(frame));
             ++pictures;
         }
     }
@@ -305,7 +307,8 @@ TEST_F(GpuVertexPassTest, RefusesRingsItCannotDraw) {
     wrong.rings = &fewer;
     Result<RenderStats> mismatch = r.render(t, camera, std::vector<DrawItem>{wrong});
     ASSERT_FALSE(mismatch.ok());
-    EXPECT_NE(mismatch.error().message.find("its faces are for"), std::string::npos) << mismatch.error().message;
+    EXPECT_NE(mismatch.error().message.find("its faces are for"), std::string::npos)
+        << mismatch.error().message;
     // A section index beyond the table: RingExpander::check, named for the component.
     RingSet broken = *items[0].rings;
     broken.rings[3].sectionB = 7;
@@ -415,7 +418,8 @@ TEST_F(GpuVertexPassTest, FacesThatChangeBetweenFramesInFlightReachEachBuffer) {
 TEST(VertexPassChoice, AGpuThatCannotRunThePassFallsBackSayingWhyAndGpuIsThenAnError) {
     const Result<void> ok;
     const Result<void> missing = fail("the GPU vertex pass needs the maintenance4 feature");
-    Result<VertexPassDecision> discrete = decideVertexPass(VertexPassChoice::Auto, DeviceKind::Discrete, "RTX", ok);
+    Result<VertexPassDecision> discrete =
+        decideVertexPass(VertexPassChoice::Auto, DeviceKind::Discrete, "RTX", ok);
     ASSERT_TRUE(discrete.ok());
     EXPECT_TRUE(discrete->gpu);
     EXPECT_NE(discrete->reason.find("\"RTX\" is a discrete GPU"), std::string::npos) << discrete->reason;
@@ -428,7 +432,8 @@ TEST(VertexPassChoice, AGpuThatCannotRunThePassFallsBackSayingWhyAndGpuIsThenAnE
     ASSERT_TRUE(fallback.ok()) << "auto never fails";
     EXPECT_FALSE(fallback->gpu);
     EXPECT_NE(fallback->reason.find("maintenance4"), std::string::npos) << fallback->reason;
-    Result<VertexPassDecision> asked = decideVertexPass(VertexPassChoice::Gpu, DeviceKind::Discrete, "old", missing);
+    Result<VertexPassDecision> asked =
+        decideVertexPass(VertexPassChoice::Gpu, DeviceKind::Discrete, "old", missing);
     ASSERT_FALSE(asked.ok());
     EXPECT_NE(asked.error().message.find("cannot run the GPU vertex pass: "), std::string::npos);
     EXPECT_NE(asked.error().message.find("maintenance4"), std::string::npos);

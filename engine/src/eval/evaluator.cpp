@@ -139,9 +139,10 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
         } else {
             // Into the spare set, swapped in on success: the last good rings survive a failure, and in
             // steady state neither set reallocates.
-            result = in.kind == ComponentKind::Lathe
-                         ? latheRings(in.detail ? coarsened(in.lathe, in.detail) : in.lathe, entry.spareRings)
-                         : sweepRings(in.detail ? coarsened(in.sweep, in.detail) : in.sweep, entry.spareRings);
+            result =
+                in.kind == ComponentKind::Lathe
+                    ? latheRings(in.detail ? coarsened(in.lathe, in.detail) : in.lathe, entry.spareRings)
+                    : sweepRings(in.detail ? coarsened(in.sweep, in.detail) : in.sweep, entry.spareRings);
             if (result) {
                 std::swap(entry.rings, entry.spareRings);
                 attachFaces(entry.rings, entry.mesh);

@@ -62,8 +62,8 @@ Result<void> latheRings(const LatheParams& params, RingSet& set) {
     thread_local std::vector<double> cumulative;
     thread_local Polyline samples;
     cumulativeLengths(params.profile, cumulative);
-    if (Result<void> ok = checkLatheBudget(params, sampleCountForSpacing(params.profile, cumulative,
-                                                                          params.sampleLength));
+    if (Result<void> ok =
+            checkLatheBudget(params, sampleCountForSpacing(params.profile, cumulative, params.sampleLength));
         !ok) {
         return ok.error();
     }

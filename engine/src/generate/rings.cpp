@@ -115,7 +115,8 @@ void triangulatePolygon(const std::vector<glm::vec2>& shape, const std::vector<s
     // no modulo: this runs for both caps of every capped component on every regeneration.)
     bool convex = n < 3 || (turn(order[n - 2], order[n - 1], order[0]) >= 0.0f &&
                             turn(order[n - 1], order[0], order[1]) >= 0.0f);
-    for (std::size_t k = 0; k + 2 < n && convex; ++k) convex = turn(order[k], order[k + 1], order[k + 2]) >= 0.0f;
+    for (std::size_t k = 0; k + 2 < n && convex; ++k)
+        convex = turn(order[k], order[k + 1], order[k + 2]) >= 0.0f;
     if (convex) {
         const std::size_t at = out.size();
         out.resize(at + 3 * (n >= 2 ? n - 2 : 0));

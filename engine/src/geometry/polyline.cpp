@@ -192,7 +192,8 @@ Polyline resampleBySpacing(const Polyline& line, std::span<const double> cumulat
     return out;
 }
 
-void resampleBySpacing(const Polyline& line, std::span<const double> cumulative, float spacing, Polyline& out) {
+void resampleBySpacing(const Polyline& line, std::span<const double> cumulative, float spacing,
+                       Polyline& out) {
     out.closed = line.closed;
     out.points.clear();
     if (line.empty() || cumulative.empty()) return;

@@ -134,12 +134,13 @@ Result<void> deviceSupport(Context::Impl& context) {
     }
     // The renderer binds a mesh buffer's normal stream at its section offset (mesh_layout.hpp).
     if (limits.minStorageBufferOffsetAlignment > render::kSectionAlignment) {
-        return fail("device \"", name, "\" aligns storage buffers to ", limits.minStorageBufferOffsetAlignment,
-                    " bytes, more than the ", render::kSectionAlignment, " the mesh buffers are laid out for");
+        return fail("device \"", name, "\" aligns storage buffers to ",
+                    limits.minStorageBufferOffsetAlignment, " bytes, more than the ",
+                    render::kSectionAlignment, " the mesh buffers are laid out for");
     }
     if (limits.maxBoundDescriptorSets < 1 || limits.maxPerStageDescriptorStorageBuffers < kBindings) {
-        return fail("the GPU vertex pass needs ", kBindings, " storage buffers in one shader; device \"", name,
-                    "\" allows ", limits.maxPerStageDescriptorStorageBuffers);
+        return fail("the GPU vertex pass needs ", kBindings, " storage buffers in one shader; device \"",
+                    name, "\" allows ", limits.maxPerStageDescriptorStorageBuffers);
     }
     return {};
 }
@@ -456,7 +457,7 @@ Result<RingExpansionStats> RingExpander::expandAndRead(const RingSet& set, Mesh&
 }
 
 Result<VkDeviceSize> RingExpander::Impl::prepareFrame(std::uint32_t slot,
-                                                     std::span<const render::ExpandJob> jobs) {
+                                                      std::span<const render::ExpandJob> jobs) {
     Frame& frame = frames.at(slot);
     collectTimes();  // the slot's last batch has finished: read it before this frame resets its queries
     if (jobs.empty()) return VkDeviceSize{0};
@@ -565,8 +566,8 @@ void RingExpander::Impl::recordFrame(VkCommandBuffer cmd, std::uint32_t slot,
     for (std::size_t k = 0; k < jobs.size(); ++k) {
         const render::ExpandJob& job = jobs[k];
         const render::ExpandConstants constants = render::constantsFor(*job.set, job.layout.vertices, false);
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout.get(), 0, 1, &frame.sets[k],
-                                0, nullptr);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout.get(), 0, 1,
+                                &frame.sets[k], 0, nullptr);
         vkCmdPushConstants(cmd, pipelineLayout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants),
                            &constants);
         const std::uint32_t groups = std::min((job.layout.vertices + kWorkgroupSize - 1) / kWorkgroupSize,
@@ -591,9 +592,9 @@ void RingExpander::Impl::collectTimes() {
         Frame& frame = frames[slot];
         if (!frame.timed || frame.serial > context->completed) continue;
         std::uint64_t stamps[2] = {};
-        const VkResult r = vkGetQueryPoolResults(context->device, frameQueries.get(), 2 * slot, 2,
-                                                 sizeof(stamps), stamps, sizeof(std::uint64_t),
-                                                 VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
+        const VkResult r =
+            vkGetQueryPoolResults(context->device, frameQueries.get(), 2 * slot, 2, sizeof(stamps), stamps,
+                                  sizeof(std::uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
         frame.timed = false;
         if (r != VK_SUCCESS) continue;  // a lost device: the time is dropped, the frame's error reported
         const std::uint64_t ticks = (stamps[1] - stamps[0]) & timestampMask;

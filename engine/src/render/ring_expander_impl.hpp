@@ -69,7 +69,7 @@ struct RingExpander::Impl {
         render::UniqueDescriptorPool pool;
         std::uint32_t poolSets = 0;  // the pool's capacity, in sets
         std::vector<VkDescriptorSet> sets;
-        bool timed = false;  // frameQueries 2 slot and 2 slot + 1 hold this slot's last batch, unread
+        bool timed = false;        // frameQueries 2 slot and 2 slot + 1 hold this slot's last batch, unread
         std::uint64_t serial = 0;  // the frame that batch belongs to
     };
     std::array<Frame, render::kFramesInFlight> frames;

@@ -418,12 +418,13 @@ std::optional<VertexPassChoice> parseVertexPassChoice(std::string_view text) {
 
 Result<VertexPassDecision> chooseVertexPass(Context& context, VertexPassChoice choice) {
     const DeviceInfo& device = context.device();
-    return decideVertexPass(choice, device.kind, device.name,
-                            choice == VertexPassChoice::Cpu ? Result<void>{} : RingExpander::supports(context));
+    return decideVertexPass(
+        choice, device.kind, device.name,
+        choice == VertexPassChoice::Cpu ? Result<void>{} : RingExpander::supports(context));
 }
 
-Result<VertexPassDecision> decideVertexPass(VertexPassChoice choice, DeviceKind kind, const std::string& device,
-                                            const Result<void>& support) {
+Result<VertexPassDecision> decideVertexPass(VertexPassChoice choice, DeviceKind kind,
+                                            const std::string& device, const Result<void>& support) {
     if (choice == VertexPassChoice::Cpu) return VertexPassDecision{false, "the CPU vertex pass, as asked"};
     if (choice == VertexPassChoice::Gpu) {
         if (!support) return fail("cannot run the GPU vertex pass: ", support.error().message);
@@ -598,9 +599,10 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
             if (busy && (expand || (s.direct && gpu.buffer.writable()))) {
                 if (!gpu.spare || gpu.spareUse > ctx.completed) {
                     // No spare yet (or, with more than two frames in flight, a busy one): a new one.
-                    Result<render::Buffer> spare = ctx.createBuffer(
-                        layout.size, kMeshUsage,
-                        s.direct ? render::MemoryUse::DeviceLocalHostWritable : render::MemoryUse::DeviceLocal);
+                    Result<render::Buffer> spare =
+                        ctx.createBuffer(layout.size, kMeshUsage,
+                                         s.direct ? render::MemoryUse::DeviceLocalHostWritable
+                                                  : render::MemoryUse::DeviceLocal);
                     if (!spare) return abandon(spare.error());
                     gpu.spare = std::move(*spare);
                     gpu.spareUse = 0;
@@ -631,7 +633,8 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
         }
         const bool direct = s.direct && gpu.buffer.writable() && gpu.bufferUse <= ctx.completed;
         const bool indices = !expand || !gpu.indices.holds(*item->mesh);
-        if (!direct) stagingBytes += expand ? (indices ? VkDeviceSize{layout.indices} * 4 : 0) : layout.uploadBytes();
+        if (!direct)
+            stagingBytes += expand ? (indices ? VkDeviceSize{layout.indices} * 4 : 0) : layout.uploadBytes();
         uploads.push_back({item, &gpu, direct, indices});
         if (expand) jobs.push_back({item->rings, gpu.buffer.get(), gpu.layout});
     }
@@ -693,8 +696,8 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
         if (u.indices) {
             write(dst, u.direct, layout.indicesOffset, m.topology->triangles.data(),
                   m.topology->triangles.size() * 4);
-            write(dst, u.direct, layout.indicesOffset + m.topology->triangles.size() * 4, m.capTriangles.data(),
-                  m.capTriangles.size() * 4);
+            write(dst, u.direct, layout.indicesOffset + m.topology->triangles.size() * 4,
+                  m.capTriangles.data(), m.capTriangles.size() * 4);
             u.gpu->indices.assign(m);
         }
         stats.meshBytesUploaded += stats.bytesUploaded - before;

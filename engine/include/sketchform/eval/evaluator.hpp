@@ -159,15 +159,15 @@ private:
         bool operator==(const GeneratorInputs&) const = default;
     };
     struct Entry {
-        std::optional<GeneratorInputs> attempted;    // inputs of the last generation attempt
+        std::optional<GeneratorInputs> attempted;  // inputs of the last generation attempt
         // The last good mesh. With VertexPass::Gpu its vertex streams are written by mesh() on demand
         // (`expanded`), so both are mutable: mesh() is const to its callers.
         mutable Mesh mesh;
         mutable bool expanded = true;  // VertexPass::Gpu: mesh's streams are those of `rings`
         RingSet rings;                 // VertexPass::Gpu: what `mesh` is expanded from
         RingSet spareRings;            // VertexPass::Gpu: the next regeneration's, swapped in on success
-        std::uint64_t revision = 0;                  // of `mesh`; 0 until it first generates
-        int meshDetail = 0;                          // the level `mesh` was generated at
+        std::uint64_t revision = 0;    // of `mesh`; 0 until it first generates
+        int meshDetail = 0;            // the level `mesh` was generated at
         std::optional<std::string> evaluationError;  // evaluateAt failed at the last frame
         std::optional<std::string> generationError;  // generating `attempted` failed
         Transform transform;                         // at the last frame (own, not composed)

@@ -78,7 +78,8 @@ inline constexpr std::size_t kMaxCurvePoints = std::size_t{1} << 20;
 [[nodiscard]] Polyline resampleBySpacing(const Polyline& line, std::span<const double> cumulative,
                                          float spacing);
 // The same into `out`, reusing its storage (per-frame callers keep one).
-void resampleBySpacing(const Polyline& line, std::span<const double> cumulative, float spacing, Polyline& out);
+void resampleBySpacing(const Polyline& line, std::span<const double> cumulative, float spacing,
+                       Polyline& out);
 
 // The paper's curve interpolation: both curves are reparameterised by proportion of arc length and
 // resampled to `count` points, then interpolated point by point: (1-t)*a + t*b. t is not clamped (easing
