@@ -101,14 +101,24 @@ Result<void> latheRings(const LatheParams& params, RingSet& set) {
         ring.tangent = glm::vec3(cb * ca, cb * sa, sb);  // replaced below by the direction rings advance in
         ring.u = count > 1 ? static_cast<float>(i) / static_cast<float>(count - 1) : 0.0f;
     }
-    for (std::size_t i = 0; i < count; ++i) {
-        const glm::vec3 d =
-            set.rings[std::min(i + 1, count - 1)].centre - set.rings[i == 0 ? 0 : i - 1].centre;
-        const float len = glm::length(d);
-        if (len > 0.0f) {
-            // One division a ring, not three; a subnormal length whose reciprocal overflows divides.
-            const float inverse = 1.0f / len;
-            set.rings[i].tangent = std::isfinite(inverse) ? d * inverse : d / len;
+    if (!fy && !fz) {
+        // Every centre is on the x axis: the direction rings advance in is +x or -x, exactly (where the
+        // neighbours coincide, the axial direction set above stays, as below).
+        for (std::size_t i = 0; i < count; ++i) {
+            const float dx =
+                set.rings[std::min(i + 1, count - 1)].centre.x - set.rings[i == 0 ? 0 : i - 1].centre.x;
+            if (dx != 0.0f) set.rings[i].tangent = glm::vec3(dx > 0.0f ? 1.0f : -1.0f, 0.0f, 0.0f);
+        }
+    } else {
+        for (std::size_t i = 0; i < count; ++i) {
+            const glm::vec3 d =
+                set.rings[std::min(i + 1, count - 1)].centre - set.rings[i == 0 ? 0 : i - 1].centre;
+            const float len = glm::length(d);
+            if (len > 0.0f) {
+                // One division a ring, not three; a subnormal length whose reciprocal overflows divides.
+                const float inverse = 1.0f / len;
+                set.rings[i].tangent = std::isfinite(inverse) ? d * inverse : d / len;
+            }
         }
     }
 
