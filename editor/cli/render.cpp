@@ -226,9 +226,7 @@ Result<ChosenRenderer> makeRenderer(Context& context, RegenMode regen, std::ostr
                                                               : VertexPassChoice::Auto;
     Result<VertexPassDecision> decision = chooseVertexPass(context, choice);
     if (!decision) return decision.error();
-    if (choice == VertexPassChoice::Auto && !decision->gpu && context.device().kind != DeviceKind::Cpu) {
-        err << "sketchform: using " << decision->reason << '\n';
-    }
+    if (decision->fellBack) err << "sketchform: using " << decision->reason << '\n';
     SceneRendererInfo info;
     info.gpuVertexPass = decision->gpu;
     Result<SceneRenderer> renderer = SceneRenderer::create(context, info);

@@ -129,8 +129,7 @@ Result<void> App::applyVertexPass() {
         if (fromCommandLine) return decision.error();
         state_.report(decision.error().message + "; drawing with the CPU vertex pass", true);
         decision = VertexPassDecision{false, "the CPU vertex pass (" + decision.error().message + ")"};
-    } else if (choice == VertexPassChoice::Auto && !decision->gpu &&
-               context_->device().kind != DeviceKind::Cpu) {
+    } else if (decision->fellBack) {
         err_ << "sketchform: using " << decision->reason << '\n';  // a GPU that cannot: say why, once
     }
     vertexPassReason_ = decision->reason;

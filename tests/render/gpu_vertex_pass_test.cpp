@@ -329,6 +329,7 @@ TEST_F(GpuVertexPassTest, AutoTakesTheCpuPathOnLavapipeAndGpuIsHonoured) {
     ASSERT_TRUE(automatic.ok()) << automatic.error().message;
     EXPECT_FALSE(automatic->gpu);
     EXPECT_NE(automatic->reason.find("CPU rasteriser"), std::string::npos) << automatic->reason;
+    EXPECT_FALSE(automatic->fellBack) << "lavapipe on the CPU path is the plan, not a fallback";
     Result<VertexPassDecision> gpu = chooseVertexPass(context(), VertexPassChoice::Gpu);
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
     EXPECT_TRUE(gpu->gpu);
@@ -431,6 +432,8 @@ TEST(VertexPassChoice, AGpuThatCannotRunThePassFallsBackSayingWhyAndGpuIsThenAnE
         decideVertexPass(VertexPassChoice::Auto, DeviceKind::Discrete, "old", missing);
     ASSERT_TRUE(fallback.ok()) << "auto never fails";
     EXPECT_FALSE(fallback->gpu);
+    EXPECT_TRUE(fallback->fellBack) << "the user is told";
+    EXPECT_FALSE(discrete->fellBack);
     EXPECT_NE(fallback->reason.find("maintenance4"), std::string::npos) << fallback->reason;
     Result<VertexPassDecision> asked =
         decideVertexPass(VertexPassChoice::Gpu, DeviceKind::Discrete, "old", missing);

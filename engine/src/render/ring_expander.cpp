@@ -463,10 +463,12 @@ Result<VkDeviceSize> RingExpander::Impl::prepareFrame(std::uint32_t slot,
     if (jobs.empty()) return VkDeviceSize{0};
 
     // Ring data: every job's rings | sections, each range on the device's storage-buffer alignment.
+    std::vector<render::ExpandLayout> placed;
+    placed.reserve(jobs.size());
     VkDeviceSize size = 0;
     for (const render::ExpandJob& job : jobs) {
-        const render::ExpandLayout l = render::layoutFor(*job.set, offsetAlignment);
-        size = render::alignUp(size, offsetAlignment) + l.uploadSize;
+        placed.push_back(render::layoutFor(*job.set, offsetAlignment));
+        size = render::alignUp(size, offsetAlignment) + placed.back().uploadSize;
     }
     if (!frame.upload || frame.upload.size() < size) {
         const VkDeviceSize grown = std::max(size, frame.upload ? frame.upload.size() * 2 : size);
@@ -523,7 +525,7 @@ Result<VkDeviceSize> RingExpander::Impl::prepareFrame(std::uint32_t slot,
     VkDeviceSize cursor = 0;
     for (std::uint32_t k = 0; k < count; ++k) {
         const render::ExpandJob& job = jobs[k];
-        const render::ExpandLayout l = render::layoutFor(*job.set, offsetAlignment);
+        const render::ExpandLayout& l = placed[k];
         cursor = render::alignUp(cursor, offsetAlignment);
         std::memcpy(frame.upload.mapped() + cursor, job.set->rings.data(), l.ringBytes);
         std::memcpy(frame.upload.mapped() + cursor + l.sectionsOffset, job.set->sections.points.data(),

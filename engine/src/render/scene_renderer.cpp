@@ -435,7 +435,7 @@ Result<VertexPassDecision> decideVertexPass(VertexPassChoice choice, DeviceKind 
                                              "\" is a CPU rasteriser, where the GPU vertex pass measured "
                                              "slower (--regen gpu runs it anyway)"};
     }
-    if (!support) return VertexPassDecision{false, "the CPU vertex pass: " + support.error().message};
+    if (!support) return VertexPassDecision{false, "the CPU vertex pass: " + support.error().message, true};
     return VertexPassDecision{true, "the GPU vertex pass: \"" + device + "\" is a " + toString(kind)};
 }
 

@@ -120,6 +120,9 @@ enum class VertexPassChoice : std::uint8_t { Auto, Cpu, Gpu };
 struct VertexPassDecision {
     bool gpu = false;
     std::string reason;  // one line: why this path (for Auto, also why not the other)
+    // Auto on a GPU that cannot run the GPU pass: a fallback the user should be told of (lavapipe
+    // taking the CPU path is the plan, not a fallback).
+    bool fellBack = false;
 };
 
 // Decides the vertex pass for a device: Cpu always; Gpu where RingExpander::supports the device, else an
