@@ -4,6 +4,7 @@
 // Each iteration regenerates into the same Mesh, as per-frame regeneration does, so the figure is the
 // steady state (no allocation); the *Cold variants start from an empty mesh every time.
 #include <sketchform/generate/lathe.hpp>
+#include <sketchform/generate/rings.hpp>
 #include <sketchform/generate/sweep.hpp>
 #include <sketchform/generate/topology.hpp>
 
@@ -89,6 +90,28 @@ void BM_LatheAndFreshFaces(benchmark::State& state) {
     setCounters(state, mesh.vertexCount());
 }
 BENCHMARK(BM_LatheAndFreshFaces)->Args({200, 64})->Args({2000, 256})->Unit(benchmark::kMicrosecond);
+
+// The GPU path's CPU share for one lathe (issue 12): the ring pass into a reused set and the faces,
+// no vertices. The synthetic scene's lathe: a 200-point profile into 200 rings of 64 points.
+void BM_LatheRingPass(benchmark::State& state) {
+    LatheParams p;
+    p.profile = test::wavyProfile(3, static_cast<int>(state.range(0)));
+    p.sampleLength = arcLength(p.profile) / static_cast<float>(state.range(0) - 1);
+    p.pointsPerRing = static_cast<int>(state.range(1));
+    p.capStart = p.capEnd = true;
+    RingSet set;
+    Mesh faces;
+    if (!latheRings(p, set)) state.SkipWithError("lathe failed");
+    for (auto _ : state) {
+        Result<void> ok = latheRings(p, set);
+        attachFaces(set, faces);
+        benchmark::DoNotOptimize(ok);
+        benchmark::DoNotOptimize(set.rings.data());
+        benchmark::DoNotOptimize(faces.capTriangles.data());
+    }
+    state.counters["rings"] = static_cast<double>(set.rings.size());
+}
+BENCHMARK(BM_LatheRingPass)->Args({200, 64})->Unit(benchmark::kMicrosecond);
 
 void BM_Sweep(benchmark::State& state) {
     // A 400-segment fish outline with an automatic central curve, sampled into `rings` rings.

@@ -81,35 +81,44 @@ Result<void> latheRings(const LatheParams& params, RingSet& set) {
     // Every field of every ring is written below (the sections by buildSections), so a reused set of the
     // same size is not cleared first.
     set.rings.resize(count);
-    for (std::size_t i = 0; i < count; ++i) {
-        const glm::vec2 s = samples.points[i];
-        const float r = std::abs(s.y);
-        const float x = s.x;
-        // The tilt angles: see lathe.hpp for why atan(lean * slope).
-        // Without an offset the angle is 0: skip the libm calls, the ring pass's main cost per ring.
-        const float alpha = fy ? std::atan(params.lean * fy->slope(x)) : 0.0f;
-        const float beta = fz ? std::atan(params.lean * fz->slope(x)) : 0.0f;
-        const float ca = fy ? std::cos(alpha) : 1.0f, sa = fy ? std::sin(alpha) : 0.0f;
-        const float cb = fz ? std::cos(beta) : 1.0f, sb = fz ? std::sin(beta) : 0.0f;
-        // Ring basis M = Rz(alpha) * Ry(-beta) applied to the unrotated ring's (y, z) axes: the ring's
-        // axial direction (1, 0, 0) goes to (cb ca, cb sa, sb), tilting towards +y with a rising y offset
-        // and towards +z with a rising z offset.
-        RingFrame& ring = set.rings[i];
-        ring.centre = glm::vec3(x, fy ? fy->evaluate(x) : 0.0f, fz ? fz->evaluate(x) : 0.0f);
-        ring.axisA = r * glm::vec3(-sa, ca, 0.0f);
-        ring.axisB = r * glm::vec3(-sb * ca, -sb * sa, cb);
-        ring.tangent = glm::vec3(cb * ca, cb * sa, sb);  // replaced below by the direction rings advance in
-        ring.u = count > 1 ? static_cast<float>(i) / static_cast<float>(count - 1) : 0.0f;
-    }
+    const float lastIndex = count > 1 ? static_cast<float>(count - 1) : 1.0f;
     if (!fy && !fz) {
-        // Every centre is on the x axis: the direction rings advance in is +x or -x, exactly (where the
-        // neighbours coincide, the axial direction set above stays, as below).
+        // No offsets, the common case: ring i is the circle of radius |y_i| about (x_i, 0, 0) in the y-z
+        // plane, and the rings advance along +x or -x exactly (where the neighbours coincide, the axial
+        // direction +x stays, as below). One pass that writes each ring once: no libm call, no square
+        // root, no second walk over the rings for the tangents.
+        const glm::vec2* p = samples.points.data();
         for (std::size_t i = 0; i < count; ++i) {
-            const float dx =
-                set.rings[std::min(i + 1, count - 1)].centre.x - set.rings[i == 0 ? 0 : i - 1].centre.x;
-            if (dx != 0.0f) set.rings[i].tangent = glm::vec3(dx > 0.0f ? 1.0f : -1.0f, 0.0f, 0.0f);
+            const float r = std::abs(p[i].y);
+            const float dx = p[std::min(i + 1, count - 1)].x - p[i == 0 ? 0 : i - 1].x;
+            RingFrame& ring = set.rings[i];
+            ring.centre = glm::vec3(p[i].x, 0.0f, 0.0f);
+            ring.u = count > 1 ? static_cast<float>(i) / lastIndex : 0.0f;
+            ring.axisA = glm::vec3(0.0f, r, 0.0f);
+            ring.axisB = glm::vec3(0.0f, 0.0f, r);
+            ring.tangent = glm::vec3(dx < 0.0f ? -1.0f : 1.0f, 0.0f, 0.0f);
         }
     } else {
+        for (std::size_t i = 0; i < count; ++i) {
+            const glm::vec2 s = samples.points[i];
+            const float r = std::abs(s.y);
+            const float x = s.x;
+            // The tilt angles: see lathe.hpp for why atan(lean * slope). Without an offset the angle is 0:
+            // skip the libm calls, the ring pass's main cost per ring.
+            const float alpha = fy ? std::atan(params.lean * fy->slope(x)) : 0.0f;
+            const float beta = fz ? std::atan(params.lean * fz->slope(x)) : 0.0f;
+            const float ca = fy ? std::cos(alpha) : 1.0f, sa = fy ? std::sin(alpha) : 0.0f;
+            const float cb = fz ? std::cos(beta) : 1.0f, sb = fz ? std::sin(beta) : 0.0f;
+            // Ring basis M = Rz(alpha) * Ry(-beta) applied to the unrotated ring's (y, z) axes: the ring's
+            // axial direction (1, 0, 0) goes to (cb ca, cb sa, sb), tilting towards +y with a rising y
+            // offset and towards +z with a rising z offset.
+            RingFrame& ring = set.rings[i];
+            ring.centre = glm::vec3(x, fy ? fy->evaluate(x) : 0.0f, fz ? fz->evaluate(x) : 0.0f);
+            ring.axisA = r * glm::vec3(-sa, ca, 0.0f);
+            ring.axisB = r * glm::vec3(-sb * ca, -sb * sa, cb);
+            ring.tangent = glm::vec3(cb * ca, cb * sa, sb);  // replaced below by the direction rings advance
+            ring.u = count > 1 ? static_cast<float>(i) / lastIndex : 0.0f;
+        }
         for (std::size_t i = 0; i < count; ++i) {
             const glm::vec3 d =
                 set.rings[std::min(i + 1, count - 1)].centre - set.rings[i == 0 ? 0 : i - 1].centre;
