@@ -38,7 +38,7 @@ layout(set = 0, binding = 4, std430) writeonly buffer Uvs { vec2 uvs[]; };
 layout(push_constant, std430) uniform Params {
     uint ringCount;      // >= 2
     uint pointsPerRing;  // >= 3
-    uint flags;          // kFlipWinding | kCoaxialCircles | kWriteUvs
+    uint flags;          // kFlipWinding | kCoaxialCircles | kWriteUvs | kPoleStart | kPoleEnd | kWrap
     float sinStep;       // sin(2 pi / pointsPerRing) in float, computed as rings.cpp does
     uint vertexCount;    // ringCount * pointsPerRing
     uint pad0;
@@ -49,6 +49,9 @@ layout(push_constant, std430) uniform Params {
 const uint kFlipWinding = 1u;
 const uint kCoaxialCircles = 2u;
 const uint kWriteUvs = 4u;
+const uint kPoleStart = 8u;  // RingSet::poleStart: only the UVs differ, the normals follow from the rings
+const uint kPoleEnd = 16u;
+const uint kWrap = 32u;  // RingSet::wrap (with >= 3 rings): differences across rings wrap round
 // rings.cpp kCollapsedNormal2: below this squared length a cross product is rounding noise.
 const float kCollapsedNormal2 = 1e-24;
 
@@ -84,12 +87,24 @@ vec3 collapsedNormal(uint i) {
     return i == 0u ? -t : t;
 }
 
-// rings.cpp ringNormals: (next ring - previous ring) x (point j+1 - point j-1), the grid's ends
-// clamped to the ring itself, normalised as c / sqrt(|c|^2 + 1e-36).
+// rings.cpp previousRing / nextRing: the neighbours across rings, the ends clamped to the ring itself
+// or, for a wrapped set, wrapped past the repeated last ring.
+uint previousRing(uint i) {
+    if (i != 0u) return i - 1u;
+    return (params.flags & kWrap) != 0u ? params.ringCount - 2u : 0u;
+}
+
+uint nextRing(uint i) {
+    if (i + 1u < params.ringCount) return i + 1u;
+    return (params.flags & kWrap) != 0u ? 1u : params.ringCount - 1u;
+}
+
+// rings.cpp ringNormals: (next ring - previous ring) x (point j+1 - point j-1), normalised as
+// c / sqrt(|c|^2 + 1e-36).
 vec3 generalNormal(uint i, uint j, float sign) {
     const uint n = params.pointsPerRing;
-    const uint prev = i == 0u ? 0u : i - 1u;
-    const uint next = min(i + 1u, params.ringCount - 1u);
+    const uint prev = previousRing(i);
+    const uint next = nextRing(i);
     const uint jPrev = j == 0u ? n - 1u : j - 1u;
     const uint jNext = j + 1u == n ? 0u : j + 1u;
     const vec3 pn = ringPoint(next, j);
@@ -116,8 +131,8 @@ vec3 generalNormal(uint i, uint j, float sign) {
 // rings.cpp ringNormalsCoaxialRing: with positions (x, r cos, r sin) the cross product is
 // 2 r sin(2 pi / n) (dr, -dx cos, -dx sin), so the normal is (a, b cos, b sin) with one length per ring.
 vec3 coaxialNormal(uint i, uint j, float sign) {
-    const uint prev = i == 0u ? 0u : i - 1u;
-    const uint next = min(i + 1u, params.ringCount - 1u);
+    const uint prev = previousRing(i);
+    const uint next = nextRing(i);
     precise float dx = rings[next].centre.x - rings[prev].centre.x;
     precise float dr = rings[next].axisA.y - rings[prev].axisA.y;
     precise float length2 = dx * dx + dr * dr;
@@ -151,7 +166,12 @@ void main() {
         normals[3u * v] = nrm.x;
         normals[3u * v + 1u] = nrm.y;
         normals[3u * v + 2u] = nrm.z;
-        // rings.cpp ringUvs: (u, j / n). The renderer draws no UVs and binds a stand-in buffer here.
-        if ((params.flags & kWriteUvs) != 0u) uvs[v] = vec2(rings[i].u, float(j) / float(n));
+        // rings.cpp ringUvs: (u, j / n), and (u, (j + 0.5) / n) on a pole ring. The renderer draws no
+        // UVs and binds a stand-in buffer here.
+        if ((params.flags & kWriteUvs) != 0u) {
+            const bool pole = (i == 0u && (params.flags & kPoleStart) != 0u) ||
+                              (i + 1u == params.ringCount && (params.flags & kPoleEnd) != 0u);
+            uvs[v] = vec2(rings[i].u, (float(j) + (pole ? 0.5 : 0.0)) / float(n));
+        }
     }
 }

@@ -79,6 +79,7 @@ struct ObjStats {
     std::size_t vertices = 0;
     std::size_t faces = 0;
     std::size_t smallestFace = 0;  // fewest vertices in any face line
+    std::size_t triangles = 0;     // face lines of three vertices
 };
 
 ObjStats readObj(const fs::path& path) {
@@ -98,6 +99,7 @@ ObjStats readObj(const fs::path& path) {
                 ++count;
             }
             stats.smallestFace = std::min(stats.smallestFace, count);
+            if (count == 3) ++stats.triangles;
         }
     }
     return stats;
@@ -236,7 +238,15 @@ TEST(Cli, ExportWritesOneQuadObjectPerVisibleComponent) {
         const ObjStats stats = readObj(out);
         EXPECT_EQ(stats.objects, visibleCount(*doc));
         EXPECT_GT(stats.faces, 0u);
-        EXPECT_GE(stats.smallestFace, 4u) << "the OBJ holds quads and n-gon caps, never triangles";
+        // Quads and n-gon caps, and triangles only where a pole's fan closes an end.
+        std::size_t fans = 0;
+        for (const Component& component : doc->components()) {
+            Mesh mesh;
+            if (component.visible && generateComponent(component, mesh).ok())
+                fans += mesh.topology->fanCount();
+        }
+        EXPECT_GE(stats.smallestFace, 3u);
+        EXPECT_EQ(stats.triangles, fans) << "the OBJ's triangles are the poles' fans, nothing else";
         EXPECT_TRUE(contains(result.out, "wrote " + out.string() + ": " + std::to_string(stats.objects) +
                                              (stats.objects == 1 ? " object, " : " objects, ") +
                                              std::to_string(stats.vertices) + " vertices, " +

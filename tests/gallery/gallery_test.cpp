@@ -100,8 +100,8 @@ std::string meshHash(const Mesh& mesh) {
     for (glm::vec3 p : mesh.positions) h.add(p);
     for (glm::vec3 n : mesh.normals) h.add(n);
     if (mesh.topology) {
-        for (const auto* indices :
-             {&mesh.topology->quads, &mesh.topology->capStartLoop, &mesh.topology->capEndLoop}) {
+        for (const auto* indices : {&mesh.topology->quads, &mesh.topology->fans, &mesh.topology->capStartLoop,
+                                    &mesh.topology->capEndLoop}) {
             h.add(static_cast<std::int64_t>(indices->size()));
             for (std::uint32_t i : *indices) h.add(i);
         }

@@ -4,10 +4,11 @@
 // At each TIME (seconds) the animation is set with AnimationMixer.setTime, morph targets are blended on
 // the CPU as three.js's shaders do (base + sum of influence x target, targets relative), and every mesh
 // whose world transform is not collapsed (visibility is a scale to zero) is matched by name with an
-// object of the OBJ (names as the OBJ export writes them). Vertex k of a mesh is the OBJ object's vertex
-// k (the exporter keeps the mesh's vertices first and in order), so the comparison is point by point;
-// each must be within FRACTION of the object's largest extent (plus float rounding). Prints the worst
-// error per time; exit 1 on any mismatch, missing or extra object.
+// object of the OBJ (names as the OBJ export writes them). The OBJ writes a mesh's welded vertices (a
+// pole is one vertex) and glTF its corners (a pole's fan keeps one per UV, as the seam does), so the two
+// are compared as point sets, both ways: every OBJ vertex must have a three.js vertex, and every
+// three.js vertex an OBJ vertex, within FRACTION of the object's largest extent (plus float rounding).
+// Prints the worst error per time; exit 1 on any mismatch, missing or extra object.
 import { readFile } from 'node:fs/promises';
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
@@ -72,19 +73,13 @@ for (const pair of pairs) {
     const targets = geometry.morphAttributes.position ?? [];
     const influences = mesh.morphTargetInfluences ?? [];
     if (targets.length > 0 && !geometry.morphTargetsRelative) throw new Error('glTF morph targets are relative');
-    if (base.count < object.positions.length) {
-      console.log(`t=${time}: ${object.name}: three.js has ${base.count} vertices, the OBJ ${object.positions.length}`);
-      failed = true;
-      continue;
-    }
     const box = new THREE.Box3().setFromPoints(object.positions);
     const size = box.getSize(new THREE.Vector3());
     const extent = Math.max(size.x, size.y, size.z);
     const tolerance = fraction * extent + 1e-5 * Math.max(extent, 1);
-    const p = new THREE.Vector3();
-    let error = 0;
-    for (let k = 0; k < object.positions.length; ++k) {
-      p.fromBufferAttribute(base, k);
+    const shownPoints = [];
+    for (let k = 0; k < base.count; ++k) {
+      const p = new THREE.Vector3().fromBufferAttribute(base, k);
       for (let t = 0; t < targets.length; ++t) {
         if (influences[t]) {
           p.x += influences[t] * targets[t].getX(k);
@@ -92,9 +87,33 @@ for (const pair of pairs) {
           p.z += influences[t] * targets[t].getZ(k);
         }
       }
-      p.applyMatrix4(mesh.matrixWorld);
-      error = Math.max(error, p.distanceTo(object.positions[k]));
+      shownPoints.push(p.applyMatrix4(mesh.matrixWorld));
     }
+    // The largest distance from a point of `from` to the nearest of `to`, over a grid of cells one
+    // tolerance wide: a point with nothing in its 27 cells is farther than the tolerance, and only then
+    // is its nearest found by a full search, for the message.
+    const farthest = (from, to) => {
+      const cell = (v) => [Math.floor(v.x / tolerance), Math.floor(v.y / tolerance), Math.floor(v.z / tolerance)];
+      const grid = new Map();
+      for (const q of to) {
+        const key = cell(q).join(',');
+        if (!grid.has(key)) grid.set(key, []);
+        grid.get(key).push(q);
+      }
+      let worstDistance = 0;
+      for (const q of from) {
+        const [cx, cy, cz] = cell(q);
+        let nearest = Infinity;
+        for (let dx = -1; dx <= 1; ++dx)
+          for (let dy = -1; dy <= 1; ++dy)
+            for (let dz = -1; dz <= 1; ++dz)
+              for (const r of grid.get(`${cx + dx},${cy + dy},${cz + dz}`) ?? []) nearest = Math.min(nearest, q.distanceTo(r));
+        if (nearest > tolerance) for (const r of to) nearest = Math.min(nearest, q.distanceTo(r));
+        worstDistance = Math.max(worstDistance, nearest);
+      }
+      return worstDistance;
+    };
+    const error = Math.max(farthest(object.positions, shownPoints), farthest(shownPoints, object.positions));
     if (error > tolerance) {
       console.log(`t=${time}: ${object.name}: off by ${error} (tolerance ${tolerance})`);
       failed = true;

@@ -72,8 +72,9 @@ Result<void> latheRings(const LatheParams& params, RingSet& set) {
     if (!params.zOffset.empty()) fz = std::move(PiecewiseFunction::create(params.zOffset).value());
 
     resampleBySpacing(params.profile, cumulative, params.sampleLength, samples);
-    // A closed profile (a torus) repeats its first sample at the end so the tube closes on itself; the
-    // ring grid has no wrap across rings, so the seam has duplicate vertices and the caps make no sense.
+    // A closed profile (a torus) repeats its first sample at the end so the tube closes on itself: the
+    // repeated ring carries u = 1 for the UV seam and the faces weld it to the first (RingSet::wrap);
+    // caps make no sense there.
     const bool closedProfile = params.profile.closed;
     if (closedProfile) samples.points.push_back(samples.points.front());
     const std::size_t count = samples.size();
@@ -150,6 +151,9 @@ Result<void> latheRings(const LatheParams& params, RingSet& set) {
     set.flipWinding = area < 0.0;
     set.capStart = params.capStart && !closedProfile;
     set.capEnd = params.capEnd && !closedProfile;
+    set.wrap = closedProfile;
+    // A profile end on the axis (within rounding) is a pole: one vertex, a fan, no cap.
+    markPoles(set);
     // No offsets: every ring is (x, 0, 0) + |y| (0, cos, sin), the case the per-vertex pass can shade
     // without a square root per vertex (rings.hpp). Cross sections change the shape, so they do not.
     set.coaxialCircles = !fy && !fz && params.crossSections.empty();

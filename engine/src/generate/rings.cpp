@@ -82,7 +82,52 @@ void assignSections(RingFrame& ring, const std::vector<float>& positions, std::u
     ring.sectionBlend = span > 0.0f ? (u - positions[lo]) / span : 1.0f;
 }
 
+void markPoles(RingSet& set) {
+    set.poleStart = set.poleEnd = false;
+    const std::size_t count = set.rings.size();
+    if (set.wrap || count < 2) return;
+    auto radius2 = [](const RingFrame& r) {
+        return std::max(glm::dot(r.axisA, r.axisA), glm::dot(r.axisB, r.axisB));
+    };
+    float largest2 = 0.0f;
+    for (const RingFrame& r : set.rings) largest2 = std::max(largest2, radius2(r));
+    const float limit2 = kPoleRadiusFraction * kPoleRadiusFraction * largest2;
+    auto small = [&](std::size_t i) { return radius2(set.rings[i]) <= limit2; };
+    // Every ring small: no surface to close with a pole (a profile lying on the axis).
+    if (!(largest2 > 0.0f)) return;
+    auto makePole = [&](std::size_t i) {
+        set.rings[i].axisA = glm::vec3(0.0f);
+        set.rings[i].axisB = glm::vec3(0.0f);
+    };
+    if (small(0) && !small(1)) {
+        set.poleStart = true;
+        set.capStart = false;
+        makePole(0);
+    }
+    const std::size_t last = count - 1;
+    if (small(last) && !small(last - 1) && (!set.poleStart || count >= 3)) {
+        set.poleEnd = true;
+        set.capEnd = false;
+        makePole(last);
+    }
+}
+
 namespace {
+
+// The rings whose difference gives ring i's normal across rings: its neighbours, the ends clamped to
+// themselves, except that a wrapped set (a closed profile, whose last ring repeats the first) wraps
+// round past the repeated ring, so the first and last rings get the same normals.
+std::size_t previousRing(const RingSet& set, std::size_t i) {
+    const std::size_t count = set.rings.size();
+    if (i == 0) return set.wrap && count >= 3 ? count - 2 : 0;
+    return i - 1;
+}
+
+std::size_t nextRing(const RingSet& set, std::size_t i) {
+    const std::size_t count = set.rings.size();
+    if (i + 1 >= count) return set.wrap && count >= 3 ? 1 : count - 1;
+    return i + 1;
+}
 
 // Unit normal where the grid gives none: a ring collapsed to a point (a lathe profile touching the axis,
 // a sweep's tip) has no extent around, so its vertices take the direction away from the body: back along
@@ -261,9 +306,8 @@ void ringNormalsCoaxial(float a, float b, const float* __restrict cosines, const
 void ringNormalsCoaxialRing(const RingSet& set, std::size_t i, float sinStep, const float* cosines,
                             const float* sines, glm::vec3* normals) {
     const std::size_t n = set.sections.pointsPerRing;
-    const std::size_t last = set.rings.size() - 1;
-    const RingFrame& prev = set.rings[i == 0 ? 0 : i - 1];
-    const RingFrame& next = set.rings[std::min(i + 1, last)];
+    const RingFrame& prev = set.rings[previousRing(set, i)];
+    const RingFrame& next = set.rings[nextRing(set, i)];
     const float dx = next.centre.x - prev.centre.x;
     const float dr = next.axisA.y - prev.axisA.y;
     const float length2 = dx * dx + dr * dr;
@@ -350,7 +394,9 @@ void expandRings(const RingSet& set, Mesh& out) {
     // and the last three rings' positions as x, y, z arrays (ring i lives in slot i % 3).
     thread_local std::vector<float> scratch;
     const std::size_t sectionFloats = set.sections.points.size();
-    scratch.resize(2 * sectionFloats + 9 * static_cast<std::size_t>(n) + 4 * static_cast<std::size_t>(n));
+    // Sections, three ring slots, a copy of ring 1 (a wrapped set's last ring needs it), two UV rows and
+    // the UV mask.
+    scratch.resize(2 * sectionFloats + 12 * static_cast<std::size_t>(n) + 6 * static_cast<std::size_t>(n));
     float* sectionX = scratch.data();
     float* sectionY = sectionX + sectionFloats;
     for (std::size_t k = 0; k < sectionFloats; ++k) {
@@ -358,11 +404,16 @@ void expandRings(const RingSet& set, Mesh& out) {
         sectionY[k] = sections[k].y;
     }
     float* slots = sectionY + sectionFloats;
-    float* uvRow = slots + 9 * static_cast<std::size_t>(n);
-    float* uvMask = uvRow + 2 * static_cast<std::size_t>(n);
+    float* ringOne = slots + 9 * static_cast<std::size_t>(n);
+    float* uvRow = ringOne + 3 * static_cast<std::size_t>(n);
+    float* uvPoleRow = uvRow + 2 * static_cast<std::size_t>(n);
+    float* uvMask = uvPoleRow + 2 * static_cast<std::size_t>(n);
     for (std::uint32_t j = 0; j < n; ++j) {
         uvRow[2 * j] = 0.0f;
         uvRow[2 * j + 1] = static_cast<float>(j) / static_cast<float>(n);
+        // A pole's point j is the corner of fan triangle j only (mesh.hpp): the middle of its v span.
+        uvPoleRow[2 * j] = 0.0f;
+        uvPoleRow[2 * j + 1] = (static_cast<float>(j) + 0.5f) / static_cast<float>(n);
         uvMask[2 * j] = 1.0f;
         uvMask[2 * j + 1] = 0.0f;
     }
@@ -372,11 +423,13 @@ void expandRings(const RingSet& set, Mesh& out) {
     };
 
     const float sinStep = std::sin(2.0f * glm::pi<float>() / static_cast<float>(n));
+    const bool wrap = set.wrap && ringCount >= 3;
     for (std::size_t i = 0; i < ringCount; ++i) {
         const RingFrame& r = set.rings[i];
         const std::size_t a = static_cast<std::size_t>(r.sectionA) * n;
         const std::size_t b = static_cast<std::size_t>(r.sectionB) * n;
-        ringUvs(r.u, uvRow, uvMask, &uvs[i * n].x, 2 * static_cast<std::size_t>(n));
+        const bool pole = (set.poleStart && i == 0) || (set.poleEnd && i + 1 == ringCount);
+        ringUvs(r.u, pole ? uvPoleRow : uvRow, uvMask, &uvs[i * n].x, 2 * static_cast<std::size_t>(n));
         if (set.coaxialCircles) {
             ringPositionsCoaxial(r, sectionX, sectionY, &positions[i * n].x, n);
             ringNormalsCoaxialRing(set, i, sinStep, sectionX, sectionY, normals);
@@ -384,14 +437,23 @@ void expandRings(const RingSet& set, Mesh& out) {
         }
         ringPositions(r, sectionX + a, sectionY + a, sectionX + b, sectionY + b, &positions[i * n].x, slot(i),
                       n);
+        if (i == 1 && wrap) std::copy(slot(1).x, slot(1).x + 3 * static_cast<std::size_t>(n), ringOne);
         // Normals lag one ring behind positions: ring i-1 needs rings i-2 (or itself, at the start) and i.
-        if (i >= 1) {
+        // A wrapped set's ring 0 waits for the end, where its previous ring (count - 2) is at hand.
+        if (i >= 1 && !(wrap && i == 1)) {
             ringNormals(set, i - 1, slot(i == 1 ? 0 : i - 2), slot(i - 1), slot(i), positions, normals);
         }
     }
     if (!set.coaxialCircles) {
-        ringNormals(set, ringCount - 1, slot(ringCount - 2), slot(ringCount - 1), slot(ringCount - 1),
-                    positions, normals);
+        const std::size_t last = ringCount - 1;
+        if (wrap) {
+            // The last ring repeats ring 0: both get (ring 1 - ring count-2) across.
+            const RingSoa one{ringOne, ringOne + n, ringOne + 2 * n};
+            ringNormals(set, last, slot(last - 1), slot(last), one, positions, normals);
+            std::copy(normals + last * n, normals + ringCount * n, normals);
+        } else {
+            ringNormals(set, last, slot(last - 1), slot(last), slot(last), positions, normals);
+        }
     }
 
     attachFaces(set, out);
@@ -401,8 +463,8 @@ void attachFaces(const RingSet& set, Mesh& out) {
     const std::size_t ringCount = set.rings.size();
     const std::uint32_t n = set.sections.pointsPerRing;
     const glm::vec2* sections = set.sections.points.data();
-    out.topology =
-        sharedTopology({static_cast<std::uint32_t>(ringCount), n, set.flipWinding, set.capStart, set.capEnd});
+    out.topology = sharedTopology({static_cast<std::uint32_t>(ringCount), n, set.flipWinding, set.capStart,
+                                   set.capEnd, set.poleStart, set.poleEnd, set.wrap});
     out.capTriangles.clear();
     auto triangulateCap = [&](const std::vector<std::uint32_t>& loop, std::size_t ring) {
         if (loop.empty()) return;

@@ -126,6 +126,9 @@ Result<void> sweepRings(const SweepParams& params, RingSet& set) {
     set.coaxialCircles = false;  // a reused set may have been a lathe's
     set.capStart = params.capStart;
     set.capEnd = params.capEnd;
+    set.wrap = false;
+    // A tip, where the outline meets the central curve, is a pole: one vertex, a fan, no cap.
+    markPoles(set);
     return detail::buildSections(set, params.pointsPerRing, params.crossSections);
 }
 

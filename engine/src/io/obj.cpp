@@ -93,30 +93,32 @@ struct Offsets {
 };
 
 // Appends one component's object; false (with `error` set) if its mesh is not in the documented layout.
+// `vertices` is set to the number of `v` lines written.
 bool appendObject(std::string& out, const Component& component, const Mesh& mesh, const glm::mat4& world,
-                  bool withMaterial, Offsets& offsets, std::string& error) {
+                  bool withMaterial, Offsets& offsets, std::string& error, std::size_t& vertices) {
     const MeshTopology& topology = *mesh.topology;
     const std::size_t perRing = topology.pointsPerRing;
     const std::size_t rings = topology.rings;
     const std::size_t count = rings * perRing;
-    if (perRing < 3 || mesh.positions.size() != count || mesh.normals.size() != count ||
-        mesh.uvs.size() != count || topology.quads.size() % 4 != 0) {
+    if (perRing < 3 || rings < 2 || mesh.positions.size() != count || mesh.normals.size() != count ||
+        mesh.uvs.size() != count || topology.quads.size() % 4 != 0 || topology.fans.size() % 3 != 0) {
         error = "its mesh does not have rings x points-per-ring vertices with normals and UVs";
         return false;
     }
-    for (std::uint32_t index : topology.quads) {
-        if (index >= count) {
-            error = "its mesh has a face index out of range";
-            return false;
+    for (const std::vector<std::uint32_t>* faces :
+         {&topology.quads, &topology.fans, &topology.capStartLoop, &topology.capEndLoop}) {
+        for (std::uint32_t index : *faces) {
+            if (index >= count) {
+                error = "its mesh has a face index out of range";
+                return false;
+            }
         }
     }
-
     const glm::mat3 linear(world);
     const glm::mat3 normalMatrix = glm::transpose(glm::inverse(linear));
     // A mirroring transform (an odd number of negative scales) turns counter-clockwise faces clockwise;
     // reversing them keeps the outside outside.
     const bool mirrored = glm::determinant(linear) < 0.0f;
-
     out += "o ";
     out += objectName(component);
     if (withMaterial) {
@@ -124,48 +126,60 @@ bool appendObject(std::string& out, const Component& component, const Mesh& mesh
         out += materialName(component);
     }
     out += '\n';
+    // Welded vertices only (geometry/mesh.hpp): a pole is one `v`, and a closed profile's repeated ring
+    // is the first ring's, so the object is a closed surface wherever the component is. `index[k]` is
+    // grid vertex k's 0-based number among them, for the welded ones.
+    std::vector<std::uint32_t> index(count, 0);
     std::vector<glm::vec3> worldPositions(count);
+    std::size_t written = 0;
     for (std::size_t k = 0; k < count; ++k) {
+        if (topology.weld(static_cast<std::uint32_t>(k)) != k) continue;
+        index[k] = static_cast<std::uint32_t>(written++);
         worldPositions[k] = glm::vec3(world * glm::vec4(mesh.positions[k], 1.0f));
         appendLine(out, "v", worldPositions[k]);
     }
     // One extra column per ring at v = 1: the mesh shares its seam vertices, but a texture must not wrap
-    // from v = 1 back to 0 across the last quad of each ring.
+    // from v = 1 back to 0 across the last quad of each ring. Texture coordinates stay per corner, so a
+    // pole's fan triangles and a closed profile's last ring keep their own.
     for (std::size_t i = 0; i < rings; ++i) {
         const float u = mesh.uvs[i * perRing].x;
         for (std::size_t j = 0; j < perRing; ++j) appendLine(out, "vt", u, mesh.uvs[i * perRing + j].y);
         appendLine(out, "vt", u, 1.0f);
     }
     for (std::size_t k = 0; k < count; ++k) {
+        if (topology.weld(static_cast<std::uint32_t>(k)) != k) continue;
         glm::vec3 n = normalMatrix * mesh.normals[k];
         const float length = glm::length(n);
         if (length > 0.0f) n /= length;
         appendLine(out, "vn", n);
     }
-
     auto texCoordOf = [perRing](std::size_t vertex, bool seam) {
         const std::size_t ring = vertex / perRing;
         const std::size_t j = vertex % perRing;
         return ring * (perRing + 1) + (seam && j == 0 ? perRing : j);
     };
-    for (std::size_t q = 0; q < topology.quads.size(); q += 4) {
-        std::array<std::size_t, 4> corners{};
-        bool hasLast = false;
-        bool hasFirst = false;
-        for (std::size_t c = 0; c < 4; ++c) {
-            corners[c] = topology.quads[q + c];
-            hasLast = hasLast || corners[c] % perRing == perRing - 1;
-            hasFirst = hasFirst || corners[c] % perRing == 0;
+    // Quads, then the poles' triangles, each corner as welded vertex / its own texture coordinate /
+    // welded vertex's normal.
+    auto appendFaces = [&](const std::vector<std::uint32_t>& faces, std::size_t size) {
+        for (std::size_t f = 0; f < faces.size(); f += size) {
+            bool hasLast = false;
+            bool hasFirst = false;
+            for (std::size_t c = 0; c < size; ++c) {
+                hasLast = hasLast || faces[f + c] % perRing == perRing - 1;
+                hasFirst = hasFirst || faces[f + c] % perRing == 0;
+            }
+            const bool seam = hasLast && hasFirst;  // the face that closes the ring (j = n-1 to j = 0)
+            Line face("f");
+            for (std::size_t c = 0; c < size; ++c) {
+                const std::uint32_t corner = faces[f + (mirrored ? size - 1 - c : c)];
+                const std::size_t vertex = index[topology.weld(corner)];
+                face.corner(offsets.v + vertex, offsets.vt + texCoordOf(corner, seam), offsets.vn + vertex);
+            }
+            face.appendTo(out);
         }
-        const bool seam = hasLast && hasFirst;  // the quad that closes the ring (j = n-1 to j = 0)
-        Line face("f");
-        for (std::size_t c = 0; c < 4; ++c) {
-            const std::size_t vertex = corners[mirrored ? 3 - c : c];
-            face.corner(offsets.v + vertex, offsets.vt + texCoordOf(vertex, seam), offsets.vn + vertex);
-        }
-        face.appendTo(out);
-    }
-
+    };
+    appendFaces(topology.quads, 4);
+    appendFaces(topology.fans, 3);
     // Caps get one flat normal each: the ring's smooth normals point sideways, along the side surface, and
     // would shade a flat cap like a dome.
     std::size_t capNormals = 0;
@@ -173,12 +187,6 @@ bool appendObject(std::string& out, const Component& component, const Mesh& mesh
         if (loop->empty()) continue;
         std::vector<std::uint32_t> order(loop->begin(), loop->end());
         if (mirrored) std::reverse(order.begin(), order.end());
-        for (std::uint32_t vertex : order) {
-            if (vertex >= count) {
-                error = "its mesh has a cap index out of range";
-                return false;
-            }
-        }
         const glm::vec3 newell = io::newellNormal(worldPositions, order);
         const float length = glm::length(newell);
         const glm::vec3 n = length > 0.0f ? newell / length : newell;
@@ -187,8 +195,9 @@ bool appendObject(std::string& out, const Component& component, const Mesh& mesh
         out += 'f';
         for (std::uint32_t vertex : order) {
             out += ' ';
-            const std::size_t corner[3] = {offsets.v + vertex, offsets.vt + texCoordOf(vertex, false),
-                                           offsets.vn + count + capNormals};
+            const std::size_t corner[3] = {offsets.v + index[topology.weld(vertex)],
+                                           offsets.vt + texCoordOf(vertex, false),
+                                           offsets.vn + written + capNormals};
             for (std::size_t part = 0; part < 3; ++part) {
                 if (part > 0) out += '/';
                 char digits[24];
@@ -198,10 +207,10 @@ bool appendObject(std::string& out, const Component& component, const Mesh& mesh
         out += '\n';
         ++capNormals;
     }
-
-    offsets.v += count;
+    offsets.v += written;
     offsets.vt += rings * (perRing + 1);
-    offsets.vn += count + capNormals;
+    offsets.vn += written + capNormals;
+    vertices = written;
     return true;
 }
 
@@ -249,14 +258,15 @@ std::string writeObj(const Document& document, ObjExportReport* report, const st
             const std::size_t before = out.size();
             out.reserve(before + mesh.vertexCount() * 96);
             std::string error;
+            std::size_t vertices = 0;
             if (!appendObject(out, component, mesh, document.worldMatrix(component.id),
-                              !materialLibrary.empty(), offsets, error)) {
+                              !materialLibrary.empty(), offsets, error, vertices)) {
                 out.resize(before);
                 r.errors.push_back(io::reportLine(component, error));
                 continue;
             }
             ++r.objects;
-            r.vertices += mesh.vertexCount();
+            r.vertices += vertices;
             r.faces += mesh.faceCount();
         } catch (const std::bad_alloc&) {
             r.errors.push_back(io::reportLine(component, "out of memory while exporting it"));

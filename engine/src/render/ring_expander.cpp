@@ -49,6 +49,9 @@ static_assert(sizeof(ExpandConstants) == 32);
 inline constexpr std::uint32_t kFlipWinding = 1;
 inline constexpr std::uint32_t kCoaxialCircles = 2;
 inline constexpr std::uint32_t kWriteUvs = 4;  // the renderer draws no UVs: its dispatches leave them out
+inline constexpr std::uint32_t kPoleStart = 8;
+inline constexpr std::uint32_t kPoleEnd = 16;
+inline constexpr std::uint32_t kWrap = 32;
 
 // RingFrame is read as the std430 struct beside its declaration (generate/rings.hpp).
 static_assert(offsetof(RingFrame, u) == 12 && offsetof(RingFrame, axisA) == 16 &&
@@ -91,7 +94,8 @@ ExpandConstants constantsFor(const RingSet& set, std::uint32_t vertices, bool wr
     constants.ringCount = static_cast<std::uint32_t>(set.rings.size());
     constants.pointsPerRing = set.sections.pointsPerRing;
     constants.flags = (set.flipWinding ? kFlipWinding : 0u) | (set.coaxialCircles ? kCoaxialCircles : 0u) |
-                      (writeUvs ? kWriteUvs : 0u);
+                      (writeUvs ? kWriteUvs : 0u) | (set.poleStart ? kPoleStart : 0u) |
+                      (set.poleEnd ? kPoleEnd : 0u) | (set.wrap && set.rings.size() >= 3 ? kWrap : 0u);
     // Exactly rings.cpp's expression, so the coaxial collapse test sees the same number.
     constants.sinStep = std::sin(2.0f * glm::pi<float>() / static_cast<float>(set.sections.pointsPerRing));
     constants.vertexCount = vertices;

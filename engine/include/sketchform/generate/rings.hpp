@@ -58,6 +58,13 @@ struct RingSet {
     bool flipWinding = false;
     bool capStart = false;
     bool capEnd = false;
+    // Set by markPoles: ring 0 (the last ring) has zero radius, its axes exactly zero, and no cap. The
+    // faces join it to its neighbour by a fan and weld its points into one (geometry/mesh.hpp).
+    bool poleStart = false;
+    bool poleEnd = false;
+    // Set by the lathe for a closed profile: the last ring repeats the first and is welded to it, and
+    // the normals' differences across rings wrap round (so the two agree). No caps, no poles.
+    bool wrap = false;
     // Set by the per-ring pass when every ring is a circle (the single circle section) whose axes are
     // A = (0, r, 0) and B = (0, 0, r) with r = axisA.y >= 0 and whose centre lies on the x axis: a lathe
     // with no offsets. The central-difference normal of such a ring has the same length at every point,
@@ -74,6 +81,16 @@ void appendCircleSection(SectionTable& table);
 // its centroid and scaled to unit outer radius. Fails for a shape that is not closed, has < 3 points,
 // non-finite points, or no area.
 [[nodiscard]] Result<void> appendDrawnSection(SectionTable& table, const Polyline& shape);
+
+// Below this fraction of the largest ring's radius an end ring is a pole (float rounding of a profile
+// drawn onto the axis, or a sweep's tip, leaves radii around 1e-16 of the model's size).
+inline constexpr float kPoleRadiusFraction = 1e-5f;
+
+// The per-ring pass's last step at the ends (lathe and sweep): an end ring whose axes are both at most
+// kPoleRadiusFraction of the largest ring's radius becomes a pole (RingSet::poleStart/poleEnd): its
+// axes are set to exactly zero and its cap is dropped (a cap of no area is not a face). A ring next to
+// another pole stays as it is: a pole needs a ring with extent beside it. Nothing for a wrapped set.
+void markPoles(RingSet& set);
 
 // Fills ring.sectionA/B/blend for a ring at proportion u from sorted keys: `positions` are the keys'
 // positions in increasing order, key k is section k (+ `firstKey`) of the table.

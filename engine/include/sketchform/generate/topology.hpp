@@ -19,10 +19,14 @@ struct TopologyKey {
     bool flipWinding = false;
     bool capStart = false;
     bool capEnd = false;
+    bool poleStart = false;  // see MeshTopology: a pole end has a fan and no cap
+    bool poleEnd = false;
+    bool wrap = false;
     bool operator==(const TopologyKey&) const = default;
 };
 
-// Builds the faces without caching. Preconditions: rings >= 2, pointsPerRing >= 3.
+// Builds the faces without caching. Preconditions: rings >= 2, pointsPerRing >= 3; a pole end is not
+// capped, a wrapped topology has neither poles nor caps, and two poles need rings >= 3.
 [[nodiscard]] std::shared_ptr<const MeshTopology> buildTopology(const TopologyKey& key);
 
 // Returns the shared faces for `key`, building them on first use.

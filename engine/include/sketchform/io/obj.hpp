@@ -10,9 +10,13 @@
 // - Hidden components (visible == false) are left out; their visible children are still written.
 // - Object names are the component's name with whitespace, control characters and '#' replaced by
 //   '_' ("component_<id>" for an empty name); names are not made unique.
-// - Per object: rings * pointsPerRing `v` and `vn` lines (one smooth normal per vertex), then one more
-//   `vn` per cap (its flat, outward normal), rings * (pointsPerRing + 1) `vt` lines, and one `f` line
-//   per quad and per cap as `f v/vt/vn ...` with 1-based indices counted across the whole file.
+// - Per object: one `v` and one `vn` line per welded vertex (geometry/mesh.hpp: a pole is one vertex,
+//   a closed profile's repeated ring is its first; MeshTopology::weldedVertexCount of them, in grid
+//   order), then one more `vn` per cap (its flat, outward normal), rings * (pointsPerRing + 1) `vt`
+//   lines (per corner: a pole's fan triangles and the seams keep their own), and one `f` line per
+//   quad, per pole triangle and per cap as `f v/vt/vn ...` with 1-based indices counted across the
+//   whole file. A component closed at both ends (caps or poles) or a closed profile is a closed
+//   2-manifold: no boundary edge, no two `v` at one position.
 // - Faces are counter-clockwise seen from outside, also under a mirroring (negative-scale) transform.
 #pragma once
 
