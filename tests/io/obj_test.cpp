@@ -1,4 +1,5 @@
 #include <sketchform/io/obj.hpp>
+#include <sketchform/io/project.hpp>
 
 #include "io/io_fixtures.hpp"
 
@@ -339,6 +340,68 @@ TEST(ObjExport, BlenderImportsQuadsAndCaps) {
     EXPECT_NE(log.find("SKETCHFORM_MATERIAL Vase_1 0.750 0.250 0.500"), std::string::npos)
         << "Blender did not take the component's colour from the .mtl:\n"
         << log;
+}
+
+// Issue 14, as a new user would find it: every example's OBJ imported into Blender 3.4 is clean. A
+// component closed at both ends (caps or poles) or a closed profile is a closed surface, an open end is
+// exactly one boundary loop, and nothing is doubled, non-manifold or of zero area.
+TEST(ObjExport, BlenderSeesEveryExampleAsCleanSurfaces) {
+    if (std::system("command -v blender >/dev/null 2>&1") != 0) {
+        GTEST_SKIP() << "Blender is not installed (no `blender` on PATH), so the import check cannot run";
+    }
+    ScratchDir dir;
+    std::map<std::string, std::size_t> openEnds;  // "file object" -> open ends
+    std::string files;
+    for (const auto& entry :
+         std::filesystem::directory_iterator(std::string(SKETCHFORM_SOURCE_DIR) + "/assets")) {
+        if (entry.path().extension() != ".sketchform") continue;
+        Result<Document> doc = loadProject(entry.path());
+        ASSERT_TRUE(doc.ok()) << entry.path();
+        const std::filesystem::path obj = dir / (entry.path().stem().string() + ".obj");
+        ASSERT_TRUE(exportObj(*doc, obj).ok());
+        files += " '" + obj.string() + "'";
+        for (const Component& c : doc->components()) {
+            if (!c.visible) continue;
+            const Mesh mesh = meshOf(c);
+            const MeshTopology& t = *mesh.topology;
+            const std::size_t ends =
+                t.wrap ? 0 : (t.capStart || t.poleStart ? 0 : 1) + (t.capEnd || t.poleEnd ? 0 : 1);
+            std::string name = c.name;
+            for (char& ch : name) ch = ch == ' ' ? '_' : ch;
+            openEnds[obj.string() + " " + name] = ends;
+        }
+    }
+    ASSERT_GE(openEnds.size(), 50u);
+    const std::string script = std::string(SKETCHFORM_SOURCE_DIR) + "/tests/io/blender_surface_check.py";
+    const std::string command = "blender -b --factory-startup --python '" + script + "' --" + files + " > '" +
+                                (dir / "blender.log").string() + "' 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << test::slurp(dir / "blender.log");
+    std::istringstream log(test::slurp(dir / "blender.log"));
+    std::size_t seen = 0, closed = 0;
+    for (std::string line; std::getline(log, line);) {
+        if (!line.starts_with("SKETCHFORM_SURFACE ")) continue;
+        std::istringstream in(line.substr(19));
+        std::string file, object;
+        std::size_t loops = 0, boundary = 0, nonmanifold = 0, doubles = 0, zero = 0;
+        in >> file >> object;
+        std::string field;
+        for (std::size_t* value : {&loops, &boundary, &nonmanifold, &doubles, &zero}) {
+            in >> field;
+            *value = std::stoul(field.substr(field.find('=') + 1));
+        }
+        // Blender names a second object of the same name "name.001".
+        const std::string key = file + " " + object.substr(0, object.find('.'));
+        auto expected = openEnds.find(key);
+        ASSERT_NE(expected, openEnds.end()) << line;
+        EXPECT_EQ(loops, expected->second) << line;
+        EXPECT_EQ(nonmanifold, 0u) << line;
+        EXPECT_EQ(doubles, 0u) << line;
+        EXPECT_EQ(zero, 0u) << line;
+        ++seen;
+        closed += expected->second == 0 ? 1 : 0;
+    }
+    EXPECT_EQ(seen, openEnds.size()) << "Blender reported a different number of objects";
+    EXPECT_GT(closed, seen / 2) << "most example components are closed surfaces";
 }
 
 }  // namespace

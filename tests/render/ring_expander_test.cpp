@@ -224,7 +224,21 @@ TEST_F(RingExpanderTest, MatchesCpuOnLatheSweepAndCoaxialCases) {
     closedEnds.profile.points = {{-1.0f, 0.0f}, {-0.6f, 0.7f}, {0.4f, 0.8f}, {1.0f, 0.0f}};
     Result<RingSet> pointed = latheRings(closedEnds);
     ASSERT_TRUE(pointed.ok());
+    EXPECT_TRUE(pointed->poleStart && pointed->poleEnd) << "both ends are poles (their UVs differ)";
     worst.merge(expandBoth(gpu, *pointed, "lathe touching the axis (coaxial)"));
+
+    // A closed profile: the repeated last ring's normals wrap round to the first ring's.
+    LatheParams torus = plain;
+    torus.profile.points.clear();
+    torus.profile.closed = true;
+    for (int k = 0; k < 24; ++k) {
+        const float a = 6.2831853f * static_cast<float>(k) / 24.0f;
+        torus.profile.points.push_back({0.6f * std::cos(a), 2.0f + 0.6f * std::sin(a)});
+    }
+    Result<RingSet> ring = latheRings(torus);
+    ASSERT_TRUE(ring.ok());
+    ASSERT_TRUE(ring->wrap && ring->coaxialCircles);
+    worst.merge(expandBoth(gpu, *ring, "torus (coaxial)"));
 
     LatheParams shaped = plain;
     shaped.yOffset.points = {{-1.0f, 0.0f}, {0.0f, 0.3f}, {1.3f, -0.2f}};
@@ -251,7 +265,15 @@ TEST_F(RingExpanderTest, MatchesCpuOnLatheSweepAndCoaxialCases) {
     pointedShaped.profile = closedEnds.profile;
     Result<RingSet> pointedGeneral = latheRings(pointedShaped);
     ASSERT_TRUE(pointedGeneral.ok());
+    EXPECT_TRUE(pointedGeneral->poleStart && pointedGeneral->poleEnd);
     worst.merge(expandBoth(gpu, *pointedGeneral, "lathe touching the axis (general)"));
+
+    LatheParams shapedTorus = shaped;
+    shapedTorus.profile = torus.profile;
+    Result<RingSet> generalRing = latheRings(shapedTorus);
+    ASSERT_TRUE(generalRing.ok());
+    ASSERT_TRUE(generalRing->wrap && !generalRing->coaxialCircles);
+    worst.merge(expandBoth(gpu, *generalRing, "torus with cross sections, offsets and lean"));
 
     SweepParams sweep;
     sweep.bounding.closed = true;

@@ -69,6 +69,26 @@ Result<void> buildSections(RingSet& set, int pointsPerRing,
         positions.push_back(crossSections[k].position);
     }
     for (RingFrame& r : set.rings) assignSections(r, positions, 0);
+    if (set.wrap && set.rings.size() >= 2) {
+        // A closed profile has no ends: past the last key the shape blends on round to the first key
+        // (one turn later), so the repeated last ring is the first ring's shape and the tube closes.
+        const std::uint32_t last = static_cast<std::uint32_t>(positions.size() - 1);
+        const float span = positions.front() + 1.0f - positions.back();
+        for (RingFrame& r : set.rings) {
+            const bool after = r.u > positions.back();
+            const bool before = r.u < positions.front();
+            if (last == 0 || !(after || before)) continue;
+            const float past = (after ? r.u : r.u + 1.0f) - positions.back();
+            r.sectionA = last;
+            r.sectionB = 0;
+            r.sectionBlend = span > 0.0f ? std::clamp(past / span, 0.0f, 1.0f) : 0.0f;
+        }
+        const RingFrame first = set.rings.front();
+        RingFrame& end = set.rings.back();
+        end.sectionA = first.sectionA;
+        end.sectionB = first.sectionB;
+        end.sectionBlend = first.sectionBlend;
+    }
     return {};
 }
 

@@ -25,7 +25,8 @@ inline constexpr std::size_t kMaxCrossSections = 256;                          /
 // 0..1). `shape` is a closed curve drawn around any centre at any size: it is centred on its centroid
 // and scaled so its farthest point is at distance 1, then scaled by the ring's radius. Between keys, a
 // ring uses the point-by-point interpolation of its two neighbours; before the first key and after the
-// last, the nearest key's shape.
+// last, the nearest key's shape. On a closed lathe profile (a torus), which has no ends, the shapes
+// blend on from the last key round to the first, so the tube closes on itself.
 struct CrossSectionKey {
     float position = 0.0f;
     Polyline shape;  // closed, >= 3 points
