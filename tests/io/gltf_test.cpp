@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -299,6 +300,48 @@ TEST(GltfExport, TrianglesAreTheRenderersAndVerticesKeepTheMeshOrder) {
         EXPECT_EQ(material.HasMember("doubleSided") && material["doubleSided"].GetBool(), !capped)
             << "open ends show their inside";
     }
+}
+
+// A profile ending on the axis at both ends: the poles' fan triangles are in the file, each pole corner
+// with its own UV (glTF has per-vertex attributes only, as at the seam), and merged by position the
+// triangles are a closed surface, so the material is single-sided.
+TEST(GltfExport, PolesAreFansAndTheSurfaceIsClosedWhenMergedByPosition) {
+    ScratchDir dir;
+    Document doc;
+    Component egg = test::cappedLathe("Egg", 16);
+    egg.lathe.profile.points.clear();
+    for (int k = 0; k <= 20; ++k) {
+        const float a = 3.14159265f * static_cast<float>(k) / 20.0f;
+        egg.lathe.profile.points.push_back({-std::cos(a), 0.7f * std::sin(a)});
+    }
+    ASSERT_TRUE(doc.add(egg).ok());
+    Mesh mesh;
+    ASSERT_TRUE(generateComponent(doc.components()[0], mesh).ok());
+    ASSERT_TRUE(mesh.topology->poleStart && mesh.topology->poleEnd);
+    const Exported e = exported(doc, dir / "egg.glb");
+    const Gltf& g = e.gltf;
+    ASSERT_TRUE(g.ok);
+    const auto& primitive = g.at("meshes", 0)["primitives"][0];
+    const std::vector<glm::vec3> p = g.vec3s(primitive["attributes"]["POSITION"].GetUint64());
+    const std::vector<std::uint32_t> indices = g.indices(primitive["indices"].GetUint64());
+    EXPECT_EQ(indices.size(), mesh.topology->triangles.size());
+    EXPECT_EQ(indices.size() / 3, 2 * mesh.topology->quadCount() + mesh.topology->fanCount());
+    std::map<std::pair<std::array<float, 3>, std::array<float, 3>>, int> edges;
+    auto key = [](glm::vec3 v) { return std::array<float, 3>{v.x, v.y, v.z}; };
+    for (std::size_t t = 0; t < indices.size(); t += 3) {
+        for (std::size_t c = 0; c < 3; ++c) {
+            const glm::vec3 a = p[indices[t + c]], b = p[indices[t + (c + 1) % 3]];
+            ASSERT_NE(a, b) << "triangle " << t / 3 << " has an edge of zero length";
+            ++edges[{key(a), key(b)}];
+        }
+    }
+    for (const auto& [edge, count] : edges) {
+        EXPECT_EQ(count, 1) << "a directed edge used twice";
+        EXPECT_EQ(edges.count({edge.second, edge.first}), 1u) << "an edge without its twin: a hole";
+    }
+    const auto& material = g.at("materials", 0);
+    EXPECT_FALSE(material.HasMember("doubleSided") && material["doubleSided"].GetBool())
+        << "a closed surface shows no inside";
 }
 
 TEST(GltfExport, LargeMeshesUse32BitIndices) {

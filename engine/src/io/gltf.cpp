@@ -173,7 +173,7 @@ struct Layout {
     std::vector<std::uint32_t> startLoop, endLoop;
     std::uint32_t seamFirst = 0, startFirst = 0, endFirst = 0, total = 0;
     std::vector<std::uint32_t> indices;  // triangles, in glTF vertex numbers
-    bool closed = false;                 // capped at both ends
+    bool closed = false;                 // a closed surface: both ends capped or poles, or a closed profile
 };
 
 // Unit length for the validator, whatever the generator gave: a normal of a degenerate vertex (zero) is
@@ -198,7 +198,8 @@ Result<Layout> makeLayout(const Mesh& mesh) {
     }
     l.startLoop = topology.capStartLoop;
     l.endLoop = topology.capEndLoop;
-    l.closed = !l.startLoop.empty() && !l.endLoop.empty();
+    l.closed = topology.wrap ||
+               ((!l.startLoop.empty() || topology.poleStart) && (!l.endLoop.empty() || topology.poleEnd));
     l.seamFirst = l.count;
     l.startFirst = l.seamFirst + l.rings;
     l.endFirst = l.startFirst + static_cast<std::uint32_t>(l.startLoop.size());
