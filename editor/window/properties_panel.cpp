@@ -174,6 +174,11 @@ void drawShape(EditorState& state, const Component& shown) {
         Component edited = shown;
         bool& cap = isLathe ? edited.lathe.capStart : edited.sweep.capStart;
         const bool changed = ImGui::Checkbox("Cap start", &cap);
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip(
+                "Close the first ring with one face (an end on the axis or a tip is closed "
+                "by a pole and needs none)");
+        }
         editWidget(state, id, edited, changed, "Cap start");
     }
     ImGui::SameLine();
@@ -181,6 +186,11 @@ void drawShape(EditorState& state, const Component& shown) {
         Component edited = shown;
         bool& cap = isLathe ? edited.lathe.capEnd : edited.sweep.capEnd;
         const bool changed = ImGui::Checkbox("Cap end", &cap);
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip(
+                "Close the last ring with one face (an end on the axis or a tip is closed "
+                "by a pole and needs none)");
+        }
         editWidget(state, id, edited, changed, "Cap end");
     }
 }
