@@ -81,10 +81,11 @@ vec3 ringPoint(uint i, uint j) {
     return p;
 }
 
-// rings.cpp collapsedNormal: back along the advance direction at the first ring, forward elsewhere.
+// rings.cpp collapsedNormal: back along the advance direction at the first ring, forward elsewhere
+// (and at the first ring of a wrapped set, which is also its last).
 vec3 collapsedNormal(uint i) {
     const vec3 t = rings[i].tangent;
-    return i == 0u ? -t : t;
+    return i == 0u && (params.flags & kWrap) == 0u ? -t : t;
 }
 
 // rings.cpp previousRing / nextRing: the neighbours across rings, the ends clamped to the ring itself

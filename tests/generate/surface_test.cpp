@@ -211,6 +211,30 @@ TEST(Torus, CrossSectionsBlendRoundTheSeamSoTheTubeCloses) {
     EXPECT_TRUE(test::closedSurface(*mesh->topology));
 }
 
+TEST(Torus, AClosedProfileStartingOnTheAxisGivesItsWeldedRingsOneNormal) {
+    // Not a clean surface (the ring on the axis is not welded: a closed profile has no ends), but the
+    // first and repeated last ring, which weld() joins, must still agree in everything but u.
+    LatheParams p;
+    p.profile.closed = true;
+    for (int k = 0; k < 32; ++k) {
+        const float a = 6.2831853f * static_cast<float>(k) / 32.0f - 1.5707963f;
+        p.profile.points.push_back({0.5f * std::cos(a), 0.5f + 0.5f * std::sin(a)});
+    }
+    p.profile.points.front() = {0.0f, 0.0f};
+    p.sampleLength = 0.1f;
+    p.pointsPerRing = 16;
+    for (const bool offsets : {false, true}) {
+        if (offsets) p.yOffset.points = {{-1.0f, 0.0f}, {1.0f, 0.0f}};
+        Result<Mesh> mesh = generateLathe(p);
+        ASSERT_TRUE(mesh) << mesh.error().message;
+        const std::size_t last = (mesh->topology->rings - 1) * 16;
+        for (std::size_t j = 0; j < 16; ++j) {
+            EXPECT_EQ(mesh->positions[j], mesh->positions[last + j]) << offsets;
+            EXPECT_EQ(mesh->normals[j], mesh->normals[last + j]) << offsets;
+        }
+    }
+}
+
 // The checks themselves: each kind of unclean surface is caught.
 TEST(SurfaceChecks, CatchAnUnweldedPoleAHoleAndAFlippedFace) {
     Result<Mesh> good = generateLathe(egg());

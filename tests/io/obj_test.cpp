@@ -366,9 +366,15 @@ TEST(ObjExport, BlenderSeesEveryExampleAsCleanSurfaces) {
             const MeshTopology& t = *mesh.topology;
             const std::size_t ends =
                 t.wrap ? 0 : (t.capStart || t.poleStart ? 0 : 1) + (t.capEnd || t.poleEnd ? 0 : 1);
+            // The object's name as the OBJ export writes it (io/obj.hpp).
             std::string name = c.name;
-            for (char& ch : name) ch = ch == ' ' ? '_' : ch;
-            openEnds[obj.string() + " " + name] = ends;
+            for (char& ch : name) {
+                const auto byte = static_cast<unsigned char>(ch);
+                if (byte <= 0x20 || byte == 0x7f || ch == '#') ch = '_';
+            }
+            ASSERT_TRUE(openEnds.emplace(obj.string() + " " + name, ends).second)
+                << "two components named " << name << " in " << entry.path()
+                << ": the test cannot tell them apart";
         }
     }
     ASSERT_GE(openEnds.size(), 50u);
@@ -389,9 +395,11 @@ TEST(ObjExport, BlenderSeesEveryExampleAsCleanSurfaces) {
             in >> field;
             *value = std::stoul(field.substr(field.find('=') + 1));
         }
-        // Blender names a second object of the same name "name.001".
-        const std::string key = file + " " + object.substr(0, object.find('.'));
-        auto expected = openEnds.find(key);
+        auto expected = openEnds.find(file + " " + object);
+        if (expected == openEnds.end() && object.size() > 4 && object[object.size() - 4] == '.') {
+            // Blender names an object "name.001" when "name" is taken (by an earlier file's).
+            expected = openEnds.find(file + " " + object.substr(0, object.size() - 4));
+        }
         ASSERT_NE(expected, openEnds.end()) << line;
         EXPECT_EQ(loops, expected->second) << line;
         EXPECT_EQ(nonmanifold, 0u) << line;

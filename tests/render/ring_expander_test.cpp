@@ -92,7 +92,8 @@ void count(const RingSet& set, const Mesh& cpu, Coverage& c) {
     for (const RingFrame& r : set.rings) c.blended += r.sectionA != r.sectionB && r.sectionBlend > 0.0f;
     const std::uint32_t n = set.sections.pointsPerRing;
     for (std::size_t i = 0; i < set.rings.size(); ++i) {
-        const glm::vec3 t = i == 0 ? -set.rings[i].tangent : set.rings[i].tangent;
+        const bool first = i == 0 && !(set.wrap && set.rings.size() >= 3);  // rings.cpp collapsedNormal
+        const glm::vec3 t = first ? -set.rings[i].tangent : set.rings[i].tangent;
         for (std::uint32_t j = 0; j < n; ++j) c.collapsed += cpu.normals[i * n + j] == t;
     }
 }
@@ -239,6 +240,15 @@ TEST_F(RingExpanderTest, MatchesCpuOnLatheSweepAndCoaxialCases) {
     ASSERT_TRUE(ring.ok());
     ASSERT_TRUE(ring->wrap && ring->coaxialCircles);
     worst.merge(expandBoth(gpu, *ring, "torus (coaxial)"));
+    LatheParams touching = torus;
+    touching.profile.points.front() = {touching.profile.points.front().x, 0.0f};
+    for (glm::vec2& q : touching.profile.points) q.y -= 1.4f;  // the circle now grazes the axis
+    touching.profile.points.front().y = 0.0f;
+    Result<RingSet> grazing = latheRings(touching);
+    ASSERT_TRUE(grazing.ok());
+    ASSERT_TRUE(grazing->wrap);
+    EXPECT_EQ(grazing->rings.front().axisA, glm::vec3(0.0f)) << "the first ring lies on the axis";
+    worst.merge(expandBoth(gpu, *grazing, "torus with a ring on the axis"));
 
     LatheParams shaped = plain;
     shaped.yOffset.points = {{-1.0f, 0.0f}, {0.0f, 0.3f}, {1.3f, -0.2f}};

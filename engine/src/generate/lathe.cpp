@@ -152,6 +152,8 @@ Result<void> latheRings(const LatheParams& params, RingSet& set) {
     set.capStart = params.capStart && !closedProfile;
     set.capEnd = params.capEnd && !closedProfile;
     set.wrap = closedProfile;
+    // The repeated ring is ring 0 again, advance direction included (a collapsed ring's normal).
+    if (closedProfile && count >= 2) set.rings.back().tangent = set.rings.front().tangent;
     // A profile end on the axis (within rounding) is a pole: one vertex, a fan, no cap.
     markPoles(set);
     // No offsets: every ring is (x, 0, 0) + |y| (0, cos, sin), the case the per-vertex pass can shade

@@ -90,8 +90,16 @@ void markPoles(RingSet& set) {
         return std::max(glm::dot(r.axisA, r.axisA), glm::dot(r.axisB, r.axisB));
     };
     float largest2 = 0.0f;
-    for (const RingFrame& r : set.rings) largest2 = std::max(largest2, radius2(r));
-    const float limit2 = kPoleRadiusFraction * kPoleRadiusFraction * largest2;
+    glm::vec3 lo = set.rings.front().centre, hi = lo;
+    for (const RingFrame& r : set.rings) {
+        largest2 = std::max(largest2, radius2(r));
+        lo = glm::min(lo, r.centre);
+        hi = glm::max(hi, r.centre);
+    }
+    // About the mesh's extent: the centres' box widened by the largest ring on both sides.
+    const float extent = glm::length(hi - lo) + 2.0f * std::sqrt(largest2);
+    const float limit = std::max(kPoleRadiusFraction * std::sqrt(largest2), kPoleExtentFraction * extent);
+    const float limit2 = limit * limit;
     auto small = [&](std::size_t i) { return radius2(set.rings[i]) <= limit2; };
     // Every ring small: no surface to close with a pole (a profile lying on the axis).
     if (!(largest2 > 0.0f)) return;
@@ -134,9 +142,11 @@ std::size_t nextRing(const RingSet& set, std::size_t i) {
 // the advance direction at the first ring, forward at the last. A collapse in the middle (a profile
 // crossing the axis) has no outward direction at all; it gets the advance direction, and shading there
 // is a pinch either way.
+// A wrapped set (a closed profile) has no first ring in this sense: its ring 0 and its repeated last
+// ring are one ring, and both take the advance direction (the lathe gives them one tangent).
 glm::vec3 collapsedNormal(const RingSet& set, std::size_t ring) {
     const glm::vec3 t = set.rings[ring].tangent;
-    return ring == 0 ? -t : t;
+    return ring == 0 && !(set.wrap && set.rings.size() >= 3) ? -t : t;
 }
 
 float cross2(glm::vec2 a, glm::vec2 b) {
@@ -464,7 +474,7 @@ void attachFaces(const RingSet& set, Mesh& out) {
     const std::uint32_t n = set.sections.pointsPerRing;
     const glm::vec2* sections = set.sections.points.data();
     out.topology = sharedTopology({static_cast<std::uint32_t>(ringCount), n, set.flipWinding, set.capStart,
-                                   set.capEnd, set.poleStart, set.poleEnd, set.wrap});
+                                   set.capEnd, set.poleStart, set.poleEnd, set.wrap && ringCount >= 3});
     out.capTriangles.clear();
     auto triangulateCap = [&](const std::vector<std::uint32_t>& loop, std::size_t ring) {
         if (loop.empty()) return;

@@ -58,7 +58,7 @@ struct RingSet {
     bool flipWinding = false;
     bool capStart = false;
     bool capEnd = false;
-    // Set by markPoles: ring 0 (the last ring) has zero radius, its axes exactly zero, and no cap. The
+    // Set by markPoles: ring 0 (or the last ring) has zero radius, its axes exactly zero, and no cap. The
     // faces join it to its neighbour by a fan and weld its points into one (geometry/mesh.hpp).
     bool poleStart = false;
     bool poleEnd = false;
@@ -82,12 +82,15 @@ void appendCircleSection(SectionTable& table);
 // non-finite points, or no area.
 [[nodiscard]] Result<void> appendDrawnSection(SectionTable& table, const Polyline& shape);
 
-// Below this fraction of the largest ring's radius an end ring is a pole (float rounding of a profile
-// drawn onto the axis, or a sweep's tip, leaves radii around 1e-16 of the model's size).
+// Below this fraction of the largest ring's radius, or kPoleExtentFraction of the component's extent,
+// an end ring is a pole (float rounding of a profile drawn onto the axis, or a sweep's tip, leaves radii
+// around 1e-16 of the model's size). The second keeps a long thin component's end, whose points would
+// be closer than a millionth of its size, from staying an unwelded ring.
 inline constexpr float kPoleRadiusFraction = 1e-5f;
+inline constexpr float kPoleExtentFraction = 1e-6f;
 
 // The per-ring pass's last step at the ends (lathe and sweep): an end ring whose axes are both at most
-// kPoleRadiusFraction of the largest ring's radius becomes a pole (RingSet::poleStart/poleEnd): its
+// that long becomes a pole (RingSet::poleStart/poleEnd): its
 // axes are set to exactly zero and its cap is dropped (a cap of no area is not a face). A ring next to
 // another pole stays as it is: a pole needs a ring with extent beside it. Nothing for a wrapped set.
 void markPoles(RingSet& set);
