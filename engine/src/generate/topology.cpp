@@ -37,21 +37,12 @@ std::shared_ptr<const MeshTopology> buildTopology(const TopologyKey& key) {
             // Counter-clockwise from outside; the per-ring pass decided which way round that is.
             const std::uint32_t v1 = key.flipWinding ? d : b;
             const std::uint32_t v3 = key.flipWinding ? b : d;
-            if (startFan) {
-                // a and d are the pole: pole corner j (a), then the quad's other two in its order.
-                if (key.flipWinding) {
-                    t->fans.insert(t->fans.end(), {a, c, b});
-                } else {
-                    t->fans.insert(t->fans.end(), {a, b, c});
-                }
-                continue;
-            }
-            if (endFan) {
-                // b and c are the pole: its corner j is b.
-                if (key.flipWinding) {
-                    t->fans.insert(t->fans.end(), {a, d, b});
-                } else {
-                    t->fans.insert(t->fans.end(), {a, b, d});
+            if (startFan || endFan) {
+                // The quad less its second pole corner (d at a start pole, c at an end pole): a triangle
+                // wound like the quad, whose pole corner is point j of the pole ring.
+                const std::uint32_t drop = startFan ? d : c;
+                for (const std::uint32_t k : {a, v1, c, v3}) {
+                    if (k != drop) t->fans.push_back(k);
                 }
                 continue;
             }
