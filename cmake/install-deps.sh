@@ -11,6 +11,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libglm-dev libcereal-dev rapidjson-dev
   libtbb-dev                    # the evaluator's worker pool (oneTBB)
+  libosd-dev                    # OpenSubdiv: Catmull-Clark subdivision (engine/surface)
   # test and benchmark
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev   # libFuzzer for the project-file fuzzer

@@ -40,7 +40,7 @@ int run(int argc, char** argv) {
             return sf::cli::runExport(
                 {invocation->file, invocation->output, invocation->frame, invocation->frames,
                  sf::cli::stderrIsInteractive(), invocation->tolerance, invocation->toleranceRelative,
-                 std::string("Sketchform ") + SKETCHFORM_VERSION},
+                 std::string("Sketchform ") + SKETCHFORM_VERSION, invocation->subdivide},
                 std::cout, std::cerr);
         case sf::cli::Command::Render:
             return sf::cli::runRender(
@@ -56,7 +56,8 @@ int run(int argc, char** argv) {
                 {invocation->file, invocation->synthetic, invocation->benchFrames, invocation->threads,
                  invocation->json, sf::cli::stderrIsInteractive(), invocation->render, invocation->readback,
                  invocation->preview, invocation->width.value_or(1280), invocation->height.value_or(720),
-                 invocation->device, invocation->regen.value_or(sf::cli::RegenMode::Auto)},
+                 invocation->device, invocation->regen.value_or(sf::cli::RegenMode::Auto),
+                 invocation->subdivide},
                 std::cout, std::cerr);
         case sf::cli::Command::Open: {
             sf::editor::EditorOptions options;

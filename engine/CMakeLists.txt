@@ -6,7 +6,8 @@
 #   sf_generate  lathe, sweep, cross sections, topology      uses geometry
 #   sf_scene     Document, components, transforms           uses generate
 #   sf_anim      keyframes, easing, timeline, evaluation     uses scene
-#   sf_eval      per-frame evaluation, dirty tracking, mesh cache  uses anim, scene
+#   sf_surface   Catmull-Clark subdivision                  uses geometry, generate; OpenSubdiv (private)
+#   sf_eval      per-frame evaluation, dirty tracking, mesh cache  uses anim, scene, surface
 #   sf_io        project files (cereal), OBJ and glTF export uses scene, anim, eval
 #   sf_render    Vulkan device, targets, buffers, camera, PNG     uses scene; Vulkan, libpng (private)
 #   sf_pick      ray picking: an Embree BVH per component   uses eval, scene, geometry; Embree (private)
@@ -40,19 +41,32 @@ sketchform_module(anim
           src/anim/evaluate.cpp
   DEPS sf_scene)
 
+# Catmull-Clark subdivision (Debian's libosd-dev 3.5): the only module that includes OpenSubdiv. Its Far
+# layer is in osdCPU; OpenSubdiv stays private, surface's header speaks Mesh. Found by hand: Debian's
+# OpenSubdivConfig.cmake names static libraries the package does not ship, so find_package fails.
+find_path(OPENSUBDIV_INCLUDE_DIR opensubdiv/far/topologyRefiner.h REQUIRED)
+find_library(OPENSUBDIV_CPU_LIBRARY osdCPU REQUIRED)
+add_library(sf_opensubdiv INTERFACE)
+target_include_directories(sf_opensubdiv SYSTEM INTERFACE ${OPENSUBDIV_INCLUDE_DIR})
+target_link_libraries(sf_opensubdiv INTERFACE ${OPENSUBDIV_CPU_LIBRARY})
+sketchform_module(surface
+  SOURCES src/surface/subdivide.cpp
+  DEPS sf_geometry sf_generate
+  PRIVATE_DEPS sf_opensubdiv)
+
 find_package(cereal REQUIRED)
 # oneTBB (Debian's libtbb-dev) is the worker pool: persistent threads and work stealing.
 find_package(TBB REQUIRED)
 sketchform_module(eval
   SOURCES src/eval/evaluator.cpp src/eval/synthetic_scene.cpp
-  DEPS sf_anim sf_scene
+  DEPS sf_anim sf_scene sf_surface
   PRIVATE_DEPS TBB::tbb)
 
 # glTF export samples the Evaluator (what the renderer draws), so io sits above eval. rapidjson (a
 # header library, also cereal's) writes the glTF JSON.
 sketchform_module(io
   SOURCES src/io/atomic_file.cpp src/io/project.cpp src/io/obj.cpp src/io/gltf.cpp
-  DEPS sf_scene sf_anim sf_eval
+  DEPS sf_scene sf_anim sf_eval sf_surface
   PRIVATE_DEPS cereal::cereal)
 
 # CPU picking: one triangle BVH per component over the Evaluator's meshes (pick/picker.hpp says why it

@@ -4,6 +4,8 @@
 // kept as text in the first pass, because `--frames` means a range for export and a count for bench.
 #include "cli/args.hpp"
 
+#include <sketchform/generate/params.hpp>
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -44,6 +46,7 @@ enum class ValueOption : std::uint8_t {
     Benchmark,
     Tolerance,
     Regen,
+    Subdivide,
     kCount
 };
 struct ValueOptionSpec {
@@ -62,6 +65,7 @@ constexpr std::array<ValueOptionSpec, static_cast<std::size_t>(ValueOption::kCou
     {"--benchmark", "a number of frames"},
     {"--tolerance", "a distance in model units or a percentage, such as 0.1%"},
     {"--regen", "a vertex pass: cpu, gpu or auto"},
+    {"--subdivide", "a subdivision level from 0 to 3"},
 }};
 
 // A whole decimal number, all of `text`, in [lo, hi].
@@ -414,6 +418,16 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
     } else if (value(ValueOption::Camera)) {
         return onlyFor("--camera", "render");
     }
+    // --subdivide N: every component at level N, for export and bench (the scene as saved otherwise).
+    if (command == Command::Export || bench) {
+        if (auto text = value(ValueOption::Subdivide)) {
+            Result<int> level = countOption("--subdivide", *text, 0, kMaxSubdivisionLevel, "levels");
+            if (!level) return level.error();
+            invocation.subdivide = *level;
+        }
+    } else if (value(ValueOption::Subdivide)) {
+        return onlyFor("--subdivide", "export and bench");
+    }
     if (bench) {
         if (auto text = value(ValueOption::Frames)) {
             Result<int> count = countOption("--frames", *text, 1, kMaxBenchFrames, "frames");
@@ -480,11 +494,12 @@ std::string usageText(std::string_view program) {
   {p} info FILE
       List FILE's components: kind, vertex and face counts, world bounds, and any generation
       error.
-  {p} export FILE -o OUT.obj [--frame N | --frames A-B]
+  {p} export FILE -o OUT.obj [--frame N | --frames A-B] [--subdivide N]
       Write FILE's visible components to a Wavefront OBJ file (and OUT.mtl with their
       colours). --frame N exports the animation at frame N; --frames A-B writes one file per
       frame, OUT_0001.obj and so on (or into OUT when it is a directory or ends in '/').
-  {p} export FILE -o OUT.glb|OUT.gltf [--frame N | --frames A-B] [--tolerance T]
+      Each component is subdivided at its own level, or at --subdivide N (0 to 3).
+  {p} export FILE -o OUT.glb|OUT.gltf [--frame N | --frames A-B] [--tolerance T] [--subdivide N]
       Write FILE as glTF 2.0 (.glb binary, or .gltf with OUT.bin beside it): the hierarchy,
       meshes and materials, and for an animated project its timeline as glTF animation
       (transforms, visibility, and shapes as morph targets within --tolerance: model units,
@@ -493,7 +508,7 @@ std::string usageText(std::string_view program) {
   {p} render FILE -o OUT.png [--frame N | --frames A-B] [--size WxH] [--camera VIEW] [--regen MODE]
       Draw FILE with the Vulkan renderer, without a window. --frames A-B writes numbered PNGs
       (OUT_0001.png..., or into OUT/), or a video when OUT ends in .mp4 or .gif (needs ffmpeg).
-  {p} bench (FILE | --synthetic N) [--frames N] [--threads K] [--json] [--render]
+  {p} bench (FILE | --synthetic N) [--frames N] [--threads K] [--json] [--render] [--subdivide N]
       Play the animation without a display and report the time to evaluate and regenerate
       each frame (min, median, max), components regenerated per frame, vertices per second
       and peak memory. --synthetic N benchmarks N lathes of 200 x 64, all animated.
@@ -510,6 +525,9 @@ Options:
                      file animating them)
       --tolerance T  export to glTF: how far blended morph targets may stray from a frame's
                      true mesh: T model units, or T% of each component's size (default 0.1%)
+      --subdivide N  export, bench: every component subdivided N times (0 to 3, Catmull-Clark
+                     on the limit surface, as Blender's Subdivision Surface); default: each
+                     component's own level
       --frames N     bench: play N frames (default: the timeline, start to end)
       --size WxH     render, bench --render: image size in pixels (default 1280x720)
       --camera VIEW  render: front, side, top or orbit:DEG (default orbit:30), framed on the scene

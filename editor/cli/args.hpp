@@ -92,6 +92,9 @@ struct Invocation {
     // component's largest extent; finite and positive, a percentage at most 100). Absent: 0.1%.
     std::optional<float> tolerance;
     bool toleranceRelative = false;  // tolerance is a fraction (T% / 100) of each component's extent
+    // Export and bench: --subdivide N (0..kMaxSubdivisionLevel) sets every component's subdivision
+    // level; absent, each component's own applies.
+    std::optional<int> subdivide;
     // Bench: frames to play (--frames N, 1..kMaxBenchFrames; absent: the timeline's length), worker
     // threads (--threads K, 1..kMaxThreads; absent: the machine's cores), JSON output, and the synthetic
     // scene size (--synthetic N, 1..kMaxSyntheticComponents) used in place of FILE.

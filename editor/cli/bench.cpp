@@ -87,6 +87,10 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         doc = std::move(*loaded);
         scene = options.file.string();
     }
+    if (options.subdivide) {
+        setSubdivisionEverywhere(doc, *options.subdivide);
+        scene += ", subdivision level " + std::to_string(*options.subdivide);
+    }
     const Timeline timeline = doc.timeline();
     const auto span = static_cast<std::size_t>(frameCount(timeline));
     const auto frames = static_cast<std::size_t>(

@@ -41,6 +41,9 @@ struct BenchOptions {
     std::uint32_t height = 720;
     std::string device;
     RegenMode regen = RegenMode::Auto;  // --regen (with render): where vertices are made
+    // --subdivide N: every component at subdivision level N (the first frame builds the refinement,
+    // reported apart as first_frame_ms; the frames after only re-evaluate it).
+    std::optional<int> subdivide;
 };
 
 // Exit code: kExitOk; kExitFailure when the file cannot be loaded (nothing is measured) or when a

@@ -13,6 +13,7 @@
 #include <sketchform/io/obj.hpp>
 #include <sketchform/io/project.hpp>
 #include <sketchform/scene/document.hpp>
+#include <sketchform/surface/subdivide.hpp>
 
 #include <glm/common.hpp>
 #include <glm/mat4x4.hpp>
@@ -139,7 +140,7 @@ std::size_t printSummary(const fs::path& file, const Document& document, std::os
     std::size_t totalVertices = 0;
     std::size_t totalFaces = 0;
     Bounds total;
-    Mesh mesh;  // reused: generateComponent keeps its storage between components
+    Mesh mesh, subdivided;  // reused: generateComponent keeps its storage between components
     for (const Component& component : components) {
         out << "  [" << component.id << "] " << quotedName(component.name) << ' ' << toString(component.kind);
         if (component.parent != kNoComponent) {
@@ -158,17 +159,26 @@ std::size_t printSummary(const fs::path& file, const Document& document, std::os
         if (generated) {
             generated = generateComponent(component, mesh);
         }
+        // At the level the component is drawn and exported at; the counts are the OBJ export's.
+        if (generated && component.subdivision > 0) {
+            generated = subdivide(mesh, component.subdivision, subdivided);
+            if (generated) std::swap(mesh, subdivided);
+        }
         if (!generated) {
             ++failed;
             out << "error: " << withoutNamePrefix(generated.error().message, component.name) << '\n';
             continue;
         }
         const Bounds bounds = worldBounds(mesh, document.worldMatrix(component.id));
-        totalVertices += mesh.vertexCount();
+        // A subdivided mesh counts its vertices as written (welded); a ring mesh its grid, as before.
+        const std::size_t vertices =
+            component.subdivision > 0 ? mesh.topology->weldedVertexCount() : mesh.vertexCount();
+        totalVertices += vertices;
         totalFaces += mesh.faceCount();
         extend(total, bounds);
-        out << mesh.vertexCount() << " vertices, " << mesh.faceCount() << " faces, bounds "
-            << formatBounds(bounds) << '\n';
+        out << vertices << " vertices, " << mesh.faceCount() << " faces";
+        if (component.subdivision > 0) out << " (subdivision " << int{component.subdivision} << ')';
+        out << ", bounds " << formatBounds(bounds) << '\n';
     }
 
     out << "total: " << plural(components.size(), "component", "components");
@@ -324,6 +334,7 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
         return kExitUsage;
     }
     Result<Document> document = load(options.file);
+    if (document && options.subdivide) setSubdivisionEverywhere(*document, *options.subdivide);
     if (document && gltf) return exportGltfFile(options, *document, out, err);
     if (!document) {
         err << "sketchform: " << document.error().message << '\n';

@@ -29,6 +29,7 @@ struct ExportOptions {
     std::optional<float> tolerance;    // glTF only: --tolerance, model units or (relative) a fraction
     bool toleranceRelative = false;
     std::string generator = "Sketchform";  // glTF asset.generator ("Sketchform <version>")
+    std::optional<int> subdivide;          // --subdivide N: every component at subdivision level N
 };
 
 // `sketchform export FILE -o OUT`: writes the visible components as OBJ (sf::exportObj, atomic) and

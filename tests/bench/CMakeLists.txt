@@ -40,3 +40,11 @@ sketchform_warnings(export_bench)
 add_test(NAME export_bench_runs
          COMMAND export_bench --benchmark_min_time=0.001 --benchmark_filter=Example/example:2)
 set_tests_properties(export_bench_runs PROPERTIES FAIL_REGULAR_EXPRESSION "Failed to match")
+
+add_executable(surface_bench surface_bench.cpp)
+target_link_libraries(surface_bench PRIVATE sf_surface sf_generate benchmark::benchmark)
+target_include_directories(surface_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+sketchform_warnings(surface_bench)
+add_test(NAME surface_bench_runs
+         COMMAND surface_bench --benchmark_min_time=0.001 --benchmark_filter=level:1)
+set_tests_properties(surface_bench_runs PROPERTIES FAIL_REGULAR_EXPRESSION "Failed to match")

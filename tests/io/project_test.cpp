@@ -291,6 +291,40 @@ TEST(ProjectFile, MirrorsRoundTrip) {
     EXPECT_EQ(serializeProject(test::richDocument()).find("mirror"), std::string::npos);
 }
 
+TEST(ProjectFile, SubdivisionLevelsRoundTripAndOlderFilesLoadAsZero) {
+    Document doc = test::richDocument();
+    const ComponentId id = doc.components().front().id;
+    Component c = *doc.find(id);
+    c.subdivision = 2;
+    ASSERT_TRUE(doc.update(id, c));
+    const std::string text = serializeProject(doc);
+    EXPECT_NE(text.find(R"("subdivision": 2)"), std::string::npos);
+    auto loaded = parseProject(text);
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    EXPECT_EQ(loaded->find(id)->subdivision, 2);
+    EXPECT_EQ(serializeProject(*loaded), text);
+    // Level 0 writes nothing, so a file from before subdivision existed loads as 0 and saves unchanged.
+    EXPECT_EQ(serializeProject(test::richDocument()).find("subdivision"), std::string::npos);
+    auto old = parseProject(project(latheJson()));
+    ASSERT_TRUE(old.ok()) << old.error().message;
+    EXPECT_EQ(old->components().front().subdivision, 0);
+}
+
+TEST(ProjectFile, RejectsBadSubdivisionLevelsNamingTheField) {
+    EXPECT_EQ(
+        errorOf(project(latheJson(R"("subdivision": 4)"))),
+        "input: components[0].subdivision: 4 is not a subdivision level (expected a whole number from 0 "
+        "to 3)");
+    EXPECT_EQ(
+        errorOf(project(latheJson(R"("subdivision": -1)"))),
+        "input: components[0].subdivision: -1 is not a subdivision level (expected a whole number from 0 "
+        "to 3)");
+    for (const char* bad : {R"("subdivision": 1.5)", R"("subdivision": "two")", R"("subdivision": true)"}) {
+        const std::string message = errorOf(project(latheJson(bad)));
+        EXPECT_EQ(message.rfind("input: components[0].subdivision: ", 0), 0u) << bad << ": " << message;
+    }
+}
+
 TEST(ProjectFile, RejectsBadMirrorsNamingTheField) {
     const std::string source = latheJson("", "1");
     EXPECT_EQ(errorOf(project(source + "," + latheJson(R"("mirrorOf": 9)", "2"))),

@@ -72,6 +72,31 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
     std::vector<Outcome> outcomes(components.size(), Outcome::Reused);
     std::vector<double> generateSeconds(components.size(), 0.0);  // per task, summed after
 
+    // Both vertex passes on the CPU, at the inputs' detail level.
+    auto generateInto = [](const GeneratorInputs& in, Mesh& out) {
+        return in.kind == ComponentKind::Lathe
+                   ? generateLathe(in.detail ? coarsened(in.lathe, in.detail) : in.lathe, out)
+                   : generateSweep(in.detail ? coarsened(in.sweep, in.detail) : in.sweep, out);
+    };
+    // The base mesh into entry.base, then its subdivision into entry.mesh (see "Subdivision"): a plan
+    // that fails (the vertex budget) leaves the last good mesh as it was.
+    auto subdivideInto = [&generateInto](Entry& entry, const GeneratorInputs& in) -> Result<void> {
+        if (Result<void> ok = generateInto(in, entry.base); !ok) return ok;
+        if (!entry.plan || subdivisionBase(*entry.plan) != entry.base.topology.get() ||
+            subdivisionLevel(*entry.plan) != in.subdivision) {
+            Result<std::shared_ptr<const SubdivisionPlan>> plan =
+                subdivisionPlan(entry.base.topology, in.subdivision);
+            if (!plan) return plan.error();
+            entry.plan = std::move(*plan);
+            entry.planUvs.clear();
+        }
+        if (!entry.subdivided) entry.planUvs.clear();  // entry.mesh holds another kind of mesh
+        if (Result<void> ok = subdivide(*entry.plan, entry.base, entry.mesh, &entry.planUvs); !ok) return ok;
+        entry.subdivided = true;
+        entry.expanded = true;
+        return {};
+    };
+
     auto run = [&](std::size_t k) {
         const Component& c = components[k];
         Entry& entry = *entries[k];
@@ -110,13 +135,19 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
             entry.placement.colour = evaluated->colour;
             entry.placement.visible = evaluated->visible;
         }
-        GeneratorInputs inputs{evaluated->kind, {}, {}, level};
+        // Detail lowers the subdivision before it coarsens the curves (see "Subdivision").
+        const int subdivision = std::min<int>(shaped.subdivision, kMaxSubdivisionLevel);
+        GeneratorInputs inputs{
+            evaluated->kind, {}, {}, std::max(0, level - subdivision), std::max(0, subdivision - level)};
         if (inputs.kind == ComponentKind::Lathe) {
             inputs.lathe = std::move(evaluated->lathe);
         } else {
             inputs.sweep = std::move(evaluated->sweep);
         }
-        if (defer && entry.attempted) inputs.detail = entry.attempted->detail;  // compare as it was made
+        if (defer && entry.attempted) {  // compare as it was made
+            inputs.detail = entry.attempted->detail;
+            inputs.subdivision = entry.attempted->subdivision;
+        }
         if (entry.attempted && *entry.attempted == inputs) {
             // Same inputs as the last attempt: its mesh (or its generation error) still holds.
             outcomes[k] = entry.generationError ? Outcome::Failed : Outcome::Reused;
@@ -132,10 +163,11 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
         const auto generateStart = std::chrono::steady_clock::now();
         // The generators validate before writing, so a failure leaves the last good mesh untouched.
         Result<void> result;
-        if (pass_ == VertexPass::Cpu) {
-            result = in.kind == ComponentKind::Lathe
-                         ? generateLathe(in.detail ? coarsened(in.lathe, in.detail) : in.lathe, entry.mesh)
-                         : generateSweep(in.detail ? coarsened(in.sweep, in.detail) : in.sweep, entry.mesh);
+        if (in.subdivision > 0) {
+            result = subdivideInto(entry, in);
+        } else if (pass_ == VertexPass::Cpu) {
+            result = generateInto(in, entry.mesh);
+            if (result) entry.subdivided = false;
         } else {
             // Into the spare set, swapped in on success: the last good rings survive a failure, and in
             // steady state neither set reallocates.
@@ -144,6 +176,7 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
                     ? latheRings(in.detail ? coarsened(in.lathe, in.detail) : in.lathe, entry.spareRings)
                     : sweepRings(in.detail ? coarsened(in.sweep, in.detail) : in.sweep, entry.spareRings);
             if (result) {
+                entry.subdivided = false;
                 std::swap(entry.rings, entry.spareRings);
                 attachFaces(entry.rings, entry.mesh);
                 // Cleared, not freed: a later mesh() expands into the same storage.
@@ -217,7 +250,7 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
                 entries[k]->meshDetail = entries[k]->attempted->detail;
                 ++stats.regenerated;
                 stats.verticesGenerated +=
-                    pass_ == VertexPass::Gpu
+                    pass_ == VertexPass::Gpu && !entries[k]->subdivided
                         ? entries[k]->rings.rings.size() * entries[k]->rings.sections.pointsPerRing
                         : entries[k]->mesh.vertexCount();
                 break;
@@ -244,7 +277,7 @@ const Mesh* Evaluator::mesh(ComponentId id) const {
     auto it = cache_.find(id);
     if (it == cache_.end() || it->second.revision == 0) return nullptr;
     const Entry& e = it->second;
-    if (!e.expanded) {
+    if (!e.expanded && !e.subdivided) {
         expandRings(e.rings, e.mesh);
         e.expanded = true;
     }
@@ -259,13 +292,15 @@ const Mesh* Evaluator::faces(ComponentId id) const {
 const RingSet* Evaluator::rings(ComponentId id) const {
     if (pass_ != VertexPass::Gpu) return nullptr;
     auto it = cache_.find(id);
-    return it == cache_.end() || it->second.revision == 0 ? nullptr : &it->second.rings;
+    return it == cache_.end() || it->second.revision == 0 || it->second.subdivided ? nullptr
+                                                                                   : &it->second.rings;
 }
 
 Bounds Evaluator::localBounds(ComponentId id) const {
     auto it = cache_.find(id);
     if (it == cache_.end() || it->second.revision == 0) return {};
-    return pass_ == VertexPass::Gpu ? ringBounds(it->second.rings) : computeBounds(it->second.mesh);
+    return pass_ == VertexPass::Gpu && !it->second.subdivided ? ringBounds(it->second.rings)
+                                                              : computeBounds(it->second.mesh);
 }
 
 int Evaluator::meshDetail(ComponentId id) const {

@@ -17,6 +17,7 @@ std::shared_ptr<const MeshTopology> buildTopology(const TopologyKey& key) {
     t->poleEnd = key.poleEnd && !key.wrap && (rings >= 3 || !t->poleStart);
     t->capStart = key.capStart && !t->poleStart && !key.wrap;
     t->capEnd = key.capEnd && !t->poleEnd && !key.wrap;
+    t->closed = t->wrap || ((t->capStart || t->poleStart) && (t->capEnd || t->poleEnd));
     // Band i joins ring i to ring i + 1; a band beside a pole is a fan of triangles, the others quads.
     const std::uint32_t bands = rings - 1;
     const std::uint32_t fanBands = (t->poleStart ? 1u : 0u) + (t->poleEnd ? 1u : 0u);

@@ -5,6 +5,7 @@
 
 #include <sketchform/io/atomic_file.hpp>
 #include <sketchform/io/obj.hpp>
+#include <sketchform/surface/subdivide.hpp>
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -92,11 +93,72 @@ struct Offsets {
     std::size_t vn = 1;
 };
 
+// A subdivided mesh (surface/subdivide.hpp): all quads, each corner its own UV, one `v` and `vn` per
+// welded vertex (topology.welds), in order of their first corner.
+bool appendSubdividedObject(std::string& out, const Mesh& mesh, const glm::mat4& world, Offsets& offsets,
+                            std::string& error, std::size_t& vertices) {
+    const MeshTopology& topology = *mesh.topology;
+    const std::size_t count = mesh.positions.size();
+    if (topology.welds.size() != count || mesh.normals.size() != count || mesh.uvs.size() != count ||
+        topology.quads.size() % 4 != 0) {
+        error = "its subdivided mesh does not have one weld, normal and UV per corner";
+        return false;
+    }
+    for (std::uint32_t index : topology.quads) {
+        if (index >= count || topology.welds[index] >= count) {
+            error = "its mesh has a face index out of range";
+            return false;
+        }
+    }
+    const glm::mat3 linear(world);
+    const glm::mat3 normalMatrix = glm::transpose(glm::inverse(linear));
+    const bool mirrored = glm::determinant(linear) < 0.0f;
+    std::vector<std::uint32_t> index(count, 0);
+    std::size_t written = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+        if (topology.welds[k] != k) continue;
+        index[k] = static_cast<std::uint32_t>(written++);
+        appendLine(out, "v", glm::vec3(world * glm::vec4(mesh.positions[k], 1.0f)));
+    }
+    for (std::size_t k = 0; k < count; ++k) appendLine(out, "vt", mesh.uvs[k].x, mesh.uvs[k].y);
+    for (std::size_t k = 0; k < count; ++k) {
+        if (topology.welds[k] != k) continue;
+        glm::vec3 n = normalMatrix * mesh.normals[k];
+        const float length = glm::length(n);
+        if (length > 0.0f) n /= length;
+        appendLine(out, "vn", n);
+    }
+    for (std::size_t f = 0; f < topology.quads.size(); f += 4) {
+        Line face("f");
+        for (std::size_t c = 0; c < 4; ++c) {
+            const std::uint32_t corner = topology.quads[f + (mirrored ? 3 - c : c)];
+            const std::size_t vertex = index[topology.welds[corner]];
+            face.corner(offsets.v + vertex, offsets.vt + corner, offsets.vn + vertex);
+        }
+        face.appendTo(out);
+    }
+    offsets.v += written;
+    offsets.vt += count;
+    offsets.vn += written;
+    vertices = written;
+    return true;
+}
+
 // Appends one component's object; false (with `error` set) if its mesh is not in the documented layout.
 // `vertices` is set to the number of `v` lines written.
 bool appendObject(std::string& out, const Component& component, const Mesh& mesh, const glm::mat4& world,
                   bool withMaterial, Offsets& offsets, std::string& error, std::size_t& vertices) {
     const MeshTopology& topology = *mesh.topology;
+    if (!topology.welds.empty()) {
+        out += "o ";
+        out += objectName(component);
+        if (withMaterial) {
+            out += "\nusemtl ";
+            out += materialName(component);
+        }
+        out += '\n';
+        return appendSubdividedObject(out, mesh, world, offsets, error, vertices);
+    }
     const std::size_t perRing = topology.pointsPerRing;
     const std::size_t rings = topology.rings;
     const std::size_t count = rings * perRing;
@@ -241,7 +303,7 @@ std::string writeObj(const Document& document, ObjExportReport* report, const st
     std::string out = "# Sketchform OBJ export\n";
     if (!materialLibrary.empty()) out += "mtllib " + materialLibrary + "\n";
     Offsets offsets;
-    Mesh mesh;
+    Mesh mesh, subdivided;
     for (const Component& component : document.components()) {
         if (!component.visible) continue;
         try {
@@ -249,6 +311,15 @@ std::string writeObj(const Document& document, ObjExportReport* report, const st
             if (auto generated = generateComponent(component, mesh); !generated) {
                 r.errors.push_back(io::reportLine(component, generated.error().message));
                 continue;
+            }
+            // A mirror has its source's level, as its shape (scene/document.hpp).
+            const int level = component.subdivision;
+            if (level > 0 && mesh.topology) {
+                if (auto ok = subdivide(mesh, level, subdivided); !ok) {
+                    r.errors.push_back(io::reportLine(component, ok.error().message));
+                    continue;
+                }
+                std::swap(mesh, subdivided);
             }
             if (!mesh.topology || mesh.empty()) {
                 r.errors.push_back(io::reportLine(component, "it generated an empty mesh"));

@@ -200,6 +200,8 @@ void writeComponent(Out& ar, const Component& c) {
                                                       : c.mirrorAxis == 2 ? "z"
                                                                           : "x")));
     }
+    // Only subdivided components carry it, so older files (which load as level 0) save unchanged.
+    if (c.subdivision != 0) ar(cereal::make_nvp("subdivision", static_cast<int>(c.subdivision)));
     writeInputFields(ar, c.kind, c);
     // Static components are written without a track, so files from before animation existed (and the
     // committed assets) stay byte-identical when saved again.
@@ -817,6 +819,19 @@ Component readComponent(Reader& r) {
             } else {
                 r.error("unknown axis " + quotedExcerpt(axis) + " (expected \"x\", \"y\" or \"z\")");
             }
+        }
+    }
+    {
+        // Topology, not an input of the keys (scene/document.hpp); absent in older files: level 0.
+        Reader::Scope scope(r, "subdivision");
+        std::int64_t level = 0;
+        if (r.value("subdivision", level)) {
+            if (level < 0 || level > kMaxSubdivisionLevel) {
+                r.error(std::to_string(level) +
+                        " is not a subdivision level (expected a whole number from 0 to " +
+                        std::to_string(kMaxSubdivisionLevel) + ")");
+            }
+            c.subdivision = static_cast<std::uint8_t>(level);
         }
     }
     readInputFields(r, c);

@@ -813,7 +813,7 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
             vkCmdPushConstants(cmd, s.pipelineLayout.get(),
                                VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof constants,
                                &constants);
-            const bool closed = item->mesh->topology->capStart && item->mesh->topology->capEnd;
+            const bool closed = item->mesh->topology->closed;
             const bool cull = item->culling == Culling::Back || (item->culling == Culling::Auto && closed);
             vkCmdSetCullMode(cmd, cull ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE);
             vkCmdSetFrontFace(cmd, det < 0.0f ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);

@@ -7,6 +7,7 @@
 #include <glm/trigonometric.hpp>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <unordered_set>
 
@@ -57,6 +58,10 @@ Result<void> validateComponent(const Component& c) {
         if (!(s >= 1.0e-6f) || s > 1.0e6f) return bad("scale must be between 0.000001 and 1000000 in size");
     }
     if (c.mirrorAxis > 2) return bad("mirror axis must be 0 (x), 1 (y) or 2 (z)");
+    if (c.subdivision > kMaxSubdivisionLevel) {
+        return bad("subdivision must be a whole number from 0 to " + std::to_string(kMaxSubdivisionLevel) +
+                   " (it is " + std::to_string(int{c.subdivision}) + ")");
+    }
     if (!finite(c.colour) || glm::any(glm::lessThan(c.colour, glm::vec3(0.0f))) ||
         glm::any(glm::greaterThan(c.colour, glm::vec3(1.0f)))) {
         return bad("colour components must be between 0 and 1");
@@ -106,6 +111,7 @@ void copyShape(const Component& source, Component& mirror) {
     mirror.kind = source.kind;
     mirror.lathe = source.lathe;
     mirror.sweep = source.sweep;
+    mirror.subdivision = source.subdivision;
 }
 
 std::string quoted(const std::string& name) {
@@ -312,6 +318,20 @@ Result<Document> Document::fromComponents(std::vector<Component> components, con
     }
     doc.nextId_ = maxId + 1;
     return doc;
+}
+
+void setSubdivisionEverywhere(Document& document, int level) {
+    const auto clamped = static_cast<std::uint8_t>(std::clamp(level, 0, kMaxSubdivisionLevel));
+    std::vector<ComponentId> ids;
+    for (const Component& c : document.components()) ids.push_back(c.id);
+    for (const ComponentId id : ids) {
+        Component c = *document.find(id);
+        if (c.subdivision == clamped) continue;
+        c.subdivision = clamped;
+        // Valid before, and the level is in range: update cannot refuse it.
+        [[maybe_unused]] const Result<void> ok = document.update(id, std::move(c));
+        assert(ok);
+    }
 }
 
 }  // namespace sf

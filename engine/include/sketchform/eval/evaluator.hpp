@@ -28,12 +28,21 @@
 // still answers with the whole mesh, expanding it on the CPU the first time it is asked for after a
 // regeneration (what picking, export and info need, for the components they read and no others); that
 // makes mesh() a writing call in this mode: call it from one thread, like evaluate().
+//
+// Subdivision: a component's `subdivision` level (scene/document.hpp) is a generator input. Its mesh is
+// the generated one subdivided (surface/subdivide.hpp; the refinement is planned once per topology and
+// level, each regeneration only re-evaluates it). Subdivision runs on the CPU in both vertex passes: a
+// subdivided component has no rings(), and the renderer draws its mesh() as it is. A detail level lowers
+// the subdivision first: detail d on a component of level s subdivides max(0, s - d) times and coarsens
+// the curves by max(0, d - s) (generate/params.hpp, coarsened). A subdivision past the vertex budget is
+// a generation error on the component (its last good mesh kept).
 #pragma once
 
 #include <sketchform/generate/params.hpp>
 #include <sketchform/generate/rings.hpp>
 #include <sketchform/geometry/mesh.hpp>
 #include <sketchform/scene/document.hpp>
+#include <sketchform/surface/subdivide.hpp>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -153,9 +162,10 @@ private:
     // The generator inputs: only the params of `kind` are kept and compared.
     struct GeneratorInputs {
         ComponentKind kind = ComponentKind::Lathe;
-        LatheParams lathe;  // kind == Lathe
-        SweepParams sweep;  // kind == Sweep
-        int detail = 0;     // the level the params are coarsened by at generation
+        LatheParams lathe;    // kind == Lathe
+        SweepParams sweep;    // kind == Sweep
+        int detail = 0;       // the level the params are coarsened by at generation
+        int subdivision = 0;  // Catmull-Clark levels applied after (see "Subdivision")
         bool operator==(const GeneratorInputs&) const = default;
     };
     struct Entry {
@@ -166,8 +176,14 @@ private:
         mutable bool expanded = true;  // VertexPass::Gpu: mesh's streams are those of `rings`
         RingSet rings;                 // VertexPass::Gpu: what `mesh` is expanded from
         RingSet spareRings;            // VertexPass::Gpu: the next regeneration's, swapped in on success
-        std::uint64_t revision = 0;    // of `mesh`; 0 until it first generates
-        int meshDetail = 0;            // the level `mesh` was generated at
+        // Subdivided (attempted->subdivision > 0): `mesh` is `base` subdivided by `plan`, on the CPU in
+        // either vertex pass, and `rings` is unused.
+        bool subdivided = false;
+        Mesh base;
+        std::shared_ptr<const SubdivisionPlan> plan;
+        std::vector<glm::vec2> planUvs;  // the base UVs mesh's UVs were made from (surface/subdivide.hpp)
+        std::uint64_t revision = 0;      // of `mesh`; 0 until it first generates
+        int meshDetail = 0;              // the level `mesh` was generated at
         std::optional<std::string> evaluationError;  // evaluateAt failed at the last frame
         std::optional<std::string> generationError;  // generating `attempted` failed
         Transform transform;                         // at the last frame (own, not composed)

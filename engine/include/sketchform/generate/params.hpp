@@ -63,6 +63,10 @@ struct SweepParams {
 // Levels above kMaxDetailLevel are read as kMaxDetailLevel. Exports and renders to file always use level
 // 0; only interactive drawing under a frame budget asks for more (render/detail.hpp chooses the level).
 inline constexpr int kMaxDetailLevel = 3;
+
+// Catmull-Clark subdivision levels a component may ask for (surface/subdivide.hpp); 0 is none. Not a
+// generator input of the curves: a component's level is topology, saved with it and never keyed.
+inline constexpr int kMaxSubdivisionLevel = 3;
 inline constexpr int kMinPreviewPointsPerRing = 8;
 [[nodiscard]] LatheParams coarsened(const LatheParams& params, int level);
 [[nodiscard]] SweepParams coarsened(const SweepParams& params, int level);

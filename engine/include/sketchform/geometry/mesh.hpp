@@ -22,6 +22,11 @@
 // fan (pole, ring beside it) of Blender's UV sphere, in `fans`. Pole ring vertex j is the corner of
 // fan triangle j, with UV (u, (j + 0.5) / n), the middle of the face's span of v.
 //
+// Subdivided meshes (surface/subdivide.hpp) are not in rings: rings = pointsPerRing = 0, every face is
+// a quad, and `welds` names each corner's vertex (corners split only where UVs differ: seams, poles).
+// Their cap, pole and wrap flags are their base mesh's, saying which ends are closed; fans and cap loops
+// are empty.
+//
 // UVs: u is the ring's proportion of the generating curve's arc length (0..1), v = j / pointsPerRing.
 // The mesh shares the seam vertices (v = 0 is also v = 1), so exporters that need a UV seam write an
 // extra texture coordinate column for v = 1 (see io/obj.hpp).
@@ -46,12 +51,17 @@ struct MeshTopology {
     bool poleStart = false;            // ring 0 is a pole: one vertex, joined to ring 1 by a fan
     bool poleEnd = false;              // likewise the last ring
     bool wrap = false;                 // the last ring repeats the first (a closed profile): welded to it
+    bool closed = false;               // a closed surface: both ends capped or poles, or wrapped
     std::vector<std::uint32_t> quads;  // 4 corner indices per quad
     std::vector<std::uint32_t> fans;   // 3 corner indices per pole triangle
     std::vector<std::uint32_t> capStartLoop;  // vertex indices of the start cap n-gon, or empty
     std::vector<std::uint32_t> capEndLoop;    // vertex indices of the end cap n-gon, or empty
     // The quads split into 2 triangles each, then the fans (caps: Mesh::capTriangles).
     std::vector<std::uint32_t> triangles;
+    // Not in rings (a subdivided mesh): corner k's vertex, and how many distinct ones there are. Empty
+    // for a ring mesh, whose welds follow from the rings.
+    std::vector<std::uint32_t> welds;
+    std::size_t weldedVertices = 0;
 
     [[nodiscard]] std::size_t quadCount() const { return quads.size() / 4; }
     [[nodiscard]] std::size_t fanCount() const { return fans.size() / 3; }
@@ -63,6 +73,7 @@ struct MeshTopology {
     // The vertex that holds corner v's position (see the file comment): point 0 of a pole ring, the
     // first ring's point for the repeated last ring of a closed profile, v itself otherwise.
     [[nodiscard]] std::uint32_t weld(std::uint32_t v) const {
+        if (!welds.empty()) return welds[v];
         const std::uint32_t n = pointsPerRing;
         const std::uint32_t ring = n == 0 ? 0 : v / n;
         if (wrap && ring + 1 == rings) return v - ring * n;
@@ -71,6 +82,7 @@ struct MeshTopology {
     }
     // How many distinct vertices weld() gives: the grid less the welded-away ones.
     [[nodiscard]] std::size_t weldedVertexCount() const {
+        if (!welds.empty()) return weldedVertices;
         std::size_t count = static_cast<std::size_t>(rings) * pointsPerRing;
         if (wrap && rings > 0) count -= pointsPerRing;
         if (poleStart && pointsPerRing > 0) count -= pointsPerRing - 1;

@@ -18,6 +18,9 @@
 //   whole file. A component closed at both ends (caps or poles) or a closed profile is a closed
 //   2-manifold: no boundary edge, no two `v` at one position.
 // - Faces are counter-clockwise seen from outside, also under a mirroring (negative-scale) transform.
+// - A component with a subdivision level (scene/document.hpp; a mirror takes its source's) is written
+//   subdivided (surface/subdivide.hpp): quads only, one `v` and `vn` per vertex, one `vt` per distinct
+//   UV corner (the seams and poles split), no caps of their own.
 #pragma once
 
 #include <sketchform/core/result.hpp>

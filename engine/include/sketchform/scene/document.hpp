@@ -58,13 +58,18 @@ struct Component {
     bool visible = true;
     ComponentId mirrorOf = kNoComponent;  // the source this mirrors (see above); none: not a mirror
     std::uint8_t mirrorAxis = 0;          // 0 = x, 1 = y, 2 = z: the axis the mirror plane is normal to
-    Track track;                          // keys of the inputs above; empty: static (see anim/evaluate.hpp)
-    std::uint64_t revision = 0;           // bumped by every edit of this component
+    // Catmull-Clark levels, 0..kMaxSubdivisionLevel (generate/params.hpp): the surface drawn and exported
+    // is the mesh subdivided this many times. Topology, so not keyable; a mirror has its source's (copied
+    // with its shape).
+    std::uint8_t subdivision = 0;
+    Track track;                 // keys of the inputs above; empty: static (see anim/evaluate.hpp)
+    std::uint64_t revision = 0;  // bumped by every edit of this component
     bool operator==(const Component&) const = default;
 };
 
 // Checks a component's own fields (a name of at most kMaxNameLength bytes; colour in 0..1; transform
-// finite, translation within 1e6, rotation within 1e5 degrees, |scale| in 1e-6..1e6; mirrorAxis 0..2)
+// finite, translation within 1e6, rotation within 1e5 degrees, |scale| in 1e-6..1e6; mirrorAxis 0..2;
+// subdivision 0..kMaxSubdivisionLevel)
 // and its generator inputs (the mirror links are the Document's to check). The message starts with the
 // component's name (shortened to 40 characters).
 inline constexpr std::size_t kMaxNameLength = 256;
@@ -145,5 +150,9 @@ private:
     ComponentId nextId_ = 1;
     std::uint64_t revision_ = 0;
 };
+
+// Sets every component's subdivision level (export and bench --subdivide N) to `level`, clamped to
+// 0..kMaxSubdivisionLevel.
+void setSubdivisionEverywhere(Document& document, int level);
 
 }  // namespace sf
