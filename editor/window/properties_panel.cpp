@@ -138,6 +138,24 @@ void drawAppearance(EditorState& state, const Component& shown) {
     }
 }
 
+// Topology, not keyed (scene/document.hpp): edits the component itself, whatever the frame.
+void drawSubdivision(EditorState& state, const Component& shown) {
+    const Component* base = state.session.document().find(shown.id);
+    if (!base) return;
+    Component edited = *base;
+    int level = edited.subdivision;
+    const bool changed =
+        ImGui::SliderInt("Subdivision", &level, 0, kMaxSubdivisionLevel, "%d", ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip(
+            "Catmull-Clark levels, as Blender's Subdivision Surface: each level is four times the faces "
+            "(drawn, exported; not keyed)");
+    }
+    const bool valid = level >= 0 && level <= kMaxSubdivisionLevel;
+    if (valid) edited.subdivision = static_cast<std::uint8_t>(level);
+    editBase(state, shown.id, std::move(edited), changed && valid, "Subdivision");
+}
+
 void drawShape(EditorState& state, const Component& shown) {
     const ComponentId id = shown.id;
     const bool isLathe = shown.kind == ComponentKind::Lathe;
@@ -193,6 +211,7 @@ void drawShape(EditorState& state, const Component& shown) {
         }
         editWidget(state, id, edited, changed, "Cap end");
     }
+    drawSubdivision(state, shown);
 }
 
 void drawTransform(EditorState& state, const Component& shown) {

@@ -214,6 +214,20 @@ TEST(Args, ExportTakesAToleranceInModelUnitsOrAsAPercentage) {
     EXPECT_NE(parseError({"bench", "a", "--tolerance", "1"}).find("only for export"), std::string::npos);
 }
 
+TEST(Args, ExportAndBenchTakeASubdivisionLevel) {
+    EXPECT_EQ(parseOk({"export", "a", "-o", "o.obj", "--subdivide", "2"}).subdivide, 2);
+    EXPECT_EQ(parseOk({"bench", "--synthetic", "21", "--subdivide=3"}).subdivide, 3);
+    EXPECT_FALSE(parseOk({"export", "a", "-o", "o.obj"}).subdivide);
+    for (auto value : {"", "4", "-1", "1.5", "two", "99999999999999999999"}) {
+        SCOPED_TRACE(value);
+        const std::string message = parseError({"export", "a", "-o", "o.obj", "--subdivide", value});
+        EXPECT_NE(message.find("--subdivide"), std::string::npos) << message;
+    }
+    EXPECT_NE(
+        parseError({"render", "a", "-o", "o.png", "--subdivide", "1"}).find("only for export and bench"),
+        std::string::npos);
+}
+
 TEST(Args, BenchTakesAFileOrASyntheticScene) {
     Invocation file = parseOk({"bench", "scene.sketchform"});
     EXPECT_EQ(file.command, Command::Bench);

@@ -222,6 +222,29 @@ TEST(Cli, InfoWorldBoundsFollowTheTransform) {
     EXPECT_NEAR(std::stod(m[2].str()), 0.0, 1e-3);
 }
 
+TEST(Cli, ExportSubdivideWritesOnlyQuadsAndRefusesABadLevel) {
+    const ScratchDir scratch;
+    const fs::path file = fs::path(SKETCHFORM_SOURCE_DIR) / "assets" / "fish.sketchform";
+    const fs::path out = scratch.path() / "fish.obj";
+    const ProcessResult result =
+        sketchform({"export", file.string(), "-o", out.string(), "--subdivide", "1"});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const ObjStats stats = readObj(out);
+    EXPECT_EQ(stats.triangles, 0u) << "Catmull-Clark makes quads of every face, fans and caps included";
+    EXPECT_EQ(stats.smallestFace, 4u);
+    Result<Document> doc = loadProject(file);
+    ASSERT_TRUE(doc.ok());
+    Mesh mesh;
+    ASSERT_TRUE(generateComponent(doc->components().front(), mesh));
+    const std::size_t sides = 4 * mesh.topology->quadCount() + 3 * mesh.topology->fanCount() +
+                              mesh.topology->capStartLoop.size() + mesh.topology->capEndLoop.size();
+    EXPECT_EQ(stats.faces, sides) << "level 1 turns a face of s sides into s quads";
+    // A bad level is refused before anything is written.
+    const fs::path refused = scratch.path() / "refused.obj";
+    EXPECT_EQ(sketchform({"export", file.string(), "-o", refused.string(), "--subdivide", "4"}).exitCode, 2);
+    EXPECT_FALSE(fs::exists(refused));
+}
+
 TEST(Cli, ExportWritesOneQuadObjectPerVisibleComponent) {
     const ScratchDir scratch;
     for (const fs::path& file : assetFiles()) {

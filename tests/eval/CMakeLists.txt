@@ -1,3 +1,3 @@
 sketchform_test(eval_tests
-  SOURCES evaluator_test.cpp synthetic_scene_test.cpp
+  SOURCES evaluator_test.cpp synthetic_scene_test.cpp subdivision_test.cpp
   LIBS sf_eval)

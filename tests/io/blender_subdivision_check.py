@@ -5,7 +5,7 @@
 # each object with its namesake: counts, faces that are not quads, and the farthest any vertex of one
 # lies from the nearest vertex of the other (both ways), and the same for UVs at those vertices. One line
 # per object:
-#   SKETCHFORM_SUBDIV object size=S blender_vertices=N ours_vertices=N blender_faces=N ours_faces=N
+#   SKETCHFORM_SUBDIV object size=S reach=R blender_vertices=N ours_vertices=N blender_faces=N ours_faces=N
 #     ours_non_quads=N to_ours=D to_blender=D uv=D
 import sys
 
@@ -72,9 +72,10 @@ for ob in base:
         for uv in set(uv_b[i]):
             uv_error = max(uv_error, min(max(abs(uv[0] - w[0]), abs(uv[1] - w[1])) for w in uv_a[j]))
     size = max(ob.dimensions)
-    print("SKETCHFORM_SUBDIV %s size=%g blender_vertices=%d ours_vertices=%d blender_faces=%d ours_faces=%d "
+    reach = max(max(abs(c) for c in p) for p in a)  # float rounding grows with the distance from the origin
+    print("SKETCHFORM_SUBDIV %s size=%g reach=%g blender_vertices=%d ours_vertices=%d blender_faces=%d ours_faces=%d "
           "ours_non_quads=%d to_ours=%g to_blender=%g uv=%g"
-          % (name, size, len(theirs.vertices), len(mine.data.vertices), len(theirs.polygons),
+          % (name, size, reach, len(theirs.vertices), len(mine.data.vertices), len(theirs.polygons),
              len(mine.data.polygons), sum(1 for f in mine.data.polygons if len(f.vertices) != 4),
              to_ours, to_blender, uv_error))
     ob.evaluated_get(depsgraph).to_mesh_clear()

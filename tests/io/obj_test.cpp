@@ -412,5 +412,62 @@ TEST(ObjExport, BlenderSeesEveryExampleAsCleanSurfaces) {
     EXPECT_GT(closed, seen / 2) << "most example components are closed surfaces";
 }
 
+// Issue 14's "done when": export --subdivide 2 gives all-quad surfaces that match Blender 3.4's own
+// level-2 Subdivision Surface (its defaults) of the plain export: the same vertex and face counts, every
+// vertex within 1e-5 of the object's size (and reach) of one of Blender's and back, and the same UVs. The
+// examples cover poles (pumpkin), a sweep with caps and tips (fish), an open end and a cap (gourd).
+TEST(ObjExport, SubdividedExportMatchesBlendersOwnSubdivision) {
+    if (std::system("command -v blender >/dev/null 2>&1") != 0) {
+        GTEST_SKIP() << "Blender is not installed (no `blender` on PATH), so the comparison cannot run";
+    }
+    ScratchDir dir;
+    const std::string script = std::string(SKETCHFORM_SOURCE_DIR) + "/tests/io/blender_subdivision_check.py";
+    std::size_t seen = 0;
+    for (const char* example : {"pumpkin", "fish", "gourd"}) {
+        SCOPED_TRACE(example);
+        Result<Document> doc =
+            loadProject(std::string(SKETCHFORM_SOURCE_DIR) + "/assets/" + example + ".sketchform");
+        ASSERT_TRUE(doc.ok());
+        const std::filesystem::path plain = dir / (std::string(example) + "_plain.obj");
+        const std::filesystem::path ours = dir / (std::string(example) + "_level2.obj");
+        ASSERT_TRUE(exportObj(*doc, plain).ok());
+        Document subdivided = *doc;
+        setSubdivisionEverywhere(subdivided, 2);
+        Result<ObjExportReport> report = exportObj(subdivided, ours);
+        ASSERT_TRUE(report.ok());
+        ASSERT_TRUE(report->errors.empty()) << report->errors.front();
+        const std::filesystem::path log = dir / (std::string(example) + ".log");
+        const std::string command = "blender -b --factory-startup --python '" + script + "' -- '" +
+                                    plain.string() + "' '" + ours.string() + "' > '" + log.string() +
+                                    "' 2>&1";
+        ASSERT_EQ(std::system(command.c_str()), 0) << test::slurp(log);
+        std::istringstream lines(test::slurp(log));
+        std::size_t objects = 0;
+        for (std::string line; std::getline(lines, line);) {
+            ASSERT_FALSE(line.starts_with("SKETCHFORM_MISSING")) << line;
+            if (!line.starts_with("SKETCHFORM_SUBDIV ")) continue;
+            std::map<std::string, double> field;
+            std::istringstream in(line.substr(18));
+            std::string object, item;
+            in >> object;
+            while (in >> item)
+                field[item.substr(0, item.find('='))] = std::stod(item.substr(item.find('=') + 1));
+            EXPECT_EQ(field["ours_vertices"], field["blender_vertices"]) << line;
+            EXPECT_EQ(field["ours_faces"], field["blender_faces"]) << line;
+            EXPECT_EQ(field["ours_non_quads"], 0.0) << line;
+            // Within 1e-5 of the object's size, plus float rounding at its distance from the origin (the
+            // OBJ is in world space: a small stem far out rounds like a large object).
+            const double tolerance = 1e-5 * (field["size"] + field["reach"]);
+            EXPECT_LE(field["to_ours"], tolerance) << line;
+            EXPECT_LE(field["to_blender"], tolerance) << line;
+            EXPECT_LE(field["uv"], 1e-4) << line;
+            ++objects;
+        }
+        EXPECT_EQ(objects, report->objects) << test::slurp(log);
+        seen += objects;
+    }
+    EXPECT_GE(seen, 8u);
+}
+
 }  // namespace
 }  // namespace sf

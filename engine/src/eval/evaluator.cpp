@@ -112,10 +112,15 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
         const std::uint8_t asked = detail.size() == components.size() ? detail[k] : 0;
         const bool defer = asked == kDeferDetail;
         const int level = defer ? 0 : std::min<int>(asked, kMaxDetailLevel);
+        // Detail lowers the subdivision before it coarsens the curves (see "Subdivision").
+        const int subdivisionLevel = std::min<int>(shaped.subdivision, kMaxSubdivisionLevel);
+        const int coarsenBy = std::max(0, level - subdivisionLevel);
+        const int subdivideBy = std::max(0, subdivisionLevel - level);
         // A static component is its own inputs (evaluateAt returns it unchanged): compare in place
         // rather than copying the whole component, which is most of a static scene's per-frame cost.
         if (shaped.track.keys.empty() && entry.attempted && entry.attempted->kind == shaped.kind &&
-            (defer || entry.attempted->detail == level) &&
+            (defer ||
+             (entry.attempted->detail == coarsenBy && entry.attempted->subdivision == subdivideBy)) &&
             (shaped.kind == ComponentKind::Lathe ? entry.attempted->lathe == shaped.lathe
                                                  : entry.attempted->sweep == shaped.sweep)) {
             entry.evaluationError.reset();
@@ -135,10 +140,7 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
             entry.placement.colour = evaluated->colour;
             entry.placement.visible = evaluated->visible;
         }
-        // Detail lowers the subdivision before it coarsens the curves (see "Subdivision").
-        const int subdivision = std::min<int>(shaped.subdivision, kMaxSubdivisionLevel);
-        GeneratorInputs inputs{
-            evaluated->kind, {}, {}, std::max(0, level - subdivision), std::max(0, subdivision - level)};
+        GeneratorInputs inputs{evaluated->kind, {}, {}, coarsenBy, subdivideBy};
         if (inputs.kind == ComponentKind::Lathe) {
             inputs.lathe = std::move(evaluated->lathe);
         } else {

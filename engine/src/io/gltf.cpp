@@ -187,6 +187,11 @@ glm::vec3 unit(glm::vec3 n, glm::vec3 fallback) {
 
 Result<Layout> makeLayout(const Mesh& mesh) {
     const MeshTopology& topology = *mesh.topology;
+    if (!topology.welds.empty()) {
+        return fail(
+            "it is subdivided, which the glTF export does not write yet: export it to OBJ, or set its "
+            "subdivision to 0");
+    }
     Layout l;
     l.rings = topology.rings;
     l.perRing = topology.pointsPerRing;
