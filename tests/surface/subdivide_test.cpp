@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -96,6 +97,57 @@ TEST(Subdivide, GivesAllQuadsClosedWhereTheBaseIsClosedWithThePredictedCounts) {
             if (t.closed) {
                 EXPECT_GT(test::signedVolume(out), 0.0) << "faces wound inwards";
             }
+        }
+    }
+}
+
+// The fast path (the regular grid as a B-spline, recorded stencils elsewhere) against OpenSubdiv's own
+// PrimvarRefiner at every vertex: the same surface to float rounding, for every kind of end and both
+// windings, at every level.
+TEST(Subdivide, TheFastPathMatchesOpenSubdivsOwnRefinerEverywhere) {
+    LatheParams wavy;
+    wavy.profile = test::wavyProfile(7, 60);
+    wavy.sampleLength = 0.1f;
+    wavy.pointsPerRing = 24;
+    LatheParams flipped = wavy;
+    std::reverse(flipped.profile.points.begin(), flipped.profile.points.end());
+    flipped.capStart = true;
+    LatheParams halfPole = sphere();
+    halfPole.profile.points.resize(20);
+    SweepParams leaf;
+    for (int k = 0; k < 40; ++k) {
+        const float a = 6.2831853f * static_cast<float>(k) / 40.0f;
+        leaf.bounding.points.push_back({2.0f * std::cos(a), 0.7f * std::sin(a)});
+    }
+    leaf.bounding.closed = true;
+    leaf.sampleLength = 0.2f;
+    leaf.pointsPerRing = 16;
+    std::vector<Mesh> bases = {lathe(sphere()), lathe(cylinder(true)), lathe(cylinder(false)), lathe(torus()),
+                               lathe(halfPole), lathe(wavy),           lathe(flipped)};
+    Result<Mesh> sweep = generateSweep(leaf);
+    ASSERT_TRUE(sweep) << sweep.error().message;
+    bases.push_back(std::move(*sweep));
+    for (std::size_t m = 0; m < bases.size(); ++m) {
+        const Mesh& base = bases[m];
+        const Bounds b = computeBounds(base);
+        const float extent = glm::length(b.hi - b.lo);
+        for (int level = 1; level <= 3; ++level) {
+            SCOPED_TRACE(testing::Message() << "mesh " << m << ", level " << level);
+            Result<std::shared_ptr<const SubdivisionPlan>> plan = subdivisionPlan(base.topology, level);
+            ASSERT_TRUE(plan) << plan.error().message;
+            Mesh fast, reference;
+            ASSERT_TRUE(subdivide(**plan, base, fast));
+            ASSERT_TRUE(subdivideReference(**plan, base, reference));
+            ASSERT_EQ(fast.positions.size(), reference.positions.size());
+            EXPECT_EQ(fast.uvs, reference.uvs);
+            float worstPosition = 0.0f, worstNormal = 1.0f;
+            for (std::size_t c = 0; c < fast.positions.size(); ++c) {
+                worstPosition =
+                    std::max(worstPosition, glm::distance(fast.positions[c], reference.positions[c]));
+                worstNormal = std::min(worstNormal, glm::dot(fast.normals[c], reference.normals[c]));
+            }
+            EXPECT_LT(worstPosition, 1e-5f * extent);
+            EXPECT_GT(worstNormal, std::cos(1e-3f)) << "within a milliradian";
         }
     }
 }

@@ -34,6 +34,32 @@ public:
     std::vector<std::uint32_t> cornerVertex;  // output corner -> last level's vertex
     std::vector<std::uint32_t> cornerUv;      // output corner -> last level's face-varying value
     std::shared_ptr<const MeshTopology> topology;
+
+    // The fast path (see "Evaluation" below). The regular grid: rows of the finest level's ring
+    // parameter (in units of 1 / scale of a base band) that lie in a regular band, each with its band
+    // and fraction, and the base rings their B-spline reads.
+    struct GridRow {
+        std::uint32_t band = 0;  // the base band (ring i to i + 1) whose patch the row lies in
+        float fraction = 0.0f;   // 0..1 across it
+    };
+    std::uint32_t n = 0;            // points per ring
+    std::uint32_t scale = 1;        // 2^level: sub-columns per base point, sub-rows per band
+    std::uint32_t periodRings = 0;  // wrap: the rings before the repeated one; else 0
+    float normalSign = 1.0f;        // outward is sign * (d/dring x d/dpoint)
+    std::vector<GridRow> rows;
+    std::vector<std::uint32_t> controlRings;  // the base rings the rows read, ascending
+    // Output corner -> where its position and normal come from: >= 0, the grid (row slot * n * scale +
+    // column); < 0, ~k for the k-th irregular vertex.
+    std::vector<std::int32_t> cornerSource;
+    // The irregular vertices (near poles, caps, open ends, and any grid too small to be regular), by
+    // recorded stencils: per level 1..L, the vertices to compute and their weights over the level
+    // before (CSR); then each irregular vertex's limit position and tangents over the last level.
+    struct Sparse {
+        std::vector<std::uint32_t> vertices, start, source;
+        std::vector<float> weight;
+    };
+    std::vector<Sparse> levels;  // [l - 1] makes level l
+    Sparse limit;                // vertices: last-level indices; weight: 3 per source (position, du, dv)
 };
 
 namespace {
@@ -97,6 +123,240 @@ std::size_t subdividedVertexCount(const MeshTopology& t, int level) {
 }
 
 namespace {
+
+// Recording OpenSubdiv's masks once, at planning (the way its own StencilTableFactory does): a source
+// is its index, a destination collects (index, weight) terms. A destination may add another
+// destination of the same level (an edge point adds face points): its terms, scaled.
+struct Tag {
+    std::uint32_t index;
+};
+struct Tags {
+    Tag operator[](int i) const { return Tag{static_cast<std::uint32_t>(i)}; }
+};
+struct Collector {
+    std::vector<std::pair<std::uint32_t, float>> terms;
+    void Clear(void* = nullptr) { terms.clear(); }
+    void AddWithWeight(const Tag& src, float weight) { terms.emplace_back(src.index, weight); }
+    void AddWithWeight(const Collector& src, float weight) {
+        for (const auto& [index, w] : src.terms) terms.emplace_back(index, w * weight);
+    }
+    // One term per source, summed, in source order.
+    void merge() {
+        std::sort(terms.begin(), terms.end());
+        std::size_t out = 0;
+        for (std::size_t k = 0; k < terms.size(); ++k) {
+            if (out > 0 && terms[out - 1].first == terms[k].first) {
+                terms[out - 1].second += terms[k].second;
+            } else {
+                terms[out++] = terms[k];
+            }
+        }
+        terms.resize(out);
+    }
+};
+
+// Grid coordinates of a refined vertex in units of 1 / scale of a base band (ring) and point, or none
+// (a pole, a cap's middle and everything refined from them).
+struct GridPoint {
+    std::int64_t ring = 0, point = 0;
+    bool valid = false;
+};
+
+// The regular grid and the irregular vertices' stencils (see "Evaluation").
+void planFastPath(SubdivisionPlan& plan) {
+    const MeshTopology& t = *plan.base;
+    const int level = plan.level;
+    const std::uint32_t n = t.pointsPerRing, R = t.rings;
+    const std::uint32_t S = 1u << level;
+    plan.n = n;
+    plan.scale = S;
+    plan.periodRings = t.wrap ? R - 1 : 0;
+    // Quads are (ring i point j, the next ring's or the next point's, ...): CCW from outside, so the
+    // outward normal is d/dring x d/dpoint unless the second corner is the next point (flipped).
+    plan.normalSign = !t.quads.empty() && t.quads[1] != t.quads[0] + n ? -1.0f : 1.0f;
+    const std::int64_t pointPeriod = static_cast<std::int64_t>(n) * S;
+    const std::int64_t ringPeriod = static_cast<std::int64_t>(plan.periodRings) * S;
+
+    // A band's patch is the bicubic B-spline of its 4 x 4 control points when its own corners are
+    // inner vertices of the grid (valence 4) and the bands beside it are quads: Catmull-Clark's limit
+    // in a regular region. Too small a grid has none.
+    const std::uint32_t bands = R - 1;
+    auto quadBand = [&](std::int64_t b) {
+        if (t.wrap) return true;
+        if (b < 0 || b >= static_cast<std::int64_t>(bands)) return false;
+        return !(b == 0 && t.poleStart) && !(b + 1 == bands && t.poleEnd);
+    };
+    const bool gridUsable = n >= 4 && (t.wrap ? bands >= 4 : R >= 4);
+    auto regularBand = [&](std::int64_t b) {
+        if (!gridUsable) return false;
+        if (t.wrap) return true;
+        return b >= 1 && b + 2 <= static_cast<std::int64_t>(R) - 1 && quadBand(b - 1) && quadBand(b) &&
+               quadBand(b + 1);
+    };
+
+    // Grid coordinates through the levels, from each child's parent face, edge or vertex.
+    const auto wrapPoint = [&](std::int64_t p) { return ((p % pointPeriod) + pointPeriod) % pointPeriod; };
+    const auto wrapRing = [&](std::int64_t r) {
+        return ringPeriod > 0 ? ((r % ringPeriod) + ringPeriod) % ringPeriod : r;
+    };
+    // `b` moved to within half a period of `a`, so that an average does not straddle the seam.
+    const auto near = [](std::int64_t a, std::int64_t b, std::int64_t period) {
+        if (period <= 0) return b;
+        while (b - a > period / 2) b -= period;
+        while (a - b > period / 2) b += period;
+        return b;
+    };
+    std::vector<GridPoint> coords(plan.baseVertex.size());
+    for (std::size_t w = 0; w < plan.baseVertex.size(); ++w) {
+        const std::uint32_t k = plan.baseVertex[w], ring = k / n;
+        const bool pole = (t.poleStart && ring == 0) || (t.poleEnd && ring + 1 == R);
+        coords[w] = {static_cast<std::int64_t>(ring) * S, static_cast<std::int64_t>(k % n) * S, !pole};
+    }
+    for (int l = 1; l <= level; ++l) {
+        const Far::TopologyLevel& parent = plan.refiner->GetLevel(l - 1);
+        std::vector<GridPoint> next(static_cast<std::size_t>(plan.refiner->GetLevel(l).GetNumVertices()));
+        for (int f = 0; f < parent.GetNumFaces(); ++f) {
+            const Far::ConstIndexArray fv = parent.GetFaceVertices(f);
+            GridPoint g;
+            g.valid = fv.size() == 4;
+            std::int64_t sumRing = 0, sumPoint = 0;
+            const GridPoint first = coords[static_cast<std::size_t>(fv[0])];
+            for (int c = 0; c < fv.size() && g.valid; ++c) {
+                const GridPoint p = coords[static_cast<std::size_t>(fv[c])];
+                g.valid = p.valid;
+                sumRing += near(first.ring, p.ring, ringPeriod);
+                sumPoint += near(first.point, p.point, pointPeriod);
+            }
+            if (g.valid) g = {wrapRing(sumRing / 4), wrapPoint(sumPoint / 4), true};
+            next[static_cast<std::size_t>(parent.GetFaceChildVertex(f))] = g;
+        }
+        for (int e = 0; e < parent.GetNumEdges(); ++e) {
+            const Far::ConstIndexArray ev = parent.GetEdgeVertices(e);
+            const GridPoint a = coords[static_cast<std::size_t>(ev[0])],
+                            b = coords[static_cast<std::size_t>(ev[1])];
+            GridPoint g;
+            if (a.valid && b.valid) {
+                g = {wrapRing((a.ring + near(a.ring, b.ring, ringPeriod)) / 2),
+                     wrapPoint((a.point + near(a.point, b.point, pointPeriod)) / 2), true};
+            }
+            next[static_cast<std::size_t>(parent.GetEdgeChildVertex(e))] = g;
+        }
+        for (int v = 0; v < parent.GetNumVertices(); ++v) {
+            next[static_cast<std::size_t>(parent.GetVertexChildVertex(v))] =
+                coords[static_cast<std::size_t>(v)];
+        }
+        coords = std::move(next);
+    }
+
+    // Rows: each finest ring parameter in a regular band (a row on a band's edge belongs to either).
+    const std::int64_t rowCount = t.wrap ? ringPeriod : static_cast<std::int64_t>(bands) * S + 1;
+    std::vector<std::int32_t> rowSlot(static_cast<std::size_t>(rowCount), -1);
+    for (std::int64_t r = 0; r < rowCount; ++r) {
+        std::int64_t band = r / S, within = r % S;
+        if (!regularBand(band) && within == 0 && regularBand(band - 1)) band -= 1, within = S;
+        if (!regularBand(band)) continue;
+        rowSlot[static_cast<std::size_t>(r)] = static_cast<std::int32_t>(plan.rows.size());
+        plan.rows.push_back(
+            {static_cast<std::uint32_t>(band), static_cast<float>(within) / static_cast<float>(S)});
+    }
+    std::vector<bool> control(R, false);
+    for (const SubdivisionPlan::GridRow& row : plan.rows) {
+        for (std::int64_t k = -1; k <= 2; ++k) {
+            const std::int64_t ring = static_cast<std::int64_t>(row.band) + k;
+            control[static_cast<std::size_t>(t.wrap ? wrapRing(ring * S) / S : ring)] = true;
+        }
+    }
+    for (std::uint32_t ring = 0; ring < R; ++ring) {
+        if (control[ring]) plan.controlRings.push_back(ring);
+    }
+
+    // Every last-level vertex: on the grid, or irregular.
+    const std::size_t lastCount = coords.size();
+    std::vector<std::int32_t> source(lastCount, 0);
+    std::vector<std::uint32_t> irregular;
+    for (std::size_t v = 0; v < lastCount; ++v) {
+        const GridPoint g = coords[v];
+        const std::int32_t slot =
+            g.valid && g.ring >= 0 && g.ring < rowCount ? rowSlot[static_cast<std::size_t>(g.ring)] : -1;
+        if (slot >= 0) {
+            source[v] = static_cast<std::int32_t>(static_cast<std::int64_t>(slot) * pointPeriod + g.point);
+        } else {
+            source[v] = ~static_cast<std::int32_t>(irregular.size());
+            irregular.push_back(static_cast<std::uint32_t>(v));
+        }
+    }
+    plan.cornerSource.resize(plan.cornerVertex.size());
+    for (std::size_t c = 0; c < plan.cornerVertex.size(); ++c)
+        plan.cornerSource[c] = source[plan.cornerVertex[c]];
+
+    // The irregular vertices' stencils: OpenSubdiv's masks recorded level by level, kept only where
+    // the limit of an irregular vertex needs them.
+    const Far::PrimvarRefiner refiner(*plan.refiner);
+    std::vector<std::vector<Collector>> masks(static_cast<std::size_t>(level) + 1);
+    const Tags tags;
+    for (int l = 1; l <= level; ++l) {
+        std::vector<Collector>& m = masks[static_cast<std::size_t>(l)];
+        m.resize(static_cast<std::size_t>(plan.refiner->GetLevel(l).GetNumVertices()));
+        Collector* dst = m.data();
+        refiner.Interpolate(l, tags, dst);
+    }
+    std::vector<Collector> position(lastCount), du(lastCount), dv(lastCount);
+    {
+        Collector* p = position.data();
+        Collector* a = du.data();
+        Collector* b = dv.data();
+        refiner.Limit(tags, p, a, b);
+    }
+    // The limit: the union of each mask's sources, three weights each.
+    SubdivisionPlan::Sparse& lim = plan.limit;
+    lim.start.push_back(0);
+    std::vector<bool> needed(lastCount, false);
+    for (const std::uint32_t v : irregular) {
+        Collector* parts[3] = {&position[v], &du[v], &dv[v]};
+        for (int q = 0; q < 3; ++q) parts[q]->merge();
+        std::vector<std::uint32_t> sources;
+        for (int q = 0; q < 3; ++q) {
+            for (const auto& term : parts[q]->terms) sources.push_back(term.first);
+        }
+        std::sort(sources.begin(), sources.end());
+        sources.erase(std::unique(sources.begin(), sources.end()), sources.end());
+        lim.vertices.push_back(v);
+        for (const std::uint32_t src : sources) {
+            lim.source.push_back(src);
+            needed[src] = true;
+            for (int q = 0; q < 3; ++q) {
+                float w = 0.0f;
+                for (const auto& term : parts[q]->terms) {
+                    if (term.first == src) w = term.second;
+                }
+                lim.weight.push_back(w);
+            }
+        }
+        lim.start.push_back(static_cast<std::uint32_t>(lim.source.size()));
+    }
+    // Then backwards through the levels: what each level's needed vertices read.
+    plan.levels.assign(static_cast<std::size_t>(level), {});
+    for (int l = level; l >= 1; --l) {
+        SubdivisionPlan::Sparse& sp = plan.levels[static_cast<std::size_t>(l - 1)];
+        const std::size_t below =
+            l >= 2 ? masks[static_cast<std::size_t>(l - 1)].size() : plan.baseVertex.size();
+        std::vector<bool> neededBelow(below, false);
+        sp.start.push_back(0);
+        std::vector<Collector>& m = masks[static_cast<std::size_t>(l)];
+        for (std::size_t v = 0; v < m.size(); ++v) {
+            if (!needed[v]) continue;
+            m[v].merge();
+            sp.vertices.push_back(static_cast<std::uint32_t>(v));
+            for (const auto& [src, w] : m[v].terms) {
+                sp.source.push_back(src);
+                sp.weight.push_back(w);
+                neededBelow[src] = true;
+            }
+            sp.start.push_back(static_cast<std::uint32_t>(sp.source.size()));
+        }
+        needed = std::move(neededBelow);
+    }
+}
 
 // Blender's measure of a face's UV winding (twice its signed area, summed as its cross_poly_v2 does).
 float uvWinding(const std::vector<glm::vec2>& uvs) {
@@ -236,6 +496,7 @@ Result<std::shared_ptr<SubdivisionPlan>> buildPlan(const std::shared_ptr<const M
         for (const int k : {0, 1, 2, 0, 2, 3}) out->triangles.push_back(c[k]);
     }
     plan->topology = std::move(out);
+    planFastPath(*plan);
     return plan;
 }
 
@@ -298,25 +559,287 @@ int subdivisionLevel(const SubdivisionPlan& plan) {
     return plan.level;
 }
 
-Result<void> subdivide(const SubdivisionPlan& plan, const Mesh& base, Mesh& out,
-                       std::vector<glm::vec2>* uvMemo) {
-    const MeshTopology& t = *plan.base;
-    const std::size_t count = static_cast<std::size_t>(t.rings) * t.pointsPerRing;
-    if (base.topology.get() != plan.base.get() || base.positions.size() != count ||
-        base.uvs.size() != count) {
-        return fail("the mesh to subdivide is not the one its subdivision was planned for");
-    }
+namespace {
+
+// The uniform cubic B-spline's four weights at `f` (0..1 across a span) and their derivatives.
+void bspline(float f, float b[4], float d[4]) {
+    const float g = 1.0f - f, f2 = f * f, f3 = f2 * f;
+    b[0] = g * g * g / 6.0f;
+    b[1] = (3.0f * f3 - 6.0f * f2 + 4.0f) / 6.0f;
+    b[2] = (-3.0f * f3 + 3.0f * f2 + 3.0f * f + 1.0f) / 6.0f;
+    b[3] = f3 / 6.0f;
+    d[0] = -0.5f * g * g;
+    d[1] = 0.5f * (3.0f * f2 - 4.0f * f);
+    d[2] = 0.5f * (-3.0f * f2 + 2.0f * f + 1.0f);
+    d[3] = 0.5f * f2;
+}
+
+bool checkBase(const SubdivisionPlan& plan, const Mesh& base) {
+    const std::size_t count = static_cast<std::size_t>(plan.base->rings) * plan.base->pointsPerRing;
+    return base.topology.get() == plan.base.get() && base.positions.size() == count &&
+           base.uvs.size() == count;
+}
+
+// OpenSubdiv's PrimvarRefiner over every level, for the UVs (and the reference path's positions).
+void refineUvs(const SubdivisionPlan& plan, const Mesh& base, std::vector<glm::vec2>& uvs) {
     const int level = plan.level;
     const Far::PrimvarRefiner refiner(*plan.refiner);
-    // Every level's vertices in one buffer (and the UVs in another), so that each level reads the one
-    // before; scratch per thread, since the Evaluator subdivides components in parallel.
-    thread_local std::vector<Point> points, tangentU, tangentV, limit;
     thread_local std::vector<TexCoord> texCoords, limitUv;
+    texCoords.resize(static_cast<std::size_t>(plan.uvOffset.back()));
+    for (std::size_t k = 0; k < plan.baseUv.size(); ++k) {
+        const std::uint32_t key = plan.baseUv[k];
+        const glm::vec2 uv = base.uvs[key & kCornerBits];
+        texCoords[k] = TexCoord{{uv.x, (key & kSeamBit) != 0 ? 1.0f : uv.y}};
+    }
+    for (int l = 1; l <= level; ++l) {
+        TexCoord* src = texCoords.data() + plan.uvOffset[l - 1];
+        TexCoord* dst = texCoords.data() + plan.uvOffset[l];
+        refiner.InterpolateFaceVarying(l, src, dst, 0);
+    }
+    limitUv.resize(static_cast<std::size_t>(plan.uvOffset[level + 1] - plan.uvOffset[level]));
+    TexCoord* last = texCoords.data() + plan.uvOffset[level];
+    TexCoord* limit = limitUv.data();
+    refiner.LimitFaceVarying(last, limit, 0);
+    uvs.resize(plan.cornerUv.size());
+    for (std::size_t c = 0; c < uvs.size(); ++c) {
+        const TexCoord& uv = limitUv[plan.cornerUv[c]];
+        uvs[c] = glm::vec2(uv.v[0], uv.v[1]);
+    }
+}
+
+// The smallest squared cross product of tangents normalised as it is (a normal of a surface pinched
+// to a point or a line is shorter, and repaired).
+constexpr float kShortestNormal2 = 1e-30f;
+
+// Where the limit tangents are parallel (a surface pinched to a point or line), the normal is the
+// area-weighted mean of the quads around the vertex, as a mesh's smooth normal would be.
+void repairNormals(const SubdivisionPlan& plan, Mesh& out) {
+    std::vector<glm::vec3> sum(plan.refiner->GetLevel(plan.level).GetNumVertices(), glm::vec3(0.0f));
+    const std::vector<std::uint32_t>& quads = plan.topology->quads;
+    for (std::size_t q = 0; q < quads.size(); q += 4) {
+        const glm::vec3 a = out.positions[quads[q]], b = out.positions[quads[q + 1]];
+        const glm::vec3 c = out.positions[quads[q + 2]], d = out.positions[quads[q + 3]];
+        const glm::vec3 area = glm::cross(c - a, d - b);
+        for (int k = 0; k < 4; ++k) sum[plan.cornerVertex[quads[q + k]]] += area;
+    }
+    for (std::size_t c = 0; c < out.normals.size(); ++c) {
+        if (glm::dot(out.normals[c], out.normals[c]) > 0.5f) continue;  // unit: fine as it is
+        const glm::vec3 s = sum[plan.cornerVertex[c]];
+        const float length = glm::length(s);
+        out.normals[c] = length > 0.0f ? s / length : glm::vec3(0.0f, 0.0f, 1.0f);
+    }
+}
+
+// A unit normal, or zero where the tangents give none (repairNormals fills those in).
+glm::vec3 unitOrZero(const glm::vec3& n, bool& degenerate) {
+    const float length = glm::length(n);
+    if (length > 0.0f && std::isfinite(length)) return n / length;
+    degenerate = true;
+    return glm::vec3(0.0f);
+}
+
+// One row of the grid: position and unit normal at each column from the four control rings' curves
+// `q` (x, y, z, then derivative x, y, z, `ringStride` apart), weighted across the rings by `b` and its
+// derivative `d`; written as x, y, z, normal x, y, z arrays `gridStride` apart from `out`. Non-zero when
+// some column has no normal (left zero). Written as plain loops over restrict pointers so that it
+// vectorises.
+int gridRow(const float* b, const float* d, float sign, std::uint32_t columns, const float* const* q,
+            std::size_t ringStride, float* out, std::size_t gridStride) {
+    const std::size_t R = ringStride;
+    // Each input stream on its own: ring k's curve (coordinate a) is q[k] + a * R, its derivative
+    // q[k] + (3 + a) * R.
+    const float* __restrict c0x = q[0];
+    const float* __restrict c1x = q[1];
+    const float* __restrict c2x = q[2];
+    const float* __restrict c3x = q[3];
+    const float* __restrict c0y = q[0] + R;
+    const float* __restrict c1y = q[1] + R;
+    const float* __restrict c2y = q[2] + R;
+    const float* __restrict c3y = q[3] + R;
+    const float* __restrict c0z = q[0] + 2 * R;
+    const float* __restrict c1z = q[1] + 2 * R;
+    const float* __restrict c2z = q[2] + 2 * R;
+    const float* __restrict c3z = q[3] + 2 * R;
+    const float* __restrict s0x = q[0] + 3 * R;
+    const float* __restrict s1x = q[1] + 3 * R;
+    const float* __restrict s2x = q[2] + 3 * R;
+    const float* __restrict s3x = q[3] + 3 * R;
+    const float* __restrict s0y = q[0] + 4 * R;
+    const float* __restrict s1y = q[1] + 4 * R;
+    const float* __restrict s2y = q[2] + 4 * R;
+    const float* __restrict s3y = q[3] + 4 * R;
+    const float* __restrict s0z = q[0] + 5 * R;
+    const float* __restrict s1z = q[1] + 5 * R;
+    const float* __restrict s2z = q[2] + 5 * R;
+    const float* __restrict s3z = q[3] + 5 * R;
+    float* __restrict px = out;
+    float* __restrict py = out + gridStride;
+    float* __restrict pz = out + 2 * gridStride;
+    float* __restrict nxs = out + 3 * gridStride;
+    float* __restrict nys = out + 4 * gridStride;
+    float* __restrict nzs = out + 5 * gridStride;
+    const float b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
+    const float d0 = d[0], d1 = d[1], d2 = d[2], d3 = d[3];
+    int bad = 0;
+    // The outputs (grid rows) and inputs (ring curves) are separate buffers; GCC cannot see that
+    // through restrict locals and gives up on checking 24 streams at run time.
+#pragma GCC ivdep
+    for (std::uint32_t c = 0; c < columns; ++c) {
+        px[c] = b0 * c0x[c] + b1 * c1x[c] + b2 * c2x[c] + b3 * c3x[c];
+        py[c] = b0 * c0y[c] + b1 * c1y[c] + b2 * c2y[c] + b3 * c3y[c];
+        pz[c] = b0 * c0z[c] + b1 * c1z[c] + b2 * c2z[c] + b3 * c3z[c];
+        const float ax = d0 * c0x[c] + d1 * c1x[c] + d2 * c2x[c] + d3 * c3x[c];
+        const float ay = d0 * c0y[c] + d1 * c1y[c] + d2 * c2y[c] + d3 * c3y[c];
+        const float az = d0 * c0z[c] + d1 * c1z[c] + d2 * c2z[c] + d3 * c3z[c];
+        const float rx = b0 * s0x[c] + b1 * s1x[c] + b2 * s2x[c] + b3 * s3x[c];
+        const float ry = b0 * s0y[c] + b1 * s1y[c] + b2 * s2y[c] + b3 * s3y[c];
+        const float rz = b0 * s0z[c] + b1 * s1z[c] + b2 * s2z[c] + b3 * s3z[c];
+        const float nx = ay * rz - az * ry, ny = az * rx - ax * rz, nz = ax * ry - ay * rx;
+        // Branch-free, so that the loop vectorises: a normal too short to normalise comes out short
+        // (not unit), is counted, and repairNormals replaces it.
+        const float length2 = nx * nx + ny * ny + nz * nz;
+        bad |= static_cast<int>(length2 < kShortestNormal2);
+        const float inverse = sign / std::sqrt(length2 < kShortestNormal2 ? kShortestNormal2 : length2);
+        nxs[c] = nx * inverse;
+        nys[c] = ny * inverse;
+        nzs[c] = nz * inverse;
+    }
+    return bad;
+}
+
+}  // namespace
+
+// Evaluation. Most of a ring mesh is a regular quad grid, where Catmull-Clark's limit surface is the
+// uniform bicubic B-spline of the base vertices: there each output row is four weighted sums of the
+// control rings' B-spline curves around the ring (evaluated once per control ring and sub-column), the
+// tangents the same sums with the derivative weights, all streaming and cheap. The rest (next to poles,
+// caps and open ends) goes through OpenSubdiv's own masks, recorded once in the plan and applied only to
+// the vertices that need them. The two agree to float rounding (tests: subdivideReference).
+Result<void> subdivide(const SubdivisionPlan& plan, const Mesh& base, Mesh& out,
+                       std::vector<glm::vec2>* uvMemo) {
+    if (!checkBase(plan, base))
+        return fail("the mesh to subdivide is not the one its subdivision was planned for");
     const std::size_t corners = plan.cornerVertex.size();
     // The UVs are a function of the base UVs alone: the same base UVs as last time keep out's.
     const bool uvsKept =
         uvMemo && out.topology == plan.topology && out.uvs.size() == corners && *uvMemo == base.uvs;
-    points.resize(static_cast<std::size_t>(plan.vertexOffset.back()));
+    if (!uvsKept) {
+        refineUvs(plan, base, out.uvs);
+        if (uvMemo) *uvMemo = base.uvs;
+    }
+
+    // The grid: each control ring's curve around the ring (and its derivative) at every sub-column.
+    // Coordinates are kept apart (x, y, z arrays), so that the row loop below is straight-line float
+    // arithmetic over contiguous arrays, which the compiler turns into SIMD.
+    const std::uint32_t n = plan.n, S = plan.scale, columns = n * S;
+    const std::size_t ringStride = static_cast<std::size_t>(plan.base->rings) * columns;
+    thread_local std::vector<float> curve, grid;
+    curve.resize(6 * ringStride);  // x, y, z of the curve, then of its derivative, per ring and column
+    float cb[8][4], cd[8][4];      // per sub-column; S <= 8
+    for (std::uint32_t k = 0; k < S; ++k)
+        bspline(static_cast<float>(k) / static_cast<float>(S), cb[k], cd[k]);
+    for (const std::uint32_t ring : plan.controlRings) {
+        const glm::vec3* p = base.positions.data() + static_cast<std::size_t>(ring) * n;
+        float* q = curve.data() + static_cast<std::size_t>(ring) * columns;
+        for (std::uint32_t j = 0; j < n; ++j) {
+            const glm::vec3 p0 = p[j == 0 ? n - 1 : j - 1], p1 = p[j], p2 = p[j + 1 == n ? 0 : j + 1],
+                            p3 = p[j + 2 >= n ? j + 2 - n : j + 2];
+            for (std::uint32_t k = 0; k < S; ++k) {
+                const float* b = cb[k];
+                const float* d = cd[k];
+                const glm::vec3 value = b[0] * p0 + b[1] * p1 + b[2] * p2 + b[3] * p3;
+                const glm::vec3 slope = d[0] * p0 + d[1] * p1 + d[2] * p2 + d[3] * p3;
+                const std::size_t c = j * S + k;
+                for (int axis = 0; axis < 3; ++axis) {
+                    q[axis * ringStride + c] = value[axis];
+                    q[(3 + axis) * ringStride + c] = slope[axis];
+                }
+            }
+        }
+    }
+    const std::size_t gridStride = plan.rows.size() * columns;
+    grid.resize(6 * gridStride);  // position x, y, z, then normal x, y, z, per row slot and column
+    int degenerateGrid = 0;
+    const std::uint32_t period = plan.periodRings;
+    const float sign = plan.normalSign;
+    for (std::size_t slot = 0; slot < plan.rows.size(); ++slot) {
+        const SubdivisionPlan::GridRow row = plan.rows[slot];
+        float b[4], d[4];
+        bspline(row.fraction, b, d);
+        const float* q[4];
+        for (int k = 0; k < 4; ++k) {
+            std::int64_t ring = static_cast<std::int64_t>(row.band) + k - 1;
+            if (period > 0) ring = ((ring % period) + period) % period;
+            q[k] = curve.data() + static_cast<std::size_t>(ring) * columns;
+        }
+        const std::size_t R = ringStride, G = gridStride;
+        float* row0 = grid.data() + slot * columns;
+        degenerateGrid |= gridRow(b, d, sign, columns, q, R, row0, G);
+    }
+    bool degenerate = degenerateGrid != 0;
+
+    // The irregular vertices: the recorded stencils, level by level, then their limit.
+    // One buffer per level, each keeping its size from frame to frame (a swap of two would resize, and
+    // so clear, hundreds of thousands of entries every frame); only the needed entries are written.
+    thread_local std::vector<std::vector<glm::vec3>> levelValues;
+    thread_local std::vector<glm::vec3> irregularPosition, irregularNormal;
+    levelValues.resize(static_cast<std::size_t>(kMaxSubdivisionLevel) + 1);
+    levelValues[0].resize(plan.baseVertex.size());
+    for (std::size_t w = 0; w < plan.baseVertex.size(); ++w)
+        levelValues[0][w] = base.positions[plan.baseVertex[w]];
+    for (int l = 1; l <= plan.level; ++l) {
+        const SubdivisionPlan::Sparse& sp = plan.levels[static_cast<std::size_t>(l - 1)];
+        const std::vector<glm::vec3>& prior = levelValues[static_cast<std::size_t>(l - 1)];
+        std::vector<glm::vec3>& values = levelValues[static_cast<std::size_t>(l)];
+        values.resize(static_cast<std::size_t>(plan.refiner->GetLevel(l).GetNumVertices()));
+        for (std::size_t k = 0; k < sp.vertices.size(); ++k) {
+            glm::vec3 sum(0.0f);
+            for (std::uint32_t e = sp.start[k]; e < sp.start[k + 1]; ++e)
+                sum += sp.weight[e] * prior[sp.source[e]];
+            values[sp.vertices[k]] = sum;
+        }
+    }
+    const std::vector<glm::vec3>& below = levelValues[static_cast<std::size_t>(plan.level)];
+    const SubdivisionPlan::Sparse& lim = plan.limit;
+    irregularPosition.resize(lim.vertices.size());
+    irregularNormal.resize(lim.vertices.size());
+    for (std::size_t k = 0; k < lim.vertices.size(); ++k) {
+        glm::vec3 position(0.0f), du(0.0f), dv(0.0f);
+        for (std::uint32_t e = lim.start[k]; e < lim.start[k + 1]; ++e) {
+            const glm::vec3 v = below[lim.source[e]];
+            position += lim.weight[3 * e] * v;
+            du += lim.weight[3 * e + 1] * v;
+            dv += lim.weight[3 * e + 2] * v;
+        }
+        irregularPosition[k] = position;
+        irregularNormal[k] = unitOrZero(glm::cross(du, dv), degenerate);
+    }
+
+    out.positions.resize(corners);
+    out.normals.resize(corners);
+    out.capTriangles.clear();
+    out.topology = plan.topology;
+    for (std::size_t c = 0; c < corners; ++c) {
+        const std::int32_t src = plan.cornerSource[c];
+        if (src >= 0) {
+            const float* g = grid.data() + src;
+            out.positions[c] = glm::vec3(g[0], g[gridStride], g[2 * gridStride]);
+            out.normals[c] = glm::vec3(g[3 * gridStride], g[4 * gridStride], g[5 * gridStride]);
+        } else {
+            out.positions[c] = irregularPosition[static_cast<std::size_t>(~src)];
+            out.normals[c] = irregularNormal[static_cast<std::size_t>(~src)];
+        }
+    }
+    if (degenerate) repairNormals(plan, out);
+    return {};
+}
+
+Result<void> subdivideReference(const SubdivisionPlan& plan, const Mesh& base, Mesh& out) {
+    if (!checkBase(plan, base))
+        return fail("the mesh to subdivide is not the one its subdivision was planned for");
+    const int level = plan.level;
+    const Far::PrimvarRefiner refiner(*plan.refiner);
+    std::vector<Point> points(static_cast<std::size_t>(plan.vertexOffset.back()));
     for (std::size_t w = 0; w < plan.baseVertex.size(); ++w) {
         const glm::vec3 p = base.positions[plan.baseVertex[w]];
         points[w] = Point{{p.x, p.y, p.z}};
@@ -326,43 +849,15 @@ Result<void> subdivide(const SubdivisionPlan& plan, const Mesh& base, Mesh& out,
         Point* dst = points.data() + plan.vertexOffset[l];
         refiner.Interpolate(l, src, dst);
     }
-    if (!uvsKept) {
-        texCoords.resize(static_cast<std::size_t>(plan.uvOffset.back()));
-        for (std::size_t k = 0; k < plan.baseUv.size(); ++k) {
-            const std::uint32_t key = plan.baseUv[k];
-            const glm::vec2 uv = base.uvs[key & kCornerBits];
-            texCoords[k] = TexCoord{{uv.x, (key & kSeamBit) != 0 ? 1.0f : uv.y}};
-        }
-        for (int l = 1; l <= level; ++l) {
-            TexCoord* srcUv = texCoords.data() + plan.uvOffset[l - 1];
-            TexCoord* dstUv = texCoords.data() + plan.uvOffset[l];
-            refiner.InterpolateFaceVarying(l, srcUv, dstUv, 0);
-        }
-    }
-    const std::size_t lastVertices =
-        static_cast<std::size_t>(plan.vertexOffset[level + 1] - plan.vertexOffset[level]);
-    const std::size_t lastUvs = static_cast<std::size_t>(plan.uvOffset[level + 1] - plan.uvOffset[level]);
-    limit.resize(lastVertices);
-    tangentU.resize(lastVertices);
-    tangentV.resize(lastVertices);
+    const auto last = static_cast<std::size_t>(plan.vertexOffset[level + 1] - plan.vertexOffset[level]);
+    std::vector<Point> limit(last), tangentU(last), tangentV(last);
     Point* lastLevel = points.data() + plan.vertexOffset[level];
     Point* limitPtr = limit.data();
     Point* duPtr = tangentU.data();
     Point* dvPtr = tangentV.data();
     refiner.Limit(lastLevel, limitPtr, duPtr, dvPtr);
-    if (!uvsKept) {
-        limitUv.resize(lastUvs);
-        TexCoord* lastUv = texCoords.data() + plan.uvOffset[level];
-        TexCoord* limitUvPtr = limitUv.data();
-        refiner.LimitFaceVarying(lastUv, limitUvPtr, 0);
-        out.uvs.resize(corners);
-        for (std::size_t c = 0; c < corners; ++c) {
-            const TexCoord& uv = limitUv[plan.cornerUv[c]];
-            out.uvs[c] = glm::vec2(uv.v[0], uv.v[1]);
-        }
-        if (uvMemo) *uvMemo = base.uvs;
-    }
-
+    refineUvs(plan, base, out.uvs);
+    const std::size_t corners = plan.cornerVertex.size();
     out.positions.resize(corners);
     out.normals.resize(corners);
     out.capTriangles.clear();
@@ -370,34 +865,12 @@ Result<void> subdivide(const SubdivisionPlan& plan, const Mesh& base, Mesh& out,
     bool degenerate = false;
     for (std::size_t c = 0; c < corners; ++c) {
         const std::uint32_t v = plan.cornerVertex[c];
-        const Point& p = limit[v];
-        out.positions[c] = glm::vec3(p.v[0], p.v[1], p.v[2]);
+        out.positions[c] = glm::vec3(limit[v].v[0], limit[v].v[1], limit[v].v[2]);
         const glm::vec3 du(tangentU[v].v[0], tangentU[v].v[1], tangentU[v].v[2]);
         const glm::vec3 dv(tangentV[v].v[0], tangentV[v].v[1], tangentV[v].v[2]);
-        const glm::vec3 n = glm::cross(du, dv);
-        const float length = glm::length(n);
-        const bool usable = length > 0.0f && std::isfinite(length);
-        degenerate = degenerate || !usable;
-        out.normals[c] = usable ? n / length : glm::vec3(0.0f);
+        out.normals[c] = unitOrZero(glm::cross(du, dv), degenerate);
     }
-    if (degenerate) {
-        // Where the limit tangents are parallel (a surface pinched to a point or line), the normal is the
-        // area-weighted mean of the quads around the vertex, as a mesh's smooth normal would be.
-        std::vector<glm::vec3> sum(lastVertices, glm::vec3(0.0f));
-        const std::vector<std::uint32_t>& quads = plan.topology->quads;
-        for (std::size_t q = 0; q < quads.size(); q += 4) {
-            const glm::vec3 a = out.positions[quads[q]], b = out.positions[quads[q + 1]];
-            const glm::vec3 c = out.positions[quads[q + 2]], d = out.positions[quads[q + 3]];
-            const glm::vec3 area = glm::cross(c - a, d - b);
-            for (int k = 0; k < 4; ++k) sum[plan.cornerVertex[quads[q + k]]] += area;
-        }
-        for (std::size_t c = 0; c < corners; ++c) {
-            if (out.normals[c] != glm::vec3(0.0f)) continue;
-            const glm::vec3 s = sum[plan.cornerVertex[c]];
-            const float length = glm::length(s);
-            out.normals[c] = length > 0.0f ? s / length : glm::vec3(0.0f, 0.0f, 1.0f);
-        }
-    }
+    if (degenerate) repairNormals(plan, out);
     return {};
 }
 

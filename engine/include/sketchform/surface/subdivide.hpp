@@ -61,6 +61,11 @@ class SubdivisionPlan;
 [[nodiscard]] Result<void> subdivide(const SubdivisionPlan& plan, const Mesh& base, Mesh& out,
                                      std::vector<glm::vec2>* uvMemo = nullptr);
 
+// The same surface computed by OpenSubdiv's PrimvarRefiner alone, every mask again at every vertex:
+// several times slower, kept as the reference subdivide() is tested against (they agree to float
+// rounding).
+[[nodiscard]] Result<void> subdivideReference(const SubdivisionPlan& plan, const Mesh& base, Mesh& out);
+
 // subdivisionPlan(base.topology, level) then subdivide(); level 0 copies `base`.
 [[nodiscard]] Result<void> subdivide(const Mesh& base, int level, Mesh& out);
 
