@@ -173,6 +173,13 @@ TEST(GltfClients, KhronosValidatorPassesEveryExampleWithNoErrorOrWarning) {
     ASSERT_TRUE(exportGltf(syntheticScene(), files.back()).ok());
     files.push_back(dir / "features.glb");
     ASSERT_TRUE(exportGltf(featureScene(), files.back()).ok());
+    // Subdivided (export --subdivide 2): the animated crab, every component at level 2.
+    Document crab = example("crab");
+    setSubdivisionEverywhere(crab, 2);
+    files.push_back(dir / "crab_subdivided.glb");
+    Result<GltfExportReport> subdivided = exportGltf(crab, files.back());
+    ASSERT_TRUE(subdivided.ok());
+    EXPECT_TRUE(subdivided->errors.empty()) << subdivided->errors.front();
 
     std::string command = "node " + quote(kSource + "/tests/gltf/validate.mjs");
     for (const auto& f : files) command += " " + quote(f.string());

@@ -11,6 +11,7 @@
 #include <sketchform/eval/synthetic_scene.hpp>
 #include <sketchform/io/gltf.hpp>
 #include <sketchform/io/project.hpp>
+#include <sketchform/surface/subdivide.hpp>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -342,6 +343,43 @@ TEST(GltfExport, PolesAreFansAndTheSurfaceIsClosedWhenMergedByPosition) {
     const auto& material = g.at("materials", 0);
     EXPECT_FALSE(material.HasMember("doubleSided") && material["doubleSided"].GetBool())
         << "a closed surface shows no inside";
+}
+
+TEST(GltfExport, SubdividedComponentsAreWrittenAsTheirSubdividedSurface) {
+    ScratchDir dir;
+    Document doc;
+    Component egg = test::cappedLathe("Egg", 16);
+    egg.lathe.profile.points.clear();
+    for (int k = 0; k <= 20; ++k) {
+        const float a = 3.14159265f * static_cast<float>(k) / 20.0f;
+        egg.lathe.profile.points.push_back({-std::cos(a), 0.7f * std::sin(a)});
+    }
+    egg.subdivision = 2;
+    ASSERT_TRUE(doc.add(egg).ok());
+    Mesh base, subdivided;
+    ASSERT_TRUE(generateComponent(doc.components()[0], base).ok());
+    ASSERT_TRUE(subdivide(base, 2, subdivided));
+    const Exported e = exported(doc, dir / "egg.glb");
+    const Gltf& g = e.gltf;
+    ASSERT_TRUE(g.ok);
+    EXPECT_TRUE(e.report.errors.empty()) << e.report.errors.front();
+    const auto& primitive = g.at("meshes", 0)["primitives"][0];
+    const std::vector<glm::vec3> p = g.vec3s(primitive["attributes"]["POSITION"].GetUint64());
+    const std::vector<std::uint32_t> indices = g.indices(primitive["indices"].GetUint64());
+    EXPECT_EQ(p.size(), subdivided.vertexCount());
+    EXPECT_EQ(indices.size(), 6 * subdivided.topology->quadCount()) << "two triangles a quad, nothing else";
+    for (std::size_t k = 0; k < p.size(); ++k) ASSERT_EQ(p[k], subdivided.positions[k]) << "vertex " << k;
+    // Closed when merged by position, as the plain export is.
+    std::map<std::pair<std::array<float, 3>, std::array<float, 3>>, int> edges;
+    auto key = [](glm::vec3 v) { return std::array<float, 3>{v.x, v.y, v.z}; };
+    for (std::size_t t = 0; t < indices.size(); t += 3) {
+        for (std::size_t c = 0; c < 3; ++c)
+            ++edges[{key(p[indices[t + c]]), key(p[indices[t + (c + 1) % 3]])}];
+    }
+    for (const auto& [edge, count] : edges) {
+        EXPECT_EQ(count, 1) << "a directed edge used twice";
+        EXPECT_EQ(edges.count({edge.second, edge.first}), 1u) << "an edge without its twin: a hole";
+    }
 }
 
 TEST(GltfExport, LargeMeshesUse32BitIndices) {

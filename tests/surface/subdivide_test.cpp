@@ -146,6 +146,17 @@ TEST(Subdivide, TheFastPathMatchesOpenSubdivsOwnRefinerEverywhere) {
                     std::max(worstPosition, glm::distance(fast.positions[c], reference.positions[c]));
                 worstNormal = std::min(worstNormal, glm::dot(fast.normals[c], reference.normals[c]));
             }
+            // Both paths are exercised: the grid makes most corners of every mesh long enough to have
+            // regular bands, the stencils the rest (a torus has no ends: all grid).
+            const std::size_t grid = subdivisionGridCorners(**plan);
+            if (base.topology->wrap) {
+                EXPECT_EQ(grid, fast.positions.size());
+            } else {
+                EXPECT_LT(grid, fast.positions.size());
+            }
+            if (base.topology->rings >= 12) {
+                EXPECT_GT(grid, fast.positions.size() / 2);
+            }
             EXPECT_LT(worstPosition, 1e-5f * extent);
             EXPECT_GT(worstNormal, std::cos(1e-3f)) << "within a milliradian";
         }

@@ -187,12 +187,23 @@ glm::vec3 unit(glm::vec3 n, glm::vec3 fallback) {
 
 Result<Layout> makeLayout(const Mesh& mesh) {
     const MeshTopology& topology = *mesh.topology;
-    if (!topology.welds.empty()) {
-        return fail(
-            "it is subdivided, which the glTF export does not write yet: export it to OBJ, or set its "
-            "subdivision to 0");
-    }
     Layout l;
+    if (!topology.welds.empty()) {
+        // Subdivided (surface/subdivide.hpp): its corners are already split where UVs differ, and every
+        // face is a quad, so the vertices are the mesh's and the triangles the topology's.
+        l.count = static_cast<std::uint32_t>(mesh.positions.size());
+        if (mesh.normals.size() != l.count || mesh.uvs.size() != l.count ||
+            topology.triangles.size() % 3 != 0 || !mesh.capTriangles.empty()) {
+            return fail("its subdivided mesh does not have one normal and UV per corner");
+        }
+        for (const std::uint32_t v : topology.triangles) {
+            if (v >= l.count) return fail("its mesh has a face index out of range");
+        }
+        l.closed = topology.closed;
+        l.seamFirst = l.startFirst = l.endFirst = l.total = l.count;
+        l.indices = topology.triangles;
+        return l;
+    }
     l.rings = topology.rings;
     l.perRing = topology.pointsPerRing;
     l.count = l.rings * l.perRing;

@@ -559,6 +559,11 @@ int subdivisionLevel(const SubdivisionPlan& plan) {
     return plan.level;
 }
 
+std::size_t subdivisionGridCorners(const SubdivisionPlan& plan) {
+    return static_cast<std::size_t>(std::count_if(plan.cornerSource.begin(), plan.cornerSource.end(),
+                                                  [](std::int32_t s) { return s >= 0; }));
+}
+
 namespace {
 
 // The uniform cubic B-spline's four weights at `f` (0..1 across a span) and their derivatives.

@@ -52,6 +52,9 @@ class SubdivisionPlan;
 [[nodiscard]] const std::shared_ptr<const MeshTopology>& subdividedTopology(const SubdivisionPlan& plan);
 [[nodiscard]] const MeshTopology* subdivisionBase(const SubdivisionPlan& plan);
 [[nodiscard]] int subdivisionLevel(const SubdivisionPlan& plan);
+// How many of the output corners the plan evaluates on the regular grid (the B-spline path; the rest by
+// recorded stencils): for tests and benchmarks.
+[[nodiscard]] std::size_t subdivisionGridCorners(const SubdivisionPlan& plan);
 
 // Subdivides `base` (whose topology must be the plan's) into `out`, reusing out's storage. `out` must
 // not be `base`. UVs depend only on the base's UVs, which an animation rarely changes: with `uvMemo`
