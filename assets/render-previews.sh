@@ -22,6 +22,19 @@ for entry in "${stills[@]}"; do
   "$bin" render "assets/$name.sketchform" -o "assets/previews/$name.png" --size "$size" $extra
 done
 
+# Subdivision before and after: the vase made coarse (6 points a ring, long samples), as it is and at
+# subdivision level 2, side by side.
+coarse=$(mktemp -d)
+sed -e 's/"pointsPerRing": 48/"pointsPerRing": 6/' -e 's/"sampleLength": 0.09701158/"sampleLength": 1.1/' \
+  assets/vase.sketchform >"$coarse/before.sketchform"
+sed -e 's/"kind": "lathe",/"kind": "lathe", "subdivision": 2,/' "$coarse/before.sketchform" >"$coarse/after.sketchform"
+for side in before after; do
+  "$bin" render "$coarse/$side.sketchform" -o "$coarse/$side.png" --size 320x320
+done
+ffmpeg -v error -y -i "$coarse/before.png" -i "$coarse/after.png" -filter_complex hstack \
+  assets/previews/subdivision.png
+rm -rf "$coarse"
+
 # Animated projects: their whole timeline as a GIF at the timeline's frame rate.
 for entry in "crab|1-24" "porpoise|1-36" "run_cycle|1-13"; do
   IFS='|' read -r name frames <<<"$entry"

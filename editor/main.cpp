@@ -57,7 +57,7 @@ int run(int argc, char** argv) {
                  invocation->json, sf::cli::stderrIsInteractive(), invocation->render, invocation->readback,
                  invocation->preview, invocation->width.value_or(1280), invocation->height.value_or(720),
                  invocation->device, invocation->regen.value_or(sf::cli::RegenMode::Auto),
-                 invocation->subdivide},
+                 invocation->subdivide, invocation->save},
                 std::cout, std::cerr);
         case sf::cli::Command::Open: {
             sf::editor::EditorOptions options;

@@ -47,6 +47,7 @@ enum class ValueOption : std::uint8_t {
     Tolerance,
     Regen,
     Subdivide,
+    Save,
     kCount
 };
 struct ValueOptionSpec {
@@ -66,6 +67,7 @@ constexpr std::array<ValueOptionSpec, static_cast<std::size_t>(ValueOption::kCou
     {"--tolerance", "a distance in model units or a percentage, such as 0.1%"},
     {"--regen", "a vertex pass: cpu, gpu or auto"},
     {"--subdivide", "a subdivision level from 0 to 3"},
+    {"--save", "a project file to write"},
 }};
 
 // A whole decimal number, all of `text`, in [lo, hi].
@@ -444,6 +446,7 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
             if (!count) return count.error();
             invocation.synthetic = *count;
         }
+        if (auto text = value(ValueOption::Save)) invocation.save = std::string(*text);
         if (readback && !render) {
             return fail("option --readback needs --render (bench FILE --render --readback)");
         }
@@ -456,6 +459,7 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
     } else {
         if (value(ValueOption::Threads)) return onlyFor("--threads", "bench");
         if (value(ValueOption::Synthetic)) return onlyFor("--synthetic", "bench");
+        if (value(ValueOption::Save)) return onlyFor("--save", "bench");
         if (json) return onlyFor("--json", "bench");
         if (render) return onlyFor("--render", "bench");
         if (readback) return onlyFor("--readback", "bench --render");
@@ -509,6 +513,7 @@ std::string usageText(std::string_view program) {
       Draw FILE with the Vulkan renderer, without a window. --frames A-B writes numbered PNGs
       (OUT_0001.png..., or into OUT/), or a video when OUT ends in .mp4 or .gif (needs ffmpeg).
   {p} bench (FILE | --synthetic N) [--frames N] [--threads K] [--json] [--render] [--subdivide N]
+        [--save OUT.sketchform]
       Play the animation without a display and report the time to evaluate and regenerate
       each frame (min, median, max), components regenerated per frame, vertices per second
       and peak memory. --synthetic N benchmarks N lathes of 200 x 64, all animated.
@@ -528,6 +533,8 @@ Options:
       --subdivide N  export, bench: every component subdivided N times (0 to 3, Catmull-Clark
                      on the limit surface, as Blender's Subdivision Surface); default: each
                      component's own level
+      --save OUT     bench: also write the scene benchmarked (with --subdivide) as a project, to
+                     open in the editor or export for another tool
       --frames N     bench: play N frames (default: the timeline, start to end)
       --size WxH     render, bench --render: image size in pixels (default 1280x720)
       --camera VIEW  render: front, side, top or orbit:DEG (default orbit:30), framed on the scene

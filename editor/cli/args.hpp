@@ -95,6 +95,7 @@ struct Invocation {
     // Export and bench: --subdivide N (0..kMaxSubdivisionLevel) sets every component's subdivision
     // level; absent, each component's own applies.
     std::optional<int> subdivide;
+    std::string save;  // bench --save OUT: the benchmarked scene written as a project (empty: none)
     // Bench: frames to play (--frames N, 1..kMaxBenchFrames; absent: the timeline's length), worker
     // threads (--threads K, 1..kMaxThreads; absent: the machine's cores), JSON output, and the synthetic
     // scene size (--synthetic N, 1..kMaxSyntheticComponents) used in place of FILE.

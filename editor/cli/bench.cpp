@@ -91,6 +91,12 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         setSubdivisionEverywhere(doc, *options.subdivide);
         scene += ", subdivision level " + std::to_string(*options.subdivide);
     }
+    if (!options.save.empty()) {
+        if (Result<void> saved = saveProject(doc, options.save); !saved) {
+            err << "sketchform: " << saved.error().message << '\n';
+            return kExitFailure;
+        }
+    }
     const Timeline timeline = doc.timeline();
     const auto span = static_cast<std::size_t>(frameCount(timeline));
     const auto frames = static_cast<std::size_t>(

@@ -44,6 +44,7 @@ struct BenchOptions {
     // --subdivide N: every component at subdivision level N (the first frame builds the refinement,
     // reported apart as first_frame_ms; the frames after only re-evaluate it).
     std::optional<int> subdivide;
+    std::filesystem::path save;  // --save OUT: the scene (after --subdivide) written as a project first
 };
 
 // Exit code: kExitOk; kExitFailure when the file cannot be loaded (nothing is measured) or when a

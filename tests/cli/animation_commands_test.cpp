@@ -273,6 +273,30 @@ TEST(CliAnimation, BenchSyntheticRegeneratesEveryComponentEveryFrame) {
     EXPECT_EQ(json["failed_max"].GetUint(), 0u);
 }
 
+TEST(CliAnimation, BenchSubdividesAndSavesTheSceneItMeasured) {
+    const ScratchDir scratch;
+    const std::filesystem::path saved = scratch.path() / "synthetic.sketchform";
+    const ProcessResult result = sketchform({"bench", "--synthetic", "3", "--frames", "2", "--threads", "1",
+                                             "--subdivide", "1", "--json", "--save", saved.string()});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const sketchform_test_rapidjson::Document json = parseJson(result.out);
+    ASSERT_TRUE(json.IsObject());
+    // Level 1 of a 200 x 64 lathe: more than four times the grid's vertices less the seam's.
+    EXPECT_GT(json["vertices_per_frame_median"].GetDouble(), 3.0 * 4 * 199 * 64);
+    EXPECT_NE(std::string(json["scene"].GetString()).find("subdivision level 1"), std::string::npos);
+    Result<Document> doc = loadProject(saved);
+    ASSERT_TRUE(doc.ok()) << doc.error().message;
+    ASSERT_EQ(doc->size(), 3u);
+    for (const Component& c : doc->components()) {
+        EXPECT_EQ(c.subdivision, 1);
+        EXPECT_EQ(c.track.keys.size(), 2u) << "the animation is saved too";
+    }
+    const ProcessResult unwritable =
+        sketchform({"bench", "--synthetic", "1", "--frames", "1", "--save", "/nonexistent-dir/x.sketchform"});
+    EXPECT_EQ(unwritable.exitCode, 1);
+    EXPECT_NE(unwritable.err.find("/nonexistent-dir/x.sketchform"), std::string::npos) << unwritable.err;
+}
+
 TEST(CliAnimation, BenchOfAProjectRegeneratesOnlyWhatChanges) {
     const ScratchDir scratch;
     const fs::path project = writeAnimatedProject(scratch.path());
