@@ -11,11 +11,12 @@ std::vector<DrawItem> drawItems(const Document& doc, const Evaluator& eval) {
     items.reserve(doc.size());
     const bool gpu = eval.vertexPass() == VertexPass::Gpu;
     for (const Component& c : doc.components()) {
-        // The GPU path draws the faces with the rings' vertices: nothing here expands on the CPU.
+        // The GPU path draws the faces with the rings' vertices: nothing here expands on the CPU. A
+        // subdivided component has no rings in either path: its mesh is whole (eval/evaluator.hpp).
         const Mesh* mesh = gpu ? eval.faces(c.id) : eval.mesh(c.id);
         const RingSet* rings = gpu ? eval.rings(c.id) : nullptr;
         const Placement* placement = eval.placement(c.id);
-        if (!mesh || (gpu ? !rings : mesh->empty()) || !placement || !placement->visible) continue;
+        if (!mesh || (!rings && mesh->empty()) || !placement || !placement->visible) continue;
         DrawItem item;
         item.id = c.id;
         item.mesh = mesh;

@@ -11,8 +11,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #ifndef SKETCHFORM_EXE
@@ -254,6 +256,43 @@ TEST(CliRender, RegenGpuDrawsWhatRegenCpuDrawsWithSynchronisationValidationClean
     }
     EXPECT_LE(differing, 160u * 90u / 200) << "the golden-image tolerance";
     EXPECT_GT(foregroundPixels(pictures[1]), 160u * 90u / 50) << "the crab is drawn";
+}
+
+// The viewport draws subdivided components (issue 14): a coarse vase at subdivision level 2 renders in
+// both vertex passes (subdivision runs on the CPU, so the GPU path draws its mesh as uploaded), the two
+// pictures the same, and visibly unlike the coarse vase itself.
+TEST(CliRender, SubdividedComponentsAreDrawnInBothVertexPasses) {
+    const ScratchDir scratch;
+    std::ifstream in(kAssets / "vase.sketchform");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    auto replace = [&text](const std::string& from, const std::string& to) {
+        const std::size_t at = text.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        text.replace(at, from.size(), to);
+    };
+    replace("\"pointsPerRing\": 48", "\"pointsPerRing\": 6");
+    const fs::path coarse = scratch.path() / "coarse.sketchform";
+    std::ofstream(coarse) << text;
+    replace("\"kind\": \"lathe\",", "\"kind\": \"lathe\", \"subdivision\": 2,");
+    const fs::path smooth = scratch.path() / "smooth.sketchform";
+    std::ofstream(smooth) << text;
+    std::vector<RgbaImage> pictures;
+    for (const auto& [file, regen] : {std::pair{coarse, "cpu"}, {smooth, "cpu"}, {smooth, "gpu"}}) {
+        const fs::path out = scratch.path() / (file.stem().string() + "_" + regen + ".png");
+        const ProcessResult result =
+            sketchform({"render", file.string(), "-o", out.string(), "--size", "160x160", "--regen", regen},
+                       {"SKETCHFORM_VALIDATION=sync"});
+        ASSERT_EQ(result.exitCode, 0) << regen << ": " << result.err;
+        EXPECT_TRUE(result.err.empty()) << regen << ": " << result.err;
+        Result<RgbaImage> image = readPng(out);
+        ASSERT_TRUE(image) << image.error().message;
+        pictures.push_back(std::move(*image));
+    }
+    EXPECT_GT(foregroundPixels(pictures[2]), 160u * 160u / 20)
+        << "the subdivided vase is drawn on the GPU path";
+    EXPECT_LE(differingPixels(pictures[1], pictures[2]), 160u * 160u / 200) << "cpu and gpu draw the same";
+    EXPECT_GT(differingPixels(pictures[0], pictures[1]), 160u * 160u / 100)
+        << "subdivision changes the picture";
 }
 
 // The number after "key": in a one-line JSON object (bench --json), or -1.
