@@ -3,6 +3,7 @@
 
 #include <sketchform/io/project.hpp>
 #include <sketchform/scene/document.hpp>
+#include <sketchform/surface/subdivide.hpp>
 
 #include <gtest/gtest.h>
 
@@ -201,6 +202,36 @@ TEST(Cli, InfoListsEveryComponentOfEveryAssetWithItsCounts) {
         }
         EXPECT_TRUE(contains(result.out, "\ntotal: ")) << result.out;
         EXPECT_TRUE(contains(result.out, ", " + std::to_string(vertexSum) + " vertices")) << result.out;
+    }
+}
+
+TEST(Cli, InfoCountsAtTheSubdivisionLevelsUsed) {
+    const ScratchDir scratch;
+    Result<Document> doc = loadProject(fs::path(SKETCHFORM_SOURCE_DIR) / "assets" / "pumpkin.sketchform");
+    ASSERT_TRUE(doc.ok());
+    Component first = doc->components().front();
+    first.subdivision = 2;
+    ASSERT_TRUE(doc->update(first.id, first));
+    const fs::path file = scratch.path() / "subdivided.sketchform";
+    ASSERT_TRUE(saveProject(*doc, file).ok());
+    const ProcessResult result = sketchform({"info", file.string()});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    for (const Component& component : doc->components()) {
+        const std::string line = componentLine(result.out, component.id);
+        const Counts counts = parseCounts(line);
+        ASSERT_TRUE(counts.found) << line;
+        Mesh mesh, subdivided;
+        ASSERT_TRUE(generateComponent(component, mesh).ok());
+        if (component.subdivision == 0) {
+            EXPECT_EQ(counts.vertices, mesh.vertexCount()) << line;
+            EXPECT_FALSE(contains(line, "subdivision")) << line;
+            continue;
+        }
+        ASSERT_TRUE(subdivide(mesh, component.subdivision, subdivided));
+        EXPECT_EQ(counts.vertices, subdivided.topology->weldedVertexCount())
+            << "as the OBJ writes them: " << line;
+        EXPECT_EQ(counts.faces, subdivided.faceCount()) << line;
+        EXPECT_TRUE(contains(line, "(subdivision 2)")) << line;
     }
 }
 
