@@ -59,6 +59,7 @@ Result<void> applyEdit(EditorSession& session, ComponentId id, const Component& 
     next.name = edited.name;
     next.parent = edited.parent;
     next.track.constantTopology = edited.track.constantTopology;
+    next.subdivision = edited.subdivision;  // topology: never keyed (scene/document.hpp)
     // Only a change of the inputs is keyed: renaming on an in-between frame must not add a key (which
     // would split that segment and change the motion).
     const ComponentInputs inputs = inputsOf(edited);

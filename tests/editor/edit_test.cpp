@@ -233,6 +233,23 @@ TEST(ApplyEdit, AStaticComponentKeepsTheConstantTopologyFlagItWasGiven) {
     EXPECT_TRUE(in(session, id).track.keys.empty());
 }
 
+TEST(ApplyEdit, TheSubdivisionLevelIsTheComponentsOwnAndNeverKeyed) {
+    Animated a = animated();
+    const std::size_t steps = a.session.undoSteps();
+    Component edited = shownAt(in(a.session, a.id), 6.0f);
+    edited.subdivision = 2;
+    ASSERT_TRUE(applyEdit(a.session, a.id, edited, 6.0f, "Subdivision").ok());
+    EXPECT_EQ(in(a.session, a.id).subdivision, 2);
+    EXPECT_EQ(in(a.session, a.id).track.keys.size(), 2u) << "a change of topology adds no key";
+    EXPECT_EQ(shownAt(in(a.session, a.id), 3.0f).subdivision, 2) << "every frame has it";
+    EXPECT_EQ(a.session.undoSteps(), steps + 1);
+    ASSERT_TRUE(a.session.undo());
+    EXPECT_EQ(in(a.session, a.id).subdivision, 0);
+    edited.subdivision = 4;  // past kMaxSubdivisionLevel: refused, nothing changes
+    EXPECT_FALSE(applyEdit(a.session, a.id, edited, 6.0f, "Subdivision").ok());
+    EXPECT_EQ(in(a.session, a.id).subdivision, 0);
+}
+
 TEST(ApplyEdit, AStaticComponentRejectsABadFrameToo) {
     EditorSession session;
     const ComponentId id = *session.addComponent(lathe(), "Add lathe");

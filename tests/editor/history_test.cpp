@@ -501,6 +501,7 @@ TEST(Undo, EveryFieldOfAComponentIsAnEditOfItsOwn) {
         [](Component& c) { c.colour.r = 0.1f; },
         [](Component& c) { c.visible = false; },
         [](Component& c) { c.track.constantTopology = true; },
+        [](Component& c) { c.subdivision = 2; },
         [](Component& c) {
             c.kind = ComponentKind::Sweep;
             c.sweep = starterSweep().sweep;
