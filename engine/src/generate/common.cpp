@@ -44,13 +44,15 @@ Result<void> checkVertexBudget(std::size_t rings, int pointsPerRing, const char*
     return {};
 }
 
-Result<void> buildSections(RingSet& set, int pointsPerRing,
-                           const std::vector<CrossSectionKey>& crossSections) {
+Result<void> buildSections(RingSet& set, int pointsPerRing, const std::vector<CrossSectionKey>& crossSections,
+                           bool ringsAssigned) {
     set.sections.pointsPerRing = static_cast<std::uint32_t>(pointsPerRing);
     set.sections.points.clear();
     if (crossSections.empty()) {
         appendCircleSection(set.sections);
-        for (RingFrame& r : set.rings) r.sectionA = r.sectionB = 0, r.sectionBlend = 0.0f;
+        if (!ringsAssigned) {
+            for (RingFrame& r : set.rings) r.sectionA = r.sectionB = 0, r.sectionBlend = 0.0f;
+        }
         return {};
     }
     // Keys may arrive in drawing order; the blend needs them by position (stable: equal positions keep

@@ -17,8 +17,10 @@ namespace sf::detail {
                                              float sampleLength);
 
 // Fills set.sections (a circle, or the drawn keys sorted by position) and assigns each ring's sections
-// from its u. Preconditions: validateCommon passed; set.rings has its u values.
+// from its u. Preconditions: validateCommon passed; set.rings has its u values. `ringsAssigned`: the
+// caller's own pass already gave every ring section 0 with blend 0, which is all a circle needs.
 [[nodiscard]] Result<void> buildSections(RingSet& set, int pointsPerRing,
-                                         const std::vector<CrossSectionKey>& crossSections);
+                                         const std::vector<CrossSectionKey>& crossSections,
+                                         bool ringsAssigned = false);
 
 }  // namespace sf::detail

@@ -83,12 +83,17 @@ Result<void> latheRings(const LatheParams& params, RingSet& set) {
     // same size is not cleared first.
     set.rings.resize(count);
     const float lastIndex = count > 1 ? static_cast<float>(count - 1) : 1.0f;
+    // The no-offset pass measures what markPoles needs and, without cross sections, assigns the circle
+    // section as it goes: one walk over the rings instead of three.
+    std::optional<RingExtent> extent;
+    const bool circles = params.crossSections.empty();
     if (!fy && !fz) {
         // No offsets, the common case: ring i is the circle of radius |y_i| about (x_i, 0, 0) in the y-z
         // plane, and the rings advance along +x or -x exactly (where the neighbours coincide, the axial
         // direction +x stays, as below). One pass that writes each ring once: no libm call, no square
         // root, no second walk over the rings for the tangents.
         const glm::vec2* p = samples.points.data();
+        float largest = 0.0f, lo = count > 0 ? p[0].x : 0.0f, hi = lo;
         for (std::size_t i = 0; i < count; ++i) {
             const float r = std::abs(p[i].y);
             const float dx = p[std::min(i + 1, count - 1)].x - p[i == 0 ? 0 : i - 1].x;
@@ -98,7 +103,13 @@ Result<void> latheRings(const LatheParams& params, RingSet& set) {
             ring.axisA = glm::vec3(0.0f, r, 0.0f);
             ring.axisB = glm::vec3(0.0f, 0.0f, r);
             ring.tangent = glm::vec3(dx < 0.0f ? -1.0f : 1.0f, 0.0f, 0.0f);
+            if (circles) ring.sectionA = ring.sectionB = 0, ring.sectionBlend = 0.0f;
+            largest = std::max(largest, r);
+            lo = std::min(lo, p[i].x);
+            hi = std::max(hi, p[i].x);
         }
+        // Both axes have length r: the largest squared axis is the largest r squared, the same float.
+        extent = RingExtent{largest * largest, glm::vec3(lo, 0.0f, 0.0f), glm::vec3(hi, 0.0f, 0.0f)};
     } else {
         for (std::size_t i = 0; i < count; ++i) {
             const glm::vec2 s = samples.points[i];
@@ -155,12 +166,16 @@ Result<void> latheRings(const LatheParams& params, RingSet& set) {
     // The repeated ring is ring 0 again, advance direction included (a collapsed ring's normal).
     if (closedProfile && count >= 2) set.rings.back().tangent = set.rings.front().tangent;
     // A profile end on the axis (within rounding) is a pole: one vertex, a fan, no cap.
-    markPoles(set);
+    if (extent && !closedProfile) {
+        markPoles(set, *extent);
+    } else {
+        markPoles(set);
+    }
     // No offsets: every ring is (x, 0, 0) + |y| (0, cos, sin), the case the per-vertex pass can shade
     // without a square root per vertex (rings.hpp). Cross sections change the shape, so they do not.
     set.coaxialCircles = !fy && !fz && params.crossSections.empty();
 
-    return detail::buildSections(set, params.pointsPerRing, params.crossSections);
+    return detail::buildSections(set, params.pointsPerRing, params.crossSections, extent && circles);
 }
 
 Result<void> generateLathe(const LatheParams& params, Mesh& out) {

@@ -82,20 +82,36 @@ void assignSections(RingFrame& ring, const std::vector<float>& positions, std::u
     ring.sectionBlend = span > 0.0f ? (u - positions[lo]) / span : 1.0f;
 }
 
+namespace {
+
+float radius2(const RingFrame& r) {
+    return std::max(glm::dot(r.axisA, r.axisA), glm::dot(r.axisB, r.axisB));
+}
+
+}  // namespace
+
+RingExtent ringExtent(const RingSet& set) {
+    RingExtent e;
+    if (set.rings.empty()) return e;
+    e.lo = e.hi = set.rings.front().centre;
+    for (const RingFrame& r : set.rings) {
+        e.largest2 = std::max(e.largest2, radius2(r));
+        e.lo = glm::min(e.lo, r.centre);
+        e.hi = glm::max(e.hi, r.centre);
+    }
+    return e;
+}
+
 void markPoles(RingSet& set) {
+    markPoles(set, ringExtent(set));
+}
+
+void markPoles(RingSet& set, const RingExtent& e) {
     set.poleStart = set.poleEnd = false;
     const std::size_t count = set.rings.size();
     if (set.wrap || count < 2) return;
-    auto radius2 = [](const RingFrame& r) {
-        return std::max(glm::dot(r.axisA, r.axisA), glm::dot(r.axisB, r.axisB));
-    };
-    float largest2 = 0.0f;
-    glm::vec3 lo = set.rings.front().centre, hi = lo;
-    for (const RingFrame& r : set.rings) {
-        largest2 = std::max(largest2, radius2(r));
-        lo = glm::min(lo, r.centre);
-        hi = glm::max(hi, r.centre);
-    }
+    const float largest2 = e.largest2;
+    const glm::vec3 lo = e.lo, hi = e.hi;
     // About the mesh's extent: the centres' box widened by the largest ring on both sides.
     const float extent = glm::length(hi - lo) + 2.0f * std::sqrt(largest2);
     const float limit = std::max(kPoleRadiusFraction * std::sqrt(largest2), kPoleExtentFraction * extent);

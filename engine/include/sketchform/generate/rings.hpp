@@ -95,6 +95,15 @@ inline constexpr float kPoleExtentFraction = 1e-6f;
 // another pole stays as it is: a pole needs a ring with extent beside it. Nothing for a wrapped set.
 void markPoles(RingSet& set);
 
+// The measures markPoles takes of the rings, for a caller whose own pass over them has them already:
+// the largest squared axis length, and the box around the centres.
+struct RingExtent {
+    float largest2 = 0.0f;
+    glm::vec3 lo{0.0f}, hi{0.0f};
+};
+[[nodiscard]] RingExtent ringExtent(const RingSet& set);
+void markPoles(RingSet& set, const RingExtent& extent);
+
 // Fills ring.sectionA/B/blend for a ring at proportion u from sorted keys: `positions` are the keys'
 // positions in increasing order, key k is section k (+ `firstKey`) of the table.
 void assignSections(RingFrame& ring, const std::vector<float>& positions, std::uint32_t firstKey);
