@@ -39,8 +39,7 @@ bool sameContent(const Component& a, const Component& b) {
     return a.id == b.id && a.name == b.name && a.kind == b.kind && a.lathe == b.lathe && a.sweep == b.sweep &&
            a.transform == b.transform && a.parent == b.parent && a.colour == b.colour &&
            a.visible == b.visible && a.mirrorOf == b.mirrorOf && a.mirrorAxis == b.mirrorAxis &&
-           a.subdivision == b.subdivision &&
-           a.track == b.track;
+           a.subdivision == b.subdivision && a.track == b.track;
 }
 
 bool valid(const Component& c) {
