@@ -92,6 +92,12 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         scene += ", subdivision level " + std::to_string(*options.subdivide);
     }
     if (!options.save.empty()) {
+        std::error_code ec;
+        if (!options.synthetic && std::filesystem::equivalent(options.file, options.save, ec)) {
+            err << "sketchform: refusing to write '" << options.save.string()
+                << "': it is the project benchmarked\n";
+            return kExitUsage;
+        }
         if (Result<void> saved = saveProject(doc, options.save); !saved) {
             err << "sketchform: " << saved.error().message << '\n';
             return kExitFailure;

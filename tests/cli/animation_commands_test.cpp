@@ -20,6 +20,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -291,6 +292,15 @@ TEST(CliAnimation, BenchSubdividesAndSavesTheSceneItMeasured) {
         EXPECT_EQ(c.subdivision, 1);
         EXPECT_EQ(c.track.keys.size(), 2u) << "the animation is saved too";
     }
+    // Never over the project it measures (as export never writes over its input).
+    std::ifstream in(saved);
+    const std::string before((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const ProcessResult onto =
+        sketchform({"bench", saved.string(), "--frames", "1", "--subdivide", "2", "--save", saved.string()});
+    EXPECT_EQ(onto.exitCode, 2) << onto.err;
+    EXPECT_NE(onto.err.find("it is the project benchmarked"), std::string::npos) << onto.err;
+    std::ifstream again(saved);
+    EXPECT_EQ(std::string((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>()), before);
     const ProcessResult unwritable =
         sketchform({"bench", "--synthetic", "1", "--frames", "1", "--save", "/nonexistent-dir/x.sketchform"});
     EXPECT_EQ(unwritable.exitCode, 1);

@@ -122,8 +122,18 @@ TEST(Subdivide, TheFastPathMatchesOpenSubdivsOwnRefinerEverywhere) {
     leaf.bounding.closed = true;
     leaf.sampleLength = 0.2f;
     leaf.pointsPerRing = 16;
-    std::vector<Mesh> bases = {lathe(sphere()), lathe(cylinder(true)), lathe(cylinder(false)), lathe(torus()),
-                               lathe(halfPole), lathe(wavy),           lathe(flipped)};
+    // The smallest grids the fast path takes: 4 points a ring, 4 rings; a torus of exactly 4 bands.
+    LatheParams smallest = cylinder(false);
+    smallest.pointsPerRing = 4;
+    smallest.sampleLength = 4.0f / 3.0f;
+    LatheParams smallTorus = torus();
+    smallTorus.pointsPerRing = 4;
+    smallTorus.sampleLength = 6.2831853f * 0.5f / 4.0f;
+    std::vector<Mesh> bases = {lathe(sphere()), lathe(cylinder(true)), lathe(cylinder(false)),
+                               lathe(torus()),  lathe(halfPole),       lathe(wavy),
+                               lathe(flipped),  lathe(smallest),       lathe(smallTorus)};
+    ASSERT_EQ(bases[7].topology->rings, 4u);
+    ASSERT_EQ(bases[8].topology->rings, 5u) << "4 bands and the repeated ring";
     Result<Mesh> sweep = generateSweep(leaf);
     ASSERT_TRUE(sweep) << sweep.error().message;
     bases.push_back(std::move(*sweep));
@@ -154,7 +164,7 @@ TEST(Subdivide, TheFastPathMatchesOpenSubdivsOwnRefinerEverywhere) {
             } else {
                 EXPECT_LT(grid, fast.positions.size());
             }
-            if (base.topology->rings >= 12) {
+            if (base.topology->rings >= 12 || base.topology->wrap) {
                 EXPECT_GT(grid, fast.positions.size() / 2);
             }
             EXPECT_LT(worstPosition, 1e-5f * extent);

@@ -161,6 +161,7 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
             return;
         }
         entry.attempted = std::move(inputs);
+        entry.askedDetail = level;
         const GeneratorInputs& in = *entry.attempted;
         const auto generateStart = std::chrono::steady_clock::now();
         // The generators validate before writing, so a failure leaves the last good mesh untouched.
@@ -249,7 +250,7 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
             case Outcome::Regenerated:
                 stats.generateSeconds += generateSeconds[k];
                 entries[k]->revision = nextRevision();
-                entries[k]->meshDetail = entries[k]->attempted->detail;
+                entries[k]->meshDetail = entries[k]->askedDetail;
                 ++stats.regenerated;
                 stats.verticesGenerated +=
                     pass_ == VertexPass::Gpu && !entries[k]->subdivided

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <list>
 #include <mutex>
+#include <new>
 #include <unordered_map>
 #include <vector>
 
@@ -155,6 +156,19 @@ struct Collector {
     }
 };
 
+// Where PrimvarRefiner writes a level's (or the limit's) masks: the kept vertices' own collectors, and
+// one shared scratch for the rest (each mask is cleared before it is written, and only a face point
+// is ever read back, which is always kept).
+struct Targets {
+    const std::vector<std::int32_t>* slot;  // vertex -> index in `kept`, or -1
+    std::vector<Collector>* kept;
+    Collector* sink;
+    Collector& operator[](int i) const {
+        const std::int32_t k = (*slot)[static_cast<std::size_t>(i)];
+        return k >= 0 ? (*kept)[static_cast<std::size_t>(k)] : *sink;
+    }
+};
+
 // Grid coordinates of a refined vertex in units of 1 / scale of a base band (ring) and point, or none
 // (a pole, a cap's middle and everything refined from them).
 struct GridPoint {
@@ -289,65 +303,77 @@ void planFastPath(SubdivisionPlan& plan) {
     for (std::size_t c = 0; c < plan.cornerVertex.size(); ++c)
         plan.cornerSource[c] = source[plan.cornerVertex[c]];
 
-    // The irregular vertices' stencils: OpenSubdiv's masks recorded level by level, kept only where
-    // the limit of an irregular vertex needs them.
+    // The irregular vertices' stencils: OpenSubdiv's masks recorded from the last level down, each
+    // level's kept only for the vertices the level above (or the irregular limits) read, and for the
+    // face points (an edge or vertex point adds its neighbouring face points' masks). Every other
+    // vertex's mask goes to one scratch collector, cleared for each: memory follows the irregular
+    // part, not the whole surface.
     const Far::PrimvarRefiner refiner(*plan.refiner);
-    std::vector<std::vector<Collector>> masks(static_cast<std::size_t>(level) + 1);
     const Tags tags;
-    for (int l = 1; l <= level; ++l) {
-        std::vector<Collector>& m = masks[static_cast<std::size_t>(l)];
-        m.resize(static_cast<std::size_t>(plan.refiner->GetLevel(l).GetNumVertices()));
-        Collector* dst = m.data();
-        refiner.Interpolate(l, tags, dst);
-    }
-    std::vector<Collector> position(lastCount), du(lastCount), dv(lastCount);
+    Collector sink;
+    // The limit of each irregular vertex, the union of its three masks' sources, three weights each.
     {
-        Collector* p = position.data();
-        Collector* a = du.data();
-        Collector* b = dv.data();
+        std::vector<std::int32_t> slot(lastCount, -1);
+        for (std::size_t k = 0; k < irregular.size(); ++k) slot[irregular[k]] = static_cast<std::int32_t>(k);
+        std::vector<Collector> position(irregular.size()), du(irregular.size()), dv(irregular.size());
+        Targets p{&slot, &position, &sink}, a{&slot, &du, &sink}, b{&slot, &dv, &sink};
         refiner.Limit(tags, p, a, b);
-    }
-    // The limit: the union of each mask's sources, three weights each.
-    SubdivisionPlan::Sparse& lim = plan.limit;
-    lim.start.push_back(0);
-    std::vector<bool> needed(lastCount, false);
-    for (const std::uint32_t v : irregular) {
-        Collector* parts[3] = {&position[v], &du[v], &dv[v]};
-        for (int q = 0; q < 3; ++q) parts[q]->merge();
+        SubdivisionPlan::Sparse& lim = plan.limit;
+        lim.start.push_back(0);
         std::vector<std::uint32_t> sources;
-        for (int q = 0; q < 3; ++q) {
-            for (const auto& term : parts[q]->terms) sources.push_back(term.first);
-        }
-        std::sort(sources.begin(), sources.end());
-        sources.erase(std::unique(sources.begin(), sources.end()), sources.end());
-        lim.vertices.push_back(v);
-        for (const std::uint32_t src : sources) {
-            lim.source.push_back(src);
-            needed[src] = true;
-            for (int q = 0; q < 3; ++q) {
-                float w = 0.0f;
-                for (const auto& term : parts[q]->terms) {
-                    if (term.first == src) w = term.second;
-                }
-                lim.weight.push_back(w);
+        for (std::size_t k = 0; k < irregular.size(); ++k) {
+            Collector* parts[3] = {&position[k], &du[k], &dv[k]};
+            sources.clear();
+            for (Collector* part : parts) {
+                part->merge();
+                for (const auto& term : part->terms) sources.push_back(term.first);
             }
+            std::sort(sources.begin(), sources.end());
+            sources.erase(std::unique(sources.begin(), sources.end()), sources.end());
+            lim.vertices.push_back(irregular[k]);
+            for (const std::uint32_t src : sources) {
+                lim.source.push_back(src);
+                for (Collector* part : parts) {
+                    const auto it = std::lower_bound(part->terms.begin(), part->terms.end(),
+                                                     std::pair<std::uint32_t, float>(src, -1e30f));
+                    lim.weight.push_back(it != part->terms.end() && it->first == src ? it->second : 0.0f);
+                }
+            }
+            lim.start.push_back(static_cast<std::uint32_t>(lim.source.size()));
         }
-        lim.start.push_back(static_cast<std::uint32_t>(lim.source.size()));
     }
-    // Then backwards through the levels: what each level's needed vertices read.
+    // Then down through the levels: what each level's needed vertices read.
+    std::vector<bool> needed(lastCount, false);
+    for (const std::uint32_t src : plan.limit.source) needed[src] = true;
     plan.levels.assign(static_cast<std::size_t>(level), {});
     for (int l = level; l >= 1; --l) {
+        const Far::TopologyLevel& parent = plan.refiner->GetLevel(l - 1);
+        const std::size_t count = static_cast<std::size_t>(plan.refiner->GetLevel(l).GetNumVertices());
+        std::vector<std::int32_t> slot(count, -1);
+        std::vector<std::uint32_t> kept;
+        for (std::size_t v = 0; v < count; ++v) {
+            if (needed[v]) slot[v] = 0;
+        }
+        for (int f = 0; f < parent.GetNumFaces(); ++f)
+            slot[static_cast<std::size_t>(parent.GetFaceChildVertex(f))] = 0;
+        for (std::size_t v = 0; v < count; ++v) {
+            if (slot[v] < 0) continue;
+            slot[v] = static_cast<std::int32_t>(kept.size());
+            kept.push_back(static_cast<std::uint32_t>(v));
+        }
+        std::vector<Collector> masks(kept.size());
+        Targets targets{&slot, &masks, &sink};
+        refiner.Interpolate(l, tags, targets);
         SubdivisionPlan::Sparse& sp = plan.levels[static_cast<std::size_t>(l - 1)];
-        const std::size_t below =
-            l >= 2 ? masks[static_cast<std::size_t>(l - 1)].size() : plan.baseVertex.size();
+        const std::size_t below = static_cast<std::size_t>(parent.GetNumVertices());
         std::vector<bool> neededBelow(below, false);
         sp.start.push_back(0);
-        std::vector<Collector>& m = masks[static_cast<std::size_t>(l)];
-        for (std::size_t v = 0; v < m.size(); ++v) {
+        for (std::size_t k = 0; k < kept.size(); ++k) {
+            const std::uint32_t v = kept[k];
             if (!needed[v]) continue;
-            m[v].merge();
-            sp.vertices.push_back(static_cast<std::uint32_t>(v));
-            for (const auto& [src, w] : m[v].terms) {
+            masks[k].merge();
+            sp.vertices.push_back(v);
+            for (const auto& [src, w] : masks[k].terms) {
                 sp.source.push_back(src);
                 sp.weight.push_back(w);
                 neededBelow[src] = true;
@@ -388,10 +414,11 @@ Result<std::shared_ptr<SubdivisionPlan>> buildPlan(const std::shared_ptr<const M
     // Face-varying UVs, one value per distinct (corner, seam, winding): the faces that close a ring
     // (from point n - 1 back to 0) take v = 1 at their point-0 corners, as the OBJ export's extra column
     // does. And as Blender joins the corners of a vertex into one UV value only where their faces' UVs
-    // wind the same way, so does this: a cap, whose UVs (one ring's) enclose no area, is its own UV
-    // island, not smoothed into the side's. The winding is that of the generators' UVs (geometry/
-    // mesh.hpp: u grows with the ring, v with the point), whose order, and so sign, only the topology
-    // decides: the grid's own (ring / (rings - 1), point / n) stand in for them.
+    // wind the same way, so does this. A cap's UVs (one ring's) enclose no area, which counts as the
+    // positive winding: where the side's UVs wind the other way, the cap is a UV island of its own. The
+    // winding is that of the generators' UVs (geometry/ mesh.hpp: u grows with the ring, v with the point),
+    // whose order, and so sign, only the topology decides: the grid's own (ring / (rings - 1), point / n)
+    // stand in for them.
     std::unordered_map<std::uint32_t, int> uvIndex;
     std::vector<int> sizes, vertices, uvs;
     std::vector<glm::vec2> faceUvs;
@@ -536,7 +563,14 @@ Result<std::shared_ptr<const SubdivisionPlan>> subdivisionPlan(
         }
     }
     // Built outside the lock, as topologies are: refinement takes milliseconds.
-    Result<std::shared_ptr<SubdivisionPlan>> built = buildPlan(topology, level);
+    // Out of memory (a huge mesh near the budget, several planned at once) is an error on the component,
+    // not an exception out of the Evaluator's worker threads.
+    Result<std::shared_ptr<SubdivisionPlan>> built =
+        fail("out of memory while planning subdivision level ", level);
+    try {
+        built = buildPlan(topology, level);
+    } catch (const std::bad_alloc&) {
+    }
     if (!built) return built.error();
     std::lock_guard lock(cacheMutex);
     for (const CacheEntry& e : cache) {
@@ -628,7 +662,9 @@ void repairNormals(const SubdivisionPlan& plan, Mesh& out) {
         for (int k = 0; k < 4; ++k) sum[plan.cornerVertex[quads[q + k]]] += area;
     }
     for (std::size_t c = 0; c < out.normals.size(); ++c) {
-        if (glm::dot(out.normals[c], out.normals[c]) > 0.5f) continue;  // unit: fine as it is
+        // Unit (to float rounding): fine as it is. Anything shorter is a normal the tangents could not
+        // give: zero from unitOrZero, or shorter than unit from the grid's branch-free scaling.
+        if (glm::dot(out.normals[c], out.normals[c]) > 0.999f) continue;
         const glm::vec3 s = sum[plan.cornerVertex[c]];
         const float length = glm::length(s);
         out.normals[c] = length > 0.0f ? s / length : glm::vec3(0.0f, 0.0f, 1.0f);
@@ -636,9 +672,10 @@ void repairNormals(const SubdivisionPlan& plan, Mesh& out) {
 }
 
 // A unit normal, or zero where the tangents give none (repairNormals fills those in).
+// The same test as the grid's (kShortestNormal2), so that both paths repair the same vertices.
 glm::vec3 unitOrZero(const glm::vec3& n, bool& degenerate) {
-    const float length = glm::length(n);
-    if (length > 0.0f && std::isfinite(length)) return n / length;
+    const float length2 = glm::dot(n, n);
+    if (length2 >= kShortestNormal2 && std::isfinite(length2)) return n / std::sqrt(length2);
     degenerate = true;
     return glm::vec3(0.0f);
 }
@@ -700,8 +737,8 @@ int gridRow(const float* b, const float* d, float sign, std::uint32_t columns, c
         const float ry = b0 * s0y[c] + b1 * s1y[c] + b2 * s2y[c] + b3 * s3y[c];
         const float rz = b0 * s0z[c] + b1 * s1z[c] + b2 * s2z[c] + b3 * s3z[c];
         const float nx = ay * rz - az * ry, ny = az * rx - ax * rz, nz = ax * ry - ay * rx;
-        // Branch-free, so that the loop vectorises: a normal too short to normalise comes out short
-        // (not unit), is counted, and repairNormals replaces it.
+        // Branch-free, so that the loop vectorises: a normal too short to normalise comes out shorter
+        // than unit, is counted, and repairNormals replaces it.
         const float length2 = nx * nx + ny * ny + nz * nz;
         bad |= static_cast<int>(length2 < kShortestNormal2);
         const float inverse = sign / std::sqrt(length2 < kShortestNormal2 ? kShortestNormal2 : length2);
@@ -720,8 +757,25 @@ int gridRow(const float* b, const float* d, float sign, std::uint32_t columns, c
 // tangents the same sums with the derivative weights, all streaming and cheap. The rest (next to poles,
 // caps and open ends) goes through OpenSubdiv's own masks, recorded once in the plan and applied only to
 // the vertices that need them. The two agree to float rounding (tests: subdivideReference).
+namespace {
+Result<void> subdivideFast(const SubdivisionPlan& plan, const Mesh& base, Mesh& out,
+                           std::vector<glm::vec2>* uvMemo);
+}  // namespace
+
 Result<void> subdivide(const SubdivisionPlan& plan, const Mesh& base, Mesh& out,
                        std::vector<glm::vec2>* uvMemo) {
+    try {
+        return subdivideFast(plan, base, out, uvMemo);
+    } catch (const std::bad_alloc&) {
+        if (uvMemo) uvMemo->clear();  // out's UVs may be half written
+        return fail("out of memory while subdividing");
+    }
+}
+
+namespace {
+
+Result<void> subdivideFast(const SubdivisionPlan& plan, const Mesh& base, Mesh& out,
+                           std::vector<glm::vec2>* uvMemo) {
     if (!checkBase(plan, base))
         return fail("the mesh to subdivide is not the one its subdivision was planned for");
     const std::size_t corners = plan.cornerVertex.size();
@@ -838,6 +892,8 @@ Result<void> subdivide(const SubdivisionPlan& plan, const Mesh& base, Mesh& out,
     if (degenerate) repairNormals(plan, out);
     return {};
 }
+
+}  // namespace
 
 Result<void> subdivideReference(const SubdivisionPlan& plan, const Mesh& base, Mesh& out) {
     if (!checkBase(plan, base))

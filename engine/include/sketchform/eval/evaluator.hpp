@@ -183,7 +183,8 @@ private:
         std::shared_ptr<const SubdivisionPlan> plan;
         std::vector<glm::vec2> planUvs;  // the base UVs mesh's UVs were made from (surface/subdivide.hpp)
         std::uint64_t revision = 0;      // of `mesh`; 0 until it first generates
-        int meshDetail = 0;              // the level `mesh` was generated at
+        int meshDetail = 0;              // the detail level `mesh` was generated at (as asked)
+        int askedDetail = 0;             // the detail level of the generation under way
         std::optional<std::string> evaluationError;  // evaluateAt failed at the last frame
         std::optional<std::string> generationError;  // generating `attempted` failed
         Transform transform;                         // at the last frame (own, not composed)

@@ -9,7 +9,8 @@
 // Limit Surface"), its normal the limit surface's (the cross product of the limit tangents). Boundaries
 // (an open end) are smooth, Blender's "All" (OpenSubdiv VTX_BOUNDARY_EDGE_ONLY). UVs are face-varying:
 // the seam at v = 1 and each pole fan's own UV corner are kept, and UV boundaries stay sharp while the
-// inside is smoothed, Blender's "Keep Boundaries" (FVAR_LINEAR_BOUNDARIES).
+// inside is smoothed, Blender's "Keep Boundaries" (FVAR_LINEAR_BOUNDARIES); corners of one vertex share
+// a UV value only where their faces' UVs wind the same way, as in Blender's converter.
 //
 // The output is all quads, its corners split only where UVs differ (see geometry/mesh.hpp, "Subdivided
 // meshes"). Its capTriangles are empty: a cap is quads too.
