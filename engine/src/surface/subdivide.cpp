@@ -725,7 +725,9 @@ int gridRow(const float* b, const float* d, float sign, std::uint32_t columns, c
     int bad = 0;
     // The outputs (grid rows) and inputs (ring curves) are separate buffers; GCC cannot see that
     // through restrict locals and gives up on checking 24 streams at run time.
+#if defined(__GNUC__) && !defined(__clang__)  // the release compiler; clang (the fuzz build) lacks it
 #pragma GCC ivdep
+#endif
     for (std::uint32_t c = 0; c < columns; ++c) {
         px[c] = b0 * c0x[c] + b1 * c1x[c] + b2 * c2x[c] + b3 * c3x[c];
         py[c] = b0 * c0y[c] + b1 * c1y[c] + b2 * c2y[c] + b3 * c3y[c];
