@@ -511,7 +511,8 @@ std::string usageText(std::string_view program) {
       N as a still; --frames A-B animates only those frames.
   {p} render FILE -o OUT.png [--frame N | --frames A-B] [--size WxH] [--camera VIEW] [--regen MODE]
       Draw FILE with the Vulkan renderer, without a window. --frames A-B writes numbered PNGs
-      (OUT_0001.png..., or into OUT/), or a video when OUT ends in .mp4 or .gif (needs ffmpeg).
+      (OUT_0001.png..., or into OUT/), or a video when OUT ends in .mp4 or .gif (needs ffmpeg);
+      a video or OUT/ without --frames is the whole timeline.
   {p} bench (FILE | --synthetic N) [--frames N] [--threads K] [--json] [--render] [--subdivide N]
         [--save OUT.sketchform]
       Play the animation without a display and report the time to evaluate and regenerate

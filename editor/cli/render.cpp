@@ -266,17 +266,24 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
     const std::string ext = lower(options.output.extension().string());
     const std::string text = options.output.string();
     std::error_code ec;
-    const bool toFolder = options.frames && (text.ends_with('/') || fs::is_directory(options.output, ec));
-    const bool video = options.frames && !toFolder && (ext == ".mp4" || ext == ".gif");
-    if (!toFolder && !video && ext != ".png") {
-        err << "sketchform: render writes .png files"
-            << (options.frames ? ", a folder (ending in '/'), .mp4 or .gif" : "") << "; '" << text
-            << "' is none of these\n";
+    // A folder or a video is a sequence: --frames A-B, or without it the whole timeline (known once the
+    // project is loaded). A still is .png, and --frame N is always a still.
+    const bool folderName = text.ends_with('/') || fs::is_directory(options.output, ec);
+    const bool videoName = !folderName && (ext == ".mp4" || ext == ".gif");
+    if (options.frame && !options.frames && (folderName || videoName)) {
+        err << "sketchform: --frame N draws one picture, written as .png; for "
+            << (videoName ? "a video" : "a folder")
+            << " give --frames A-B, or neither for the whole timeline: sketchform render FILE -o " << text
+            << '\n';
         return kExitUsage;
     }
-    if (!options.frames && (ext == ".mp4" || ext == ".gif")) {
-        err << "sketchform: a video needs a frame range: sketchform render FILE --frames A-B -o " << text
-            << '\n';
+    const bool wholeTimeline = !options.frames && !options.frame && (folderName || videoName);
+    const bool sequence = options.frames || wholeTimeline;
+    const bool toFolder = sequence && folderName;
+    const bool video = sequence && videoName;
+    if (!toFolder && !video && ext != ".png") {
+        err << "sketchform: render writes .png files, a folder (ending in '/'), .mp4 or .gif; '" << text
+            << "' is none of these\n";
         return kExitUsage;
     }
     if (video && !ffmpegInstalled()) {
@@ -292,6 +299,9 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
         return kExitFailure;
     }
     const Document& doc = *loaded;
+    // The frames of a sequence: --frames A-B, or the timeline's.
+    std::optional<FrameRange> range = options.frames;
+    if (wholeTimeline) range = FrameRange{doc.timeline().startFrame, doc.timeline().endFrame};
 
     Result<Context> context = Context::create(contextInfo(options.device));
     if (!context) {
@@ -312,9 +322,8 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
 
     // The frames to draw: the saved scene (no animation), one frame, or a range.
     std::vector<std::optional<float>> frames;
-    if (options.frames) {
-        for (long long f = options.frames->first; f <= options.frames->last; ++f)
-            frames.emplace_back(static_cast<float>(f));
+    if (range) {
+        for (long long f = range->first; f <= range->last; ++f) frames.emplace_back(static_cast<float>(f));
     } else {
         frames.push_back(options.frame);
     }
@@ -331,7 +340,7 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
     // The saved scene, as export writes it without --frame: the components' own inputs, animation
     // ignored. With frames, the Evaluator poses the document itself (inputs, transforms, colours).
     Document still;
-    if (!options.frames && !options.frame) {
+    if (!range && !options.frame) {
         std::vector<Component> components = doc.components();
         for (Component& c : components) c.track = {};
         Result<Document> copy = Document::fromComponents(std::move(components), doc.timeline());
@@ -341,7 +350,7 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
         }
         still = std::move(*copy);
     }
-    const Document& scene = options.frames || options.frame ? doc : still;
+    const Document& scene = range || options.frame ? doc : still;
     auto evaluateFrame = [&](const std::optional<float>& frame, Evaluator& eval, ProgressBar* bar) {
         eval.evaluate(scene, frame.value_or(0.0f), threads);
         for (const Component& c : scene.components()) {
@@ -364,8 +373,7 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
     const Camera camera = makeCamera(options.camera, bounds,
                                      static_cast<float>(options.width) / static_cast<float>(options.height));
 
-    const int widest =
-        options.frames ? std::max(std::abs(options.frames->first), std::abs(options.frames->last)) : 0;
+    const int widest = range ? std::max(std::abs(range->first), std::abs(range->last)) : 0;
     if (toFolder && text.ends_with('/')) {
         fs::create_directories(options.output, ec);
         if (ec) {
@@ -415,10 +423,9 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
             if (pipe) {
                 if (!pipe->write(*image)) break;  // ffmpeg failed: finish() below says so
             } else {
-                const fs::path path = options.frames
-                                          ? sequenceFramePath(options.output, options.file,
-                                                              static_cast<int>(*frames[k]), widest, ".png")
-                                          : options.output;
+                const fs::path path = range ? sequenceFramePath(options.output, options.file,
+                                                                static_cast<int>(*frames[k]), widest, ".png")
+                                            : options.output;
                 if (fs::equivalent(options.file, path, ec)) {
                     err << "sketchform: refusing to write '" << path.string()
                         << "': it is the input project\n";
@@ -453,14 +460,12 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
     if (!reportValidation(*context, err)) code = kExitFailure;
 
     out << "wrote ";
-    if (options.frames && !video) {
+    if (range && !video) {
         out << written << (written == 1 ? " frame: " : " frames: ")
-            << sequenceFramePath(options.output, options.file, options.frames->first, widest, ".png")
-                   .string();
+            << sequenceFramePath(options.output, options.file, range->first, widest, ".png").string();
         if (written > 1)
             out << " to "
-                << sequenceFramePath(options.output, options.file, options.frames->last, widest, ".png")
-                       .string();
+                << sequenceFramePath(options.output, options.file, range->last, widest, ".png").string();
     } else {
         out << text;
         if (video) out << " (" << written << " frames at " << doc.timeline().framesPerSecond << " frames/s)";

@@ -3,8 +3,9 @@
 // A frame is made the way the editor makes it: the document evaluated at the frame (eval Evaluator:
 // animated inputs, transforms and colours; only changed components regenerate between frames of a
 // sequence), turned into draw items (visible components with a mesh, at their placements), drawn into
-// an offscreen target (render SceneRenderer) and read back. Without --frame or --frames the saved scene
-// is drawn, animation ignored, as export writes it. Rendered files are always at full detail.
+// an offscreen target (render SceneRenderer) and read back. Without --frame or --frames a .png is the
+// saved scene, animation ignored, as export writes it, and a video or folder is the whole timeline (as
+// --frames start-end). --frame N is a still: only to a .png. Rendered files are always at full detail.
 //
 // Camera: --camera picks the direction; the distance and target frame the scene's world bounds (for a
 // sequence, the union of the bounds at up to nine frames spread over the range, so the camera holds
@@ -34,7 +35,8 @@ namespace sf::cli {
 
 struct RenderOptions {
     std::filesystem::path file;
-    std::filesystem::path output;  // .png; with `frames` also a folder (ending in '/'), .mp4 or .gif
+    std::filesystem::path output;  // .png, or (with `frames`, or for the whole timeline) a folder (ending
+                                   // in '/'), .mp4 or .gif
     std::optional<float> frame;
     std::optional<FrameRange> frames;
     std::uint32_t width = 1280;

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -171,6 +172,48 @@ TEST(CliRender, WritesGifAndMp4ThroughFfmpeg) {
     EXPECT_FALSE(fs::exists(scratch.path() / "grow.mp4.partial"));
 }
 
+// Frame f's picture in `folder`, as render names it: <project>_0001.png (frames under 10000).
+fs::path framePng(const fs::path& folder, const fs::path& project, int f) {
+    char number[16];
+    std::snprintf(number, sizeof number, "%04d", f);
+    return folder / (project.stem().string() + "_" + number + ".png");
+}
+
+// Issue 17: a video or a folder without --frames is the whole timeline, as --frames start-end.
+TEST(CliRender, AVideoOrFolderWithoutFramesIsTheWholeTimeline) {
+    const ScratchDir scratch;
+    const fs::path project = writeAnimatedProject(scratch.path());
+    Result<Document> doc = loadProject(project);
+    ASSERT_TRUE(doc.ok());
+    const int first = doc->timeline().startFrame, last = doc->timeline().endFrame;
+    ASSERT_GT(last, first) << "the test wants an animated timeline";
+    const fs::path folder = scratch.path() / "shots/";
+    ProcessResult result = sketchform({"render", project.string(), "-o", folder.string(), "--size", "32x24"});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    std::size_t pngs = 0;
+    for (const auto& entry : fs::directory_iterator(folder))
+        pngs += entry.path().extension() == ".png" ? 1 : 0;
+    EXPECT_EQ(pngs, static_cast<std::size_t>(last - first + 1)) << "one picture per timeline frame";
+    EXPECT_TRUE(fs::exists(framePng(folder, project, first)));
+    EXPECT_TRUE(fs::exists(framePng(folder, project, last)));
+    const fs::path gif = scratch.path() / "clip.gif";
+    result = sketchform({"render", project.string(), "-o", gif.string(), "--size", "32x24"});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_EQ(header(gif, 6), "GIF89a");
+    // The same frames as the explicit range: the same folder of pictures, byte for byte.
+    const fs::path ranged = scratch.path() / "ranged/";
+    result = sketchform({"render", project.string(), "--frames",
+                         std::to_string(first) + "-" + std::to_string(last), "-o", ranged.string(), "--size",
+                         "32x24"});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    for (int f = first; f <= last; ++f) {
+        Result<RgbaImage> a = readPng(framePng(folder, project, f));
+        Result<RgbaImage> b = readPng(framePng(ranged, project, f));
+        ASSERT_TRUE(a && b) << f;
+        EXPECT_EQ(a->pixels, b->pixels) << "frame " << f;
+    }
+}
+
 TEST(CliRender, SaysFfmpegIsMissingAndWritesNothing) {
     const ScratchDir scratch;
     const fs::path project = writeAnimatedProject(scratch.path());
@@ -197,7 +240,8 @@ TEST(CliRender, RejectsBadArgumentsBeforeDoingAnyWork) {
         {"render", vase, "-o", png, "--camera", "orbit:"},
         {"render", vase, "-o", png, "--camera", "orbit:nan"},
         {"render", vase, "-o", (scratch.path() / "x.jpg").string()},
-        {"render", vase, "-o", (scratch.path() / "x.mp4").string()},
+        {"render", vase, "-o", (scratch.path() / "x.mp4").string(), "--frame", "1"},  // a still is a .png
+        {"render", vase, "-o", (scratch.path() / "dir/").string(), "--frame", "1"},
         {"render", vase, "-o", png, "--frame", "1", "--frames", "1-2"},
         {"export", vase, "-o", (scratch.path() / "x.obj").string(), "--camera", "top"},
         {"info", vase, "--size", "10x10"},
