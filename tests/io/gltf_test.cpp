@@ -303,18 +303,24 @@ TEST(GltfExport, TrianglesAreTheRenderersAndVerticesKeepTheMeshOrder) {
     }
 }
 
-// A profile ending on the axis at both ends: the poles' fan triangles are in the file, each pole corner
-// with its own UV (glTF has per-vertex attributes only, as at the seam), and merged by position the
-// triangles are a closed surface, so the material is single-sided.
-TEST(GltfExport, PolesAreFansAndTheSurfaceIsClosedWhenMergedByPosition) {
-    ScratchDir dir;
-    Document doc;
+// A capped lathe whose profile ends on the axis at both ends: two poles.
+Component poledEgg() {
     Component egg = test::cappedLathe("Egg", 16);
     egg.lathe.profile.points.clear();
     for (int k = 0; k <= 20; ++k) {
         const float a = 3.14159265f * static_cast<float>(k) / 20.0f;
         egg.lathe.profile.points.push_back({-std::cos(a), 0.7f * std::sin(a)});
     }
+    return egg;
+}
+
+// A profile ending on the axis at both ends: the poles' fan triangles are in the file, each pole corner
+// with its own UV (glTF has per-vertex attributes only, as at the seam), and merged by position the
+// triangles are a closed surface, so the material is single-sided.
+TEST(GltfExport, PolesAreFansAndTheSurfaceIsClosedWhenMergedByPosition) {
+    ScratchDir dir;
+    Document doc;
+    Component egg = poledEgg();
     ASSERT_TRUE(doc.add(egg).ok());
     Mesh mesh;
     ASSERT_TRUE(generateComponent(doc.components()[0], mesh).ok());
@@ -348,12 +354,7 @@ TEST(GltfExport, PolesAreFansAndTheSurfaceIsClosedWhenMergedByPosition) {
 TEST(GltfExport, SubdividedComponentsAreWrittenAsTheirSubdividedSurface) {
     ScratchDir dir;
     Document doc;
-    Component egg = test::cappedLathe("Egg", 16);
-    egg.lathe.profile.points.clear();
-    for (int k = 0; k <= 20; ++k) {
-        const float a = 3.14159265f * static_cast<float>(k) / 20.0f;
-        egg.lathe.profile.points.push_back({-std::cos(a), 0.7f * std::sin(a)});
-    }
+    Component egg = poledEgg();
     egg.subdivision = 2;
     ASSERT_TRUE(doc.add(egg).ok());
     Mesh base, subdivided;

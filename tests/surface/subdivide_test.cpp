@@ -53,6 +53,19 @@ LatheParams torus() {
     return p;
 }
 
+// A closed leaf outline, 4 x 1.4, swept with its automatic central curve.
+SweepParams leafSweep() {
+    SweepParams s;
+    for (int k = 0; k < 40; ++k) {
+        const float a = 6.2831853f * static_cast<float>(k) / 40.0f;
+        s.bounding.points.push_back({2.0f * std::cos(a), 0.7f * std::sin(a)});
+    }
+    s.bounding.closed = true;
+    s.sampleLength = 0.2f;
+    s.pointsPerRing = 16;
+    return s;
+}
+
 Mesh lathe(const LatheParams& p) {
     Result<Mesh> mesh = generateLathe(p);
     EXPECT_TRUE(mesh) << mesh.error().message;
@@ -114,14 +127,7 @@ TEST(Subdivide, TheFastPathMatchesOpenSubdivsOwnRefinerEverywhere) {
     flipped.capStart = true;
     LatheParams halfPole = sphere();
     halfPole.profile.points.resize(20);
-    SweepParams leaf;
-    for (int k = 0; k < 40; ++k) {
-        const float a = 6.2831853f * static_cast<float>(k) / 40.0f;
-        leaf.bounding.points.push_back({2.0f * std::cos(a), 0.7f * std::sin(a)});
-    }
-    leaf.bounding.closed = true;
-    leaf.sampleLength = 0.2f;
-    leaf.pointsPerRing = 16;
+    const SweepParams leaf = leafSweep();
     // The smallest grids the fast path takes: 4 points a ring, 4 rings; a torus of exactly 4 bands.
     LatheParams smallest = cylinder(false);
     smallest.pointsPerRing = 4;
@@ -288,15 +294,7 @@ TEST(Subdivide, PlansAreSharedPerTopologyAndLevelAndFramesOnlyReEvaluate) {
 }
 
 TEST(Subdivide, SweepsSubdivideToo) {
-    SweepParams s;
-    for (int k = 0; k < 40; ++k) {
-        const float a = 6.2831853f * static_cast<float>(k) / 40.0f;
-        s.bounding.points.push_back({2.0f * std::cos(a), 0.7f * std::sin(a)});
-    }
-    s.bounding.closed = true;
-    s.sampleLength = 0.2f;
-    s.pointsPerRing = 16;
-    Result<Mesh> base = generateSweep(s);
+    Result<Mesh> base = generateSweep(leafSweep());
     ASSERT_TRUE(base) << base.error().message;
     Mesh out;
     ASSERT_TRUE(subdivide(*base, 2, out));

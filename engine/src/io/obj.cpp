@@ -93,6 +93,17 @@ struct Offsets {
     std::size_t vn = 1;
 };
 
+// The `o` line, and the `usemtl` line when the file has materials.
+void appendObjectHeader(std::string& out, const Component& component, bool withMaterial) {
+    out += "o ";
+    out += objectName(component);
+    if (withMaterial) {
+        out += "\nusemtl ";
+        out += materialName(component);
+    }
+    out += '\n';
+}
+
 // A subdivided mesh (surface/subdivide.hpp): all quads, each corner its own UV, one `v` and `vn` per
 // welded vertex (topology.welds), in order of their first corner.
 bool appendSubdividedObject(std::string& out, const Mesh& mesh, const glm::mat4& world, Offsets& offsets,
@@ -150,13 +161,7 @@ bool appendObject(std::string& out, const Component& component, const Mesh& mesh
                   bool withMaterial, Offsets& offsets, std::string& error, std::size_t& vertices) {
     const MeshTopology& topology = *mesh.topology;
     if (!topology.welds.empty()) {
-        out += "o ";
-        out += objectName(component);
-        if (withMaterial) {
-            out += "\nusemtl ";
-            out += materialName(component);
-        }
-        out += '\n';
+        appendObjectHeader(out, component, withMaterial);
         return appendSubdividedObject(out, mesh, world, offsets, error, vertices);
     }
     const std::size_t perRing = topology.pointsPerRing;
@@ -181,13 +186,7 @@ bool appendObject(std::string& out, const Component& component, const Mesh& mesh
     // A mirroring transform (an odd number of negative scales) turns counter-clockwise faces clockwise;
     // reversing them keeps the outside outside.
     const bool mirrored = glm::determinant(linear) < 0.0f;
-    out += "o ";
-    out += objectName(component);
-    if (withMaterial) {
-        out += "\nusemtl ";
-        out += materialName(component);
-    }
-    out += '\n';
+    appendObjectHeader(out, component, withMaterial);
     // Welded vertices only (geometry/mesh.hpp): a pole is one `v`, and a closed profile's repeated ring
     // is the first ring's, so the object is a closed surface wherever the component is. `index[k]` is
     // grid vertex k's 0-based number among them, for the welded ones.
