@@ -36,29 +36,66 @@ int run(int argc, char** argv) {
             return sf::cli::kExitOk;
         case sf::cli::Command::Info:
             return sf::cli::runInfo(invocation->file, std::cout, std::cerr);
-        case sf::cli::Command::Export:
-            return sf::cli::runExport(
-                {invocation->file, invocation->output, invocation->frame, invocation->frames,
-                 sf::cli::stderrIsInteractive(), invocation->tolerance, invocation->toleranceRelative,
-                 std::string("Sketchform ") + SKETCHFORM_VERSION, invocation->subdivide},
-                std::cout, std::cerr);
-        case sf::cli::Command::Render:
-            return sf::cli::runRender(
-                {invocation->file, invocation->output, invocation->frame, invocation->frames,
-                 invocation->width.value_or(1280), invocation->height.value_or(720), invocation->camera,
-                 invocation->device, sf::cli::stderrIsInteractive(),
-                 invocation->regen.value_or(sf::cli::RegenMode::Auto)},
-                std::cout, std::cerr);
+        case sf::cli::Command::Export: {
+            sf::cli::ExportOptions options;
+            options.file = invocation->file;
+            options.output = invocation->output;
+            options.frame = invocation->frame;
+            options.frames = invocation->frames;
+            options.chunk = invocation->chunk;
+            options.skipExisting = invocation->skipExisting;
+            options.threads = invocation->threads;
+            options.progress = sf::cli::stderrIsInteractive();
+            options.tolerance = invocation->tolerance;
+            options.toleranceRelative = invocation->toleranceRelative;
+            options.generator = std::string("Sketchform ") + SKETCHFORM_VERSION;
+            options.subdivide = invocation->subdivide;
+            return sf::cli::runExport(options, std::cout, std::cerr);
+        }
+        case sf::cli::Command::Render: {
+            sf::cli::RenderOptions options;
+            options.file = invocation->file;
+            options.output = invocation->output;
+            options.frame = invocation->frame;
+            options.frames = invocation->frames;
+            options.chunk = invocation->chunk;
+            options.skipExisting = invocation->skipExisting;
+            options.join = invocation->join;
+            options.threads = invocation->threads;
+            options.width = invocation->width.value_or(1280);
+            options.height = invocation->height.value_or(720);
+            options.camera = invocation->camera;
+            options.device = invocation->device;
+            options.progress = sf::cli::stderrIsInteractive();
+            options.regen = invocation->regen.value_or(sf::cli::RegenMode::Auto);
+            return sf::cli::runRender(options, std::cout, std::cerr);
+        }
         case sf::cli::Command::ListDevices:
             return sf::cli::runListDevices(std::cout, std::cerr);
-        case sf::cli::Command::Bench:
-            return sf::cli::runBench(
-                {invocation->file, invocation->synthetic, invocation->benchFrames, invocation->threads,
-                 invocation->json, sf::cli::stderrIsInteractive(), invocation->render, invocation->readback,
-                 invocation->preview, invocation->width.value_or(1280), invocation->height.value_or(720),
-                 invocation->device, invocation->regen.value_or(sf::cli::RegenMode::Auto),
-                 invocation->subdivide, invocation->save},
-                std::cout, std::cerr);
+        case sf::cli::Command::Bench: {
+            sf::cli::BenchOptions options;
+            options.file = invocation->file;
+            options.synthetic = invocation->synthetic;
+            options.animated = invocation->animated;
+            options.rings = invocation->rings;
+            options.points = invocation->points;
+            options.frames = invocation->benchFrames;
+            options.threads = invocation->threads;
+            options.json = invocation->json;
+            options.plot = invocation->plot;
+            options.csv = invocation->csv;
+            options.progress = sf::cli::stderrIsInteractive();
+            options.render = invocation->render;
+            options.readback = invocation->readback;
+            options.preview = invocation->preview;
+            options.width = invocation->width.value_or(1280);
+            options.height = invocation->height.value_or(720);
+            options.device = invocation->device;
+            options.regen = invocation->regen.value_or(sf::cli::RegenMode::Auto);
+            options.subdivide = invocation->subdivide;
+            options.save = invocation->save;
+            return sf::cli::runBench(options, std::cout, std::cerr);
+        }
         case sf::cli::Command::Open: {
             sf::editor::EditorOptions options;
             options.file = invocation->file;

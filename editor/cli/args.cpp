@@ -48,6 +48,13 @@ enum class ValueOption : std::uint8_t {
     Regen,
     Subdivide,
     Save,
+    Chunk,
+    Join,
+    Animated,
+    Rings,
+    Points,
+    Plot,
+    Csv,
     kCount
 };
 struct ValueOptionSpec {
@@ -68,6 +75,13 @@ constexpr std::array<ValueOptionSpec, static_cast<std::size_t>(ValueOption::kCou
     {"--regen", "a vertex pass: cpu, gpu or auto"},
     {"--subdivide", "a subdivision level from 0 to 3"},
     {"--save", "a project file to write"},
+    {"--chunk", "a part I/N of the frame range, such as 2/4"},
+    {"--join", "a video file to write (.mp4 or .gif)"},
+    {"--animated", "a number of animated components"},
+    {"--rings", "a number of rings per lathe"},
+    {"--points", "a number of points per ring"},
+    {"--plot", "an SVG file to write"},
+    {"--csv", "a CSV file to write"},
 }};
 
 // A whole decimal number, all of `text`, in [lo, hi].
@@ -131,6 +145,32 @@ Result<std::pair<float, bool>> toleranceOption(std::string_view text) {
     return std::pair{static_cast<float>(percent ? value / 100.0 : value), percent};
 }
 
+// I/N: whole numbers, 1 <= I <= N <= the range's frame count.
+Result<Chunk> chunkOption(std::string_view text, const FrameRange& range) {
+    const std::size_t slash = text.find('/');
+    const long long frames = range.count();
+    std::optional<long long> index = slash == std::string_view::npos
+                                         ? std::nullopt
+                                         : parseInteger(text.substr(0, slash), 0, kMaxBenchFrames);
+    std::optional<long long> count = slash == std::string_view::npos
+                                         ? std::nullopt
+                                         : parseInteger(text.substr(slash + 1), 0, kMaxBenchFrames);
+    if (!index || !count) {
+        return fail("option --chunk needs I/N, part I of N parts of the frame range, such as 2/4 (got ",
+                    quoted(text), ")");
+    }
+    if (*count < 1) return fail("option --chunk ", text, ": the number of parts must be at least 1");
+    if (*index < 1 || *index > *count) {
+        return fail("option --chunk ", text, ": part ", *index, " is not one of 1 to ", *count);
+    }
+    if (*count > frames) {
+        return fail("option --chunk ", text, ": ", *count, " parts of the ", frames,
+                    frames == 1 ? " frame " : " frames ", range.first, "-", range.last,
+                    " would leave some empty (at most ", frames, ")");
+    }
+    return Chunk{static_cast<int>(*index), static_cast<int>(*count)};
+}
+
 Invocation only(Command command) {
     Invocation invocation;
     invocation.command = command;
@@ -190,6 +230,13 @@ const char* commandName(Command command) {
 
 }  // namespace
 
+FrameRange chunkOf(FrameRange range, Chunk chunk) {
+    const long long frames = range.count();
+    const long long begin = (chunk.index - 1) * frames / chunk.count;
+    const long long end = chunk.index * frames / chunk.count;  // one past
+    return FrameRange{static_cast<int>(range.first + begin), static_cast<int>(range.first + end - 1)};
+}
+
 Result<Invocation> parseArguments(std::span<const std::string_view> args) {
     bool help = false;
     bool version = false;
@@ -201,6 +248,7 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
     bool play = false;
     bool printLayout = false;
     bool draw = false;
+    bool skipExisting = false;
     bool optionsEnded = false;
     // Whether the first positional came after `--`: then it is a FILE even if it reads like a command.
     bool firstPositionalIsFile = false;
@@ -241,15 +289,16 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
             version = true;
             continue;
         }
-        if (bool* flag = arg == "--json"           ? &json
-                         : arg == "--render"       ? &render
-                         : arg == "--readback"     ? &readback
-                         : arg == "--preview"      ? &preview
-                         : arg == "--list-devices" ? &listDevices
-                         : arg == "--play"         ? &play
-                         : arg == "--print-layout" ? &printLayout
-                         : arg == "--draw"         ? &draw
-                                                   : nullptr) {
+        if (bool* flag = arg == "--json"            ? &json
+                         : arg == "--render"        ? &render
+                         : arg == "--readback"      ? &readback
+                         : arg == "--preview"       ? &preview
+                         : arg == "--list-devices"  ? &listDevices
+                         : arg == "--play"          ? &play
+                         : arg == "--print-layout"  ? &printLayout
+                         : arg == "--draw"          ? &draw
+                         : arg == "--skip-existing" ? &skipExisting
+                                                    : nullptr) {
             *flag = true;
             continue;
         }
@@ -371,6 +420,32 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
             if (!range) return range.error();
             invocation.frames = *range;
         }
+        if (auto text = value(ValueOption::Chunk)) {
+            if (!invocation.frames) {
+                return fail("option --chunk needs --frames A-B, the range to split (", name,
+                            " FILE --frames 1-48 --chunk 2/4 -o DIR/)");
+            }
+            Result<Chunk> chunk = chunkOption(*text, *invocation.frames);
+            if (!chunk) return chunk.error();
+            invocation.chunk = *chunk;
+        }
+        if (skipExisting && !invocation.frames) {
+            return fail(
+                "option --skip-existing needs --frames A-B (it skips the frames of the range whose "
+                "file exists)");
+        }
+        invocation.skipExisting = skipExisting;
+        if (auto text = value(ValueOption::Join)) {
+            if (command != Command::Render) return onlyFor("--join", "render");
+            if (!invocation.frames) {
+                return fail(
+                    "option --join needs --frames A-B, the frames to join (render FILE --frames "
+                    "1-48 -o DIR/ --join OUT.mp4)");
+            }
+            if (invocation.chunk) return fail("option --join joins the whole range; it takes no --chunk");
+            if (skipExisting) return fail("option --join renders nothing; it takes no --skip-existing");
+            invocation.join = std::string(*text);
+        }
         if (auto text = value(ValueOption::Tolerance)) {
             if (command != Command::Export) return onlyFor("--tolerance", "export to glTF");
             Result<std::pair<float, bool>> tolerance = toleranceOption(*text);
@@ -379,6 +454,9 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
             invocation.toleranceRelative = tolerance->second;
         }
     } else {
+        if (value(ValueOption::Chunk)) return onlyFor("--chunk", "export and render");
+        if (skipExisting) return onlyFor("--skip-existing", "export and render");
+        if (value(ValueOption::Join)) return onlyFor("--join", "render");
         if (value(ValueOption::Tolerance)) return onlyFor("--tolerance", "export to glTF");
         if (value(ValueOption::Output)) return onlyFor("-o", "export and render");
         if (value(ValueOption::Frame)) return onlyFor("--frame", "export and render");
@@ -436,17 +514,39 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
             if (!count) return count.error();
             invocation.benchFrames = *count;
         }
-        if (auto text = value(ValueOption::Threads)) {
-            Result<int> count = countOption("--threads", *text, 1, kMaxThreads, "threads");
-            if (!count) return count.error();
-            invocation.threads = *count;
-        }
         if (auto text = value(ValueOption::Synthetic)) {
             Result<int> count = countOption("--synthetic", *text, 1, kMaxSyntheticComponents, "components");
             if (!count) return count.error();
             invocation.synthetic = *count;
         }
+        // The synthetic scene's shape: only with --synthetic.
+        struct SyntheticOption {
+            ValueOption option;
+            const char* spelling;
+            int lo, hi;
+            const char* what;
+            std::optional<int>* into;
+        };
+        const int components = invocation.synthetic.value_or(0);
+        for (const SyntheticOption& o :
+             {SyntheticOption{ValueOption::Animated, "--animated", 0, components, "animated components",
+                              &invocation.animated},
+              SyntheticOption{ValueOption::Rings, "--rings", 2, kMaxSyntheticRings, "rings",
+                              &invocation.rings},
+              SyntheticOption{ValueOption::Points, "--points", kMinPointsPerRing, kMaxPointsPerRing,
+                              "points per ring", &invocation.points}}) {
+            auto text = value(o.option);
+            if (!text) continue;
+            if (!invocation.synthetic) {
+                return fail("option ", o.spelling, " shapes the synthetic scene: it needs --synthetic N");
+            }
+            Result<int> count = countOption(o.spelling, *text, o.lo, o.hi, o.what);
+            if (!count) return count.error();
+            *o.into = *count;
+        }
         if (auto text = value(ValueOption::Save)) invocation.save = std::string(*text);
+        if (auto text = value(ValueOption::Plot)) invocation.plot = std::string(*text);
+        if (auto text = value(ValueOption::Csv)) invocation.csv = std::string(*text);
         if (readback && !render) {
             return fail("option --readback needs --render (bench FILE --render --readback)");
         }
@@ -457,13 +557,26 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
         invocation.readback = readback;
         invocation.preview = preview;
     } else {
-        if (value(ValueOption::Threads)) return onlyFor("--threads", "bench");
         if (value(ValueOption::Synthetic)) return onlyFor("--synthetic", "bench");
+        if (value(ValueOption::Animated)) return onlyFor("--animated", "bench --synthetic N");
+        if (value(ValueOption::Rings)) return onlyFor("--rings", "bench --synthetic N");
+        if (value(ValueOption::Points)) return onlyFor("--points", "bench --synthetic N");
+        if (value(ValueOption::Plot)) return onlyFor("--plot", "bench");
+        if (value(ValueOption::Csv)) return onlyFor("--csv", "bench");
         if (value(ValueOption::Save)) return onlyFor("--save", "bench");
         if (json) return onlyFor("--json", "bench");
         if (render) return onlyFor("--render", "bench");
         if (readback) return onlyFor("--readback", "bench --render");
         if (preview) return onlyFor("--preview", "bench --render");
+    }
+    if (bench || exportOrRender) {
+        if (auto text = value(ValueOption::Threads)) {
+            Result<int> count = countOption("--threads", *text, 1, kMaxThreads, "threads");
+            if (!count) return count.error();
+            invocation.threads = *count;
+        }
+    } else if (value(ValueOption::Threads)) {
+        return onlyFor("--threads", "bench, render and export");
     }
     if (editor) {
         if (auto text = value(ValueOption::Benchmark)) {
@@ -503,6 +616,8 @@ std::string usageText(std::string_view program) {
       colours). --frame N exports the animation at frame N; --frames A-B writes one file per
       frame, OUT_0001.obj and so on (or into OUT when it is a directory or ends in '/').
       Each component is subdivided at its own level, or at --subdivide N (0 to 3).
+      --frames A-B with --chunk I/N writes only part I of N of the range (for a cluster's job
+      array), --skip-existing only the frames whose file is missing.
   {p} export FILE -o OUT.glb|OUT.gltf [--frame N | --frames A-B] [--tolerance T] [--subdivide N]
       Write FILE as glTF 2.0 (.glb binary, or .gltf with OUT.bin beside it): the hierarchy,
       meshes and materials, and for an animated project its timeline as glTF animation
@@ -512,13 +627,20 @@ std::string usageText(std::string_view program) {
   {p} render FILE -o OUT.png [--frame N | --frames A-B] [--size WxH] [--camera VIEW] [--regen MODE]
       Draw FILE with the Vulkan renderer, without a window. --frames A-B writes numbered PNGs
       (OUT_0001.png..., or into OUT/), or a video when OUT ends in .mp4 or .gif (needs ffmpeg);
-      a video or OUT/ without --frames is the whole timeline.
-  {p} bench (FILE | --synthetic N) [--frames N] [--threads K] [--json] [--render] [--subdivide N]
+      a video or OUT/ without --frames is the whole timeline. --chunk I/N and --skip-existing
+      split and resume a range of PNG frames, as for export; every frame's file is the same
+      in any part.
+  {p} render FILE --frames A-B -o DIR/ --join OUT.mp4|OUT.gif
+      Encode the range's frames, already rendered into DIR/, into one video (the one a single
+      render -o OUT.mp4 writes). Missing frames are named and nothing is written.
+  {p} bench (FILE | --synthetic N [--animated K] [--rings R] [--points P]) [--frames N]
+        [--threads K] [--json] [--plot OUT.svg] [--csv OUT.csv] [--render] [--subdivide N]
         [--save OUT.sketchform]
       Play the animation without a display and report the time to evaluate and regenerate
       each frame (min, median, max), components regenerated per frame, vertices per second
-      and peak memory. --synthetic N benchmarks N lathes of 200 x 64, all animated.
-      --render also draws every frame (and --readback copies it back), timed apart.
+      and peak memory. --synthetic N benchmarks N lathes of R x P (default 200 x 64), K of
+      them animated (default all). --render also draws every frame (and --readback copies it
+      back), timed apart. --plot draws the per-frame times as an SVG, --csv writes them.
   {p} --list-devices
       List the Vulkan devices and which one the renderer would choose.
   {p} --help | --version
@@ -536,6 +658,11 @@ Options:
                      component's own level
       --save OUT     bench: also write the scene benchmarked (with --subdivide) as a project, to
                      open in the editor or export for another tool
+      --chunk I/N    export, render with --frames: only part I of N near-equal parts of the
+                     range (1-based: --chunk $SLURM_ARRAY_TASK_ID/N); file names as for all
+      --skip-existing  export, render with --frames: leave frames whose file exists (files are
+                     written whole and renamed into place, so an existing one is complete)
+      --join OUT     render with --frames: join the frames under -o into the video OUT
       --frames N     bench: play N frames (default: the timeline, start to end)
       --size WxH     render, bench --render: image size in pixels (default 1280x720)
       --camera VIEW  render: front, side, top or orbit:DEG (default orbit:30), framed on the scene
@@ -544,8 +671,14 @@ Options:
       --regen MODE   render, bench --render, the editor: where vertices are made each frame: cpu
                      (uploaded), gpu (a compute shader expands the rings; only they are uploaded)
                      or auto (default: gpu on a GPU, cpu on lavapipe, where it is faster)
-      --threads K    bench: worker threads (default: the machine's cores)
+      --threads K    bench, render, export: worker threads (default: the machine's cores); the
+                     files written do not depend on it
       --synthetic N  bench: a generated scene of N animated lathes instead of FILE
+      --animated K   bench --synthetic: only the first K lathes animated, the others still
+      --rings R      bench --synthetic: rings along each lathe (default 200)
+      --points P     bench --synthetic: points around each ring (default 64)
+      --plot OUT.svg bench: a plot of each frame's evaluation and render time and regenerated count
+      --csv OUT.csv  bench: the same per-frame rows as CSV
       --json         bench: print the results as one JSON object
       --render       bench: also render each frame; --readback: and read it back;
                      --preview: at the preview level of detail (16 ms budget), as the editor plays

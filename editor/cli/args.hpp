@@ -5,11 +5,15 @@
 //   sketchform [FILE]                    open FILE, or the default scene when FILE is absent
 //   sketchform info FILE
 //   sketchform export FILE -o (OUT.obj | OUT.glb | OUT.gltf) [--frame N | --frames A-B] [--tolerance T]
-//   sketchform bench (FILE | --synthetic N) [--frames N] [--threads K] [--json]
+//                     [--chunk I/N] [--skip-existing] [--threads K]
+//   sketchform bench (FILE | --synthetic N [--animated K] [--rings R] [--points P]) [--frames N]
+//                    [--threads K] [--json] [--plot OUT.svg] [--csv OUT.csv]
 //                    [--render [--size WxH] [--readback] [--preview] [--device NAME] [--regen MODE]]
 //   sketchform render FILE -o OUT.png [--frame N] [--size WxH] [--camera VIEW] [--device NAME]
-//                     [--regen MODE]
-//   sketchform render FILE --frames A-B -o (DIR/ | NAME.png | OUT.mp4 | OUT.gif) [...]
+//                     [--regen MODE] [--threads K]
+//   sketchform render FILE --frames A-B -o (DIR/ | NAME.png | OUT.mp4 | OUT.gif) [--chunk I/N]
+//                     [--skip-existing] [...]
+//   sketchform render FILE --frames A-B -o (DIR/ | NAME.png) --join (OUT.mp4 | OUT.gif)
 //   sketchform --list-devices
 //   sketchform --help | -h | --version
 // Options may appear anywhere after the program name. `--` ends the options: every later argument is
@@ -47,7 +51,8 @@ inline constexpr double kMaxFrameArgument = 10'000'000.0;  // |frame|: the engin
 inline constexpr int kMaxBenchFrames = 1'000'000;
 inline constexpr int kMaxSyntheticComponents = 100'000;
 inline constexpr int kMaxThreads = 1024;
-inline constexpr int kMaxImageSide = 16384;  // --size; the device may allow less (render says so)
+inline constexpr int kMaxImageSide = 16384;      // --size; the device may allow less (render says so)
+inline constexpr int kMaxSyntheticRings = 4096;  // bench --rings
 
 enum class Command : std::uint8_t {
     Open,         // no subcommand: `sketchform [FILE]`
@@ -76,8 +81,22 @@ struct CameraChoice {
 struct FrameRange {
     int first = 0;
     int last = 0;
+    [[nodiscard]] long long count() const { return static_cast<long long>(last) - first + 1; }
     bool operator==(const FrameRange&) const = default;
 };
+
+// --chunk I/N: the I-th (1-based, as $SLURM_ARRAY_TASK_ID) of N contiguous parts of a frame range;
+// 1 <= index <= count <= the range's frame count.
+struct Chunk {
+    int index = 1;
+    int count = 1;
+    bool operator==(const Chunk&) const = default;
+};
+
+// The frames of `chunk`: part I of N covers [first + floor((I-1) F / N), first + floor(I F / N) - 1]
+// of a range of F frames, so the parts are contiguous, in order, cover the range exactly once, and
+// differ in length by at most one frame. `chunk.count` must be at most range.count().
+[[nodiscard]] FrameRange chunkOf(FrameRange range, Chunk chunk);
 
 struct Invocation {
     Command command = Command::Open;
@@ -88,6 +107,12 @@ struct Invocation {
     // (--frames A-B); neither means the saved scene as it is, without animation. Never both.
     std::optional<float> frame;
     std::optional<FrameRange> frames;
+    // Export and render with --frames: only the --chunk I/N part of the range; --skip-existing leaves
+    // frames whose file exists alone. Render: --join OUT.mp4|OUT.gif encodes the range's frames (already
+    // written to -o) into a video instead of rendering.
+    std::optional<Chunk> chunk;
+    bool skipExisting = false;
+    std::string join;
     // Export to glTF: the morph-target tolerance (--tolerance T in model units, or T% of each
     // component's largest extent; finite and positive, a percentage at most 100). Absent: 0.1%.
     std::optional<float> tolerance;
@@ -96,13 +121,21 @@ struct Invocation {
     // level; absent, each component's own applies.
     std::optional<int> subdivide;
     std::string save;  // bench --save OUT: the benchmarked scene written as a project (empty: none)
-    // Bench: frames to play (--frames N, 1..kMaxBenchFrames; absent: the timeline's length), worker
-    // threads (--threads K, 1..kMaxThreads; absent: the machine's cores), JSON output, and the synthetic
-    // scene size (--synthetic N, 1..kMaxSyntheticComponents) used in place of FILE.
+    // Bench: frames to play (--frames N, 1..kMaxBenchFrames; absent: the timeline's length), JSON output,
+    // and the synthetic scene used in place of FILE: --synthetic N lathes (1..kMaxSyntheticComponents),
+    // --animated K of them (0..N; absent: all), of --rings R (2..kMaxSyntheticRings) by --points P
+    // (kMinPointsPerRing..kMaxPointsPerRing; absent: 200 x 64). --plot OUT.svg and --csv OUT.csv write
+    // the per-frame times. Bench, render and export: worker threads (--threads K, 1..kMaxThreads;
+    // absent: the machine's cores).
     std::optional<int> benchFrames;
     std::optional<int> threads;
     bool json = false;
     std::optional<int> synthetic;
+    std::optional<int> animated;
+    std::optional<int> rings;
+    std::optional<int> points;
+    std::string plot;
+    std::string csv;
     // Render and bench --render: image size (--size WxH, each 1..kMaxImageSide; absent: 1280x720), the
     // view, and the device (--device NAME, a case-insensitive part of its name; absent: the renderer's
     // choice or SKETCHFORM_DEVICE). Render takes --frame N or --frames A-B as export does.

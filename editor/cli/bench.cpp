@@ -76,8 +76,14 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     if (options.synthetic) {
         SyntheticSceneInfo info;
         info.components = *options.synthetic;
+        info.profilePoints = options.rings.value_or(info.profilePoints);
+        info.pointsPerRing = options.points.value_or(info.pointsPerRing);
+        info.animated = options.animated.value_or(-1);
         doc = syntheticScene(info);
-        scene = "synthetic: " + std::to_string(*options.synthetic) + " lathes of 200 x 64, all animated";
+        scene = "synthetic: " + std::to_string(info.components) + " lathes of " +
+                std::to_string(info.profilePoints) + " x " + std::to_string(info.pointsPerRing) + ", ";
+        scene +=
+            options.animated ? std::to_string(*options.animated) + " animated" : std::string("all animated");
     } else {
         Result<Document> loaded = loadProject(options.file);
         if (!loaded) {

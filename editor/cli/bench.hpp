@@ -22,10 +22,17 @@ namespace sf::cli {
 struct BenchOptions {
     std::filesystem::path file;    // the project to play; ignored when `synthetic` is set
     std::optional<int> synthetic;  // N: syntheticScene(N lathes of 200 x 64, all animated) instead of a file
-    std::optional<int> frames;     // frames to measure; absent: the timeline's frame count
-    std::optional<int> threads;    // absent: std::thread::hardware_concurrency() (at least 1)
-    bool json = false;             // one JSON object on `out` instead of the text report
-    bool progress = false;         // draw a progress bar on `err` (a terminal)
+    std::optional<int> animated;   // of the synthetic lathes, how many are animated (absent: all)
+    std::optional<int> rings;      // rings of each synthetic lathe (absent: 200)
+    std::optional<int> points;     // points per ring (absent: 64)
+    // --plot OUT.svg: the per-frame evaluation and render times and regenerated counts, drawn;
+    // --csv OUT.csv: the same rows as text. Written atomically after the run.
+    std::filesystem::path plot;
+    std::filesystem::path csv;
+    std::optional<int> frames;   // frames to measure; absent: the timeline's frame count
+    std::optional<int> threads;  // absent: std::thread::hardware_concurrency() (at least 1)
+    bool json = false;           // one JSON object on `out` instead of the text report
+    bool progress = false;       // draw a progress bar on `err` (a terminal)
     // --render: after each frame's evaluation, draw it (upload what changed, draw every visible
     // component, into an offscreen target of width x height; full detail) and, with `readback`, copy
     // the picture back. The render time is the SceneRenderer::render() call (plus the readback): with two

@@ -286,7 +286,8 @@ int exportGltfFile(const ExportOptions& options, const Document& document, std::
     gltf.frame = options.frame;
     if (options.frames) gltf.frames = GltfFrameRange{options.frames->first, options.frames->last};
     if (options.tolerance) gltf.tolerance = {*options.tolerance, options.toleranceRelative};
-    gltf.threads = std::max(1u, std::thread::hardware_concurrency());
+    gltf.threads = options.threads ? static_cast<unsigned>(*options.threads)
+                                   : std::max(1u, std::thread::hardware_concurrency());
     gltf.generator = options.generator;
     gltf.animationName = options.file.stem().string();
     Result<GltfExportReport> report = exportGltf(document, options.output, gltf);
@@ -333,6 +334,11 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
         err << "sketchform: option --tolerance is only for glTF export (-o OUT.glb or OUT.gltf)\n";
         return kExitUsage;
     }
+    if (gltf && (options.chunk || options.skipExisting)) {
+        err << "sketchform: a glTF file holds the whole animation, so it cannot be made in parts; --chunk "
+               "and --skip-existing are for numbered OBJ frames (-o DIR/ or OUT.obj)\n";
+        return kExitUsage;
+    }
     Result<Document> document = load(options.file);
     if (document && options.subdivide) setSubdivisionEverywhere(*document, *options.subdivide);
     if (document && gltf) return exportGltfFile(options, *document, out, err);
@@ -365,8 +371,10 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
         return std::max(code, exportDocument(options.file, *posed, options.output, out, err));
     }
 
-    const FrameRange range = *options.frames;
-    const int widest = std::max(std::abs(range.first), std::abs(range.last));
+    // File names (and their zero padding) come from the whole range, so a chunk writes the same files.
+    const FrameRange whole = *options.frames;
+    const FrameRange range = options.chunk ? chunkOf(whole, *options.chunk) : whole;
+    const int widest = std::max(std::abs(whole.first), std::abs(whole.last));
     if (options.output.string().ends_with('/') && !fs::is_directory(options.output, ec)) {
         fs::create_directories(options.output, ec);
         if (ec) {
@@ -375,14 +383,25 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
             return kExitFailure;
         }
     }
-    const auto total = static_cast<std::size_t>(static_cast<long long>(range.last) - range.first + 1);
+    // --skip-existing: an .obj is complete once it exists (its .mtl is written first, and each file is
+    // renamed into place whole), so a resumed run only makes the missing ones.
+    std::vector<int> todo;
+    std::size_t skipped = 0;
+    for (long long f = range.first; f <= range.last; ++f) {
+        const int frame = static_cast<int>(f);
+        if (options.skipExisting &&
+            fs::is_regular_file(sequenceFramePath(options.output, options.file, frame, widest), ec)) {
+            ++skipped;
+            continue;
+        }
+        todo.push_back(frame);
+    }
     int code = kExitOk;
     std::size_t written = 0;
     ObjExportReport last;
     {
-        ProgressBar bar(err, options.progress, "export", total);
-        for (long long f = range.first; f <= range.last; ++f) {
-            const int frame = static_cast<int>(f);
+        ProgressBar bar(err, options.progress, "export", todo.size());
+        for (const int frame : todo) {
             const fs::path path = sequenceFramePath(options.output, options.file, frame, widest);
             if (fs::equivalent(options.file, path, ec)) {
                 err << "sketchform: refusing to write '" << path.string() << "': it is the input project\n";
@@ -408,12 +427,22 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
             bar.update(written);
         }
     }
+    if (written == 0) {
+        out << "wrote no frames: all " << plural(skipped, "frame", "frames") << " of " << range.first << "-"
+            << range.last << " already exist in "
+            << sequenceFramePath(options.output, options.file, range.first, widest).parent_path().string()
+            << '\n';
+        return code;
+    }
     out << "wrote " << plural(written, "frame", "frames") << ": "
-        << sequenceFramePath(options.output, options.file, range.first, widest).string();
+        << sequenceFramePath(options.output, options.file, todo.front(), widest).string();
     if (written > 1)
-        out << " to " << sequenceFramePath(options.output, options.file, range.last, widest).string();
-    out << " (each with its .mtl); frame " << range.last << ": " << plural(last.objects, "object", "objects")
-        << ", " << last.vertices << " vertices, " << last.faces << " faces\n";
+        out << " to " << sequenceFramePath(options.output, options.file, todo.back(), widest).string();
+    out << " (each with its .mtl)";
+    if (options.chunk) out << ", part " << options.chunk->index << " of " << options.chunk->count;
+    if (skipped > 0) out << ", " << skipped << " already there";
+    out << "; frame " << todo.back() << ": " << plural(last.objects, "object", "objects") << ", "
+        << last.vertices << " vertices, " << last.faces << " faces\n";
     return code;
 }
 

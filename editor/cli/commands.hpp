@@ -25,6 +25,9 @@ struct ExportOptions {
     std::filesystem::path output;
     std::optional<float> frame;        // --frame N: the scene posed at frame N (anim/evaluate.hpp, poseAt)
     std::optional<FrameRange> frames;  // --frames A-B: one file per whole frame (glTF: one animated file)
+    std::optional<Chunk> chunk;        // OBJ frames: only this part of `frames` (file names as for all)
+    bool skipExisting = false;         // OBJ frames: leave the frames whose .obj exists
+    std::optional<int> threads;        // glTF: sampling workers; absent: the machine's cores
     bool progress = false;             // draw a progress bar on `err` (a terminal)
     std::optional<float> tolerance;    // glTF only: --tolerance, model units or (relative) a fraction
     bool toleranceRelative = false;

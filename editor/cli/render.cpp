@@ -27,6 +27,7 @@
 #include <limits>
 #include <ostream>
 #include <set>
+#include <sstream>
 #include <string_view>
 #include <system_error>
 #include <thread>
@@ -210,6 +211,122 @@ bool ffmpegInstalled() {
     return false;
 }
 
+// "5, 17-18, 30": whole frames, ascending, with runs shortened; at most `shown` items, then "...".
+std::string frameList(const std::vector<int>& frames, std::size_t shown = 12) {
+    std::string text;
+    std::size_t items = 0;
+    for (std::size_t k = 0; k < frames.size(); ++items) {
+        std::size_t end = k;
+        while (end + 1 < frames.size() && frames[end + 1] == frames[end] + 1) ++end;
+        if (items == shown) {
+            text += ", ...";
+            break;
+        }
+        if (!text.empty()) text += ", ";
+        text += std::to_string(frames[k]);
+        if (end > k) {
+            text += '-';  // appended apart: "-" + std::string trips GCC 12's false -Wrestrict (bug 105651)
+            text += std::to_string(frames[end]);
+        }
+        k = end + 1;
+    }
+    return text;
+}
+
+// render --join: the range's PNG frames, already written under options.output, encoded into one video.
+int joinFrames(const RenderOptions& options, bool videoOutput, std::ostream& out, std::ostream& err) {
+    const std::string ext = lower(options.join.extension().string());
+    const std::string name = options.join.string();
+    if (ext != ".mp4" && ext != ".gif") {
+        err << "sketchform: --join writes a video, .mp4 or .gif; '" << name << "' is neither\n";
+        return kExitUsage;
+    }
+    if (videoOutput) {
+        err << "sketchform: --join reads the PNG frames under -o: give the folder (DIR/) or the NAME.png "
+               "they were rendered to, not a video\n";
+        return kExitUsage;
+    }
+    std::error_code ec;
+    if (fs::equivalent(options.file, options.join, ec)) {
+        err << "sketchform: refusing to write '" << name << "': it is the input project\n";
+        return kExitUsage;
+    }
+    if (!ffmpegInstalled()) {
+        err << "sketchform: --join needs ffmpeg, which is not installed (apt install ffmpeg)\n";
+        return kExitFailure;
+    }
+    Result<Document> loaded = loadProject(options.file);
+    if (!loaded) {
+        err << "sketchform: " << loaded.error().message << '\n';
+        return kExitFailure;
+    }
+    const FrameRange range = *options.frames;
+    const int widest = std::max(std::abs(range.first), std::abs(range.last));
+    auto framePath = [&](int frame) {
+        return sequenceFramePath(options.output, options.file, frame, widest, ".png");
+    };
+    std::vector<int> missing;
+    for (long long f = range.first; f <= range.last; ++f) {
+        if (!fs::is_regular_file(framePath(static_cast<int>(f)), ec)) missing.push_back(static_cast<int>(f));
+    }
+    if (!missing.empty()) {
+        err << "sketchform: cannot join " << name << ": " << missing.size() << " of the " << range.count()
+            << " frames " << range.first << "-" << range.last << " are missing (frames " << frameList(missing)
+            << "; the first would be " << framePath(missing.front()).string()
+            << "); render them first, --skip-existing makes only the missing ones\n";
+        return kExitFailure;
+    }
+    Result<RgbaImage> first = readPng(framePath(range.first));
+    if (!first) {
+        err << "sketchform: " << first.error().message << '\n';
+        return kExitFailure;
+    }
+    fs::path partial = options.join;
+    partial += ".partial";
+    std::signal(SIGPIPE, SIG_IGN);
+    Result<VideoPipe> opened = VideoPipe::open(options.join, partial, first->width, first->height,
+                                               loaded->timeline().framesPerSecond);
+    if (!opened) {
+        err << "sketchform: " << opened.error().message << '\n';
+        return kExitFailure;
+    }
+    VideoPipe pipe = std::move(*opened);
+    auto abandon = [&](const std::string& message) {
+        (void)pipe.finish();
+        fs::remove(partial, ec);
+        err << "sketchform: cannot join " << name << ": " << message << "; nothing was written\n";
+        return kExitFailure;
+    };
+    bool fed = pipe.write(*first);  // false once ffmpeg stops reading: finish() below says why
+    for (long long f = static_cast<long long>(range.first) + 1; fed && f <= range.last; ++f) {
+        const int frame = static_cast<int>(f);
+        Result<RgbaImage> image = readPng(framePath(frame));
+        if (!image) return abandon(image.error().message);
+        if (image->width != first->width || image->height != first->height) {
+            std::ostringstream message;
+            message << "frame " << frame << " is " << image->width << "x" << image->height << ", frame "
+                    << range.first << " is " << first->width << "x" << first->height;
+            return abandon(message.str());
+        }
+        fed = pipe.write(*image);
+    }
+    const int status = pipe.finish();
+    if (status != 0 || !fed) {
+        std::ostringstream message;
+        message << "ffmpeg failed (exit status " << status << ")";
+        return abandon(message.str());
+    }
+    fs::rename(partial, options.join, ec);
+    if (ec) {
+        fs::remove(partial, ec);
+        err << "sketchform: cannot write '" << name << "': " << ec.message() << '\n';
+        return kExitFailure;
+    }
+    out << "joined " << range.count() << " frames (" << range.first << "-" << range.last << ") into " << name
+        << " at " << loaded->timeline().framesPerSecond << " frames/s\n";
+    return kExitOk;
+}
+
 }  // namespace
 
 ContextInfo contextInfo(const std::string& device) {
@@ -286,6 +403,14 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
             << "' is none of these\n";
         return kExitUsage;
     }
+    if (video && (options.chunk || options.skipExisting)) {
+        err << "sketchform: a video is one file, so it cannot be made in parts: render the frames to a "
+               "folder (-o DIR/ --frames A-B --chunk I/N), then join them: sketchform render FILE --frames "
+               "A-B -o DIR/ --join "
+            << text << '\n';
+        return kExitUsage;
+    }
+    if (!options.join.empty()) return joinFrames(options, videoName, out, err);
     if (video && !ffmpegInstalled()) {
         err << "sketchform: writing " << ext.substr(1)
             << " needs ffmpeg, which is not installed (apt install "
@@ -302,6 +427,30 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
     // The frames of a sequence: --frames A-B, or the timeline's.
     std::optional<FrameRange> range = options.frames;
     if (wholeTimeline) range = FrameRange{doc.timeline().startFrame, doc.timeline().endFrame};
+    const int widest = range ? std::max(std::abs(range->first), std::abs(range->last)) : 0;
+    // A sequence's frames to draw now: its --chunk, less the frames whose file exists (--skip-existing;
+    // a PNG is complete once it has its name, writePng renames it into place whole).
+    std::vector<int> todo;
+    std::size_t skipped = 0;
+    if (range) {
+        const FrameRange part = options.chunk ? chunkOf(*range, *options.chunk) : *range;
+        std::error_code exists;
+        for (long long f = part.first; f <= part.last; ++f) {
+            const int frame = static_cast<int>(f);
+            if (options.skipExisting && !video &&
+                fs::is_regular_file(sequenceFramePath(options.output, options.file, frame, widest, ".png"),
+                                    exists)) {
+                ++skipped;
+                continue;
+            }
+            todo.push_back(frame);
+        }
+        if (todo.empty()) {
+            out << "wrote no frames: all " << skipped << (skipped == 1 ? " frame" : " frames") << " of "
+                << part.first << "-" << part.last << " already exist\n";
+            return kExitOk;
+        }
+    }
 
     Result<Context> context = Context::create(contextInfo(options.device));
     if (!context) {
@@ -320,12 +469,16 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
     }
     SceneRenderer* renderer = &chosen->renderer;
 
-    // The frames to draw: the saved scene (no animation), one frame, or a range.
+    // The frames the camera frames (the saved scene, one frame, or the whole range, chunk or not) and
+    // the frames drawn (the same, or the chunk's frames still to make).
     std::vector<std::optional<float>> frames;
+    std::vector<std::optional<float>> drawn;
     if (range) {
         for (long long f = range->first; f <= range->last; ++f) frames.emplace_back(static_cast<float>(f));
+        for (const int f : todo) drawn.emplace_back(static_cast<float>(f));
     } else {
         frames.push_back(options.frame);
+        drawn = frames;
     }
 
     int code = kExitOk;
@@ -336,7 +489,8 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
         err << "sketchform: skipped " << message << '\n';
         code = kExitFailure;
     };
-    const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+    const unsigned threads = options.threads ? static_cast<unsigned>(*options.threads)
+                                             : std::max(1u, std::thread::hardware_concurrency());
     // The saved scene, as export writes it without --frame: the components' own inputs, animation
     // ignored. With frames, the Evaluator poses the document itself (inputs, transforms, colours).
     Document still;
@@ -373,7 +527,6 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
     const Camera camera = makeCamera(options.camera, bounds,
                                      static_cast<float>(options.width) / static_cast<float>(options.height));
 
-    const int widest = range ? std::max(std::abs(range->first), std::abs(range->last)) : 0;
     if (toFolder && text.ends_with('/')) {
         fs::create_directories(options.output, ec);
         if (ec) {
@@ -401,11 +554,11 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
     Evaluator eval;
     eval.setVertexPass(vertexPassOf(*chosen));
     std::size_t written = 0;
-    std::size_t drawn = 0;
+    std::size_t components = 0;
     {
-        ProgressBar bar(err, options.progress, "render", frames.size());
-        for (std::size_t k = 0; k < frames.size(); ++k) {
-            evaluateFrame(frames[k], eval, &bar);
+        ProgressBar bar(err, options.progress, "render", drawn.size());
+        for (std::size_t k = 0; k < drawn.size(); ++k) {
+            evaluateFrame(drawn[k], eval, &bar);
             const std::vector<DrawItem> items = drawItems(scene, eval);
             Result<RenderStats> stats = renderer->render(*target, camera, items);
             if (!stats) {
@@ -413,7 +566,7 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
                 err << "sketchform: " << stats.error().message << '\n';
                 return kExitFailure;
             }
-            drawn = stats->draws;
+            components = stats->draws;
             Result<RgbaImage> image = target->readback();
             if (!image) {
                 bar.finish();
@@ -424,7 +577,7 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
                 if (!pipe->write(*image)) break;  // ffmpeg failed: finish() below says so
             } else {
                 const fs::path path = range ? sequenceFramePath(options.output, options.file,
-                                                                static_cast<int>(*frames[k]), widest, ".png")
+                                                                static_cast<int>(*drawn[k]), widest, ".png")
                                             : options.output;
                 if (fs::equivalent(options.file, path, ec)) {
                     err << "sketchform: refusing to write '" << path.string()
@@ -444,7 +597,7 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
     }
     if (pipe) {
         const int status = pipe->finish();
-        if (status != 0 || written != frames.size()) {
+        if (status != 0 || written != drawn.size()) {
             fs::remove(partial, ec);
             err << "sketchform: ffmpeg failed to write '" << text << "' (exit status " << status
                 << "); nothing was written\n";
@@ -462,16 +615,18 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
     out << "wrote ";
     if (range && !video) {
         out << written << (written == 1 ? " frame: " : " frames: ")
-            << sequenceFramePath(options.output, options.file, range->first, widest, ".png").string();
+            << sequenceFramePath(options.output, options.file, todo.front(), widest, ".png").string();
         if (written > 1)
             out << " to "
-                << sequenceFramePath(options.output, options.file, range->last, widest, ".png").string();
+                << sequenceFramePath(options.output, options.file, todo.back(), widest, ".png").string();
+        if (options.chunk) out << " (part " << options.chunk->index << " of " << options.chunk->count << ")";
+        if (skipped > 0) out << " (" << skipped << " already there)";
     } else {
         out << text;
         if (video) out << " (" << written << " frames at " << doc.timeline().framesPerSecond << " frames/s)";
     }
-    out << ": " << options.width << "x" << options.height << ", " << drawn
-        << (drawn == 1 ? " component" : " components") << " drawn on " << context->device().name
+    out << ": " << options.width << "x" << options.height << ", " << components
+        << (components == 1 ? " component" : " components") << " drawn on " << context->device().name
         << (chosen->decision.gpu ? ", vertices by the GPU vertex pass" : "") << '\n';
     return code;
 }

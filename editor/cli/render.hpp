@@ -39,6 +39,14 @@ struct RenderOptions {
                                    // in '/'), .mp4 or .gif
     std::optional<float> frame;
     std::optional<FrameRange> frames;
+    // With `frames`: only part `chunk` of the range (camera and file names stay those of the whole
+    // range, so every frame's file is the same in any chunk), and with `skipExisting` only the frames
+    // whose file is missing. `join`: encode the range's PNG frames, already under `output`, into this
+    // .mp4 or .gif instead of rendering (every frame must exist; the missing ones are named).
+    std::optional<Chunk> chunk;
+    bool skipExisting = false;
+    std::filesystem::path join;
+    std::optional<int> threads;  // the Evaluator's workers; absent: the machine's cores
     std::uint32_t width = 1280;
     std::uint32_t height = 720;
     CameraChoice camera;

@@ -1,7 +1,8 @@
 # The command line: the parser as a library (args_test), the real executable run as a child process
 # (commands_test), and the example projects in assets/ (assets_test).
 sketchform_test(cli_tests
-  SOURCES args_test.cpp commands_test.cpp animation_commands_test.cpp render_commands_test.cpp assets_test.cpp
+  SOURCES args_test.cpp commands_test.cpp animation_commands_test.cpp render_commands_test.cpp
+    chunk_commands_test.cpp assets_test.cpp
   LIBS sf_cli_args sf_io sf_render)
 add_dependencies(cli_tests sketchform sketchform_make_assets)
 target_compile_definitions(cli_tests PRIVATE

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <initializer_list>
 #include <sstream>
@@ -157,8 +158,10 @@ TEST(Args, SurvivesEveryPrefixOfAMixedCommandLine) {
 
 TEST(Args, UsageNamesEveryCommandAndOption) {
     const std::string text = usageText("sketchform");
-    for (const char* word : {"sketchform [FILE]", "sketchform info FILE", "sketchform export FILE -o OUT.obj",
-                             "--help", "--version", "--output", "Exit status"}) {
+    for (const char* word :
+         {"sketchform [FILE]", "sketchform info FILE", "sketchform export FILE -o OUT.obj", "--help",
+          "--version", "--output", "Exit status", "--chunk I/N", "--skip-existing", "--join OUT",
+          "--animated K", "--rings R", "--points P", "--plot OUT.svg", "--csv OUT.csv", "--threads K"}) {
         EXPECT_NE(text.find(word), std::string::npos) << word;
     }
     EXPECT_EQ(text.back(), '\n');
@@ -260,7 +263,8 @@ TEST(Args, RejectsBadBenchArguments) {
 
 TEST(Args, OptionsOfOneCommandAreRejectedForAnother) {
     EXPECT_NE(parseError({"info", "a", "--json"}).find("only for bench"), std::string::npos);
-    EXPECT_NE(parseError({"info", "a", "--threads", "2"}).find("only for bench"), std::string::npos);
+    EXPECT_NE(parseError({"info", "a", "--threads", "2"}).find("only for bench, render and export"),
+              std::string::npos);
     EXPECT_NE(parseError({"a.sketchform", "--synthetic", "2"}).find("only for bench"), std::string::npos);
     EXPECT_NE(parseError({"info", "a", "--frame", "2"}).find("only for export"), std::string::npos);
     EXPECT_NE(parseError({"bench", "a", "--frame", "2"}).find("only for export"), std::string::npos);
@@ -406,6 +410,113 @@ TEST(Args, RegenChoosesTheVertexPassForRenderBenchAndTheEditor) {
     EXPECT_NE(parseError({"render", "a.sketchform", "-o", "a.png", "--regen", "cpu", "--regen", "gpu"})
                   .find("given twice"),
               std::string::npos);
+}
+
+TEST(Args, ChunksSplitARangeIntoContiguousNearEqualParts) {
+    // Every (F, N): the parts follow one another, cover the range once and differ by at most a frame.
+    for (const FrameRange range :
+         {FrameRange{1, 48}, FrameRange{-10, 5}, FrameRange{7, 7}, FrameRange{0, 99}}) {
+        for (int n = 1; n <= range.count() && n <= 17; ++n) {
+            long long next = range.first, shortest = range.count(), longest = 0;
+            for (int i = 1; i <= n; ++i) {
+                const FrameRange part = chunkOf(range, Chunk{i, n});
+                EXPECT_EQ(part.first, next) << i << "/" << n;
+                EXPECT_LE(part.first, part.last) << "no part is empty";
+                shortest = std::min(shortest, part.count());
+                longest = std::max(longest, part.count());
+                next = static_cast<long long>(part.last) + 1;
+            }
+            EXPECT_EQ(next, static_cast<long long>(range.last) + 1) << n << " parts end where the range does";
+            EXPECT_LE(longest - shortest, 1) << n << " parts";
+        }
+    }
+    EXPECT_EQ(chunkOf({1, 48}, {2, 4}), (FrameRange{13, 24}));
+    EXPECT_EQ(chunkOf({1, 10}, {3, 3}), (FrameRange{7, 10}));
+}
+
+TEST(Args, ChunkSkipExistingAndJoinParseForRenderAndExport) {
+    const Invocation render = parseOk(
+        {"render", "a.sketchform", "--frames", "1-48", "--chunk", "2/4", "--skip-existing", "-o", "f/"});
+    EXPECT_EQ(render.chunk, (Chunk{2, 4}));
+    EXPECT_TRUE(render.skipExisting);
+    const Invocation exported =
+        parseOk({"export", "a.sketchform", "--frames=1-10", "--chunk=10/10", "-o", "f/", "--threads", "1"});
+    EXPECT_EQ(exported.chunk, (Chunk{10, 10}));
+    EXPECT_EQ(exported.threads, 1);
+    const Invocation join =
+        parseOk({"render", "a.sketchform", "--frames", "1-48", "-o", "f/", "--join", "v.mp4"});
+    EXPECT_EQ(join.join, "v.mp4");
+    EXPECT_FALSE(join.chunk);
+    EXPECT_EQ(parseOk({"render", "a.sketchform", "-o", "a.png", "--threads", "3"}).threads, 3);
+}
+
+TEST(Args, BadChunksSkipsAndJoinsAreOneLineErrors) {
+    auto chunk = [](std::string_view value) {
+        return parseError({"render", "a.sketchform", "--frames", "1-48", "-o", "f/", "--chunk", value});
+    };
+    EXPECT_NE(chunk("0/4").find("part 0 is not one of 1 to 4"), std::string::npos);
+    EXPECT_NE(chunk("5/4").find("part 5 is not one of 1 to 4"), std::string::npos);
+    EXPECT_NE(chunk("1/0").find("at least 1"), std::string::npos);
+    EXPECT_NE(chunk("1/49").find("49 parts of the 48 frames 1-48 would leave some empty"), std::string::npos);
+    for (auto value : {"", "2", "a/b", "1/x", "-1/4", "1/4/2", "1.5/4", "2/ 4", "99999999999/1"}) {
+        const std::string message = chunk(value);
+        EXPECT_NE(message.find("--chunk"), std::string::npos) << value;
+        EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
+    }
+    EXPECT_NE(parseError({"render", "a.sketchform", "-o", "f/", "--chunk", "1/2"}).find("needs --frames"),
+              std::string::npos);
+    EXPECT_NE(parseError({"export", "a.sketchform", "-o", "f/", "--frame", "3", "--chunk", "1/2"})
+                  .find("needs --frames"),
+              std::string::npos);
+    EXPECT_NE(parseError({"export", "a.sketchform", "-o", "f/", "--skip-existing"}).find("needs --frames"),
+              std::string::npos);
+    EXPECT_NE(parseError({"bench", "--synthetic", "2", "--chunk", "1/2"}).find("only for export and render"),
+              std::string::npos);
+    EXPECT_NE(parseError({"info", "a", "--skip-existing"}).find("only for export and render"),
+              std::string::npos);
+    EXPECT_NE(parseError({"export", "a.sketchform", "--frames", "1-4", "-o", "f/", "--join", "v.mp4"})
+                  .find("only for render"),
+              std::string::npos);
+    EXPECT_NE(parseError({"render", "a.sketchform", "-o", "f/", "--join", "v.mp4"}).find("needs --frames"),
+              std::string::npos);
+    EXPECT_NE(parseError({"render", "a.sketchform", "--frames", "1-4", "-o", "f/", "--join", "v.mp4",
+                          "--chunk", "1/2"})
+                  .find("takes no --chunk"),
+              std::string::npos);
+    EXPECT_NE(parseError({"render", "a.sketchform", "--frames", "1-4", "-o", "f/", "--join", "v.mp4",
+                          "--skip-existing"})
+                  .find("takes no --skip-existing"),
+              std::string::npos);
+}
+
+TEST(Args, SyntheticSceneShapeAndPlotsForBench) {
+    const Invocation bench = parseOk({"bench", "--synthetic", "10000", "--animated", "100", "--rings", "50",
+                                      "--points=16", "--plot", "p.svg", "--csv", "p.csv"});
+    EXPECT_EQ(bench.animated, 100);
+    EXPECT_EQ(bench.rings, 50);
+    EXPECT_EQ(bench.points, 16);
+    EXPECT_EQ(bench.plot, "p.svg");
+    EXPECT_EQ(bench.csv, "p.csv");
+    EXPECT_EQ(parseOk({"bench", "--synthetic", "5", "--animated", "0"}).animated, 0);
+    EXPECT_EQ(parseOk({"bench", "a.sketchform", "--plot", "p.svg"}).plot, "p.svg")
+        << "a file's bench plots too";
+
+    EXPECT_NE(parseError({"bench", "--synthetic", "5", "--animated", "6"}).find("from 0 to 5"),
+              std::string::npos)
+        << "K above N";
+    EXPECT_NE(parseError({"bench", "--synthetic", "5", "--animated", "-1"}).find("--animated"),
+              std::string::npos);
+    EXPECT_NE(parseError({"bench", "a.sketchform", "--animated", "1"}).find("needs --synthetic"),
+              std::string::npos);
+    EXPECT_NE(parseError({"bench", "--synthetic", "5", "--rings", "1"}).find("--rings"), std::string::npos);
+    EXPECT_NE(parseError({"bench", "--synthetic", "5", "--points", "2"}).find("--points"), std::string::npos);
+    EXPECT_NE(parseError({"bench", "--synthetic", "5", "--points", "4097"}).find("--points"),
+              std::string::npos);
+    EXPECT_NE(parseError({"render", "a.sketchform", "-o", "a.png", "--plot", "p.svg"}).find("only for bench"),
+              std::string::npos);
+    EXPECT_NE(parseError({"export", "a.sketchform", "-o", "a.obj", "--rings", "4"}).find("only for bench"),
+              std::string::npos);
+    EXPECT_NE(parseError({"bench", "--synthetic", "5", "--csv", ""}).find("needs"), std::string::npos);
 }
 
 }  // namespace

@@ -31,6 +31,10 @@ inline std::string readText(const std::filesystem::path& path) {
     return text.str();
 }
 
+inline void writeText(const std::filesystem::path& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+}
+
 // A fresh, empty directory named after the running test, removed when the object goes. The process
 // id and a counter keep two scratch directories of one test (runProcess makes its own) apart.
 class ScratchDir {
