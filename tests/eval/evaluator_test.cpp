@@ -9,6 +9,7 @@
 #include <glm/vector_relational.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <utility>
 #include <vector>
@@ -146,6 +147,49 @@ TEST(Evaluator, EditingOneComponentRegeneratesExactlyThatOne) {
     // A revision bump alone (same inputs) regenerates nothing.
     ASSERT_TRUE(doc.update(id, *doc.find(id)).ok());
     EXPECT_EQ(eval.evaluate(doc, 1).regenerated, 0u);
+}
+
+// A static component is checked by its (id, revision) once its content has matched (the fast path of
+// large static scenes). Two copies of one document edited apart, evaluated in turn by one Evaluator,
+// must each get their own mesh: per-document edit counters would give both edits the same revision.
+TEST(Evaluator, CopiesOfADocumentEditedApartEachGetTheirOwnMesh) {
+    Document a;
+    Result<ComponentId> id = a.add(lathe(1.0f));
+    ASSERT_TRUE(id.ok());
+    Document b = a;
+    ASSERT_TRUE(a.update(*id, lathe(2.0f)).ok());
+    ASSERT_TRUE(b.update(*id, lathe(3.0f)).ok());
+    EXPECT_NE(a.find(*id)->revision, b.find(*id)->revision);
+    auto radius = [&](const Evaluator& eval) {
+        const Mesh* mesh = eval.mesh(*id);
+        float r = 0.0f;
+        for (const glm::vec3& p : mesh->positions) r = std::max(r, std::hypot(p.y, p.z));
+        return r;
+    };
+    // Each document's radius, from an Evaluator of its own.
+    Evaluator alone;
+    alone.evaluate(a, 1.0f);
+    const float ra = radius(alone);
+    alone.clear();
+    alone.evaluate(b, 1.0f);
+    const float rb = radius(alone);
+    ASSERT_GT(rb, ra * 1.3f);
+    Evaluator eval;
+    for (int round = 0; round < 2; ++round) {
+        for (int frame = 1; frame <= 2; ++frame) {  // the second frame takes the fast path
+            eval.evaluate(a, static_cast<float>(frame));
+            EXPECT_EQ(radius(eval), ra) << "round " << round;
+        }
+        EXPECT_EQ(eval.evaluate(b, 3.0f).regenerated, 1u);
+        EXPECT_EQ(radius(eval), rb);
+        EXPECT_EQ(eval.evaluate(b, 4.0f).regenerated, 0u);
+    }
+    // Content that matches under a new revision is still no work.
+    Component same = *a.find(*id);
+    ASSERT_TRUE(a.update(*id, same).ok());
+    EXPECT_EQ(eval.evaluate(a, 5.0f).regenerated, 1u) << "a's content differs from b's";
+    ASSERT_TRUE(a.update(*id, same).ok());
+    EXPECT_EQ(eval.evaluate(a, 6.0f).regenerated, 0u);
 }
 
 TEST(Evaluator, RemovingAComponentDropsItFromTheCache) {

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 namespace sf {
 namespace {
 
@@ -61,8 +63,14 @@ TEST(SyntheticScene, OffsetsTakeTheGeneralPathAndStillGenerate) {
     EXPECT_EQ(eval.evaluate(doc, 10.0f).regenerated, 3u);
 }
 
+// The same content; revisions are edit stamps unique in the process (scene/document.hpp), not content.
 TEST(SyntheticScene, IsDeterministic) {
-    EXPECT_EQ(syntheticScene(withComponents(4)).components(), syntheticScene(withComponents(4)).components());
+    std::vector<Component> a = syntheticScene(withComponents(4)).components();
+    std::vector<Component> b = syntheticScene(withComponents(4)).components();
+    ASSERT_EQ(a.size(), 4u);
+    for (Component& c : a) c.revision = 0;
+    for (Component& c : b) c.revision = 0;
+    EXPECT_EQ(a, b);
 }
 
 TEST(SyntheticScene, InvalidSizesGiveAnEmptyScene) {

@@ -58,17 +58,19 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
     const auto start = std::chrono::steady_clock::now();
     FrameStats stats;
 
-    // Drop components that left the document.
-    std::unordered_set<ComponentId> present;
-    present.reserve(doc.size());
-    for (const Component& c : doc.components()) present.insert(c.id);
-    std::erase_if(cache_, [&](const auto& item) { return !present.contains(item.first); });
-
     // Entries are created here, serially; the tasks below only touch their own entry (references into
-    // an unordered_map stay valid while nothing is inserted).
+    // an unordered_map stay valid through insertions and erasures of other elements).
     const std::vector<Component>& components = doc.components();
     std::vector<Entry*> entries(components.size());
     for (std::size_t k = 0; k < components.size(); ++k) entries[k] = &cache_[components[k].id];
+    // Drop components that left the document: only then is the cache larger than the document (ids
+    // are unique), so a frame of an unchanged document builds no set of ids.
+    if (cache_.size() != components.size()) {
+        std::unordered_set<ComponentId> present;
+        present.reserve(components.size());
+        for (const Component& c : components) present.insert(c.id);
+        std::erase_if(cache_, [&](const auto& item) { return !present.contains(item.first); });
+    }
     std::vector<Outcome> outcomes(components.size(), Outcome::Reused);
     std::vector<double> generateSeconds(components.size(), 0.0);  // per task, summed after
 
@@ -117,16 +119,27 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
         const int coarsenBy = std::max(0, level - subdivisionLevel);
         const int subdivideBy = std::max(0, subdivisionLevel - level);
         // A static component is its own inputs (evaluateAt returns it unchanged): compare in place
-        // rather than copying the whole component, which is most of a static scene's per-frame cost.
-        if (shaped.track.keys.empty() && entry.attempted && entry.attempted->kind == shaped.kind &&
-            (defer ||
-             (entry.attempted->detail == coarsenBy && entry.attempted->subdivision == subdivideBy)) &&
-            (shaped.kind == ComponentKind::Lathe ? entry.attempted->lathe == shaped.lathe
-                                                 : entry.attempted->sweep == shaped.sweep)) {
-            entry.evaluationError.reset();
-            outcomes[k] = entry.generationError ? Outcome::Failed : Outcome::Reused;
-            return;
+        // rather than copying the whole component. Its (id, revision) names its content (revisions are
+        // unique stamps, scene/document.hpp), so once the content compare has passed for a revision,
+        // the frames after only compare the stamp: a static scene costs O(1) per component, not
+        // O(curve points).
+        const bool sameSettings =
+            entry.attempted &&
+            (defer || (entry.attempted->detail == coarsenBy && entry.attempted->subdivision == subdivideBy));
+        if (shaped.track.keys.empty() && sameSettings) {
+            const bool sameStamp = entry.staticId == shaped.id && entry.staticRevision == shaped.revision;
+            if (sameStamp ||
+                (entry.attempted->kind == shaped.kind &&
+                 (shaped.kind == ComponentKind::Lathe ? entry.attempted->lathe == shaped.lathe
+                                                      : entry.attempted->sweep == shaped.sweep))) {
+                entry.staticId = shaped.id;
+                entry.staticRevision = shaped.revision;
+                entry.evaluationError.reset();
+                outcomes[k] = entry.generationError ? Outcome::Failed : Outcome::Reused;
+                return;
+            }
         }
+        entry.staticId = kNoComponent;  // checked again by content after this generation
         Result<Component> evaluated = evaluateAt(shaped, shaped.track, frame);
         if (!evaluated) {
             entry.evaluationError = source ? "its source '" + source->name + "': " + evaluated.error().message

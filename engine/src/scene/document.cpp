@@ -7,11 +7,23 @@
 #include <glm/trigonometric.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <unordered_set>
 
 namespace sf {
+namespace {
+
+// Revisions are stamps drawn from one counter for the whole process, not counted per document: two
+// copies of a document edited apart never give one component id the same revision with different
+// content, so (id, revision) names one content wherever it is seen (the Evaluator's static check).
+std::uint64_t nextRevision() {
+    static std::atomic<std::uint64_t> counter{0};
+    return counter.fetch_add(1, std::memory_order_relaxed) + 1;
+}
+
+}  // namespace
 
 const char* toString(ComponentKind kind) {
     switch (kind) {
@@ -185,7 +197,7 @@ Result<ComponentId> Document::add(Component component) {
     }
     if (component.mirrorOf != kNoComponent) copyShape(*find(component.mirrorOf), component);
     component.id = nextId_++;
-    component.revision = ++revision_;
+    component.revision = revision_ = nextRevision();
     index_.emplace(component.id, components_.size());
     components_.push_back(std::move(component));
     return components_.back().id;
@@ -203,7 +215,7 @@ Result<void> Document::update(ComponentId id, Component component) {
     if (Result<void> ok = checkMirror(component, id); !ok) return ok;
     if (component.mirrorOf != kNoComponent) copyShape(*find(component.mirrorOf), component);
     component.id = id;
-    component.revision = ++revision_;
+    component.revision = revision_ = nextRevision();
     *existing = std::move(component);
     const Component& source = *existing;
     for (Component& c : components_) {
@@ -220,7 +232,7 @@ Result<void> Document::remove(ComponentId id) {
     if (!existing) return fail("no component with id ", id);
     const ComponentId grandparent = existing->parent;
     const Transform sourceTransform = existing->transform;
-    ++revision_;
+    revision_ = nextRevision();
     for (Component& c : components_) {
         if (c.parent == id) {
             c.parent = grandparent;
@@ -266,7 +278,7 @@ glm::mat4 Document::worldMatrix(ComponentId id) const {
 
 void Document::setTimeline(const Timeline& timeline) {
     timeline_ = timeline;
-    ++revision_;
+    revision_ = nextRevision();
 }
 
 Result<Document> Document::fromComponents(std::vector<Component> components, const Timeline& timeline) {
@@ -314,7 +326,7 @@ Result<Document> Document::fromComponents(std::vector<Component> components, con
     ComponentId maxId = 0;
     for (Component& c : doc.components_) {
         maxId = std::max(maxId, c.id);
-        c.revision = ++doc.revision_;
+        c.revision = doc.revision_ = nextRevision();
     }
     doc.nextId_ = maxId + 1;
     return doc;

@@ -170,6 +170,9 @@ private:
     };
     struct Entry {
         std::optional<GeneratorInputs> attempted;  // inputs of the last generation attempt
+        // A static component's shape (id, revision) whose content equals `attempted` (see evaluate()).
+        ComponentId staticId = kNoComponent;
+        std::uint64_t staticRevision = 0;
         // The last good mesh. With VertexPass::Gpu its vertex streams are written by mesh() on demand
         // (`expanded`), so both are mutable: mesh() is const to its callers.
         mutable Mesh mesh;

@@ -4,7 +4,9 @@
 // Components are addressed by a stable id (never reused within a document), not by index, so a parent
 // link or a selection survives deletions and reordering. Every edit goes through a Document method and
 // bumps both the document's revision and the edited component's revision; derived data records the
-// revision it was built from and is current while they are equal.
+// revision it was built from and is current while they are equal. Revisions are stamps unique within
+// the process (one counter for every document), so a component id with a revision names one content
+// even across copies of a document edited apart; they only grow, and are never saved.
 //
 // Mirrors (issue 5, "mirror: a mirrored copy that follows its source"): a component whose mirrorOf names
 // another (its source) shows the source reflected across the world plane through the origin
@@ -63,7 +65,7 @@ struct Component {
     // with its shape).
     std::uint8_t subdivision = 0;
     Track track;                 // keys of the inputs above; empty: static (see anim/evaluate.hpp)
-    std::uint64_t revision = 0;  // bumped by every edit of this component
+    std::uint64_t revision = 0;  // a new stamp at every edit of this component (see the top of this file)
     bool operator==(const Component&) const = default;
 };
 
