@@ -1,6 +1,7 @@
 #include "cli/bench.hpp"
 
 #include "cli/args.hpp"
+#include "cli/plot.hpp"
 #include "cli/progress.hpp"
 #include "cli/render.hpp"
 #include "view/scene_view.hpp"
@@ -8,6 +9,7 @@
 #include <sketchform/anim/timeline.hpp>
 #include <sketchform/eval/evaluator.hpp>
 #include <sketchform/eval/synthetic_scene.hpp>
+#include <sketchform/io/atomic_file.hpp>
 #include <sketchform/io/project.hpp>
 #include <sketchform/render/context.hpp>
 #include <sketchform/render/detail.hpp>
@@ -71,6 +73,23 @@ std::string fixed(double value, int decimals) {
 }  // namespace
 
 int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) {
+    // --plot and --csv are written after the run: a path that cannot be written is said before it.
+    for (const std::filesystem::path* path : {&options.plot, &options.csv}) {
+        if (path->empty()) continue;
+        std::error_code ec;
+        if (!options.synthetic && std::filesystem::equivalent(options.file, *path, ec)) {
+            err << "sketchform: refusing to write '" << path->string()
+                << "': it is the project benchmarked\n";
+            return kExitUsage;
+        }
+        const std::filesystem::path folder = path->parent_path().empty() ? "." : path->parent_path();
+        if (!std::filesystem::is_directory(folder, ec) || std::filesystem::is_directory(*path, ec)) {
+            err << "sketchform: cannot write '" << path->string() << "': "
+                << (std::filesystem::is_directory(*path, ec) ? "it is a folder" : "its folder does not exist")
+                << '\n';
+            return kExitFailure;
+        }
+    }
     Document doc;
     std::string scene;
     if (options.synthetic) {
@@ -158,7 +177,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         context->waitIdle();
         (void)renderer->takeDispatchTimes();  // the warm-up frame's
     }
-    std::vector<double> renderMs, totalMs, dispatchMs;
+    std::vector<double> totalMs, dispatchMs;
     std::vector<std::uint64_t> uploaded, ringBytes, triangles;
 
     // --preview: the editor's playback rule (render/detail.hpp). Before each frame, every component gets
@@ -167,8 +186,12 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     PreviewDetail preview;
     std::span<const std::uint8_t> detail;
     const glm::vec2 viewport(static_cast<float>(options.width), static_cast<float>(options.height));
-    std::vector<double> milliseconds, generateMs;
-    std::vector<std::size_t> regenerated, vertices;
+    BenchRows rows;  // --plot, --csv: the per-frame figures (evaluate and generate ms, counts)
+    std::vector<double>& milliseconds = rows.evaluateMs;
+    std::vector<double>& generateMs = rows.generateMs;
+    std::vector<double>& renderMs = rows.renderMs;
+    std::vector<std::size_t>& regenerated = rows.regenerated;
+    std::vector<std::size_t>& vertices = rows.vertices;
     milliseconds.reserve(frames);
     regenerated.reserve(frames);
     vertices.reserve(frames);
@@ -203,6 +226,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
                 for (const double t : renderer->takeDispatchTimes()) dispatchMs.push_back(t);
                 if (options.preview) preview.frameFinished(static_cast<float>(totalMs.back()));
             }
+            rows.frames.push_back(frame);
             milliseconds.push_back(stats.seconds * 1e3);
             generateMs.push_back(stats.generateSeconds * 1e3);
             regenerated.push_back(stats.regenerated);
@@ -354,7 +378,25 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         }
         out << "peak memory: " << fixed(memory, 1) << " MiB\n";
     }
-    if (!validationClean) return kExitFailure;
+    // --csv and --plot, written whole (atomically) once the run is over.
+    int written = kExitOk;
+    auto writeOut = [&](const std::filesystem::path& path, const Result<std::string>& text) {
+        if (path.empty()) return;
+        Result<void> ok = text ? writeFileAtomically(path, *text) : Result<void>(text.error());
+        if (!ok) {
+            err << "sketchform: cannot write " << path.string() << ": " << ok.error().message << '\n';
+            written = kExitFailure;
+        }
+    };
+    writeOut(options.csv, benchCsv(rows));
+    if (!options.plot.empty()) {
+        std::string title = "sketchform bench: " + scene + "; " + std::to_string(threads) +
+                            (threads == 1 ? " thread" : " threads");
+        if (renderer)
+            title += "; render " + std::to_string(options.width) + "x" + std::to_string(options.height);
+        writeOut(options.plot, benchPlotSvg(rows, title));
+    }
+    if (!validationClean || written != kExitOk) return kExitFailure;
     if (maxFailed > 0) {
         err << "sketchform: components failed to generate (" << maxFailed << " at worst, in "
             << failedFrames + (first.failed > 0 ? 1 : 0)
