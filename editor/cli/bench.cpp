@@ -32,6 +32,7 @@
 #include <ostream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace sf::cli {
@@ -258,6 +259,10 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     const double verticesPerSecond =
         totalSeconds > 0.0 ? static_cast<double>(totalVertices) / totalSeconds : 0.0;
     const double memory = peakMemoryMiB();
+    const MemoryUse caches = evaluator.memoryUse();
+    const auto perVertex = [&](std::size_t bytes) {
+        return caches.vertices > 0 ? static_cast<double>(bytes) / static_cast<double>(caches.vertices) : 0.0;
+    };
 
     if (options.json) {
         sketchform_cli_rapidjson::StringBuffer buffer;
@@ -340,6 +345,23 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         }
         json.Key("peak_memory_mib");
         json.Double(memory);
+        // The Evaluator's caches after the run (MemoryUse), in bytes and per cached vertex.
+        json.Key("cache_vertices");
+        json.Uint64(caches.vertices);
+        json.Key("cache_bytes");
+        json.Uint64(caches.total());
+        json.Key("cache_bytes_per_vertex");
+        json.Double(perVertex(caches.total()));
+        json.Key("cache_bytes_per_vertex_parts");
+        json.StartObject();
+        for (const auto& [name, bytes] :
+             {std::pair{"vertex_streams", caches.vertexStreams}, std::pair{"topology", caches.topology},
+              std::pair{"rings", caches.rings}, std::pair{"subdivision", caches.subdivision},
+              std::pair{"inputs", caches.inputs}, std::pair{"entries", caches.entries}}) {
+            json.Key(name);
+            json.Double(perVertex(bytes));
+        }
+        json.EndObject();
         json.EndObject();
         out << buffer.GetString() << '\n';
     } else {
@@ -376,7 +398,14 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             if (frameTime.median > 0.0) out << " (" << fixed(1e3 / frameTime.median, 1) << " frames/s)";
             out << '\n';
         }
-        out << "peak memory: " << fixed(memory, 1) << " MiB\n";
+        out << "peak memory: " << fixed(memory, 1) << " MiB; caches "
+            << fixed(static_cast<double>(caches.total()) / 1048576.0, 1) << " MiB for " << caches.vertices
+            << " vertices: " << fixed(perVertex(caches.total()), 1) << " bytes per vertex (vertex streams "
+            << fixed(perVertex(caches.vertexStreams), 1) << ", topology "
+            << fixed(perVertex(caches.topology), 2) << ", rings " << fixed(perVertex(caches.rings), 2)
+            << ", subdivision " << fixed(perVertex(caches.subdivision), 2) << ", inputs "
+            << fixed(perVertex(caches.inputs), 2) << ", records " << fixed(perVertex(caches.entries), 2)
+            << ")\n";
     }
     // --csv and --plot, written whole (atomically) once the run is over.
     int written = kExitOk;

@@ -7,6 +7,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
 namespace {
 
 using namespace sf;
@@ -56,6 +61,42 @@ BENCHMARK(BM_EvaluateAnimatedScene)
     ->Args({1000, 2, -1, 0, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The machine's memory-write limit, the ceiling of regenerating everything every frame: each thread
+// fills its share of a 1 GiB buffer (far past every cache) with floats, as the per-vertex pass writes
+// its streams. bench --synthetic 10000 writes 32 bytes per vertex; compare its vertices/s * 32 with
+// this figure measured in the same run (README, "Speed").
+void BM_MemoryWriteLimit(benchmark::State& state) {
+    constexpr std::size_t kBytes = std::size_t{1} << 30;
+    static std::vector<float> buffer(kBytes / sizeof(float));  // shared: each thread writes its own part
+    const std::size_t part = buffer.size() / static_cast<std::size_t>(state.threads());
+    float* begin = buffer.data() + part * static_cast<std::size_t>(state.thread_index());
+    float value = 1.0f;
+    for (auto _ : state) {
+        std::fill(begin, begin + part, value);
+        benchmark::DoNotOptimize(begin[part / 2]);
+        value += 1.0f;
+    }
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                            static_cast<std::int64_t>(part * sizeof(float)));
+}
+BENCHMARK(BM_MemoryWriteLimit)->Threads(1)->Threads(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same with memset, which glibc writes with non-temporal stores at this size (no read for
+// ownership): the ceiling for streams written without reading them first.
+void BM_MemoryWriteLimitMemset(benchmark::State& state) {
+    constexpr std::size_t kBytes = std::size_t{1} << 30;
+    static std::vector<unsigned char> buffer(kBytes);
+    const std::size_t part = buffer.size() / static_cast<std::size_t>(state.threads());
+    unsigned char* begin = buffer.data() + part * static_cast<std::size_t>(state.thread_index());
+    int value = 1;
+    for (auto _ : state) {
+        std::memset(begin, value++ & 0xff, part);
+        benchmark::DoNotOptimize(begin[part / 2]);
+    }
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(part));
+}
+BENCHMARK(BM_MemoryWriteLimitMemset)->Threads(1)->Threads(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -192,6 +192,40 @@ TEST(Evaluator, CopiesOfADocumentEditedApartEachGetTheirOwnMesh) {
     EXPECT_EQ(eval.evaluate(a, 6.0f).regenerated, 0u);
 }
 
+TEST(Evaluator, MemoryUseCountsEachCacheAndSharedFacesOnce) {
+    Document doc;
+    for (int i = 0; i < 3; ++i) {
+        Component c = lathe(1.0f);  // the same counts: one shared topology
+        c.transform.translate.z = 3.0f * static_cast<float>(i);
+        ASSERT_TRUE(doc.add(c).ok());
+    }
+    Evaluator eval;
+    EXPECT_EQ(eval.memoryUse().total(), 0u);
+    eval.evaluate(doc, 1.0f);
+    const MemoryUse use = eval.memoryUse();
+    const Mesh& first = *eval.mesh(doc.components()[0].id);
+    EXPECT_EQ(use.components, 3u);
+    EXPECT_EQ(use.vertices, 3 * first.vertexCount());
+    EXPECT_GE(use.vertexStreams, use.vertices * (12 + 12 + 8)) << "positions, normals and UVs";
+    EXPECT_LT(use.vertexStreams, use.vertices * (12 + 12 + 8) * 2);
+    EXPECT_GE(use.topology, first.topology->triangles.size() * 4) << "its triangles at least";
+    EXPECT_LT(use.topology, 2 * (first.topology->triangles.size() + first.topology->quads.size()) * 4 + 4096)
+        << "counted once, not once per component";
+    EXPECT_EQ(use.rings, 0u) << "the CPU path keeps no rings";
+    EXPECT_GT(use.inputs, 0u);
+    EXPECT_EQ(use.total(),
+              use.vertexStreams + use.topology + use.rings + use.subdivision + use.inputs + use.entries);
+    ASSERT_TRUE(doc.remove(doc.components()[0].id).ok());
+    eval.evaluate(doc, 1.0f);
+    EXPECT_EQ(eval.memoryUse().vertices, 2 * first.vertexCount());
+    eval.setVertexPass(VertexPass::Gpu);
+    eval.evaluate(doc, 1.0f);
+    const MemoryUse gpu = eval.memoryUse();
+    EXPECT_EQ(gpu.vertices, use.vertices * 2 / 3) << "counted from the rings";
+    EXPECT_GT(gpu.rings, 0u);
+    EXPECT_LT(gpu.vertexStreams, use.vertexStreams / 10) << "the vertices are the GPU's";
+}
+
 TEST(Evaluator, RemovingAComponentDropsItFromTheCache) {
     Document doc;
     const std::vector<ComponentId> ids = addStatic(doc, 3);

@@ -49,6 +49,64 @@ std::uint64_t nextRevision() {
 
 }  // namespace
 
+namespace {
+
+template <class T>
+std::size_t bytesOf(const std::vector<T>& v) {
+    return v.capacity() * sizeof(T);
+}
+
+std::size_t bytesOf(const Polyline& line) {
+    return bytesOf(line.points);
+}
+
+std::size_t bytesOf(const std::vector<CrossSectionKey>& keys) {
+    std::size_t bytes = bytesOf<CrossSectionKey>(keys);
+    for (const CrossSectionKey& key : keys) bytes += bytesOf(key.shape);
+    return bytes;
+}
+
+std::size_t streamBytes(const Mesh& mesh) {
+    return bytesOf(mesh.positions) + bytesOf(mesh.normals) + bytesOf(mesh.uvs) + bytesOf(mesh.capTriangles);
+}
+
+std::size_t topologyBytes(const MeshTopology& t) {
+    return sizeof(MeshTopology) + bytesOf(t.quads) + bytesOf(t.fans) + bytesOf(t.capStartLoop) +
+           bytesOf(t.capEndLoop) + bytesOf(t.triangles) + bytesOf(t.welds);
+}
+
+std::size_t ringBytes(const RingSet& set) {
+    return bytesOf(set.rings) + bytesOf(set.sections.points);
+}
+
+}  // namespace
+
+MemoryUse Evaluator::memoryUse() const {
+    MemoryUse use;
+    std::unordered_set<const MeshTopology*> topologies;
+    auto addTopology = [&](const std::shared_ptr<const MeshTopology>& t) {
+        if (t && topologies.insert(t.get()).second) use.topology += topologyBytes(*t);
+    };
+    for (const auto& [id, entry] : cache_) {
+        ++use.components;
+        use.entries += sizeof(ComponentId) + sizeof(Entry);
+        use.vertices += entry.expanded ? entry.mesh.vertexCount()
+                                       : entry.rings.rings.size() * entry.rings.sections.pointsPerRing;
+        use.vertexStreams += streamBytes(entry.mesh);
+        addTopology(entry.mesh.topology);
+        use.rings += ringBytes(entry.rings) + ringBytes(entry.spareRings);
+        use.subdivision += streamBytes(entry.base) + bytesOf(entry.planUvs);
+        addTopology(entry.base.topology);
+        if (entry.attempted) {
+            const GeneratorInputs& in = *entry.attempted;
+            use.inputs += bytesOf(in.lathe.profile) + bytesOf(in.lathe.yOffset) + bytesOf(in.lathe.zOffset) +
+                          bytesOf(in.lathe.crossSections) + bytesOf(in.sweep.bounding) +
+                          bytesOf(in.sweep.central) + bytesOf(in.sweep.crossSections);
+        }
+    }
+    return use;
+}
+
 FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned threads) {
     return evaluate(doc, frame, threads, {});
 }

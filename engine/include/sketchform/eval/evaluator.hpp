@@ -95,6 +95,21 @@ enum class VertexPass : std::uint8_t {
     Gpu,  // the ring pass and faces on the CPU, the vertices by whoever expands rings() (or by mesh())
 };
 
+// What the Evaluator's caches hold, in bytes of allocated capacity (bench reports it per vertex).
+struct MemoryUse {
+    std::size_t components = 0;
+    std::size_t vertices = 0;       // of the cached meshes (vertexCount())
+    std::size_t vertexStreams = 0;  // positions, normals, UVs and cap triangles of the cached meshes
+    std::size_t topology = 0;       // faces, each shared MeshTopology counted once
+    std::size_t rings = 0;          // VertexPass::Gpu: both ring sets of each component
+    std::size_t subdivision = 0;    // subdivided components' base meshes and UV memos (not their plans)
+    std::size_t inputs = 0;         // the curves of the inputs each mesh was made from
+    std::size_t entries = 0;        // the cache's own records (sizeof an entry, per component)
+    [[nodiscard]] std::size_t total() const {
+        return vertexStreams + topology + rings + subdivision + inputs + entries;
+    }
+};
+
 class Evaluator {
 public:
     Evaluator();
@@ -154,6 +169,9 @@ public:
 
     // Number of components in the cache.
     [[nodiscard]] std::size_t size() const { return cache_.size(); }
+
+    // The bytes every cache holds (O(components)).
+    [[nodiscard]] MemoryUse memoryUse() const;
 
     // Drops every cached mesh; the next evaluate() regenerates everything.
     void clear() { cache_.clear(); }
