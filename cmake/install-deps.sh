@@ -27,6 +27,10 @@ packages=(
   # window in the end-to-end test
   libimgui-dev libglfw3-dev xdotool
   libxcb-shm0-dev               # the editor puts lavapipe's frames into its X window through MIT-SHM
+  # tools/slurm's test (tests/slurm) starts a real one-node Slurm cluster in a temporary folder: munged,
+  # slurmctld, slurmd and the client commands (sbatch, squeue, scontrol, sinfo); never as services
+  munge slurmctld slurmd slurm-client
+  librsvg2-bin                  # rsvg-convert: the bench --plot test draws the SVG with a real renderer
 )
 if [ "${SKETCHFORM_NO_BLENDER:-0}" != 1 ]; then
   # checks that exported OBJ files import as quads and glTF files play as they do in Sketchform; its
@@ -53,8 +57,22 @@ if [ ${#missing[@]} -gt 0 ]; then
     as_root=(sudo)
   fi
   export DEBIAN_FRONTEND=noninteractive
+  # munge's, slurmctld's and slurmd's postinst start their services through invoke-rc.d, which without
+  # systemd runs the init scripts: a munged would be left running (the Slurm ones stop for want of
+  # /etc/slurm/slurm.conf). A policy-rc.d that denies every start (exit 101) keeps the install from
+  # starting anything; it is ours only while apt runs, and only when the machine had none (containers
+  # often have one).
+  policy=/usr/sbin/policy-rc.d
+  if [ ! -e "$policy" ]; then
+    "${as_root[@]}" sh -c "printf '#!/bin/sh\\nexit 101\\n' > $policy && chmod 755 $policy"
+    trap '"${as_root[@]}" rm -f "$policy"' EXIT
+  fi
   "${as_root[@]}" apt-get update -qq
   "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  if [ -n "$(trap -p EXIT)" ]; then
+    "${as_root[@]}" rm -f "$policy"
+    trap - EXIT
+  fi
 fi
 
 # The glTF clients, at the versions of the committed lockfile, into tests/gltf/node_modules (npm's
