@@ -226,6 +226,25 @@ TEST(Evaluator, MemoryUseCountsEachCacheAndSharedFacesOnce) {
     EXPECT_LT(gpu.vertexStreams, use.vertexStreams / 10) << "the vertices are the GPU's";
 }
 
+TEST(Evaluator, AMeshRegeneratedCoarserGivesBackItsMemory) {
+    Document doc;
+    Component fine = lathe(1.0f);
+    fine.lathe.sampleLength = 0.01f;
+    fine.lathe.pointsPerRing = 64;
+    ASSERT_TRUE(doc.add(fine).ok());
+    Evaluator eval;
+    eval.evaluate(doc, 1.0f);
+    const MemoryUse full = eval.memoryUse();
+    ASSERT_GT(full.vertices, 10000u);
+    const std::vector<std::uint8_t> coarse = {static_cast<std::uint8_t>(kMaxDetailLevel)};
+    eval.evaluate(doc, 1.0f, 1, coarse);
+    const MemoryUse preview = eval.memoryUse();
+    ASSERT_LT(preview.vertices * 4, full.vertices) << "the test wants a much coarser mesh";
+    EXPECT_LT(preview.vertexStreams, full.vertexStreams / 2) << "the full-detail streams were released";
+    eval.evaluate(doc, 1.0f);
+    EXPECT_EQ(eval.memoryUse().vertices, full.vertices) << "and come back at full detail";
+}
+
 TEST(Evaluator, RemovingAComponentDropsItFromTheCache) {
     Document doc;
     const std::vector<ComponentId> ids = addStatic(doc, 3);

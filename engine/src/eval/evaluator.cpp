@@ -75,6 +75,18 @@ std::size_t topologyBytes(const MeshTopology& t) {
            bytesOf(t.capEndLoop) + bytesOf(t.triangles) + bytesOf(t.welds);
 }
 
+// A mesh regenerated much smaller (a coarser detail level) gives back what it no longer uses: the
+// preview of a 10,000-component scene otherwise keeps the full-detail streams' memory for ever. Only
+// past half empty, so a mesh whose size wobbles between frames does not reallocate each time.
+void releaseSlack(Mesh& mesh) {
+    constexpr std::size_t kKeep = 1024;  // vertices worth keeping spare
+    if (mesh.positions.capacity() <= 2 * mesh.positions.size() + kKeep) return;
+    mesh.positions.shrink_to_fit();
+    mesh.normals.shrink_to_fit();
+    mesh.uvs.shrink_to_fit();
+    mesh.capTriangles.shrink_to_fit();
+}
+
 std::size_t ringBytes(const RingSet& set) {
     return bytesOf(set.rings) + bytesOf(set.sections.points);
 }
@@ -241,7 +253,10 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
             result = subdivideInto(entry, in);
         } else if (pass_ == VertexPass::Cpu) {
             result = generateInto(in, entry.mesh);
-            if (result) entry.subdivided = false;
+            if (result) {
+                entry.subdivided = false;
+                releaseSlack(entry.mesh);
+            }
         } else {
             // Into the spare set, swapped in on success: the last good rings survive a failure, and in
             // steady state neither set reallocates.
