@@ -134,8 +134,9 @@ AxisScale axisScale(double largest) {
     const double magnitude = std::pow(10.0, std::floor(std::log10(largest / 10.0)));
     for (const double m : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0}) {
         const double step = m * magnitude;
-        const double ticks = std::ceil(largest / step - 1e-9);
-        if (ticks <= 10.0) return {std::max(1.0, ticks) * step, step};
+        // The first tick above the data, so the largest value never lies on the panel's top edge.
+        const double ticks = std::floor(largest / step + 1e-9) + 1.0;
+        if (ticks <= 10.0) return {ticks * step, step};
     }
     return {largest, largest / 10.0};  // not reached: 100 * magnitude covers largest in one tick
 }

@@ -3,8 +3,8 @@
 //
 // The plot has two panels over the same x axis (the measured frames, in playback order): above, the
 // milliseconds each frame took to evaluate (and, with --render, to render, and both together); below,
-// how many components each frame regenerated. Each panel's y axis starts at 0 and ends at a round
-// number at or above its largest value, with 4 to 10 labelled ticks; a dashed line marks each series'
+// how many components each frame regenerated. Each panel's y axis starts at 0 and ends at the first
+// round number above its largest value, with 5 to 10 labelled ticks; a dashed line marks each series'
 // median. The SVG is self-contained (no fonts or scripts to fetch; text in the generic sans-serif
 // family), so a browser, GitHub's README view and rsvg-convert show it alike.
 #pragma once
@@ -39,8 +39,9 @@ struct BenchRows {
                                                int height = 540);
 
 // The round axis end and tick step for values up to `largest` (>= 0): the smallest step of 1, 2 or 5
-// times a power of ten that covers `largest` in at most 10 ticks, and the axis end a multiple of it at or
-// above `largest` (1 and 0.2 when largest is 0). Exposed for its tests.
+// times a power of ten whose first multiple above `largest` is at most 10 steps, and that multiple as
+// the axis end, so the largest value is never on the panel's edge (1 and 0.2 when largest is 0).
+// Exposed for its tests.
 struct AxisScale {
     double end = 1.0;
     double step = 0.2;

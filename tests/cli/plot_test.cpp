@@ -36,13 +36,14 @@ BenchRows rowsOf(std::vector<double> evaluate, std::vector<double> render,
     return rows;
 }
 
-TEST(BenchPlot, AxesEndAtARoundNumberWithFourToTenTicks) {
+TEST(BenchPlot, AxesEndAtTheFirstRoundNumberAboveTheDataWithFiveToTenTicks) {
     struct Case {
         double largest, end, step;
     };
     for (const Case c :
-         {Case{0.0, 1.0, 0.2}, Case{7.3, 8.0, 1.0}, Case{10.0, 10.0, 1.0}, Case{10.5, 12.0, 2.0},
-          Case{1.01, 1.2, 0.2}, Case{0.093, 0.1, 0.01}, Case{523.0, 600.0, 100.0}, Case{21.0, 25.0, 5.0}}) {
+         {Case{0.0, 1.0, 0.2}, Case{7.3, 8.0, 1.0}, Case{9.99, 10.0, 1.0}, Case{10.0, 12.0, 2.0},
+          Case{10.5, 12.0, 2.0}, Case{100.0, 120.0, 20.0}, Case{1.01, 1.2, 0.2}, Case{0.093, 0.1, 0.01},
+          Case{523.0, 600.0, 100.0}, Case{21.0, 25.0, 5.0}}) {
         const AxisScale scale = axisScale(c.largest);
         EXPECT_NEAR(scale.end, c.end, 1e-9 * c.end) << c.largest;
         EXPECT_NEAR(scale.step, c.step, 1e-9 * c.step) << c.largest;
@@ -51,10 +52,11 @@ TEST(BenchPlot, AxesEndAtARoundNumberWithFourToTenTicks) {
         const AxisScale scale = axisScale(v);
         const double ticks = scale.end / scale.step;
         EXPECT_NEAR(ticks, std::round(ticks), 1e-6) << v;
-        EXPECT_GE(std::round(ticks), 4.0) << v;
+        EXPECT_GE(std::round(ticks), 5.0) << v;
         EXPECT_LE(std::round(ticks), 10.0) << v;
-        EXPECT_GE(scale.end, v) << v;
-        EXPECT_LT(scale.end - scale.step, v) << v << ": the axis ends at the first tick above the data";
+        EXPECT_GT(scale.end, v) << v << ": the largest value is below the panel's top edge";
+        EXPECT_LE(scale.end - scale.step, v * (1 + 1e-9))
+            << v << ": the axis ends at the first tick above the data";
     }
     EXPECT_EQ(axisScale(std::nan("")).end, 1.0);
 }
@@ -111,13 +113,15 @@ TEST(BenchPlot, EachSeriesIsAPolylineOfOnePointPerFrameScaledToItsPanel) {
                         0.02);
         }
     }
-    // y: linear in the value, larger is higher (smaller y). The time axis ends at 10 (total 10 ms), so
-    // evaluate's 8 sits at 0.8 of the way from the axis' 0 to its end; render's flat 2 ms is level.
+    // y: linear in the value, larger is higher (smaller y). The largest time is 10 ms (the total of the
+    // last frame), so the axis ends at 12; render's flat 2 ms is level.
     const double perMs = (evaluate[0].second - evaluate[1].second) / 3.0;  // values 1 and 4
     EXPECT_GT(perMs, 0.0);
     const double zero = evaluate[0].second + perMs;  // where 0 ms is
     EXPECT_NEAR(evaluate[3].second, zero - 8.0 * perMs, 0.02);
-    EXPECT_NEAR(total[3].second, zero - 10.0 * perMs, 0.02) << "the largest value is the axis end";
+    EXPECT_NEAR(total[3].second, zero - 10.0 * perMs, 0.02);
+    EXPECT_TRUE(contains(*svg, ">12</text>")) << "the time axis ends at 12 ms";
+    EXPECT_FALSE(contains(*svg, ">14</text>"));
     for (const auto& p : render) EXPECT_NEAR(p.second, zero - 2.0 * perMs, 0.02);
     EXPECT_LT(zero, regenerated[2].second) << "the count panel is below the time panel";
     EXPECT_NEAR(regenerated[0].second, regenerated[3].second, 1e-9);
