@@ -68,6 +68,8 @@ int run(int argc, char** argv) {
             options.device = invocation->device;
             options.progress = sf::cli::stderrIsInteractive();
             options.regen = invocation->regen.value_or(sf::cli::RegenMode::Auto);
+            options.detail = invocation->detail.value_or(sf::cli::DetailMode::Full);
+            options.samples = static_cast<std::uint32_t>(invocation->samples.value_or(4));
             return sf::cli::runRender(options, std::cout, std::cerr);
         }
         case sf::cli::Command::ListDevices:
@@ -87,7 +89,8 @@ int run(int argc, char** argv) {
             options.progress = sf::cli::stderrIsInteractive();
             options.render = invocation->render;
             options.readback = invocation->readback;
-            options.preview = invocation->preview;
+            options.detail = invocation->detail.value_or(sf::cli::DetailMode::Screen);
+            options.samples = static_cast<std::uint32_t>(invocation->samples.value_or(4));
             options.width = invocation->width.value_or(1280);
             options.height = invocation->height.value_or(720);
             options.device = invocation->device;

@@ -28,7 +28,7 @@ sketchform_module(geometry
   DEPS glm::glm)
 
 sketchform_module(generate
-  SOURCES src/generate/common.cpp src/generate/rings.cpp src/generate/topology.cpp src/generate/lathe.cpp
+  SOURCES src/generate/common.cpp src/generate/rings.cpp src/generate/detail_errors.cpp src/generate/topology.cpp src/generate/lathe.cpp
           src/generate/sweep.cpp
   DEPS sf_geometry)
 

@@ -115,7 +115,7 @@ std::string boolText(bool value) {
 }
 
 // One table: the file lists the preferences in this order, and the parser looks names up here.
-const std::array<PreferenceInfo, 10> kPreferences{{
+const std::array<PreferenceInfo, 11> kPreferences{{
     {"autosave-minutes",
      [](Preferences& p, std::string_view v) { return setInt(p.autosaveMinutes, v, 1, 60); },
      [](const Preferences& p) { return std::to_string(p.autosaveMinutes); }},
@@ -135,6 +135,8 @@ const std::array<PreferenceInfo, 10> kPreferences{{
          return std::nullopt;
      },
      [](const Preferences& p) { return std::to_string(p.msaaSamples); }},
+    {"screen-detail", [](Preferences& p, std::string_view v) { return setBool(p.screenDetail, v); },
+     [](const Preferences& p) { return boolText(p.screenDetail); }},
     {"preview-detail", [](Preferences& p, std::string_view v) { return setBool(p.previewDetail, v); },
      [](const Preferences& p) { return boolText(p.previewDetail); }},
     {"frame-budget-ms",

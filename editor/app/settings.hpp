@@ -28,6 +28,7 @@ struct Preferences {
     bool showGrid = true;         // the viewport's grid and axes
     bool vsync = true;            // present in step with the display (off: as fast as it can)
     int msaaSamples = 4;          // 1, 2, 4 or 8: the viewport's multisampling (clamped to the device)
+    bool screenDetail = true;     // each component as coarse as the screen cannot tell (render/detail.hpp)
     bool previewDetail = true;    // coarser meshes while the frame time is over budget (render/detail.hpp)
     float frameBudgetMs = 33.0f;  // 4..1000: the frame time the preview detail aims for
     float uiScale = 1.0f;         // 0.5..3: the size of text and widgets

@@ -55,6 +55,8 @@ enum class ValueOption : std::uint8_t {
     Points,
     Plot,
     Csv,
+    Detail,
+    Samples,
     kCount
 };
 struct ValueOptionSpec {
@@ -82,6 +84,8 @@ constexpr std::array<ValueOptionSpec, static_cast<std::size_t>(ValueOption::kCou
     {"--points", "a number of points per ring"},
     {"--plot", "an SVG file to write"},
     {"--csv", "a CSV file to write"},
+    {"--detail", "a level of detail: full, screen or preview"},
+    {"--samples", "a sample count: 1 or 4"},
 }};
 
 // A whole decimal number, all of `text`, in [lo, hi].
@@ -484,10 +488,42 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
                 return fail("option --regen takes cpu, gpu or auto, not ", quoted(*text));
             }
         }
+        if (command == Command::Open) {
+            // The editor's viewport has its own level of detail (screen detail, with the preview's rule
+            // under frame-time pressure) and multisampling.
+            if (value(ValueOption::Detail)) return onlyFor("--detail", "render and bench --render");
+            if (value(ValueOption::Samples)) return onlyFor("--samples", "render and bench --render");
+        } else {
+            if (auto text = value(ValueOption::Detail)) {
+                if (*text == "full") {
+                    invocation.detail = DetailMode::Full;
+                } else if (*text == "screen") {
+                    invocation.detail = DetailMode::Screen;
+                } else if (*text == "preview") {
+                    invocation.detail = DetailMode::Preview;
+                } else {
+                    return fail("option --detail takes full, screen or preview, not ", quoted(*text));
+                }
+            }
+            if (preview && bench) {
+                if (invocation.detail && *invocation.detail != DetailMode::Preview) {
+                    return fail("option --preview is --detail preview; it cannot go with --detail ",
+                                *value(ValueOption::Detail));
+                }
+                invocation.detail = DetailMode::Preview;
+            }
+            if (auto text = value(ValueOption::Samples)) {
+                if (*text != "1" && *text != "4")
+                    return fail("option --samples takes 1 or 4, not ", quoted(*text));
+                invocation.samples = *text == "1" ? 1 : 4;
+            }
+        }
     } else {
         if (value(ValueOption::Size)) return onlyFor("--size", "the editor, render and bench --render");
         if (value(ValueOption::Device)) return onlyFor("--device", "the editor, render and bench --render");
         if (value(ValueOption::Regen)) return onlyFor("--regen", "the editor, render and bench --render");
+        if (value(ValueOption::Detail)) return onlyFor("--detail", "render and bench --render");
+        if (value(ValueOption::Samples)) return onlyFor("--samples", "render and bench --render");
     }
     if (command == Command::Render) {
         if (auto text = value(ValueOption::Camera)) {
@@ -555,7 +591,6 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
         invocation.json = json;
         invocation.render = render;
         invocation.readback = readback;
-        invocation.preview = preview;
     } else {
         if (value(ValueOption::Synthetic)) return onlyFor("--synthetic", "bench");
         if (value(ValueOption::Animated)) return onlyFor("--animated", "bench --synthetic N");
@@ -625,6 +660,7 @@ std::string usageText(std::string_view program) {
       or a percentage of each component's size; default 0.1%). --frame N writes the pose at
       N as a still; --frames A-B animates only those frames.
   {p} render FILE -o OUT.png [--frame N | --frames A-B] [--size WxH] [--camera VIEW] [--regen MODE]
+        [--detail MODE] [--samples N]
       Draw FILE with the Vulkan renderer, without a window. --frames A-B writes numbered PNGs
       (OUT_0001.png..., or into OUT/), or a video when OUT ends in .mp4 or .gif (needs ffmpeg);
       a video or OUT/ without --frames is the whole timeline. --chunk I/N and --skip-existing
@@ -668,6 +704,10 @@ Options:
       --camera VIEW  render: front, side, top or orbit:DEG (default orbit:30), framed on the scene
       --device NAME  render, bench --render: the Vulkan device whose name contains NAME (also
                      SKETCHFORM_DEVICE); default: a discrete GPU, then integrated, then lavapipe
+      --detail MODE  render, bench --render: full (each component's own settings), screen (as
+                     coarse as the screen cannot tell: within half a pixel of full) or preview (the
+                     editor's playback rule, 16 ms budget); default: full for render, screen for bench
+      --samples N    render, bench --render: 1 or 4 samples a pixel (multisampling; default 4)
       --regen MODE   render, bench --render, the editor: where vertices are made each frame: cpu
                      (uploaded), gpu (a compute shader expands the rings; only they are uploaded)
                      or auto (default: gpu on a GPU, cpu on lavapipe, where it is faster)
@@ -681,7 +721,7 @@ Options:
       --csv OUT.csv  bench: the same per-frame rows as CSV
       --json         bench: print the results as one JSON object
       --render       bench: also render each frame; --readback: and read it back;
-                     --preview: at the preview level of detail (16 ms budget), as the editor plays
+                     --preview: --detail preview
   -h, --help         show this help
       --version      show the version
   --                 end of options; the next argument is a FILE even if it reads like a command

@@ -8,9 +8,10 @@
 //                     [--chunk I/N] [--skip-existing] [--threads K]
 //   sketchform bench (FILE | --synthetic N [--animated K] [--rings R] [--points P]) [--frames N]
 //                    [--threads K] [--json] [--plot OUT.svg] [--csv OUT.csv]
-//                    [--render [--size WxH] [--readback] [--preview] [--device NAME] [--regen MODE]]
+//                    [--render [--size WxH] [--readback] [--detail MODE | --preview] [--samples N]
+//                              [--device NAME] [--regen MODE]]
 //   sketchform render FILE -o OUT.png [--frame N] [--size WxH] [--camera VIEW] [--device NAME]
-//                     [--regen MODE] [--threads K]
+//                     [--regen MODE] [--threads K] [--detail MODE] [--samples N]
 //   sketchform render FILE --frames A-B -o (DIR/ | NAME.png | OUT.mp4 | OUT.gif) [--chunk I/N]
 //                     [--skip-existing] [...]
 //   sketchform render FILE --frames A-B -o (DIR/ | NAME.png) --join (OUT.mp4 | OUT.gif)
@@ -71,6 +72,11 @@ enum class CameraView : std::uint8_t { Orbit, Front, Side, Top };
 
 // --regen: where the per-vertex pass runs (render/scene_renderer.hpp, chooseVertexPass).
 enum class RegenMode : std::uint8_t { Auto, Cpu, Gpu };
+
+// --detail: how coarse components are drawn (render/detail.hpp): full (their own settings), screen (as
+// coarse as the screen cannot tell: within half a pixel of full) or preview (the editor's playback rule
+// under a 16 ms frame budget).
+enum class DetailMode : std::uint8_t { Full, Screen, Preview };
 struct CameraChoice {
     CameraView view = CameraView::Orbit;
     float yawDegrees = 30.0f;  // Orbit only; any finite value
@@ -149,7 +155,10 @@ struct Invocation {
     // Bench: also render every frame (--render), and read each picture back to the CPU (--readback).
     bool render = false;
     bool readback = false;
-    bool preview = false;  // bench --render --preview: the preview level of detail under a frame budget
+    // Render and bench --render: --detail full|screen|preview (bench's --preview is --detail preview).
+    // Absent: render full, bench screen. --samples 1|4: multisampling (absent: 4).
+    std::optional<DetailMode> detail;
+    std::optional<int> samples;
     // Open (the editor): --play starts playback, --benchmark N draws N frames and reports their times,
     // --print-layout prints the panels' positions for scripts. --size is the window and --device the
     // Vulkan device, as for render.

@@ -151,7 +151,8 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             return kExitFailure;
         }
         context.emplace(std::move(*c));
-        Result<RenderTarget> t = RenderTarget::create(*context, {options.width, options.height, 4});
+        Result<RenderTarget> t =
+            RenderTarget::create(*context, {options.width, options.height, options.samples});
         if (!t) {
             err << "sketchform: " << t.error().message << '\n';
             return kExitFailure;
@@ -166,11 +167,36 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         vertexPass = std::move(r->decision);
         renderer.emplace(std::move(r->renderer));
     }
-    const FrameStats first = evaluator.evaluate(doc, static_cast<float>(timeline.startFrame), threads);
+    const DetailMode mode = options.render ? options.detail : DetailMode::Full;
+    const glm::vec2 viewport(static_cast<float>(options.width), static_cast<float>(options.height));
+    // --detail preview: the editor's playback rule (render/detail.hpp). Before each frame, every
+    // component gets a level from its size on screen and the pressure of the frames before. --detail
+    // screen: the coarsest level within half a pixel of full detail (ScreenDetail), with no pressure.
+    // Both defer a component outside the view (not regenerated until it comes into view), and take
+    // sizes and errors from the last frame's meshes.
+    PreviewDetail preview;
+    ScreenDetail screen;
+    std::span<const DetailLevel> detail;
+    auto chooseDetailLevels = [&] {
+        if (mode == DetailMode::Preview)
+            detail = preview.choose(doc, evaluator, camera, viewport, DetailFrame{});
+        if (mode == DetailMode::Screen)
+            detail = screen.choose(doc, evaluator, camera, viewport, DetailFrame{});
+    };
+    FrameStats first = evaluator.evaluate(doc, static_cast<float>(timeline.startFrame), threads);
     if (renderer) {
-        const std::vector<DrawItem> items = drawItems(doc, evaluator);
-        camera.frameAll(worldBounds(items),
+        camera.frameAll(worldBounds(drawItems(doc, evaluator)),
                         static_cast<float>(options.width) / static_cast<float>(options.height));
+        // The warm-up frame at the level the frames will be drawn at (its full-detail evaluation gave
+        // the sizes and errors to choose from), so its upload is not the full scene's.
+        if (mode != DetailMode::Full) {
+            chooseDetailLevels();
+            const FrameStats again =
+                evaluator.evaluate(doc, static_cast<float>(timeline.startFrame), threads, detail);
+            first.seconds += again.seconds;
+            first.failed = again.failed;
+        }
+        const std::vector<DrawItem> items = drawItems(doc, evaluator);
         if (Result<RenderStats> warm = renderer->render(*target, camera, items); !warm) {
             err << "sketchform: " << warm.error().message << '\n';
             return kExitFailure;
@@ -181,12 +207,6 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
     std::vector<double> totalMs, dispatchMs;
     std::vector<std::uint64_t> uploaded, ringBytes, triangles;
 
-    // --preview: the editor's playback rule (render/detail.hpp). Before each frame, every component gets
-    // a level from its size on screen and the pressure of the frames before; one outside the view is
-    // deferred (not regenerated until it comes into view). Sizes come from the last frame's meshes.
-    PreviewDetail preview;
-    std::span<const std::uint8_t> detail;
-    const glm::vec2 viewport(static_cast<float>(options.width), static_cast<float>(options.height));
     BenchRows rows;  // --plot, --csv: the per-frame figures (evaluate and generate ms, counts)
     std::vector<double>& milliseconds = rows.evaluateMs;
     std::vector<double>& generateMs = rows.generateMs;
@@ -203,7 +223,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         ProgressBar bar(err, options.progress, "bench", frames);
         for (std::size_t k = 1; k <= frames; ++k) {
             const auto frame = static_cast<float>(timeline.startFrame + static_cast<long long>(k % span));
-            if (options.preview) detail = preview.choose(doc, evaluator, camera, viewport, DetailFrame{});
+            chooseDetailLevels();
             const FrameStats stats = evaluator.evaluate(doc, frame, threads, detail);
             if (renderer) {
                 const auto start = std::chrono::steady_clock::now();
@@ -225,7 +245,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
                 ringBytes.push_back(drawn->ringBytesUploaded);
                 triangles.push_back(drawn->triangles);
                 for (const double t : renderer->takeDispatchTimes()) dispatchMs.push_back(t);
-                if (options.preview) preview.frameFinished(static_cast<float>(totalMs.back()));
+                if (mode == DetailMode::Preview) preview.frameFinished(static_cast<float>(totalMs.back()));
             }
             rows.frames.push_back(frame);
             milliseconds.push_back(stats.seconds * 1e3);
@@ -323,8 +343,12 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             json.Double(upload.median);
             json.Key("triangles_median");
             json.Double(summarize(triangles).median);
-            json.Key("preview");
-            json.Bool(options.preview);
+            json.Key("detail");
+            json.String(mode == DetailMode::Screen    ? "screen"
+                        : mode == DetailMode::Preview ? "preview"
+                                                      : "full");
+            json.Key("samples");
+            json.Uint(options.samples);
             json.Key("vertex_pass");
             json.String(vertexPass.gpu ? "gpu" : "cpu");
             json.Key("vertex_pass_reason");
@@ -393,7 +417,10 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             }
             out << '\n';
             out << "triangles drawn per frame: " << fixed(summarize(triangles).median, 0) << " (median)"
-                << (options.preview ? ", preview level of detail (16 ms budget)" : ", full detail") << '\n';
+                << (mode == DetailMode::Screen    ? ", screen detail (within half a pixel of full)"
+                    : mode == DetailMode::Preview ? ", preview level of detail (16 ms budget)"
+                                                  : ", full detail")
+                << ", " << options.samples << (options.samples == 1 ? " sample" : " samples") << " a pixel\n";
             out << "frame (evaluate + render): median " << fixed(frameTime.median, 3) << " ms";
             if (frameTime.median > 0.0) out << " (" << fixed(1e3 / frameTime.median, 1) << " frames/s)";
             out << '\n';

@@ -40,10 +40,12 @@ struct BenchOptions {
     // it measures the renderer's throughput.
     bool render = false;
     bool readback = false;
-    // --preview (with render): the editor's playback at the preview level of detail (render/detail.hpp:
-    // levels from each component's size on screen and the frame-time pressure, out-of-view components
-    // deferred); the figures then show what an artist's playback costs, not full-detail output.
-    bool preview = false;
+    // --detail (with render): screen (the default: each component as coarse as the screen cannot tell,
+    // render/detail.hpp, ScreenDetail), preview (the editor's playback rule: levels from each component's
+    // size on screen and the frame-time pressure) or full. Out-of-view components are deferred at screen
+    // and preview detail. --samples: 1 or 4 (multisampling).
+    DetailMode detail = DetailMode::Screen;
+    std::uint32_t samples = 4;
     std::uint32_t width = 1280;
     std::uint32_t height = 720;
     std::string device;

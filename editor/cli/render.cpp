@@ -457,7 +457,8 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
         err << "sketchform: " << context.error().message << '\n';
         return kExitFailure;
     }
-    Result<RenderTarget> target = RenderTarget::create(*context, {options.width, options.height, 4});
+    Result<RenderTarget> target =
+        RenderTarget::create(*context, {options.width, options.height, options.samples});
     if (!target) {
         err << "sketchform: " << target.error().message << '\n';
         return kExitFailure;
@@ -505,8 +506,24 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
         still = std::move(*copy);
     }
     const Document& scene = range || options.frame ? doc : still;
-    auto evaluateFrame = [&](const std::optional<float>& frame, Evaluator& eval, ProgressBar* bar) {
+    const glm::vec2 viewport(static_cast<float>(options.width), static_cast<float>(options.height));
+    // A frame at full detail, then (for drawing, with --detail screen or preview) at the level chosen from
+    // that evaluation's sizes and errors. The chooser is made afresh for every frame, without the
+    // hysteresis of the frames before, so a frame's picture depends on that frame alone (as --chunk
+    // needs).
+    auto evaluateFrame = [&](const std::optional<float>& frame, Evaluator& eval, ProgressBar* bar,
+                             const Camera* camera) {
         eval.evaluate(scene, frame.value_or(0.0f), threads);
+        if (camera && options.detail == DetailMode::Screen) {
+            ScreenDetail screen;
+            eval.evaluate(scene, frame.value_or(0.0f), threads,
+                          screen.choose(scene, eval, *camera, viewport, DetailFrame{}));
+        } else if (camera && options.detail == DetailMode::Preview) {
+            PreviewDetail preview;
+            preview.frameFinished(preview.settings().frameBudgetMs * 2.0f);  // the first pressure level
+            eval.evaluate(scene, frame.value_or(0.0f), threads,
+                          preview.choose(scene, eval, *camera, viewport, DetailFrame{}));
+        }
         for (const Component& c : scene.components()) {
             if (const std::string* e = eval.error(c.id)) note(c.name + ": " + *e, bar);
         }
@@ -520,7 +537,7 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
         const std::size_t samples = std::min<std::size_t>(n, 9);
         for (std::size_t k = 0; k < samples; ++k) {
             const std::size_t index = samples == 1 ? 0 : k * (n - 1) / (samples - 1);
-            evaluateFrame(frames[index], probe, nullptr);
+            evaluateFrame(frames[index], probe, nullptr, nullptr);
             extend(bounds, worldBounds(drawItems(scene, probe)));
         }
     }
@@ -555,10 +572,11 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
     eval.setVertexPass(vertexPassOf(*chosen));
     std::size_t written = 0;
     std::size_t components = 0;
+    std::uint64_t triangles = 0;  // of the last frame drawn
     {
         ProgressBar bar(err, options.progress, "render", drawn.size());
         for (std::size_t k = 0; k < drawn.size(); ++k) {
-            evaluateFrame(drawn[k], eval, &bar);
+            evaluateFrame(drawn[k], eval, &bar, &camera);
             const std::vector<DrawItem> items = drawItems(scene, eval);
             Result<RenderStats> stats = renderer->render(*target, camera, items);
             if (!stats) {
@@ -567,6 +585,7 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
                 return kExitFailure;
             }
             components = stats->draws;
+            triangles = stats->triangles;
             Result<RgbaImage> image = target->readback();
             if (!image) {
                 bar.finish();
@@ -626,7 +645,11 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
         if (video) out << " (" << written << " frames at " << doc.timeline().framesPerSecond << " frames/s)";
     }
     out << ": " << options.width << "x" << options.height << ", " << components
-        << (components == 1 ? " component" : " components") << " drawn on " << context->device().name
+        << (components == 1 ? " component" : " components") << " (" << triangles << " triangles"
+        << (options.detail == DetailMode::Screen    ? " at screen detail"
+            : options.detail == DetailMode::Preview ? " at preview detail"
+                                                    : "")
+        << ") drawn on " << context->device().name
         << (chosen->decision.gpu ? ", vertices by the GPU vertex pass" : "") << '\n';
     return code;
 }

@@ -53,6 +53,11 @@ struct RenderOptions {
     std::string device;     // empty: SKETCHFORM_DEVICE or the renderer's choice
     bool progress = false;  // draw a progress bar on `err`
     RegenMode regen = RegenMode::Auto;
+    // --detail: full (the default: files are final output), screen (each frame at screen detail, chosen
+    // afresh from that frame's full-detail errors, so a frame does not depend on the frames before it)
+    // or preview (the preview rule at the budget's first pressure level). --samples: 1 or 4.
+    DetailMode detail = DetailMode::Full;
+    std::uint32_t samples = 4;
 };
 
 // Exit code: kExitOk; kExitFailure when the file cannot be loaded, the device cannot be created, a file

@@ -3,6 +3,9 @@
 #include <sketchform/render/frustum.hpp>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
 
 namespace sf {
 
@@ -42,10 +45,10 @@ Bounds worldBounds(const std::vector<DrawItem>& items) {
     return total;
 }
 
-std::span<const std::uint8_t> PreviewDetail::choose(const Document& doc, const Evaluator& eval,
-                                                    const Camera& camera, glm::vec2 viewport,
-                                                    const DetailFrame& frame) {
-    levels_.assign(doc.size(), 0);
+std::span<const DetailLevel> PreviewDetail::choose(const Document& doc, const Evaluator& eval,
+                                                   const Camera& camera, glm::vec2 viewport,
+                                                   const DetailFrame& frame) {
+    levels_.assign(doc.size(), DetailLevel{});
     if (frame.viewStill || frame.finalQuality || viewport.x <= 0.0f || viewport.y <= 0.0f) return levels_;
     DetailFrame moving = frame;
     moving.pressure = pressure_;
@@ -64,7 +67,49 @@ std::span<const std::uint8_t> PreviewDetail::choose(const Document& doc, const E
         const DetailChoice choice = chooseDetail(
             world, camera, viewport, moving, previous == sizeLevels_.end() ? kNoSizeLevel : previous->second);
         sizeLevels_[id] = choice.sizeLevel;
-        levels_[k] = choice.level;
+        levels_[k] = previewDetail(choice.level);
+    }
+    return levels_;
+}
+
+float largestScale(const glm::mat4& world) {
+    return std::max({glm::length(glm::vec3(world[0])), glm::length(glm::vec3(world[1])),
+                     glm::length(glm::vec3(world[2]))});
+}
+
+std::span<const DetailLevel> ScreenDetail::choose(const Document& doc, const Evaluator& eval,
+                                                  const Camera& camera, glm::vec2 viewport,
+                                                  const DetailFrame& frame) {
+    levels_.assign(doc.size(), DetailLevel{});
+    if (frame.finalQuality || viewport.x <= 0.0f || viewport.y <= 0.0f) return levels_;
+    const bool pressed = frame.pressure.level > 0 && !frame.viewStill;
+    const DetailFrame& moving = frame;
+    const Frustum frustum = Frustum::fromViewProjection(camera.viewProjection(viewport.x / viewport.y));
+    for (std::size_t k = 0; k < doc.size(); ++k) {
+        const ComponentId id = doc.components()[k].id;
+        const Placement* placed = eval.placement(id);
+        const DetailErrors* errors = eval.detailErrors(id);
+        // Never generated (or failed): full detail, to have something to show and to measure.
+        if (!eval.faces(id) || !placed || !errors) continue;
+        const Bounds world = transformBounds(eval.localBounds(id), placed->world);
+        if (!frustum.intersects(world)) {
+            levels_[k] = kDeferDetail;
+            continue;
+        }
+        Seen& seen = seen_[id];
+        seen.screen =
+            chooseScreenDetail(*errors, pixelsPerUnit(world, largestScale(placed->world), camera, viewport),
+                               seen.screen, settings_);
+        DetailLevel level = seen.screen;
+        const DetailChoice preview = chooseDetail(world, camera, viewport, moving, seen.sizeLevel, preview_);
+        seen.sizeLevel = preview.sizeLevel;
+        if (pressed && preview.level > std::max(level.along, level.around)) {
+            // The preview's extra levels keep its floor of points per ring.
+            level.along = std::max(level.along, preview.level);
+            level.around = std::max(level.around, preview.level);
+            level.minPointsPerRing = static_cast<std::uint8_t>(kMinPreviewPointsPerRing);
+        }
+        levels_[k] = level;
     }
     return levels_;
 }

@@ -39,9 +39,9 @@ public:
     explicit PreviewDetail(DetailSettings settings = {}) : settings_(settings) {}
 
     // One level per component of `doc`, in document order: pass it to Evaluator::evaluate.
-    [[nodiscard]] std::span<const std::uint8_t> choose(const Document& doc, const Evaluator& eval,
-                                                       const Camera& camera, glm::vec2 viewport,
-                                                       const DetailFrame& frame);
+    [[nodiscard]] std::span<const DetailLevel> choose(const Document& doc, const Evaluator& eval,
+                                                      const Camera& camera, glm::vec2 viewport,
+                                                      const DetailFrame& frame);
     void frameFinished(float frameMs) { pressure_ = updatePressure(pressure_, frameMs, settings_); }
     [[nodiscard]] const DetailPressure& pressure() const { return pressure_; }
     void setSettings(const DetailSettings& settings) { settings_ = settings; }
@@ -50,8 +50,45 @@ public:
 private:
     DetailSettings settings_;
     DetailPressure pressure_;
-    std::vector<std::uint8_t> levels_;
+    std::vector<DetailLevel> levels_;
     std::unordered_map<ComponentId, std::uint8_t> sizeLevels_;  // the size hysteresis, per component
 };
+
+// Screen detail, frame by frame (issue 13; render/detail.hpp, chooseScreenDetail): the default of the
+// editor's viewport and of bench --render. Before each evaluate(), choose() gives every component the
+// coarsest level whose error on screen stays under half a pixel, from the errors of its last inputs
+// (Evaluator::detailErrors) at its size and place on screen; one wholly outside the view is deferred
+// (kDeferDetail); one never generated gets full detail, to measure it. Final-quality output
+// (DetailFrame::finalQuality) gets full detail everywhere. A still view keeps screen detail: it looks
+// like full detail (a test holds every example to that).
+//
+// Under frame-time pressure (DetailFrame::pressure, which the caller keeps, as the editor's
+// PreviewDetail does) and while the view moves, the preview rule is added on top: a component is drawn at
+// the coarser of its screen level and its preview level (render/detail.hpp, chooseDetail), with the
+// preview's floor of points per ring for the extra levels. bench --detail screen passes no pressure.
+class ScreenDetail {
+public:
+    explicit ScreenDetail(ScreenDetailSettings settings = {}, DetailSettings preview = {})
+        : settings_(settings), preview_(preview) {}
+
+    [[nodiscard]] std::span<const DetailLevel> choose(const Document& doc, const Evaluator& eval,
+                                                      const Camera& camera, glm::vec2 viewport,
+                                                      const DetailFrame& frame);
+    [[nodiscard]] const ScreenDetailSettings& settings() const { return settings_; }
+    void setPreviewSettings(const DetailSettings& preview) { preview_ = preview; }
+
+private:
+    ScreenDetailSettings settings_;
+    DetailSettings preview_;
+    std::vector<DetailLevel> levels_;
+    struct Seen {
+        DetailLevel screen;                     // the hysteresis of chooseScreenDetail
+        std::uint8_t sizeLevel = kNoSizeLevel;  // and of the preview's size levels
+    };
+    std::unordered_map<ComponentId, Seen> seen_;
+};
+
+// The largest scale of a world matrix's axes (model units to world units, for pixelsPerUnit).
+[[nodiscard]] float largestScale(const glm::mat4& world);
 
 }  // namespace sf

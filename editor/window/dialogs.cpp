@@ -134,6 +134,7 @@ void App::preferencesWindow() {
             const Preferences before = p;
             ImGui::SliderInt("Autosave every (minutes; at next start)", &p.autosaveMinutes, 1, 60);
             ImGui::Checkbox("Grid and axes", &p.showGrid);
+            ImGui::Checkbox("Screen detail (as fine as the screen shows)", &p.screenDetail);
             ImGui::Checkbox("Coarser preview while moving", &p.previewDetail);
             ImGui::SliderFloat("Frame budget (ms)", &p.frameBudgetMs, 4.0f, 100.0f, "%.0f");
             int msaa = p.msaaSamples == 1 ? 0 : p.msaaSamples == 2 ? 1 : p.msaaSamples == 4 ? 2 : 3;

@@ -144,7 +144,8 @@ private:
 
     EditorState state_;
     Evaluator evaluator_;
-    PreviewDetail preview_;
+    PreviewDetail preview_;  // the frame-time pressure, and the preview rule without screen detail
+    ScreenDetail screen_;    // the viewport's level of detail (Preferences::screenDetail)
     Canvas canvas_;
     Viewport viewport_;
     FileDialog fileDialog_;

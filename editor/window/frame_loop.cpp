@@ -336,8 +336,17 @@ void App::regenerate() {
                                  : std::max(1u, std::thread::hardware_concurrency());
     const bool moving = state_.playing || canvas_.busy() || viewport_.moving() || viewport_.toolRunning() ||
                         state_.session.editing();
-    std::span<const std::uint8_t> detail;
-    if (state_.preferences.previewDetail && moving) {
+    // Screen detail (the default): every component as coarse as the screen cannot tell, still or
+    // moving; with the preview preference, the preview's coarser levels on top while the view moves
+    // under frame-time pressure. Without screen detail, the preview rule alone while moving.
+    std::span<const DetailLevel> detail;
+    if (state_.preferences.screenDetail) {
+        DetailFrame frame;
+        frame.viewStill = !moving || !state_.preferences.previewDetail;
+        frame.pressure = preview_.pressure();
+        screen_.setPreviewSettings(preview_.settings());
+        detail = screen_.choose(doc, evaluator_, viewport_.camera, viewport_.regionSize(), frame);
+    } else if (state_.preferences.previewDetail && moving) {
         DetailFrame frame;
         detail = preview_.choose(doc, evaluator_, viewport_.camera, viewport_.regionSize(), frame);
     }

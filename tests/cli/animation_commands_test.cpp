@@ -400,6 +400,31 @@ TEST(CliAnimation, BenchRenderUploadsOnlyWhatChanged) {
     EXPECT_LT(quiet["uploaded_bytes_median"].GetDouble(), uploaded);
 }
 
+// Issue 13: bench --render is at screen detail unless told otherwise, and says so; full detail draws
+// every triangle, screen detail far fewer of the 21 lathes at 320x180, in both sample counts.
+TEST(CliAnimation, BenchRenderIsAtScreenDetailByDefault) {
+    auto bench = [](std::vector<std::string> extra) {
+        std::vector<std::string> args = {"bench",     "--synthetic", "21",       "--render",
+                                         "--size",    "320x180",     "--frames", "4",
+                                         "--threads", "2",           "--json"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const ProcessResult result = sketchformValidated(args);
+        EXPECT_EQ(result.exitCode, 0) << result.err;
+        return parseJson(result.out);
+    };
+    const auto screen = bench({});
+    const auto full = bench({"--detail", "full", "--samples", "1"});
+    ASSERT_TRUE(screen.IsObject() && full.IsObject());
+    EXPECT_STREQ(screen["detail"].GetString(), "screen");
+    EXPECT_EQ(screen["samples"].GetUint(), 4u);
+    EXPECT_STREQ(full["detail"].GetString(), "full");
+    EXPECT_EQ(full["samples"].GetUint(), 1u);
+    EXPECT_EQ(full["triangles_median"].GetDouble(), 537516.0) << "every triangle of the 21 lathes";
+    EXPECT_LT(screen["triangles_median"].GetDouble() * 10.0, full["triangles_median"].GetDouble());
+    EXPECT_EQ(screen["failed_max"].GetUint(), 0u);
+    EXPECT_EQ(screen["regenerated_min"].GetDouble(), 21.0) << "every animated lathe, every frame";
+}
+
 TEST(CliAnimation, BenchRenderAtThePreviewLevelOfDetailPlaysEveryFrame) {
     // Which levels it picks depends on this machine's speed (the frame budget): what is fixed is that
     // every frame is evaluated and drawn, nothing fails, and the report says it was a preview.
@@ -408,7 +433,7 @@ TEST(CliAnimation, BenchRenderAtThePreviewLevelOfDetailPlaysEveryFrame) {
     ASSERT_EQ(result.exitCode, 0) << result.err;
     const sketchform_test_rapidjson::Document json = parseJson(result.out);
     ASSERT_TRUE(json.IsObject());
-    EXPECT_TRUE(json["preview"].GetBool());
+    EXPECT_STREQ(json["detail"].GetString(), "preview");
     EXPECT_EQ(json["frames"].GetUint(), 6u);
     EXPECT_EQ(json["failed_max"].GetUint(), 0u);
     EXPECT_GT(json["triangles_median"].GetDouble(), 0.0);

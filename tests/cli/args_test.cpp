@@ -329,8 +329,8 @@ TEST(Args, RenderTakesSizeCameraDeviceAndFrames) {
     EXPECT_EQ(parseOk({"--list-devices"}).command, Command::ListDevices);
     Invocation bench = parseOk({"bench", "--synthetic", "3", "--render", "--readback", "--size", "64x64"});
     EXPECT_TRUE(bench.render && bench.readback);
-    EXPECT_FALSE(bench.preview);
-    EXPECT_TRUE(parseOk({"bench", "a", "--render", "--preview"}).preview);
+    EXPECT_FALSE(bench.detail) << "absent: bench's default (screen)";
+    EXPECT_EQ(parseOk({"bench", "a", "--render", "--preview"}).detail, DetailMode::Preview);
     EXPECT_EQ(bench.width, 64u);
 }
 
@@ -517,6 +517,43 @@ TEST(Args, SyntheticSceneShapeAndPlotsForBench) {
     EXPECT_NE(parseError({"export", "a.sketchform", "-o", "a.obj", "--rings", "4"}).find("only for bench"),
               std::string::npos);
     EXPECT_NE(parseError({"bench", "--synthetic", "5", "--csv", ""}).find("needs"), std::string::npos);
+}
+
+TEST(Args, DetailAndSamplesForRenderAndBench) {
+    EXPECT_EQ(parseOk({"render", "a.sketchform", "-o", "a.png", "--detail", "screen"}).detail,
+              DetailMode::Screen);
+    EXPECT_EQ(parseOk({"render", "a.sketchform", "-o", "a.png", "--detail=full"}).detail, DetailMode::Full);
+    EXPECT_FALSE(parseOk({"render", "a.sketchform", "-o", "a.png"}).detail)
+        << "absent: render's default (full)";
+    EXPECT_EQ(parseOk({"bench", "--synthetic", "2", "--render", "--detail", "preview"}).detail,
+              DetailMode::Preview);
+    EXPECT_EQ(parseOk({"bench", "--synthetic", "2", "--render", "--detail", "preview", "--preview"}).detail,
+              DetailMode::Preview);
+    EXPECT_EQ(parseOk({"render", "a.sketchform", "-o", "a.png", "--samples", "1"}).samples, 1);
+    EXPECT_EQ(parseOk({"bench", "--synthetic", "2", "--render", "--samples=4"}).samples, 4);
+
+    EXPECT_NE(parseError({"render", "a.sketchform", "-o", "a.png", "--detail", "medium"})
+                  .find("full, screen or preview"),
+              std::string::npos);
+    EXPECT_NE(parseError({"render", "a.sketchform", "-o", "a.png", "--samples", "2"}).find("1 or 4"),
+              std::string::npos);
+    EXPECT_NE(parseError({"render", "a.sketchform", "-o", "a.png", "--samples", "8"}).find("1 or 4"),
+              std::string::npos);
+    EXPECT_NE(parseError({"bench", "--synthetic", "2", "--render", "--preview", "--detail", "full"})
+                  .find("--preview is --detail preview"),
+              std::string::npos);
+    EXPECT_NE(parseError({"bench", "--synthetic", "2", "--detail", "screen"})
+                  .find("only for render and bench --render"),
+              std::string::npos)
+        << "bench without --render draws nothing";
+    EXPECT_NE(parseError({"export", "a.sketchform", "-o", "a.obj", "--samples", "1"}).find("only for"),
+              std::string::npos);
+    EXPECT_NE(parseError({"a.sketchform", "--detail", "full"}).find("only for render and bench --render"),
+              std::string::npos)
+        << "the editor has its preference";
+    EXPECT_NE(
+        parseError({"render", "a.sketchform", "-o", "a.png", "--preview"}).find("only for bench --render"),
+        std::string::npos);
 }
 
 }  // namespace

@@ -106,7 +106,8 @@ TEST(CliRender, WritesAPictureOfTheSceneWithCleanValidation) {
         sketchform({"render", (kAssets / "vase.sketchform").string(), "-o", out.string(), "--size", "96x72"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     EXPECT_TRUE(result.err.empty()) << result.err;
-    EXPECT_TRUE(contains(result.out, "96x72, 1 component drawn on")) << result.out;
+    EXPECT_TRUE(contains(result.out, "96x72, 1 component (")) << result.out;
+    EXPECT_TRUE(contains(result.out, " triangles) drawn on")) << result.out;
     Result<RgbaImage> image = readPng(out);
     ASSERT_TRUE(image) << image.error().message;
     EXPECT_EQ(image->width, 96u);
@@ -354,7 +355,7 @@ TEST(CliBench, RegenGpuRunsCleanSaysSoAndUploadsATwentiethOfTheCpuPath) {
     for (const char* regen : {"cpu", "gpu", "auto"}) {
         const ProcessResult result =
             sketchform({"bench", "--synthetic", "21", "--frames", "3", "--threads", "1", "--render", "--size",
-                        "64x48", "--json", "--regen", regen},
+                        "64x48", "--json", "--regen", regen, "--detail", "full"},
                        {"SKETCHFORM_VALIDATION=sync"});
         ASSERT_EQ(result.exitCode, 0) << regen << ": " << result.err;
         EXPECT_TRUE(result.err.empty()) << regen << ": " << result.err;

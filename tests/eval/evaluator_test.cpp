@@ -236,7 +236,7 @@ TEST(Evaluator, AMeshRegeneratedCoarserGivesBackItsMemory) {
     eval.evaluate(doc, 1.0f);
     const MemoryUse full = eval.memoryUse();
     ASSERT_GT(full.vertices, 10000u);
-    const std::vector<std::uint8_t> coarse = {static_cast<std::uint8_t>(kMaxDetailLevel)};
+    const std::vector<DetailLevel> coarse = {previewDetail(kMaxDetailLevel)};
     eval.evaluate(doc, 1.0f, 1, coarse);
     const MemoryUse preview = eval.memoryUse();
     ASSERT_LT(preview.vertices * 4, full.vertices) << "the test wants a much coarser mesh";
@@ -465,10 +465,10 @@ TEST(Evaluator, ACoarserDetailLevelRegeneratesTheSameCurvesWithFewerVertices) {
     eval.evaluate(doc, 1.0f);
     const std::size_t full = eval.mesh(id)->vertexCount();
     const std::uint64_t fullRevision = eval.meshRevision(id);
-    const std::vector<std::uint8_t> coarse = {2};
+    const std::vector<DetailLevel> coarse = {previewDetail(2)};
     FrameStats stats = eval.evaluate(doc, 1.0f, 1, coarse);
     EXPECT_EQ(stats.regenerated, 1u) << "a new level is a new input";
-    EXPECT_EQ(eval.meshDetail(id), 2);
+    EXPECT_EQ(eval.meshDetail(id), previewDetail(2));
     EXPECT_NE(eval.meshRevision(id), fullRevision);
     const Mesh* preview = eval.mesh(id);
     EXPECT_EQ(preview->topology->pointsPerRing, 16u);
@@ -477,9 +477,9 @@ TEST(Evaluator, ACoarserDetailLevelRegeneratesTheSameCurvesWithFewerVertices) {
     stats = eval.evaluate(doc, 2.0f, 1);
     EXPECT_EQ(stats.regenerated, 1u) << "full detail returns";
     EXPECT_EQ(eval.mesh(id)->vertexCount(), full);
-    EXPECT_EQ(eval.meshDetail(id), 0);
+    EXPECT_TRUE(eval.meshDetail(id).full());
     // A span of the wrong size is read as full detail.
-    const std::vector<std::uint8_t> wrong = {1, 1};
+    const std::vector<DetailLevel> wrong = {previewDetail(1), previewDetail(1)};
     EXPECT_EQ(eval.evaluate(doc, 2.0f, 1, wrong).reused, 1u);
 }
 
@@ -492,7 +492,7 @@ TEST(Evaluator, ADeferredComponentKeepsItsMeshUntilItIsAskedForAgain) {
     Evaluator eval;
     eval.evaluate(doc, 1.0f);
     const std::uint64_t before = eval.meshRevision(id);
-    const std::vector<std::uint8_t> away = {kDeferDetail, kDeferDetail};
+    const std::vector<DetailLevel> away = {kDeferDetail, kDeferDetail};
     FrameStats stats = eval.evaluate(doc, 5.0f, 2, away);
     EXPECT_EQ(stats.deferred, 1u) << "the animated one waits";
     EXPECT_EQ(stats.reused, 1u) << "the static one has nothing to do anyway";

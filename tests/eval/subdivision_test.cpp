@@ -70,11 +70,11 @@ TEST(EvaluatorSubdivision, DetailLowersTheSubdivisionBeforeTheCurves) {
     Document doc;
     const ComponentId id = *doc.add(lathe(2));
     Evaluator eval;
-    const std::uint8_t one[] = {1};
+    const DetailLevel one[] = {previewDetail(1)};
     eval.evaluate(doc, 1, 1, one);
     EXPECT_EQ(eval.mesh(id)->positions, expected(*doc.find(id), 1).positions) << "level 2 less one";
-    EXPECT_EQ(eval.meshDetail(id), 1) << "the detail level asked, whatever it lowered";
-    const std::uint8_t three[] = {3};
+    EXPECT_EQ(eval.meshDetail(id), previewDetail(1)) << "the detail level asked, whatever it lowered";
+    const DetailLevel three[] = {previewDetail(3)};
     eval.evaluate(doc, 1, 1, three);
     // Two levels of detail take the subdivision away, the third coarsens the curves once.
     Mesh coarse;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 namespace sf {
@@ -157,6 +158,88 @@ TEST(ChooseDetail, BigComponentsKeepMoreDetailThanSmallOnesUnderTheSamePressure)
     frame.pressure.level = kMaxPressure;
     EXPECT_EQ(chooseDetail(cubeAtTarget(4.0f), camera, {1280, 720}, frame, kNoSizeLevel).level,
               static_cast<std::uint8_t>(kMaxDetailLevel));
+}
+
+// Screen detail (issue 13): errors of 2^-L model units per level L in both directions, so at p pixels a
+// unit the bound of half a pixel allows the L with 2^-L * p <= 0.5.
+DetailErrors halvingErrors() {
+    DetailErrors e;
+    for (int level = 1; level <= kMaxScreenDetailLevel; ++level) {
+        e.along[level] = std::ldexp(1.0f, level - kMaxScreenDetailLevel);  // 1/32 .. 1
+        e.around[level] = 2.0f * e.along[level];
+    }
+    return e;
+}
+
+TEST(ScreenDetail, ChoosesTheCoarsestLevelWithinHalfAPixelInEachDirection) {
+    const DetailErrors e = halvingErrors();
+    ScreenDetailSettings plain;  // without hysteresis: coming from full detail it would keep more
+    plain.hysteresis = 1.0f;
+    // At 16 pixels a unit half a pixel is 1/32 unit: along level 1 (error 1/32), around level 0.
+    EXPECT_EQ(chooseScreenDetail(e, 16.0f, {}, plain), (DetailLevel{1, 0}));
+    EXPECT_EQ(chooseScreenDetail(e, 1.0f, {}, plain), (DetailLevel{5, 4}));  // 1/2 and 1/2
+    EXPECT_EQ(chooseScreenDetail(e, 0.1f, {}, plain), (DetailLevel{6, 6}))
+        << "tiny: as coarse as the tables go";
+    EXPECT_EQ(chooseScreenDetail(e, 1000.0f, {}, plain), (DetailLevel{0, 0})) << "close up: full detail";
+    EXPECT_EQ(chooseScreenDetail(e, 0.0f, {}, plain), (DetailLevel{6, 6})) << "nothing on screen";
+    EXPECT_EQ(chooseScreenDetail(e, std::numeric_limits<float>::quiet_NaN(), {}, plain), (DetailLevel{}));
+    EXPECT_EQ(chooseScreenDetail(e, -1.0f, {}, plain), (DetailLevel{}));
+    // A level the component cannot be made at (infinite error) is never chosen.
+    DetailErrors short_ = e;
+    short_.along[4] = short_.along[5] = short_.along[6] = std::numeric_limits<float>::infinity();
+    EXPECT_EQ(chooseScreenDetail(short_, 0.0f, {}, plain).along, 3);
+    EXPECT_EQ(chooseScreenDetail(e, 16.0f, {}), (DetailLevel{0, 0}))
+        << "with hysteresis, 1/32 * 16 is not room";
+    // The bound holds for every choice.
+    for (float ppu = 0.05f; ppu < 5000.0f; ppu *= 1.1f) {
+        const DetailLevel level = chooseScreenDetail(e, ppu, {}, plain);
+        EXPECT_LE(e.along[level.along] * ppu, 0.5f) << ppu;
+        EXPECT_LE(e.around[level.around] * ppu, 0.5f) << ppu;
+    }
+}
+
+TEST(ScreenDetail, GoesFinerAtOnceAndCoarserOnlyWithRoomToSpare) {
+    const DetailErrors e = halvingErrors();
+    ScreenDetailSettings settings;  // hysteresis 1.5
+    // Zooming in from level 3 along: finer at once, so the bound always holds.
+    DetailLevel level{3, 3};
+    // At 8.5 pixels a unit level 2 (1/16 unit) is 0.53 pixels, too much; level 1 (1/32) is 0.27.
+    level = chooseScreenDetail(e, 8.5f, level, settings);
+    EXPECT_EQ(level.along, 1);
+    // Zooming out just past level 2's threshold (1/16 * p <= 0.5 from p = 8): not yet coarser...
+    level = chooseScreenDetail(e, 7.5f, level, settings);
+    EXPECT_EQ(level.along, 1) << "within the hysteresis";
+    // ...only once 1/16 * p <= 0.5 / 1.5.
+    level = chooseScreenDetail(e, 5.0f, level, settings);
+    EXPECT_EQ(level.along, 2);
+    // Orbiting at one distance (the scale wobbling a little) never changes it.
+    for (int step = 0; step < 100; ++step) {
+        const float wobble = 5.0f * (1.0f + 0.2f * std::sin(0.3f * static_cast<float>(step)));
+        const DetailLevel next = chooseScreenDetail(e, wobble, level, settings);
+        EXPECT_EQ(next.along, level.along) << wobble;
+        level = next;
+    }
+}
+
+TEST(ScreenDetail, PixelsPerUnitIsTakenAtTheNearestPointAndScalesWithTheModel) {
+    const Camera camera = frontCamera();
+    const glm::vec2 viewport(1280.0f, 720.0f);
+    const Bounds cube = cubeAtTarget(1.0f);
+    const float ppu = pixelsPerUnit(cube, 1.0f, camera, viewport);
+    // The sphere's near side is at depth 10 - sqrt(3) / 2; the view is 720 pixels over 2 tan(fov / 2) there.
+    const float halfTan = std::tan(camera.fovYDegrees * 3.14159265f / 360.0f);
+    EXPECT_NEAR(ppu, 720.0f / (2.0f * (10.0f - std::sqrt(3.0f) / 2.0f) * halfTan), 1e-2f);
+    EXPECT_FLOAT_EQ(pixelsPerUnit(cube, 2.0f, camera, viewport), 2.0f * ppu) << "model units twice as large";
+    EXPECT_GT(pixelsPerUnit(cube, 1.0f, camera, viewport * 2.0f), 1.99f * ppu) << "a larger view shows more";
+    Camera far = camera;
+    far.distance = 40.0f;
+    EXPECT_LT(pixelsPerUnit(cube, 1.0f, far, viewport), ppu / 3.0f);
+    EXPECT_EQ(pixelsPerUnit(cubeAtTarget(30.0f), 1.0f, camera, viewport), kHugeProjection)
+        << "around the eye";
+    EXPECT_EQ(pixelsPerUnit(Bounds{}, 1.0f, camera, viewport), 0.0f);
+    Camera ortho = camera;
+    ortho.projection = ProjectionKind::Orthographic;
+    EXPECT_NEAR(pixelsPerUnit(cube, 1.0f, ortho, viewport), 720.0f / (2.0f * 10.0f * halfTan), 1e-2f);
 }
 
 }  // namespace

@@ -124,7 +124,7 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
 }
 
 FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned threads,
-                               std::span<const std::uint8_t> detail) {
+                               std::span<const DetailLevel> detail) {
     const auto start = std::chrono::steady_clock::now();
     FrameStats stats;
 
@@ -147,8 +147,8 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
     // Both vertex passes on the CPU, at the inputs' detail level.
     auto generateInto = [](const GeneratorInputs& in, Mesh& out) {
         return in.kind == ComponentKind::Lathe
-                   ? generateLathe(in.detail ? coarsened(in.lathe, in.detail) : in.lathe, out)
-                   : generateSweep(in.detail ? coarsened(in.sweep, in.detail) : in.sweep, out);
+                   ? generateLathe(in.detail.full() ? in.lathe : coarsened(in.lathe, in.detail), out)
+                   : generateSweep(in.detail.full() ? in.sweep : coarsened(in.sweep, in.detail), out);
     };
     // The base mesh into entry.base, then its subdivision into entry.mesh (see "Subdivision"): a plan
     // that fails (the vertex budget) leaves the last good mesh as it was.
@@ -181,13 +181,19 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
         entry.mirrorAxis = c.mirrorAxis;
         entry.placement.colour = c.colour;
         entry.placement.visible = c.visible;
-        const std::uint8_t asked = detail.size() == components.size() ? detail[k] : 0;
+        const DetailLevel asked = detail.size() == components.size() ? detail[k] : DetailLevel{};
         const bool defer = asked == kDeferDetail;
-        const int level = defer ? 0 : std::min<int>(asked, kMaxDetailLevel);
-        // Detail lowers the subdivision before it coarsens the curves (see "Subdivision").
+        DetailLevel level = defer ? DetailLevel{} : asked;
+        level.along = static_cast<std::uint8_t>(std::min<int>(level.along, kMaxScreenDetailLevel));
+        level.around = static_cast<std::uint8_t>(std::min<int>(level.around, kMaxScreenDetailLevel));
+        // Detail lowers the subdivision before it coarsens the curves (see "Subdivision"): by its
+        // coarser direction, and each direction coarsens by what is left of it.
         const int subdivisionLevel = std::min<int>(shaped.subdivision, kMaxSubdivisionLevel);
-        const int coarsenBy = std::max(0, level - subdivisionLevel);
-        const int subdivideBy = std::max(0, subdivisionLevel - level);
+        DetailLevel coarsenBy = level;
+        coarsenBy.along = static_cast<std::uint8_t>(std::max(0, level.along - subdivisionLevel));
+        coarsenBy.around = static_cast<std::uint8_t>(std::max(0, level.around - subdivisionLevel));
+        if (coarsenBy.full()) coarsenBy = DetailLevel{};  // one spelling of full detail, for the compares
+        const int subdivideBy = std::max(0, subdivisionLevel - std::max<int>(level.along, level.around));
         // A static component is its own inputs (evaluateAt returns it unchanged): compare in place
         // rather than copying the whole component. Its (id, revision) names its content (revisions are
         // unique stamps, scene/document.hpp), so once the content compare has passed for a revision,
@@ -244,6 +250,7 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
             return;
         }
         entry.attempted = std::move(inputs);
+        entry.errors.reset();
         entry.askedDetail = level;
         const GeneratorInputs& in = *entry.attempted;
         const auto generateStart = std::chrono::steady_clock::now();
@@ -260,10 +267,11 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
         } else {
             // Into the spare set, swapped in on success: the last good rings survive a failure, and in
             // steady state neither set reallocates.
-            result =
-                in.kind == ComponentKind::Lathe
-                    ? latheRings(in.detail ? coarsened(in.lathe, in.detail) : in.lathe, entry.spareRings)
-                    : sweepRings(in.detail ? coarsened(in.sweep, in.detail) : in.sweep, entry.spareRings);
+            result = in.kind == ComponentKind::Lathe
+                         ? latheRings(in.detail.full() ? in.lathe : coarsened(in.lathe, in.detail),
+                                      entry.spareRings)
+                         : sweepRings(in.detail.full() ? in.sweep : coarsened(in.sweep, in.detail),
+                                      entry.spareRings);
             if (result) {
                 entry.subdivided = false;
                 std::swap(entry.rings, entry.spareRings);
@@ -392,9 +400,24 @@ Bounds Evaluator::localBounds(ComponentId id) const {
                                                               : computeBounds(it->second.mesh);
 }
 
-int Evaluator::meshDetail(ComponentId id) const {
+DetailLevel Evaluator::meshDetail(ComponentId id) const {
     auto it = cache_.find(id);
-    return it == cache_.end() || it->second.revision == 0 ? 0 : it->second.meshDetail;
+    return it == cache_.end() || it->second.revision == 0 ? DetailLevel{} : it->second.meshDetail;
+}
+
+const DetailErrors* Evaluator::detailErrors(ComponentId id) const {
+    auto it = cache_.find(id);
+    if (it == cache_.end() || !it->second.attempted || it->second.generationError) return nullptr;
+    const Entry& entry = it->second;
+    if (!entry.errors) {
+        const GeneratorInputs& in = *entry.attempted;
+        RingSet full;
+        const Result<void> ok =
+            in.kind == ComponentKind::Lathe ? latheRings(in.lathe, full) : sweepRings(in.sweep, full);
+        if (!ok) return nullptr;
+        entry.errors = sf::detailErrors(full);
+    }
+    return &*entry.errors;
 }
 
 const Placement* Evaluator::placement(ComponentId id) const {

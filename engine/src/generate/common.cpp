@@ -100,29 +100,42 @@ namespace sf {
 namespace {
 
 template <class Params>
-Params coarsenedParams(const Params& params, int level) {
-    level = std::clamp(level, 0, kMaxDetailLevel);
-    if (level == 0) return params;
+Params coarsenedParams(const Params& params, const DetailLevel& level) {
+    const int along = std::clamp<int>(level.along, 0, kMaxScreenDetailLevel);
+    const int around = std::clamp<int>(level.around, 0, kMaxScreenDetailLevel);
     Params out = params;
-    const float scale = static_cast<float>(1 << level);
     // A non-finite or non-positive spacing stays as it is, so the generator reports it as the user set it.
-    if (std::isfinite(params.sampleLength) && params.sampleLength > 0.0f)
-        out.sampleLength = params.sampleLength * scale;
+    if (along > 0 && std::isfinite(params.sampleLength) && params.sampleLength > 0.0f)
+        out.sampleLength = params.sampleLength * static_cast<float>(1 << along);
     // Invalid values are kept likewise; valid ones halve down to the floor.
-    if (params.pointsPerRing >= kMinPointsPerRing && params.pointsPerRing <= kMaxPointsPerRing) {
-        const int floor = std::min(params.pointsPerRing, kMinPreviewPointsPerRing);
-        out.pointsPerRing = std::max({params.pointsPerRing >> level, floor, kMinPointsPerRing});
+    if (around > 0 && params.pointsPerRing >= kMinPointsPerRing &&
+        params.pointsPerRing <= kMaxPointsPerRing) {
+        const int floor = std::min<int>(params.pointsPerRing, level.minPointsPerRing);
+        out.pointsPerRing = std::max({params.pointsPerRing >> around, floor, kMinPointsPerRing});
     }
     return out;
 }
 
 }  // namespace
 
+DetailLevel previewDetail(int level) {
+    const auto l = static_cast<std::uint8_t>(std::clamp(level, 0, kMaxDetailLevel));
+    return DetailLevel{l, l, static_cast<std::uint8_t>(kMinPreviewPointsPerRing)};
+}
+
 LatheParams coarsened(const LatheParams& params, int level) {
-    return coarsenedParams(params, level);
+    return coarsenedParams(params, previewDetail(level));
 }
 
 SweepParams coarsened(const SweepParams& params, int level) {
+    return coarsenedParams(params, previewDetail(level));
+}
+
+LatheParams coarsened(const LatheParams& params, const DetailLevel& level) {
+    return coarsenedParams(params, level);
+}
+
+SweepParams coarsened(const SweepParams& params, const DetailLevel& level) {
     return coarsenedParams(params, level);
 }
 

@@ -86,4 +86,52 @@ float detailFactor(std::uint8_t level) {
     return 1.0f / static_cast<float>(1u << std::min<int>(level, kMaxDetailLevel));
 }
 
+float pixelsPerUnit(const Bounds& worldBounds, float worldScale, const Camera& camera, glm::vec2 viewport) {
+    if (worldBounds.empty) return 0.0f;
+    if (!(worldScale > 0.0f) || !std::isfinite(worldScale)) return kHugeProjection;
+    const float halfTan = std::tan(camera.fovYDegrees * std::numbers::pi_v<float> / 360.0f);
+    if (camera.projection == ProjectionKind::Orthographic) {
+        return viewport.y / (2.0f * camera.distance * halfTan) * worldScale;
+    }
+    const glm::vec3 centre = (worldBounds.lo + worldBounds.hi) * 0.5f;
+    const float radius = glm::length(worldBounds.hi - worldBounds.lo) * 0.5f;
+    const float nearest = glm::dot(centre - camera.eye(), camera.forward()) - radius;
+    if (!(nearest > camera.nearPlane())) return kHugeProjection;
+    const float pixels = viewport.y / (2.0f * nearest * halfTan) * worldScale;
+    return std::min(pixels, kHugeProjection);
+}
+
+namespace {
+
+// The coarsest level of `errors` (one direction) within `limit` model units, scanning up from 0 (the
+// tables are non-decreasing, so the first that fails ends it).
+int coarsestWithin(const float (&errors)[kMaxScreenDetailLevel + 1], float limit) {
+    int level = 0;
+    while (level < kMaxScreenDetailLevel && std::isfinite(errors[level + 1]) && errors[level + 1] <= limit)
+        ++level;
+    return level;
+}
+
+std::uint8_t chooseDirection(const float (&errors)[kMaxScreenDetailLevel + 1], float pixelsPerModelUnit,
+                             std::uint8_t previous, const ScreenDetailSettings& settings) {
+    const float limit = settings.maxErrorPixels / pixelsPerModelUnit;
+    const int fine = coarsestWithin(errors, limit);  // the coarsest the bound allows
+    if (fine <= previous) return static_cast<std::uint8_t>(fine);
+    // Coarser than before only with room to spare.
+    const int spare = coarsestWithin(errors, limit / std::max(settings.hysteresis, 1.0f));
+    return static_cast<std::uint8_t>(std::max<int>(previous, spare));
+}
+
+}  // namespace
+
+DetailLevel chooseScreenDetail(const DetailErrors& errors, float pixelsPerModelUnit,
+                               const DetailLevel& previous, const ScreenDetailSettings& settings) {
+    // Nothing on screen (0 pixels a unit) may be as coarse as the tables go; NaN or negative is full.
+    if (!(pixelsPerModelUnit >= 0.0f) || !(settings.maxErrorPixels > 0.0f)) return DetailLevel{};
+    DetailLevel level;
+    level.along = chooseDirection(errors.along, pixelsPerModelUnit, previous.along, settings);
+    level.around = chooseDirection(errors.around, pixelsPerModelUnit, previous.around, settings);
+    return level;
+}
+
 }  // namespace sf

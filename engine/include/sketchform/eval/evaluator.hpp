@@ -83,11 +83,12 @@ struct FrameStats {
     double generateSeconds = 0.0;
 };
 
-// Detail levels, one per component in document order, for evaluate(): 0 is full detail; 1..
-// kMaxDetailLevel regenerate the same curves coarser (generate/params.hpp, coarsened); kDeferDetail keeps
-// the mesh the component has, from an earlier frame, until it is asked for at a level again. The level is
-// a generator input: changing it regenerates the component.
-inline constexpr std::uint8_t kDeferDetail = 255;
+// Detail levels, one per component in document order, for evaluate(): {0, 0} is full detail; coarser
+// levels regenerate the same curves coarser in either direction (generate/params.hpp, DetailLevel and
+// coarsened; the preview's uniform levels are previewDetail(L)); kDeferDetail keeps the mesh the
+// component has, from an earlier frame, until it is asked for at a level again. The level is a generator
+// input: changing it regenerates the component.
+inline constexpr DetailLevel kDeferDetail{0xFF, 0xFF, 0};
 
 // Where a regenerated component's vertices are made (see "Vertex pass" above).
 enum class VertexPass : std::uint8_t {
@@ -123,15 +124,22 @@ public:
     // The same with a detail level per component (see kDeferDetail): `detail` is empty (all full) or has
     // doc.size() entries; a span of any other size is read as all full detail.
     FrameStats evaluate(const Document& doc, float frame, unsigned threads,
-                        std::span<const std::uint8_t> detail);
+                        std::span<const DetailLevel> detail);
 
     // Chooses the vertex pass (see above). A change drops every cached mesh, as clear() does, so the next
     // evaluate() regenerates everything in the new mode. The default is VertexPass::Cpu.
     void setVertexPass(VertexPass pass);
     [[nodiscard]] VertexPass vertexPass() const { return pass_; }
 
-    // The detail level the cached mesh was generated at (0: full); 0 when there is no mesh.
-    [[nodiscard]] int meshDetail(ComponentId id) const;
+    // The detail level the cached mesh was generated at ({0, 0}: full); full when there is no mesh.
+    [[nodiscard]] DetailLevel meshDetail(ComponentId id) const;
+
+    // How far coarser levels would move the component's surface from its full detail (generate/params.hpp,
+    // DetailErrors), for the inputs of its last generation (the frame before when animated), in its own
+    // model units; screen detail (render/detail.hpp) chooses from them. Computed on first use after those
+    // inputs changed (a full-detail ring pass, about the cost of the ring pass), then kept. Null when the
+    // component never generated or its last attempt failed. Valid until the next evaluate().
+    [[nodiscard]] const DetailErrors* detailErrors(ComponentId id) const;
 
     // The cached mesh in the component's local frame; null if the component never generated (or is not
     // in the cache). Valid until the next evaluate() or the Evaluator's destruction. With VertexPass::Gpu
@@ -182,7 +190,7 @@ private:
         ComponentKind kind = ComponentKind::Lathe;
         LatheParams lathe;    // kind == Lathe
         SweepParams sweep;    // kind == Sweep
-        int detail = 0;       // the level the params are coarsened by at generation
+        DetailLevel detail;   // the level the params are coarsened by at generation
         int subdivision = 0;  // Catmull-Clark levels applied after (see "Subdivision")
         bool operator==(const GeneratorInputs&) const = default;
     };
@@ -204,8 +212,9 @@ private:
         std::shared_ptr<const SubdivisionPlan> plan;
         std::vector<glm::vec2> planUvs;  // the base UVs mesh's UVs were made from (surface/subdivide.hpp)
         std::uint64_t revision = 0;      // of `mesh`; 0 until it first generates
-        int meshDetail = 0;              // the detail level `mesh` was generated at (as asked)
-        int askedDetail = 0;             // the detail level of the generation under way
+        DetailLevel meshDetail;          // the detail level `mesh` was generated at (as asked)
+        DetailLevel askedDetail;         // the detail level of the generation under way
+        mutable std::optional<DetailErrors> errors;  // of `attempted`'s full inputs, made on demand
         std::optional<std::string> evaluationError;  // evaluateAt failed at the last frame
         std::optional<std::string> generationError;  // generating `attempted` failed
         Transform transform;                         // at the last frame (own, not composed)

@@ -71,4 +71,31 @@ inline constexpr int kMinPreviewPointsPerRing = 8;
 [[nodiscard]] LatheParams coarsened(const LatheParams& params, int level);
 [[nodiscard]] SweepParams coarsened(const SweepParams& params, int level);
 
+// A level of detail in each direction (issue 13, screen detail; render/detail.hpp chooses it): `along`
+// multiplies the spacing of the rings along the curve by 2^along, `around` divides the points per ring
+// by 2^around, never below minPointsPerRing (nor the input's own count) and never below
+// kMinPointsPerRing. Each is at most kMaxScreenDetailLevel (larger values are read as it). The preview
+// level L is previewDetail(L): L both ways with the preview's floor, so coarsened(p, L) is
+// coarsened(p, previewDetail(L)). {0, 0} is the input unchanged.
+inline constexpr int kMaxScreenDetailLevel = 6;
+struct DetailLevel {
+    std::uint8_t along = 0;
+    std::uint8_t around = 0;
+    std::uint8_t minPointsPerRing = kMinPointsPerRing;
+    [[nodiscard]] bool full() const { return along == 0 && around == 0; }
+    bool operator==(const DetailLevel&) const = default;
+};
+[[nodiscard]] DetailLevel previewDetail(int level);
+[[nodiscard]] LatheParams coarsened(const LatheParams& params, const DetailLevel& level);
+[[nodiscard]] SweepParams coarsened(const SweepParams& params, const DetailLevel& level);
+
+// How far a component's surface moves from its full-detail surface at each level, in its own model
+// units, in each direction (generate/rings.hpp, detailErrors): along[L] for the rings spaced 2^L times
+// wider, around[L] for 2^L times fewer points per ring. Non-decreasing in L; +infinity where the level
+// would leave fewer than two rings. along[0] == around[0] == 0.
+struct DetailErrors {
+    float along[kMaxScreenDetailLevel + 1] = {};
+    float around[kMaxScreenDetailLevel + 1] = {};
+};
+
 }  // namespace sf

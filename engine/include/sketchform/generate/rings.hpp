@@ -10,6 +10,7 @@
 #pragma once
 
 #include <sketchform/core/result.hpp>
+#include <sketchform/generate/params.hpp>
 #include <sketchform/geometry/mesh.hpp>
 #include <sketchform/geometry/polyline.hpp>
 
@@ -117,6 +118,19 @@ void expandRings(const RingSet& set, Mesh& out);
 // are triangulated in their sections' own plane, so no vertex is needed); the vertex streams are left as
 // they are. What a GPU vertex pass (render/ring_expander.hpp) needs from the CPU besides the rings.
 void attachFaces(const RingSet& set, Mesh& out);
+
+// How far the surface of `set` (a full-detail ring pass) moves at each screen detail level
+// (generate/params.hpp, DetailErrors), measured on the rings themselves, so offsets, lean, poles, drawn
+// cross sections and sweeps are all included:
+//   along[L]: the coarse rings sit at 2^L times the spacing (round((rings - 1) / 2^L) + 1 of them, evenly
+//     in u); each full ring's points (8 per ring, spread around it) against the same points of the
+//     coarse surface between its two neighbouring coarse rings, linearly interpolated in u. The coarse
+//     rings are themselves interpolated between full rings, which is where the estimate is approximate.
+//   around[L]: each section's polygon of pointsPerRing >> L points (at least kMinPointsPerRing), a
+//     subsample of its full polygon, against the full one (the largest distance of a full point from its
+//     coarse chord), times the largest ring radius. For a circle of radius R that is R (1 - cos(pi / n)).
+// Cost O(rings * 8 * kMaxScreenDetailLevel + sections * pointsPerRing * kMaxScreenDetailLevel).
+[[nodiscard]] DetailErrors detailErrors(const RingSet& set);
 
 // A box holding every vertex expandRings makes of `set` (section points lie within the unit disc): per
 // ring, its centre +- sqrt(axisA^2 + axisB^2) along each axis, padded for rounding. Exact for circles, a

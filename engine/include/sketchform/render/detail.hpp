@@ -1,6 +1,7 @@
-// sketchform/render/detail.hpp: the preview level of detail policy (issue 4, "Preview level of detail"):
-// how coarse each component is regenerated and drawn while the view moves on a machine that cannot
-// keep up. Vulkan-free pure functions: the caller keeps the small state they return.
+// sketchform/render/detail.hpp: the level of detail policies: the preview's (issue 4, "Preview level of
+// detail"): how coarse each component is regenerated and drawn while the view moves on a machine that
+// cannot keep up; and screen detail (issue 13, at the end of this file): as coarse as the screen cannot
+// tell. Vulkan-free pure functions: the caller keeps the small state they return.
 //
 // Who may include: render, editor, cli and their tests. The eval module may include it to connect the
 // factor to regeneration (it depends on geometry and glm only).
@@ -103,5 +104,37 @@ struct DetailChoice {
 
 // 1 / 2^level for level 0..kMaxDetailLevel (larger levels are clamped).
 [[nodiscard]] float detailFactor(std::uint8_t level);
+
+// --- Screen detail (issue 13): as coarse as the screen cannot tell -------------------------------------
+// Each component is drawn at the coarsest level, in each direction (generate/params.hpp, DetailLevel),
+// whose surface stays within maxErrorPixels (half a pixel) of its full-detail surface on screen: along
+// the curve (fewer rings: the error the profile's or outline's curvature makes between them) and around
+// each ring (fewer points: the chord error at the ring's radius), each measured on the component's own
+// rings (DetailErrors, generate/rings.hpp) and carried to pixels at the component's nearest depth
+// (pixelsPerUnit). Never finer than the component's own settings (level 0 is them), never coarser than
+// the screen shows.
+//
+// Hysteresis: a direction goes finer as soon as its error would pass the threshold (so the bound always
+// holds), and coarser only once the coarser level's error is under threshold / hysteresis, so a camera
+// orbiting at one distance, or a component whose error sits on the threshold, keeps its level.
+struct ScreenDetailSettings {
+    float maxErrorPixels = 0.5f;  // > 0
+    float hysteresis = 1.5f;      // >= 1
+};
+
+// Pixels per model unit of a component at its nearest point: the sphere around its world bounds, seen
+// from `camera` in a viewport of viewport.y pixels high, at the depth of the sphere's near side
+// (perspective), or the view's height (orthographic); times `worldScale`, the largest scale of its world
+// matrix, to take its own model units (which the errors are in) to world units. kHugeProjection when the
+// sphere reaches the eye's plane (full detail); 0 for empty bounds.
+[[nodiscard]] float pixelsPerUnit(const Bounds& worldBounds, float worldScale, const Camera& camera,
+                                  glm::vec2 viewport);
+
+// The level for `errors` at `pixelsPerModelUnit`, given the component's previous level (kept by the
+// caller; DetailLevel{} for one seen the first time). NaN or negative scales give full detail; 0 (not on
+// screen at all) the coarsest level the component can be made at.
+[[nodiscard]] DetailLevel chooseScreenDetail(const DetailErrors& errors, float pixelsPerModelUnit,
+                                             const DetailLevel& previous,
+                                             const ScreenDetailSettings& settings = {});
 
 }  // namespace sf

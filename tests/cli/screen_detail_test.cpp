@@ -1,0 +1,92 @@
+// Issue 13: screen detail draws every example as it looks at full detail. Each example is rendered at
+// 1280x720 by `sketchform render --detail full` and `--detail screen` (4 samples a pixel, the validation
+// layer on); at most 1% of the pixels may differ by more than 8 of 255 in any channel. And screen detail
+// must be doing something: across the examples it draws fewer triangles than full detail.
+#include "run_process.hpp"
+
+#include <sketchform/render/png.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#ifndef SKETCHFORM_EXE
+#error "SKETCHFORM_EXE must be the path of the built sketchform executable (tests/cli/CMakeLists.txt)"
+#endif
+
+namespace sf {
+namespace {
+
+namespace fs = std::filesystem;
+using test::contains;
+using test::ProcessResult;
+
+// The triangle count render prints: "... (1234 triangles...) drawn on ...".
+long long trianglesOf(const std::string& out) {
+    const std::size_t close = out.find(" triangles");
+    if (close == std::string::npos) return -1;
+    const std::size_t open = out.rfind('(', close);
+    return open == std::string::npos ? -1 : std::atoll(out.c_str() + open + 1);
+}
+
+// Pixels whose largest channel difference is more than `tolerance`.
+std::size_t pixelsApart(const RgbaImage& a, const RgbaImage& b, int tolerance) {
+    std::size_t count = 0;
+    for (std::size_t i = 0; i + 3 < a.pixels.size() && i + 3 < b.pixels.size(); i += 4) {
+        int diff = 0;
+        for (int c = 0; c < 3; ++c)
+            diff = std::max(diff, std::abs(int(a.pixels[i + c]) - int(b.pixels[i + c])));
+        if (diff > tolerance) ++count;
+    }
+    return count;
+}
+
+TEST(ScreenDetail, EveryExampleLooksAsItDoesAtFullDetail) {
+    const test::ScratchDir scratch;
+    std::vector<fs::path> examples;
+    for (const auto& entry : fs::directory_iterator(fs::path(SKETCHFORM_SOURCE_DIR) / "assets")) {
+        if (entry.path().extension() == ".sketchform") examples.push_back(entry.path());
+    }
+    std::sort(examples.begin(), examples.end());
+    ASSERT_GE(examples.size(), 10u);
+    long long fullTriangles = 0, screenTriangles = 0;
+    for (const fs::path& example : examples) {
+        SCOPED_TRACE(example.filename().string());
+        RgbaImage pictures[2];
+        long long triangles[2] = {};
+        const char* modes[2] = {"full", "screen"};
+        for (int m = 0; m < 2; ++m) {
+            const fs::path png = scratch.path() / (example.stem().string() + "-" + modes[m] + ".png");
+            const ProcessResult result = test::runProcessWithEnv(
+                SKETCHFORM_EXE, {"SKETCHFORM_VALIDATION=1"},
+                {"render", example.string(), "-o", png.string(), "--size", "1280x720", "--detail", modes[m]});
+            ASSERT_EQ(result.exitCode, 0) << result.err;
+            triangles[m] = trianglesOf(result.out);
+            ASSERT_GT(triangles[m], 0) << result.out;
+            Result<RgbaImage> image = readPng(png);
+            ASSERT_TRUE(image.ok()) << image.error().message;
+            pictures[m] = std::move(*image);
+        }
+        EXPECT_LE(triangles[1], triangles[0]) << "never finer than the component's own settings";
+        const std::size_t apart = pixelsApart(pictures[0], pictures[1], 8);
+        const std::size_t total = std::size_t{1280} * 720;
+        EXPECT_LE(apart, total / 100)
+            << apart << " pixels (" << 100.0 * double(apart) / double(total)
+            << "%) differ by more than 8 of 255; " << triangles[1] << " of " << triangles[0] << " triangles";
+        std::printf("%s: %lld of %lld triangles, %.3f%% of pixels apart by more than 8\n",
+                    example.stem().string().c_str(), triangles[1], triangles[0],
+                    100.0 * double(apart) / double(total));
+        fullTriangles += triangles[0];
+        screenTriangles += triangles[1];
+    }
+    EXPECT_LT(screenTriangles * 10, fullTriangles * 9)
+        << "screen detail drew " << screenTriangles << " of " << fullTriangles << " triangles";
+}
+
+}  // namespace
+}  // namespace sf
