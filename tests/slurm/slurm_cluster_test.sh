@@ -191,7 +191,7 @@ munge -n -S "$socket" 2>/dev/null | unmunge -S "$socket" >/dev/null 2>&1 ||
 # One node, named localhost so that the machine's own host name (which may be odd, or resolve
 # nowhere) plays no part; its CPUs, cores and memory as slurmd finds them (more than the machine has
 # would drain the node). cons_tres with CR_Core gives a task one core, so 2 tasks run at once on 2.
-node_hw=$(slurmd -C | sed -n '1s/^NodeName=[^ ]* //p')
+node_hw=$(slurmd -C | sed -n '1s/^NodeName=[^ ]* //p') || fail "slurmd -C failed"
 [ -n "$node_hw" ] || fail "slurmd -C printed no node description"
 ctld_port=$(free_port)
 slurmd_port=$(free_port "$ctld_port")
@@ -228,6 +228,22 @@ MinJobAge=600
 NodeName=localhost NodeHostname=localhost NodeAddr=127.0.0.1 $node_hw State=UNKNOWN
 PartitionName=test Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 EOF
+# slurmd 22.05 initialises its cgroup plugin even with proctrack/linuxproc and task/none (no job is put
+# in a cgroup here) and, as CgroupPlugin is autodetect by default, ends at once ("cgroup filesystem not
+# mounted in /sys/fs/cgroup/") where the version cannot be told from the mount there: in a chroot into
+# which only /proc, /dev and /tmp were mounted (a CI's fresh root), or a container without /sys. There
+# the plugin is named (cgroup.conf, read from beside slurm.conf): cgroup/v1 loads without any cgroup
+# mounted, and nothing else here uses it. (Mounting sysfs and cgroups for slurmd alone would take a mount
+# namespace, and from inside a chroot whose root is not a mount point it cannot be made private: mounts on
+# its /sys would reach the machine wherever / is a shared mount, as systemd makes it.) Where the mount
+# is there, nothing changes. Without /sys hwloc says so on stderr and counts the CPUs without reading
+# their topology, for slurmd -C above as for slurmd, so the node is still the one slurmd finds.
+cgroup_fs=$(stat -f -c %T /sys/fs/cgroup/ 2>/dev/null || true)
+if [ "$cgroup_fs" != cgroup2fs ] &&
+  ! { [ "$cgroup_fs" = tmpfs ] && [[ "$(stat -f -c %T /sys/fs/cgroup/systemd/ 2>/dev/null)" == cgroup*fs ]]; }; then
+  echo "CgroupPlugin=cgroup/v1" >"$tmp/cgroup.conf"
+  say "no cgroup file system at /sys/fs/cgroup (${cgroup_fs:-not even /sys/fs/cgroup}): slurmd's cgroup plugin is set to cgroup/v1 in $tmp/cgroup.conf"
+fi
 start slurmctld slurmctld -D -f "$SLURM_CONF"
 start slurmd slurmd -D -f "$SLURM_CONF" -N localhost
 state=
