@@ -363,4 +363,13 @@ std::filesystem::path recentFilesFile(const std::filesystem::path& configDir) {
     return configDir / "recent.txt";
 }
 
+ViewportPixels viewportPixels(const Preferences& preferences, std::uint8_t pressure, bool moving) {
+    ViewportPixels pixels;
+    pixels.samples = static_cast<std::uint32_t>(std::max(preferences.msaaSamples, 1));
+    if (!preferences.previewDetail || !moving || pressure < 1) return pixels;
+    pixels.samples = 1;
+    if (pressure >= 3) pixels.resolution = 0.5f;
+    return pixels;
+}
+
 }  // namespace sf::editor

@@ -73,6 +73,18 @@ private:
     std::vector<std::filesystem::path> items_;
 };
 
+// What the viewport draws its pixels with this frame (issue 13, multisampling that adapts): the chosen
+// samples and full resolution, except while the view moves under frame-time pressure with the preview
+// preference on: one sample from pressure 1, and half the resolution too from pressure 3. A still view
+// is always at the chosen samples, so its picture returns to full quality as soon as it stops.
+struct ViewportPixels {
+    std::uint32_t samples = 4;
+    float resolution = 1.0f;
+    bool operator==(const ViewportPixels&) const = default;
+};
+[[nodiscard]] ViewportPixels viewportPixels(const Preferences& preferences, std::uint8_t pressure,
+                                            bool moving);
+
 [[nodiscard]] std::string serializeRecentFiles(const RecentFiles& recent);
 // Fails for a missing or unknown header or a line that is not an absolute path; extra entries beyond
 // kMaxRecentFiles and duplicates are dropped.

@@ -75,6 +75,8 @@ private:
     void frame();
     void buildUi();
     void regenerate();
+    // Playing, drawing, orbiting, a tool or an edit under way: what the preview detail and shedding are for.
+    [[nodiscard]] bool viewMoving() const;
     void scriptStroke();
     Result<PresentResult> presentThroughShm(const std::function<void(VkCommandBuffer)>& record,
                                             std::array<float, 4> clear,

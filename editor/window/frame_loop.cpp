@@ -175,12 +175,13 @@ void App::frame() {
     const float pixelScale = platform_.windowWidth() > 0
                                  ? static_cast<float>(fbWidth) / static_cast<float>(platform_.windowWidth())
                                  : 1.0f;
-    // Under frame-time pressure the viewport sheds pixels too (on a CPU device pixels cost more than
-    // geometry): no multisampling from the first level, half resolution at the top two.
-    const std::uint8_t pressure = preview_.pressure().level;
-    const bool shedding = state_.preferences.previewDetail && pressure >= 1;
-    const std::uint32_t samples = shedding ? 1u : static_cast<std::uint32_t>(state_.preferences.msaaSamples);
-    const float resolution = state_.preferences.previewDetail && pressure >= 3 ? 0.5f : 1.0f;
+    // Under frame-time pressure and while the view moves, the viewport sheds pixels too (on a CPU device
+    // pixels cost more than geometry): no multisampling from the first level, half resolution at the top
+    // two. Once the view is still, the next frame is drawn at the chosen samples and full resolution
+    // again (a new target, so it is redrawn), whatever the pressure.
+    const ViewportPixels pixels = viewportPixels(state_.preferences, preview_.pressure().level, viewMoving());
+    const std::uint32_t samples = pixels.samples;
+    const float resolution = pixels.resolution;
 
     if (Result<RenderStats> drawn =
             viewport_.render(*context_, *renderer_, state_, pixelScale, samples, resolution);
@@ -329,13 +330,17 @@ void App::scriptStroke() {
     io.MouseDown[0] = phase < kHeld;
 }
 
+bool App::viewMoving() const {
+    return state_.playing || canvas_.busy() || viewport_.moving() || viewport_.toolRunning() ||
+           state_.session.editing();
+}
+
 void App::regenerate() {
     const Document& doc = state_.session.document();
     const unsigned threads = state_.preferences.threads > 0
                                  ? static_cast<unsigned>(state_.preferences.threads)
                                  : std::max(1u, std::thread::hardware_concurrency());
-    const bool moving = state_.playing || canvas_.busy() || viewport_.moving() || viewport_.toolRunning() ||
-                        state_.session.editing();
+    const bool moving = viewMoving();
     // Screen detail (the default): every component as coarse as the screen cannot tell, still or
     // moving; with the preview preference, the preview's coarser levels on top while the view moves
     // under frame-time pressure. Without screen detail, the preview rule alone while moving.

@@ -31,6 +31,21 @@ Preferences changedPreferences() {
     return p;
 }
 
+// Issue 13: the viewport drops to one sample (and at pressure 3 to half resolution) only while the view
+// moves under pressure, and is back at the chosen samples once it is still.
+TEST(ViewportPixels, SheddingOnlyWhileMovingUnderPressure) {
+    Preferences p;
+    p.msaaSamples = 4;
+    EXPECT_EQ(viewportPixels(p, 0, true), (ViewportPixels{4, 1.0f})) << "no pressure";
+    EXPECT_EQ(viewportPixels(p, 1, true), (ViewportPixels{1, 1.0f}));
+    EXPECT_EQ(viewportPixels(p, 3, true), (ViewportPixels{1, 0.5f}));
+    EXPECT_EQ(viewportPixels(p, 4, false), (ViewportPixels{4, 1.0f})) << "still: the chosen count again";
+    p.previewDetail = false;
+    EXPECT_EQ(viewportPixels(p, 4, true), (ViewportPixels{4, 1.0f})) << "the preference off: never shed";
+    p.msaaSamples = 1;
+    EXPECT_EQ(viewportPixels(p, 0, false).samples, 1u);
+}
+
 TEST(Preferences, DefaultsAndChangedValuesRoundTrip) {
     for (const Preferences& p : {Preferences{}, changedPreferences()}) {
         Result<ParsedPreferences> back = parsePreferences(serializePreferences(p));
