@@ -204,7 +204,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         context->waitIdle();
         (void)renderer->takeDispatchTimes();  // the warm-up frame's
     }
-    std::vector<double> totalMs, dispatchMs;
+    std::vector<double> totalMs, dispatchMs, detailMs;
     std::vector<std::uint64_t> uploaded, ringBytes, triangles;
 
     BenchRows rows;  // --plot, --csv: the per-frame figures (evaluate and generate ms, counts)
@@ -223,8 +223,15 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         ProgressBar bar(err, options.progress, "bench", frames);
         for (std::size_t k = 1; k <= frames; ++k) {
             const auto frame = static_cast<float>(timeline.startFrame + static_cast<long long>(k % span));
+            // Choosing the levels (screen detail measures each changed component's errors) is part of
+            // the frame's evaluation time.
+            const auto chooseStart = std::chrono::steady_clock::now();
             chooseDetailLevels();
-            const FrameStats stats = evaluator.evaluate(doc, frame, threads, detail);
+            const double chooseSeconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - chooseStart).count();
+            FrameStats stats = evaluator.evaluate(doc, frame, threads, detail);
+            stats.seconds += chooseSeconds;
+            detailMs.push_back(chooseSeconds * 1e3);
             if (renderer) {
                 const auto start = std::chrono::steady_clock::now();
                 Result<RenderStats> drawn = renderer->render(*target, camera, drawItems(doc, evaluator));
@@ -343,6 +350,8 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             json.Double(upload.median);
             json.Key("triangles_median");
             json.Double(summarize(triangles).median);
+            json.Key("detail_median_ms");  // of the frame time: choosing the levels
+            json.Double(summarize(detailMs).median);
             json.Key("detail");
             json.String(mode == DetailMode::Screen    ? "screen"
                         : mode == DetailMode::Preview ? "preview"
