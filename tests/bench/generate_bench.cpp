@@ -113,6 +113,23 @@ void BM_LatheRingPass(benchmark::State& state) {
 }
 BENCHMARK(BM_LatheRingPass)->Args({200, 64})->Unit(benchmark::kMicrosecond);
 
+// Screen detail's price per changed component (issue 13): a full-detail ring pass and the error tables
+// measured on it (generate/rings.hpp, detailErrors), as Evaluator::detailErrors makes them.
+void BM_DetailErrors(benchmark::State& state) {
+    LatheParams p;
+    p.profile = test::wavyProfile(3, static_cast<int>(state.range(0)));
+    p.sampleLength = arcLength(p.profile) / static_cast<float>(state.range(0) - 1);
+    p.pointsPerRing = static_cast<int>(state.range(1));
+    p.capStart = p.capEnd = true;
+    RingSet rings;
+    for (auto _ : state) {
+        if (!latheRings(p, rings)) state.SkipWithError("ring pass failed");
+        DetailErrors errors = detailErrors(rings);
+        benchmark::DoNotOptimize(errors);
+    }
+}
+BENCHMARK(BM_DetailErrors)->Args({200, 64})->Unit(benchmark::kMicrosecond);
+
 void BM_Sweep(benchmark::State& state) {
     // A 400-segment fish outline with an automatic central curve, sampled into `rings` rings.
     SweepParams p;

@@ -4,24 +4,12 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
 
 namespace sf {
 namespace {
-
-constexpr int kSamplesAround = 8;  // points of each ring the along error is measured at
-
-// Point j (of the set's pointsPerRing) of ring i, as expandRings places it.
-glm::vec3 ringPoint(const RingSet& set, const RingFrame& ring, std::uint32_t j) {
-    const std::uint32_t n = set.sections.pointsPerRing;
-    const glm::vec2 a = set.sections.points[ring.sectionA * n + j];
-    const glm::vec2 b = set.sections.points[ring.sectionB * n + j];
-    const glm::vec2 s = a + (b - a) * ring.sectionBlend;
-    return ring.centre + ring.axisA * s.x + ring.axisB * s.y;
-}
 
 // The distance from p to the segment ab.
 float segmentDistance(glm::vec2 p, glm::vec2 a, glm::vec2 b) {
@@ -31,19 +19,24 @@ float segmentDistance(glm::vec2 p, glm::vec2 a, glm::vec2 b) {
     return glm::length(p - (a + ab * t));
 }
 
-// The points of every sample direction of the ring at proportion u, interpolated between full rings.
-void pointsAt(const RingSet& set, const std::vector<std::array<glm::vec3, kSamplesAround>>& points, float u,
-              std::array<glm::vec3, kSamplesAround>& out) {
-    const std::vector<RingFrame>& rings = set.rings;
-    // The first full ring at or after u (u is non-decreasing along the set).
+// A ring's frame: its points are centre + axisA s.x + axisB s.y for section points s in the unit disc.
+struct Frame {
+    glm::vec3 centre, a, b;
+};
+
+Frame lerp(const Frame& p, const Frame& q, float t) {
+    return {p.centre + (q.centre - p.centre) * t, p.a + (q.a - p.a) * t, p.b + (q.b - p.b) * t};
+}
+
+// The frame of the ring at proportion u, interpolated between the full rings around it.
+Frame frameAt(const std::vector<RingFrame>& rings, const std::vector<Frame>& frames, float u) {
     const auto it = std::lower_bound(rings.begin(), rings.end(), u,
                                      [](const RingFrame& r, float value) { return r.u < value; });
     const std::size_t b =
         std::min<std::size_t>(static_cast<std::size_t>(it - rings.begin()), rings.size() - 1);
     const std::size_t a = b == 0 ? 0 : b - 1;
     const float span = rings[b].u - rings[a].u;
-    const float t = span > 0.0f ? std::clamp((u - rings[a].u) / span, 0.0f, 1.0f) : 0.0f;
-    for (int m = 0; m < kSamplesAround; ++m) out[m] = points[a][m] + (points[b][m] - points[a][m]) * t;
+    return lerp(frames[a], frames[b], span > 0.0f ? std::clamp((u - rings[a].u) / span, 0.0f, 1.0f) : 0.0f);
 }
 
 }  // namespace
@@ -59,18 +52,18 @@ DetailErrors detailErrors(const RingSet& set) {
         return errors;
     }
 
-    // Along: the sample points of every full ring, then each level's coarse rings against them.
-    std::vector<std::array<glm::vec3, kSamplesAround>> points(rings);
+    // Along. Every point of a ring moves by e_c + e_A s.x + e_B s.y when its frame moves by (e_c, e_A,
+    // e_B), and |s| <= 1, so |e_c| + sigma bounds it, sigma the larger singular value of [e_A e_B]: the
+    // square root of the larger eigenvalue of their 2x2 Gram matrix. Exact for a circle whose radius
+    // changes (sigma is the change), measured on the frames with no point expanded.
+    std::vector<Frame> frames(rings);
     float radius = 0.0f;
     for (std::size_t i = 0; i < rings; ++i) {
         const RingFrame& ring = set.rings[i];
-        for (int m = 0; m < kSamplesAround; ++m) {
-            points[i][m] = ringPoint(set, ring, static_cast<std::uint32_t>(m) * n / kSamplesAround);
-        }
+        frames[i] = {ring.centre, ring.axisA, ring.axisB};
         radius = std::max({radius, glm::length(ring.axisA), glm::length(ring.axisB)});
     }
     const float u0 = set.rings.front().u, u1 = set.rings.back().u;
-    std::array<glm::vec3, kSamplesAround> lo{}, hi{};
     for (int level = 1; level <= kMaxScreenDetailLevel; ++level) {
         const double spans = std::round(static_cast<double>(rings - 1) / static_cast<double>(1 << level));
         const auto coarse = static_cast<std::size_t>(spans) + 1;
@@ -78,22 +71,24 @@ DetailErrors detailErrors(const RingSet& set) {
             errors.along[level] = kInfinity;
             continue;
         }
+        // Coarse segment k spans u in [uk, uk1]; the full rings inside it, in order.
         float worst = 0.0f;
-        std::size_t segment = static_cast<std::size_t>(-1);
-        for (std::size_t i = 0; i < rings; ++i) {
-            const float u = set.rings[i].u;
-            const double position = (u - u0) / (u1 - u0) * static_cast<double>(coarse - 1);
-            const std::size_t k = std::min(static_cast<std::size_t>(std::max(position, 0.0)), coarse - 2);
+        std::size_t i = 0;
+        for (std::size_t k = 0; k + 1 < coarse; ++k) {
             const float uk = u0 + (u1 - u0) * static_cast<float>(k) / static_cast<float>(coarse - 1);
-            const float uk1 = u0 + (u1 - u0) * static_cast<float>(k + 1) / static_cast<float>(coarse - 1);
-            if (k != segment) {
-                pointsAt(set, points, uk, lo);
-                pointsAt(set, points, uk1, hi);
-                segment = k;
-            }
-            const float t = std::clamp((u - uk) / (uk1 - uk), 0.0f, 1.0f);
-            for (int m = 0; m < kSamplesAround; ++m) {
-                worst = std::max(worst, glm::length(points[i][m] - (lo[m] + (hi[m] - lo[m]) * t)));
+            const float uk1 =
+                k + 2 == coarse ? u1
+                                : u0 + (u1 - u0) * static_cast<float>(k + 1) / static_cast<float>(coarse - 1);
+            const Frame lo = frameAt(set.rings, frames, uk), hi = frameAt(set.rings, frames, uk1);
+            const float inverse = uk1 > uk ? 1.0f / (uk1 - uk) : 0.0f;
+            for (; i < rings && (set.rings[i].u <= uk1 || k + 2 == coarse); ++i) {
+                const Frame at = lerp(lo, hi, std::clamp((set.rings[i].u - uk) * inverse, 0.0f, 1.0f));
+                const glm::vec3 c = frames[i].centre - at.centre, a = frames[i].a - at.a,
+                                b = frames[i].b - at.b;
+                const float p = glm::dot(a, a), q = glm::dot(b, b), r = glm::dot(a, b);
+                const float half = 0.5f * (p - q);
+                const float largest = 0.5f * (p + q) + std::sqrt(half * half + r * r);
+                worst = std::max(worst, std::sqrt(glm::dot(c, c)) + std::sqrt(std::max(largest, 0.0f)));
             }
         }
         errors.along[level] = std::max(worst, errors.along[level - 1]);

@@ -123,13 +123,15 @@ void attachFaces(const RingSet& set, Mesh& out);
 // (generate/params.hpp, DetailErrors), measured on the rings themselves, so offsets, lean, poles, drawn
 // cross sections and sweeps are all included:
 //   along[L]: the coarse rings sit at 2^L times the spacing (round((rings - 1) / 2^L) + 1 of them, evenly
-//     in u); each full ring's points (8 per ring, spread around it) against the same points of the
-//     coarse surface between its two neighbouring coarse rings, linearly interpolated in u. The coarse
-//     rings are themselves interpolated between full rings, which is where the estimate is approximate.
+//     in u); each full ring's frame (centre and axes) against the coarse surface's frame at its u,
+//     linearly interpolated between its two neighbouring coarse rings. A frame off by (e_c, e_A, e_B)
+//     moves every point of the ring by at most |e_c| + sigma, sigma the larger singular value of
+//     [e_A e_B] (section points lie in the unit disc; exact for a circle whose radius changes). The
+//     coarse rings are themselves interpolated between full rings, which is where it is approximate.
 //   around[L]: each section's polygon of pointsPerRing >> L points (at least kMinPointsPerRing), a
 //     subsample of its full polygon, against the full one (the largest distance of a full point from its
 //     coarse chord), times the largest ring radius. For a circle of radius R that is R (1 - cos(pi / n)).
-// Cost O(rings * 8 * kMaxScreenDetailLevel + sections * pointsPerRing * kMaxScreenDetailLevel).
+// Cost O((rings + sections * pointsPerRing) * kMaxScreenDetailLevel): about 25 us for 200 x 64 (the ring pass included).
 [[nodiscard]] DetailErrors detailErrors(const RingSet& set);
 
 // A box holding every vertex expandRings makes of `set` (section points lie within the unit disc): per
