@@ -396,7 +396,7 @@ TEST(CliAnimation, BenchRenderUploadsOnlyWhatChanged) {
     const sketchform_test_rapidjson::Document quiet = parseJson(staticRun.out);
     ASSERT_TRUE(quiet.IsObject());
     EXPECT_EQ(quiet["uploaded_bytes_median"].GetDouble(), 0.0) << "a static scene uploads nothing per frame";
-    EXPECT_FALSE(quiet["preview"].GetBool());
+    EXPECT_STREQ(quiet["detail"].GetString(), "screen") << "bench --render is at screen detail by default";
     EXPECT_LT(quiet["uploaded_bytes_median"].GetDouble(), uploaded);
 }
 

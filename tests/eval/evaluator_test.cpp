@@ -204,6 +204,7 @@ TEST(Evaluator, MemoryUseCountsEachCacheAndSharedFacesOnce) {
     eval.evaluate(doc, 1.0f);
     const MemoryUse use = eval.memoryUse();
     const Mesh& first = *eval.mesh(doc.components()[0].id);
+    const std::size_t perMesh = first.vertexCount();  // `first` goes with its component below
     EXPECT_EQ(use.components, 3u);
     EXPECT_EQ(use.vertices, 3 * first.vertexCount());
     EXPECT_GE(use.vertexStreams, use.vertices * (12 + 12 + 8)) << "positions, normals and UVs";
@@ -217,7 +218,7 @@ TEST(Evaluator, MemoryUseCountsEachCacheAndSharedFacesOnce) {
               use.vertexStreams + use.topology + use.rings + use.subdivision + use.inputs + use.entries);
     ASSERT_TRUE(doc.remove(doc.components()[0].id).ok());
     eval.evaluate(doc, 1.0f);
-    EXPECT_EQ(eval.memoryUse().vertices, 2 * first.vertexCount());
+    EXPECT_EQ(eval.memoryUse().vertices, 2 * perMesh);
     eval.setVertexPass(VertexPass::Gpu);
     eval.evaluate(doc, 1.0f);
     const MemoryUse gpu = eval.memoryUse();
