@@ -131,7 +131,8 @@ void attachFaces(const RingSet& set, Mesh& out);
 //   around[L]: each section's polygon of pointsPerRing >> L points (at least kMinPointsPerRing), a
 //     subsample of its full polygon, against the full one (the largest distance of a full point from its
 //     coarse chord), times the largest ring radius. For a circle of radius R that is R (1 - cos(pi / n)).
-// Cost O((rings + sections * pointsPerRing) * kMaxScreenDetailLevel): about 25 us for 200 x 64 (the ring pass included).
+// Cost O((rings + sections * pointsPerRing) * kMaxScreenDetailLevel): about 25 us for 200 x 64 (the ring pass
+// included).
 [[nodiscard]] DetailErrors detailErrors(const RingSet& set);
 
 // A box holding every vertex expandRings makes of `set` (section points lie within the unit disc): per
