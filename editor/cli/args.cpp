@@ -153,12 +153,13 @@ Result<std::pair<float, bool>> toleranceOption(std::string_view text) {
 Result<Chunk> chunkOption(std::string_view text, const FrameRange& range) {
     const std::size_t slash = text.find('/');
     const long long frames = range.count();
+    constexpr long long kLargestCount = 2'147'483'647;  // ranges are checked below, each with its message
     std::optional<long long> index = slash == std::string_view::npos
                                          ? std::nullopt
-                                         : parseInteger(text.substr(0, slash), 0, kMaxBenchFrames);
+                                         : parseInteger(text.substr(0, slash), 0, kLargestCount);
     std::optional<long long> count = slash == std::string_view::npos
                                          ? std::nullopt
-                                         : parseInteger(text.substr(slash + 1), 0, kMaxBenchFrames);
+                                         : parseInteger(text.substr(slash + 1), 0, kLargestCount);
     if (!index || !count) {
         return fail("option --chunk needs I/N, part I of N parts of the frame range, such as 2/4 (got ",
                     quoted(text), ")");
@@ -580,6 +581,16 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
             if (!count) return count.error();
             *o.into = *count;
         }
+        if (invocation.synthetic) {
+            const long long total = static_cast<long long>(*invocation.synthetic) *
+                                    invocation.rings.value_or(200) * invocation.points.value_or(64);
+            if (total > kMaxSyntheticVertices) {
+                return fail("bench --synthetic ", *invocation.synthetic, " lathes of ",
+                            invocation.rings.value_or(200), " x ", invocation.points.value_or(64),
+                            " would be ", total, " vertices, more than the ", kMaxSyntheticVertices,
+                            " a benchmark may make (32 GB of vertex streams)");
+            }
+        }
         if (auto text = value(ValueOption::Save)) invocation.save = std::string(*text);
         if (auto text = value(ValueOption::Plot)) invocation.plot = std::string(*text);
         if (auto text = value(ValueOption::Csv)) invocation.csv = std::string(*text);
@@ -713,7 +724,8 @@ Options:
                      or auto (default: gpu on a GPU, cpu on lavapipe, where it is faster)
       --threads K    bench, render, export: worker threads (default: the machine's cores); the
                      files written do not depend on it
-      --synthetic N  bench: a generated scene of N animated lathes instead of FILE
+      --synthetic N  bench: a generated scene of N lathes instead of FILE (see --animated, --rings,
+                     --points; at most 1,000,000,000 vertices in all)
       --animated K   bench --synthetic: only the first K lathes animated, the others still
       --rings R      bench --synthetic: rings along each lathe (default 200)
       --points P     bench --synthetic: points around each ring (default 64)

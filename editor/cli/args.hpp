@@ -54,6 +54,8 @@ inline constexpr int kMaxSyntheticComponents = 100'000;
 inline constexpr int kMaxThreads = 1024;
 inline constexpr int kMaxImageSide = 16384;      // --size; the device may allow less (render says so)
 inline constexpr int kMaxSyntheticRings = 4096;  // bench --rings
+// bench --synthetic N --rings R --points P: N * R * P vertices at most (32 GB of vertex streams).
+inline constexpr long long kMaxSyntheticVertices = 1'000'000'000;
 
 enum class Command : std::uint8_t {
     Open,         // no subcommand: `sketchform [FILE]`

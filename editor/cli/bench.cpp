@@ -74,6 +74,19 @@ std::string fixed(double value, int decimals) {
 }  // namespace
 
 int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) {
+    // --plot, --csv and --save each need a file of their own.
+    {
+        const std::filesystem::path* outputs[] = {&options.plot, &options.csv, &options.save};
+        for (std::size_t a = 0; a < 3; ++a) {
+            for (std::size_t b = a + 1; b < 3; ++b) {
+                if (!outputs[a]->empty() && *outputs[a] == *outputs[b]) {
+                    err << "sketchform: '" << outputs[a]->string()
+                        << "' is given to two of --plot, --csv and --save: each writes a file of its own\n";
+                    return kExitUsage;
+                }
+            }
+        }
+    }
     // --plot and --csv are written after the run: a path that cannot be written is said before it.
     for (const std::filesystem::path* path : {&options.plot, &options.csv}) {
         if (path->empty()) continue;

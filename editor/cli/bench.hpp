@@ -21,7 +21,8 @@ namespace sf::cli {
 
 struct BenchOptions {
     std::filesystem::path file;    // the project to play; ignored when `synthetic` is set
-    std::optional<int> synthetic;  // N: syntheticScene(N lathes of 200 x 64, all animated) instead of a file
+    std::optional<int> synthetic;  // N: syntheticScene(N lathes, of `rings` x `points`, `animated` of them)
+                                   // instead of a file
     std::optional<int> animated;   // of the synthetic lathes, how many are animated (absent: all)
     std::optional<int> rings;      // rings of each synthetic lathe (absent: 200)
     std::optional<int> points;     // points per ring (absent: 64)
@@ -34,7 +35,7 @@ struct BenchOptions {
     bool json = false;           // one JSON object on `out` instead of the text report
     bool progress = false;       // draw a progress bar on `err` (a terminal)
     // --render: after each frame's evaluation, draw it (upload what changed, draw every visible
-    // component, into an offscreen target of width x height; full detail) and, with `readback`, copy
+    // component, into an offscreen target of width x height, at `detail`) and, with `readback`, copy
     // the picture back. The render time is the SceneRenderer::render() call (plus the readback): with two
     // frames in flight it includes waiting for the GPU once it is the bottleneck, so over many frames
     // it measures the renderer's throughput.

@@ -577,7 +577,11 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
         ProgressBar bar(err, options.progress, "render", drawn.size());
         for (std::size_t k = 0; k < drawn.size(); ++k) {
             evaluateFrame(drawn[k], eval, &bar, &camera);
-            const std::vector<DrawItem> items = drawItems(scene, eval);
+            // A component in error at this frame is left out ("skipped"), not drawn with the last good
+            // mesh of an earlier frame: a frame's picture must not depend on the frames drawn before it
+            // (--chunk, --skip-existing).
+            std::vector<DrawItem> items = drawItems(scene, eval);
+            std::erase_if(items, [&](const DrawItem& item) { return eval.error(item.id) != nullptr; });
             Result<RenderStats> stats = renderer->render(*target, camera, items);
             if (!stats) {
                 bar.finish();

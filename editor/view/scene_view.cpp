@@ -82,26 +82,46 @@ std::span<const DetailLevel> ScreenDetail::choose(const Document& doc, const Eva
                                                   const DetailFrame& frame) {
     levels_.assign(doc.size(), DetailLevel{});
     if (frame.finalQuality || viewport.x <= 0.0f || viewport.y <= 0.0f) return levels_;
+    // Components that left the document are forgotten now and then (their hysteresis with them).
+    ++frame_;
+    if (seen_.size() > 2 * doc.size() + 64) {
+        std::erase_if(seen_, [&](const auto& item) { return item.second.frame + 1 < frame_; });
+    }
     const bool pressed = frame.pressure.level > 0 && !frame.viewStill;
-    const DetailFrame& moving = frame;
     const Frustum frustum = Frustum::fromViewProjection(camera.viewProjection(viewport.x / viewport.y));
     for (std::size_t k = 0; k < doc.size(); ++k) {
-        const ComponentId id = doc.components()[k].id;
-        const Placement* placed = eval.placement(id);
-        const DetailErrors* errors = eval.detailErrors(id);
+        const Component& c = doc.components()[k];
+        Seen& seen = seen_[c.id];
+        seen.frame = frame_;
+        // A coarse level that failed to generate (a sweep whose rays miss at few rings, say) is not asked
+        // for again: the ceiling comes down below it, and this frame is full detail.
+        if (eval.error(c.id) && !seen.screen.full()) {
+            if (seen.screen.along > 0) seen.ceiling.along = static_cast<std::uint8_t>(seen.screen.along - 1);
+            if (seen.screen.around > 0)
+                seen.ceiling.around = static_cast<std::uint8_t>(seen.screen.around - 1);
+            seen.screen = DetailLevel{};
+        }
+        const Placement* placed = eval.placement(c.id);
+        const DetailErrors* errors = eval.detailErrors(c.id);
         // Never generated (or failed): full detail, to have something to show and to measure.
-        if (!eval.faces(id) || !placed || !errors) continue;
-        const Bounds world = transformBounds(eval.localBounds(id), placed->world);
+        if (!eval.faces(c.id) || !placed || !errors) continue;
+        const Bounds world = transformBounds(eval.localBounds(c.id), placed->world);
         if (!frustum.intersects(world)) {
             levels_[k] = kDeferDetail;
             continue;
         }
-        Seen& seen = seen_[id];
-        seen.screen =
-            chooseScreenDetail(*errors, pixelsPerUnit(world, largestScale(placed->world), camera, viewport),
-                               seen.screen, settings_);
+        // Detail lowers subdivision before the curves (eval/evaluator.hpp), and the tables measure the
+        // curves alone: a subdivided component stays at full detail.
+        const Component* shaped = c.mirrorOf != kNoComponent ? doc.find(c.mirrorOf) : &c;
+        if (shaped && shaped->subdivision > 0) {
+            seen.screen = DetailLevel{};
+        } else {
+            seen.screen = chooseScreenDetail(
+                *errors, pixelsPerUnit(world, largestScale(placed->world), camera, viewport), seen.screen,
+                settings_, seen.ceiling);
+        }
         DetailLevel level = seen.screen;
-        const DetailChoice preview = chooseDetail(world, camera, viewport, moving, seen.sizeLevel, preview_);
+        const DetailChoice preview = chooseDetail(world, camera, viewport, frame, seen.sizeLevel, preview_);
         seen.sizeLevel = preview.sizeLevel;
         if (pressed && preview.level > std::max(level.along, level.around)) {
             // The preview's extra levels keep its floor of points per ring.

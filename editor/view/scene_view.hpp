@@ -58,7 +58,9 @@ private:
 // editor's viewport and of bench --render. Before each evaluate(), choose() gives every component the
 // coarsest level whose error on screen stays under half a pixel, from the errors of its last inputs
 // (Evaluator::detailErrors) at its size and place on screen; one wholly outside the view is deferred
-// (kDeferDetail); one never generated gets full detail, to measure it. Final-quality output
+// (kDeferDetail); one never generated gets full detail, to measure it, and so does a subdivided one
+// (its tables measure the curves, not what dropping a subdivision level costs). A coarse level that
+// fails to generate is not chosen again for that component. Final-quality output
 // (DetailFrame::finalQuality) gets full detail everywhere. A still view keeps screen detail: it looks
 // like full detail (a test holds every example to that).
 //
@@ -84,8 +86,11 @@ private:
     struct Seen {
         DetailLevel screen;                     // the hysteresis of chooseScreenDetail
         std::uint8_t sizeLevel = kNoSizeLevel;  // and of the preview's size levels
+        DetailLevel ceiling{kMaxScreenDetailLevel, kMaxScreenDetailLevel};  // below a level that failed
+        std::uint64_t frame = 0;                                            // the last choose() that saw it
     };
     std::unordered_map<ComponentId, Seen> seen_;
+    std::uint64_t frame_ = 0;
 };
 
 // The largest scale of a world matrix's axes (model units to world units, for pixelsPerUnit).

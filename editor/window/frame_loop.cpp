@@ -350,7 +350,11 @@ void App::regenerate() {
         frame.viewStill = !moving || !state_.preferences.previewDetail;
         frame.pressure = preview_.pressure();
         screen_.setPreviewSettings(preview_.settings());
-        detail = screen_.choose(doc, evaluator_, viewport_.camera, viewport_.regionSize(), frame);
+        // In device pixels (a 2x display has twice the pixels of the region's logical size); the size
+        // of the last frame drawn, the region's before the first.
+        const glm::vec2 pixels =
+            viewport_.pixelSize().x > 0 ? glm::vec2(viewport_.pixelSize()) : viewport_.regionSize();
+        detail = screen_.choose(doc, evaluator_, viewport_.camera, pixels, frame);
     } else if (state_.preferences.previewDetail && moving) {
         DetailFrame frame;
         detail = preview_.choose(doc, evaluator_, viewport_.camera, viewport_.regionSize(), frame);

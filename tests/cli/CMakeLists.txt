@@ -4,7 +4,7 @@ sketchform_test(cli_tests
   SOURCES args_test.cpp commands_test.cpp animation_commands_test.cpp render_commands_test.cpp
     chunk_commands_test.cpp plot_test.cpp
     screen_detail_test.cpp assets_test.cpp
-  LIBS sf_cli_args sf_io sf_render)
+  LIBS sf_cli_args sf_io sf_render sf_scene_view sf_eval)
 add_dependencies(cli_tests sketchform sketchform_make_assets)
 target_compile_definitions(cli_tests PRIVATE
   SKETCHFORM_EXE="$<TARGET_FILE:sketchform>"

@@ -183,7 +183,7 @@ TEST(CliChunks, AKilledRenderLeavesOnlyWholeFramesAndResumes) {
     const fs::path folder = scratch.path() / "f";
     fs::create_directories(folder);
     const std::vector<std::string> args = {SKETCHFORM_EXE, "render", project.string(),      "--frames",
-                                           "1-12",         "-o",     folder.string() + "/", "--size",
+                                           "1-48",         "-o",     folder.string() + "/", "--size",
                                            "640x480"};
     std::vector<char*> argv;
     for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -194,7 +194,7 @@ TEST(CliChunks, AKilledRenderLeavesOnlyWholeFramesAndResumes) {
         ::execv(SKETCHFORM_EXE, argv.data());
         ::_exit(127);
     }
-    // Kill it once the first frame is in place, mid-sequence.
+    // Kill it once the first frame is in place: 48 frames of 640x480 take seconds, so most are left.
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (!fs::exists(numbered(folder, "spin", 1, ".png")) && std::chrono::steady_clock::now() < deadline) {
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -213,15 +213,16 @@ TEST(CliChunks, AKilledRenderLeavesOnlyWholeFramesAndResumes) {
         EXPECT_TRUE(readPng(folder / name).ok()) << name << " is a whole PNG";
     }
     EXPECT_GE(frames, 1u);
+    EXPECT_LT(frames, 48u) << "killed before the end: the resume below has frames to make";
     std::vector<std::string> resume(args.begin() + 1, args.end());
     resume.push_back("--skip-existing");
     ProcessResult result = sketchform(resume);
     ASSERT_EQ(result.exitCode, 0) << result.err;
     const fs::path one = scratch.path() / "one";
     result = sketchform(
-        {"render", project.string(), "--frames", "1-12", "-o", one.string() + "/", "--size", "640x480"});
+        {"render", project.string(), "--frames", "1-48", "-o", one.string() + "/", "--size", "640x480"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
-    for (int f = 1; f <= 12; ++f) {
+    for (int f = 1; f <= 48; ++f) {
         EXPECT_TRUE(readText(numbered(folder, "spin", f, ".png")) ==
                     readText(numbered(one, "spin", f, ".png")))
             << "frame " << f;

@@ -3,7 +3,9 @@
 // layer on); at most 1% of the pixels may differ by more than 8 of 255 in any channel. And screen detail
 // must be doing something: across the examples it draws fewer triangles than full detail.
 #include "run_process.hpp"
+#include "view/scene_view.hpp"
 
+#include <sketchform/eval/synthetic_scene.hpp>
 #include <sketchform/render/png.hpp>
 
 #include <gtest/gtest.h>
@@ -86,6 +88,38 @@ TEST(ScreenDetail, EveryExampleLooksAsItDoesAtFullDetail) {
     }
     EXPECT_LT(screenTriangles * 10, fullTriangles * 9)
         << "screen detail drew " << screenTriangles << " of " << fullTriangles << " triangles";
+}
+
+// Far away a lathe goes coarse; a subdivided one stays at full detail (its tables measure the curves,
+// not what dropping a subdivision level costs), and so does everything rendered to a file.
+TEST(ScreenDetail, FarAwayIsCoarseButNotWhenSubdividedOrFinal) {
+    SyntheticSceneInfo info;
+    info.components = 2;
+    info.animated = 0;
+    Document doc = syntheticScene(info);
+    Component subdivided = doc.components()[1];
+    subdivided.subdivision = 1;
+    ASSERT_TRUE(doc.update(subdivided.id, subdivided).ok());
+    Evaluator eval;
+    eval.evaluate(doc, 1.0f);
+    Camera camera;
+    camera.distance = 200.0f;  // each lathe a few pixels across
+    ScreenDetail screen;
+    const std::span<const DetailLevel> chosen =
+        screen.choose(doc, eval, camera, {1280.0f, 720.0f}, DetailFrame{});
+    const std::vector<DetailLevel> levels(chosen.begin(), chosen.end());  // choose() reuses its span
+    ASSERT_EQ(levels.size(), 2u);
+    EXPECT_GT(levels[0].along + levels[0].around, 4) << "a few pixels: far coarser";
+    EXPECT_TRUE(levels[1].full()) << "subdivided: full detail";
+    DetailFrame final;
+    final.finalQuality = true;
+    for (const DetailLevel& level : screen.choose(doc, eval, camera, {1280.0f, 720.0f}, final)) {
+        EXPECT_TRUE(level.full());
+    }
+    camera.distance = 3.0f;  // close up: the bound keeps it fine
+    const std::span<const DetailLevel> close =
+        screen.choose(doc, eval, camera, {1280.0f, 720.0f}, DetailFrame{});
+    EXPECT_LT(close[0].along + close[0].around, levels[0].along + levels[0].around);
 }
 
 }  // namespace

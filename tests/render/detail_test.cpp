@@ -177,7 +177,9 @@ TEST(ScreenDetail, ChoosesTheCoarsestLevelWithinHalfAPixelInEachDirection) {
     plain.hysteresis = 1.0f;
     // At 16 pixels a unit half a pixel is 1/32 unit: along level 1 (error 1/32), around level 0.
     EXPECT_EQ(chooseScreenDetail(e, 16.0f, {}, plain), (DetailLevel{1, 0}));
-    EXPECT_EQ(chooseScreenDetail(e, 1.0f, {}, plain), (DetailLevel{5, 4}));  // 1/2 and 1/2
+    // At 1 pixel a unit the two directions share half a pixel: 1/4 along and 1/4 around (7 levels in
+    // all), not 1/2 each.
+    EXPECT_EQ(chooseScreenDetail(e, 1.0f, {}, plain), (DetailLevel{4, 3}));
     EXPECT_EQ(chooseScreenDetail(e, 0.1f, {}, plain), (DetailLevel{6, 6}))
         << "tiny: as coarse as the tables go";
     EXPECT_EQ(chooseScreenDetail(e, 1000.0f, {}, plain), (DetailLevel{0, 0})) << "close up: full detail";
@@ -188,13 +190,17 @@ TEST(ScreenDetail, ChoosesTheCoarsestLevelWithinHalfAPixelInEachDirection) {
     DetailErrors short_ = e;
     short_.along[4] = short_.along[5] = short_.along[6] = std::numeric_limits<float>::infinity();
     EXPECT_EQ(chooseScreenDetail(short_, 0.0f, {}, plain).along, 3);
+    // A ceiling (a level that failed to generate) is never passed.
+    EXPECT_EQ(chooseScreenDetail(e, 0.0f, {}, plain, DetailLevel{2, 1}), (DetailLevel{2, 1}));
+    EXPECT_EQ(chooseScreenDetail(e, 0.0f, DetailLevel{5, 5}, plain, DetailLevel{2, 1}), (DetailLevel{2, 1}))
+        << "a previous level above the ceiling does not hold";
     EXPECT_EQ(chooseScreenDetail(e, 16.0f, {}), (DetailLevel{0, 0}))
         << "with hysteresis, 1/32 * 16 is not room";
     // The bound holds for every choice.
     for (float ppu = 0.05f; ppu < 5000.0f; ppu *= 1.1f) {
         const DetailLevel level = chooseScreenDetail(e, ppu, {}, plain);
-        EXPECT_LE(e.along[level.along] * ppu, 0.5f) << ppu;
-        EXPECT_LE(e.around[level.around] * ppu, 0.5f) << ppu;
+        EXPECT_LE((e.along[level.along] + e.around[level.around]) * ppu, 0.5f)
+            << ppu << ": both on one point";
     }
 }
 

@@ -147,7 +147,7 @@ submit() {
 
 array_id=$(SKETCHFORM=$sketchform TASKS=$tasks THREADS=$threads \
   submit "$mode array" --array="1-$tasks" --job-name="sketchform-$mode" \
-  --output="$logs/${mode}_%A_%a.log" "${sbatch_extra[@]}" \
+  --output="$logs/${mode}_%A_%a.log" ${sbatch_extra[@]+"${sbatch_extra[@]}"} \
   "$here/$mode.sbatch" "$project" "$frames" "$out_dir" "${sketchform_options[@]}")
 low=$((count / tasks))
 high=$(((count + tasks - 1) / tasks))
@@ -163,7 +163,7 @@ cancel=$array_id
 if [ -n "$video" ]; then
   if ! join_id=$(SKETCHFORM=$sketchform submit join --job-name=sketchform-join \
     --output="$logs/join_%j.log" --dependency="afterok:$array_id" --kill-on-invalid-dep=yes \
-    "${sbatch_extra[@]}" "$here/join.sbatch" "$project" "$frames" "$out_dir" "$video"); then
+    ${sbatch_extra[@]+"${sbatch_extra[@]}"} "$here/join.sbatch" "$project" "$frames" "$out_dir" "$video"); then
     echo "$me: the array (job $array_id) is submitted, the join job is not" >&2
     exit 1
   fi

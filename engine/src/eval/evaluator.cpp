@@ -249,8 +249,13 @@ FrameStats Evaluator::evaluate(const Document& doc, float frame, unsigned thread
             outcomes[k] = Outcome::Deferred;
             return;
         }
+        // The error tables measure the full-detail curves: a new level alone keeps them.
+        if (!entry.attempted || entry.attempted->kind != inputs.kind ||
+            (inputs.kind == ComponentKind::Lathe ? entry.attempted->lathe != inputs.lathe
+                                                 : entry.attempted->sweep != inputs.sweep)) {
+            entry.errors.reset();
+        }
         entry.attempted = std::move(inputs);
-        entry.errors.reset();
         entry.askedDetail = level;
         const GeneratorInputs& in = *entry.attempted;
         const auto generateStart = std::chrono::steady_clock::now();

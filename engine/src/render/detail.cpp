@@ -103,35 +103,47 @@ float pixelsPerUnit(const Bounds& worldBounds, float worldScale, const Camera& c
 
 namespace {
 
-// The coarsest level of `errors` (one direction) within `limit` model units, scanning up from 0 (the
-// tables are non-decreasing, so the first that fails ends it).
-int coarsestWithin(const float (&errors)[kMaxScreenDetailLevel + 1], float limit) {
-    int level = 0;
-    while (level < kMaxScreenDetailLevel && std::isfinite(errors[level + 1]) && errors[level + 1] <= limit)
-        ++level;
-    return level;
-}
-
-std::uint8_t chooseDirection(const float (&errors)[kMaxScreenDetailLevel + 1], float pixelsPerModelUnit,
-                             std::uint8_t previous, const ScreenDetailSettings& settings) {
-    const float limit = settings.maxErrorPixels / pixelsPerModelUnit;
-    const int fine = coarsestWithin(errors, limit);  // the coarsest the bound allows
-    if (fine <= previous) return static_cast<std::uint8_t>(fine);
-    // Coarser than before only with room to spare.
-    const int spare = coarsestWithin(errors, limit / std::max(settings.hysteresis, 1.0f));
-    return static_cast<std::uint8_t>(std::max<int>(previous, spare));
+// The coarsest pair (along, around) whose errors add up to at most `limit` model units (the two
+// directions' errors add on one point), fewest vertices first (the largest along + around; on a tie,
+// the more even pair). An infinite entry is a level the component cannot be made at. {0, 0} always fits.
+DetailLevel coarsestWithin(const DetailErrors& errors, float limit, const DetailLevel& ceiling) {
+    DetailLevel best;
+    for (int along = 0; along <= ceiling.along && along <= kMaxScreenDetailLevel; ++along) {
+        if (!std::isfinite(errors.along[along]) || errors.along[along] > limit) break;
+        for (int around = 0; around <= ceiling.around && around <= kMaxScreenDetailLevel; ++around) {
+            const float sum = errors.along[along] + errors.around[around];
+            if (!std::isfinite(sum) || sum > limit) break;
+            const int total = along + around, bestTotal = best.along + best.around;
+            if (total > bestTotal ||
+                (total == bestTotal && std::abs(along - around) < std::abs(best.along - best.around))) {
+                best.along = static_cast<std::uint8_t>(along);
+                best.around = static_cast<std::uint8_t>(around);
+            }
+        }
+    }
+    return best;
 }
 
 }  // namespace
 
 DetailLevel chooseScreenDetail(const DetailErrors& errors, float pixelsPerModelUnit,
-                               const DetailLevel& previous, const ScreenDetailSettings& settings) {
+                               const DetailLevel& previous, const ScreenDetailSettings& settings,
+                               const DetailLevel& ceiling) {
     // Nothing on screen (0 pixels a unit) may be as coarse as the tables go; NaN or negative is full.
     if (!(pixelsPerModelUnit >= 0.0f) || !(settings.maxErrorPixels > 0.0f)) return DetailLevel{};
-    DetailLevel level;
-    level.along = chooseDirection(errors.along, pixelsPerModelUnit, previous.along, settings);
-    level.around = chooseDirection(errors.around, pixelsPerModelUnit, previous.around, settings);
-    return level;
+    const float limit = settings.maxErrorPixels / pixelsPerModelUnit;
+    const DetailLevel fits = coarsestWithin(errors, limit, ceiling);
+    // The previous level, while it still holds the bound (and is allowed), unless a coarser one has room
+    // to spare: finer at once, coarser only past the hysteresis.
+    const bool previousHolds = previous.along <= ceiling.along && previous.around <= ceiling.around &&
+                               previous.along <= kMaxScreenDetailLevel &&
+                               previous.around <= kMaxScreenDetailLevel &&
+                               errors.along[previous.along] + errors.around[previous.around] <= limit;
+    if (!previousHolds) return fits;
+    const DetailLevel spare = coarsestWithin(errors, limit / std::max(settings.hysteresis, 1.0f), ceiling);
+    DetailLevel chosen = spare.along + spare.around > previous.along + previous.around ? spare : previous;
+    chosen.minPointsPerRing = kMinPointsPerRing;
+    return chosen;
 }
 
 }  // namespace sf

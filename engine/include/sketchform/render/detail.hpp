@@ -106,15 +106,16 @@ struct DetailChoice {
 [[nodiscard]] float detailFactor(std::uint8_t level);
 
 // --- Screen detail (issue 13): as coarse as the screen cannot tell -------------------------------------
-// Each component is drawn at the coarsest level, in each direction (generate/params.hpp, DetailLevel),
-// whose surface stays within maxErrorPixels (half a pixel) of its full-detail surface on screen: along
+// Each component is drawn at the coarsest level (generate/params.hpp, DetailLevel) whose surface stays
+// within maxErrorPixels (half a pixel) of its full-detail surface on screen, the errors of both
+// directions added: along
 // the curve (fewer rings: the error the profile's or outline's curvature makes between them) and around
 // each ring (fewer points: the chord error at the ring's radius), each measured on the component's own
 // rings (DetailErrors, generate/rings.hpp) and carried to pixels at the component's nearest depth
 // (pixelsPerUnit). Never finer than the component's own settings (level 0 is them), never coarser than
 // the screen shows.
 //
-// Hysteresis: a direction goes finer as soon as its error would pass the threshold (so the bound always
+// Hysteresis: the level goes finer as soon as its error would pass the threshold (so the bound always
 // holds), and coarser only once the coarser level's error is under threshold / hysteresis, so a camera
 // orbiting at one distance, or a component whose error sits on the threshold, keeps its level.
 struct ScreenDetailSettings {
@@ -133,8 +134,13 @@ struct ScreenDetailSettings {
 // The level for `errors` at `pixelsPerModelUnit`, given the component's previous level (kept by the
 // caller; DetailLevel{} for one seen the first time). NaN or negative scales give full detail; 0 (not on
 // screen at all) the coarsest level the component can be made at.
+// `ceiling`: levels above it are not to be chosen (ScreenDetail lowers it for a component whose coarser
+// level failed to generate). The two directions' errors add on one point, so the pair chosen keeps their
+// sum under the threshold: the one with the fewest vertices.
 [[nodiscard]] DetailLevel chooseScreenDetail(const DetailErrors& errors, float pixelsPerModelUnit,
                                              const DetailLevel& previous,
-                                             const ScreenDetailSettings& settings = {});
+                                             const ScreenDetailSettings& settings = {},
+                                             const DetailLevel& ceiling = {kMaxScreenDetailLevel,
+                                                                           kMaxScreenDetailLevel});
 
 }  // namespace sf
