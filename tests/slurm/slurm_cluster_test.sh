@@ -61,10 +61,16 @@ dump_logs() {
   done >&2
 }
 
-# ours: the processes this test started that still run (zombies count as ended).
+# ours: the processes this test started that still run (zombies count as ended). A slurmstepd is ours
+# only if it was not there before and its environment names our slurm.conf (our slurmd started it with
+# SLURM_CONF exported): on a machine that is itself a Slurm node, another job's step is left alone.
 ours() {
   local pid
   for pid in $(pgrep -f -- "$tmp") $(comm -13 <(echo "$before_steps" | sort) <(pgrep -x slurmstepd | sort)); do
+    if [ "$(ps -o comm= -p "$pid" 2>/dev/null)" = slurmstepd ] &&
+      ! { tr '\0' '\n' <"/proc/$pid/environ"; } 2>/dev/null | grep -qxF "SLURM_CONF=$SLURM_CONF"; then
+      continue
+    fi
     case "$(ps -o stat= -p "$pid" 2>/dev/null)" in
       "" | Z*) ;;
       *) echo "$pid" ;;
