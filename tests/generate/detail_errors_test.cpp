@@ -8,6 +8,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -136,6 +137,40 @@ TEST(DetailErrors, BoundTheDistanceOfTheCoarseMeshFromTheFullOne) {
             2.0f * std::numbers::pi_v<float> * 1.3f / static_cast<float>(coarsened(p, level).pointsPerRing);
         EXPECT_LT(worst, bound + 0.5f * std::hypot(spacing, ring) + 1e-3f)
             << "along " << int(level.along) << " around " << int(level.around);
+    }
+}
+
+// The table against the coarse ring pass itself: for a lathe without offsets every ring is a circle
+// about the x axis, so a full ring's distance from the coarse surface at its u is the distance of
+// (x, r) from the coarse rings' (x, r) interpolated there. The table may be a little above that (it
+// bounds), never far below it (it would let the screen show the difference), and not far above it.
+TEST(DetailErrors, AlongMatchesTheCoarseRingPassOfACoaxialLathe) {
+    LatheParams p;
+    for (int i = 0; i <= 400; ++i) {
+        const float x = 4.0f * static_cast<float>(i) / 400.0f;
+        p.profile.points.emplace_back(x, 1.0f + 0.3f * std::sin(2.5f * x) + 0.1f * std::sin(7.0f * x));
+    }
+    p.sampleLength = 0.02f;
+    p.pointsPerRing = 32;
+    const RingSet full = ringsOf(p);
+    const DetailErrors e = detailErrors(full);
+    for (int level = 1; level <= 4; ++level) {
+        const RingSet coarse = ringsOf(coarsened(p, DetailLevel{static_cast<std::uint8_t>(level), 0}));
+        ASSERT_GE(coarse.rings.size(), 2u);
+        float measured = 0.0f;
+        std::size_t k = 0;
+        for (const RingFrame& ring : full.rings) {
+            while (k + 2 < coarse.rings.size() && coarse.rings[k + 1].u < ring.u) ++k;
+            const RingFrame& a = coarse.rings[k];
+            const RingFrame& b = coarse.rings[k + 1];
+            const float t = b.u > a.u ? std::clamp((ring.u - a.u) / (b.u - a.u), 0.0f, 1.0f) : 0.0f;
+            const float x = a.centre.x + (b.centre.x - a.centre.x) * t;
+            const float r = glm::length(a.axisA) + (glm::length(b.axisA) - glm::length(a.axisA)) * t;
+            measured = std::max(measured, std::hypot(ring.centre.x - x, glm::length(ring.axisA) - r));
+        }
+        ASSERT_GT(measured, 0.0f) << level;
+        EXPECT_GE(e.along[level], 0.8f * measured) << "level " << level << ": the table must not be below";
+        EXPECT_LE(e.along[level], 2.0f * measured) << "level " << level << ": nor wildly above";
     }
 }
 
