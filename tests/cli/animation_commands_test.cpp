@@ -362,7 +362,7 @@ TEST(CliAnimation, BenchRejectsBadArguments) {
 }
 
 ProcessResult sketchformValidated(const std::vector<std::string>& args) {
-    return test::runProcessWithEnv(SKETCHFORM_EXE, {"SKETCHFORM_VALIDATION=1"}, args);
+    return test::runValidated(SKETCHFORM_EXE, args);
 }
 
 TEST(CliAnimation, BenchRenderUploadsOnlyWhatChanged) {

@@ -35,9 +35,7 @@ using test::readText;
 using test::ScratchDir;
 
 ProcessResult sketchform(const std::vector<std::string>& args, const std::vector<std::string>& env = {}) {
-    std::vector<std::string> all = {"SKETCHFORM_VALIDATION=1"};
-    all.insert(all.end(), env.begin(), env.end());
-    return test::runProcessWithEnv(SKETCHFORM_EXE, all, args);
+    return test::runValidated(SKETCHFORM_EXE, args, env);
 }
 
 // Two lathes, one growing and turning over frames 1-12, one still; a project of its own per test.

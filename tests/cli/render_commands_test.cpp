@@ -34,9 +34,7 @@ const fs::path kAssets = fs::path(SKETCHFORM_SOURCE_DIR) / "assets";
 
 // sketchform with the validation layer on, and any extra environment settings ("NAME=value").
 ProcessResult sketchform(const std::vector<std::string>& args, const std::vector<std::string>& env = {}) {
-    std::vector<std::string> all = {"SKETCHFORM_VALIDATION=1"};
-    all.insert(all.end(), env.begin(), env.end());
-    return test::runProcessWithEnv(SKETCHFORM_EXE, all, args);
+    return test::runValidated(SKETCHFORM_EXE, args, env);
 }
 
 // Pixels that differ from the top-left corner's colour (the background) by more than a little.

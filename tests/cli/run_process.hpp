@@ -120,6 +120,15 @@ inline ProcessResult runProcessWithEnv(const std::string& exe, const std::vector
     return runProcess("/usr/bin/env", all);
 }
 
+// `exe args...` with the Vulkan validation layer on (SKETCHFORM_VALIDATION=1: any validation message
+// fails the command) and any extra environment settings.
+inline ProcessResult runValidated(const std::string& exe, const std::vector<std::string>& args,
+                                  const std::vector<std::string>& env = {}) {
+    std::vector<std::string> all = {"SKETCHFORM_VALIDATION=1"};
+    all.insert(all.end(), env.begin(), env.end());
+    return runProcessWithEnv(exe, all, args);
+}
+
 inline bool contains(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
 }

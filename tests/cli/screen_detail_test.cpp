@@ -64,8 +64,8 @@ TEST(ScreenDetail, EveryExampleLooksAsItDoesAtFullDetail) {
         const char* modes[2] = {"full", "screen"};
         for (int m = 0; m < 2; ++m) {
             const fs::path png = scratch.path() / (example.stem().string() + "-" + modes[m] + ".png");
-            const ProcessResult result = test::runProcessWithEnv(
-                SKETCHFORM_EXE, {"SKETCHFORM_VALIDATION=1"},
+            const ProcessResult result = test::runValidated(
+                SKETCHFORM_EXE,
                 {"render", example.string(), "-o", png.string(), "--size", "1280x720", "--detail", modes[m]});
             ASSERT_EQ(result.exitCode, 0) << result.err;
             triangles[m] = trianglesOf(result.out);
