@@ -95,6 +95,10 @@ struct Mesh {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;  // unit length, smooth (one per vertex)
     std::vector<glm::vec2> uvs;
+    // Linear RGB (0..1), one per vertex, from a component's colour gradient along its arc length
+    // (generate/params.hpp, ArcLengthParams::colour), or empty: the component is its own single colour.
+    // Exports write it (OBJ `v x y z r g b`, glTF COLOR_0) and the renderer multiplies it in.
+    std::vector<glm::vec3> colours;
     std::shared_ptr<const MeshTopology> topology;  // null for an empty mesh
     // The caps split into triangles for drawing. Not part of the shared topology because it depends on
     // the cap's shape: convex caps are fans, others are ear-clipped.
