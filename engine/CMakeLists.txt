@@ -29,7 +29,7 @@ sketchform_module(geometry
 
 sketchform_module(generate
   SOURCES src/generate/common.cpp src/generate/rings.cpp src/generate/detail_errors.cpp src/generate/topology.cpp src/generate/lathe.cpp
-          src/generate/sweep.cpp
+          src/generate/sweep.cpp src/generate/along.cpp
   DEPS sf_geometry)
 
 sketchform_module(scene

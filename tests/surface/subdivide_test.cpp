@@ -1,5 +1,6 @@
 // Catmull-Clark subdivision (issue 14): counts, closed surfaces, the limit surface, UV seams, the plan
 // cache, and the bad cases. The match with Blender's own subdivision is io's test (blender_subdivision).
+#include <sketchform/generate/along.hpp>
 #include <sketchform/generate/lathe.hpp>
 #include <sketchform/generate/params.hpp>
 #include <sketchform/generate/sweep.hpp>
@@ -302,6 +303,34 @@ TEST(Subdivide, SweepsSubdivideToo) {
     if (base->topology->closed) {
         EXPECT_GT(test::signedVolume(out), 0.0);
     }
+}
+
+TEST(Subdivide, CarriesAColourGradientToEveryVertexOnBothPaths) {
+    LatheParams p;
+    p.profile = test::wavyProfile(11);
+    p.sampleLength = 0.05f;
+    p.pointsPerRing = 24;
+    p.capStart = p.capEnd = true;
+    p.along.colours = {{0.0f, glm::vec3(0.0f)}, {1.0f, glm::vec3(1.0f, 0.5f, 0.25f)}};
+    Result<Mesh> base = generateLathe(p);
+    ASSERT_TRUE(base);
+    for (int level = 1; level <= 2; ++level) {
+        Mesh out, reference;
+        ASSERT_TRUE(subdivide(*base, level, out));
+        ASSERT_TRUE(subdivideReference(**subdivisionPlan(base->topology, level), *base, reference));
+        ASSERT_EQ(out.colours.size(), out.positions.size());
+        EXPECT_EQ(reference.colours, out.colours) << "the reference path colours as the fast one";
+        for (std::size_t v = 0; v < out.colours.size(); ++v) {
+            // A linear gradient sampled at every ring and interpolated by u is the gradient itself.
+            const float u = std::clamp(out.uvs[v].x, 0.0f, 1.0f);
+            EXPECT_NEAR(glm::distance(out.colours[v], glm::vec3(1.0f, 0.5f, 0.25f) * u), 0.0f, 1e-5f)
+                << "level " << level << " vertex " << v;
+        }
+    }
+    Mesh plain;
+    p.along.colours.clear();
+    ASSERT_TRUE(subdivide(*generateLathe(p), 1, plain));
+    EXPECT_TRUE(plain.colours.empty());
 }
 
 TEST(SubdivideBadInput, LevelsOutsideZeroToThreeAreErrorsNamingTheField) {

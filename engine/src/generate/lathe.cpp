@@ -1,5 +1,6 @@
 // The lathe (paper, Model Generation): rings from a revolved profile, moved and tilted by drawn offset
 // functions. See lathe.hpp for the contract.
+#include <sketchform/generate/along.hpp>
 #include <sketchform/generate/lathe.hpp>
 #include <sketchform/geometry/function.hpp>
 
@@ -33,7 +34,7 @@ Result<void> validateLatheInputs(const LatheParams& params) {
             return fail(name, ": ", f.error().message);
         }
     }
-    return {};
+    return validateAlong(params.along);
 }
 
 Result<void> checkLatheBudget(const LatheParams& params, std::size_t samples) {
@@ -165,6 +166,9 @@ Result<void> latheRings(const LatheParams& params, RingSet& set) {
     set.wrap = closedProfile;
     // The repeated ring is ring 0 again, advance direction included (a collapsed ring's normal).
     if (closedProfile && count >= 2) set.rings.back().tangent = set.rings.front().tangent;
+    const bool circlesAssigned = extent && circles;
+    applyAlong(set, params.along);
+    if (!params.along.scale.empty()) extent.reset();  // the radii changed: markPoles measures them again
     // A profile end on the axis (within rounding) is a pole: one vertex, a fan, no cap.
     if (extent && !closedProfile) {
         markPoles(set, *extent);
@@ -173,9 +177,10 @@ Result<void> latheRings(const LatheParams& params, RingSet& set) {
     }
     // No offsets: every ring is (x, 0, 0) + |y| (0, cos, sin), the case the per-vertex pass can shade
     // without a square root per vertex (rings.hpp). Cross sections change the shape, so they do not.
-    set.coaxialCircles = !fy && !fz && params.crossSections.empty();
+    // A twist turns the circle's axes away from (0, r, 0), (0, 0, r), so it is not that case either.
+    set.coaxialCircles = !fy && !fz && params.crossSections.empty() && params.along.twist.empty();
 
-    return detail::buildSections(set, params.pointsPerRing, params.crossSections, extent && circles);
+    return detail::buildSections(set, params.pointsPerRing, params.crossSections, circlesAssigned);
 }
 
 Result<void> generateLathe(const LatheParams& params, Mesh& out) {

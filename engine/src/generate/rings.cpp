@@ -482,6 +482,14 @@ void expandRings(const RingSet& set, Mesh& out) {
         }
     }
 
+    if (set.ringColours.size() == ringCount) {
+        out.colours.resize(total);
+        for (std::size_t i = 0; i < ringCount; ++i) {
+            std::fill_n(out.colours.begin() + static_cast<std::ptrdiff_t>(i * n), n, set.ringColours[i]);
+        }
+    } else {
+        out.colours.clear();
+    }
     attachFaces(set, out);
 }
 

@@ -1,5 +1,6 @@
 // The side-view cross-section sweep (paper, Model Generation and Central Curve Auto-generation). See
 // sweep.hpp for the contract.
+#include <sketchform/generate/along.hpp>
 #include <sketchform/generate/sweep.hpp>
 #include <sketchform/geometry/segment_bvh.hpp>
 
@@ -59,6 +60,7 @@ Result<void> validateSweep(const SweepParams& params) {
         !ok) {
         return ok;
     }
+    if (Result<void> ok = validateAlong(params.along); !ok) return ok;
     // The budget is checked on the central curve's length, before anything is sampled. The automatic
     // curve is never longer than half the outline (it is the mean of two halves).
     const Polyline& central = params.central;
@@ -127,6 +129,7 @@ Result<void> sweepRings(const SweepParams& params, RingSet& set) {
     set.capStart = params.capStart;
     set.capEnd = params.capEnd;
     set.wrap = false;
+    applyAlong(set, params.along);
     // A tip, where the outline meets the central curve, is a pole: one vertex, a fan, no cap.
     markPoles(set);
     return detail::buildSections(set, params.pointsPerRing, params.crossSections);

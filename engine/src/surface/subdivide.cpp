@@ -762,12 +762,44 @@ int gridRow(const float* b, const float* d, float sign, std::uint32_t columns, c
 namespace {
 Result<void> subdivideFast(const SubdivisionPlan& plan, const Mesh& base, Mesh& out,
                            std::vector<glm::vec2>* uvMemo);
+
+// Mesh::colours of a subdivided mesh. A ring mesh's colours are one per ring, the colour gradient at the
+// ring's u (generate/along.hpp), so each output vertex takes the base rings' colours linearly
+// interpolated at its own u (its UV's): exact at every ring and as smooth as the rings are dense.
+void colourFromRings(const Mesh& base, Mesh& out) {
+    const MeshTopology& t = *base.topology;
+    if (base.colours.size() != base.positions.size() || t.rings < 1 || t.pointsPerRing < 1) {
+        out.colours.clear();
+        return;
+    }
+    thread_local std::vector<float> ringU;
+    ringU.resize(t.rings);
+    for (std::uint32_t i = 0; i < t.rings; ++i) ringU[i] = base.uvs[std::size_t{i} * t.pointsPerRing].x;
+    auto colourOf = [&](std::uint32_t i) { return base.colours[std::size_t{i} * t.pointsPerRing]; };
+    out.colours.resize(out.positions.size());
+    for (std::size_t v = 0; v < out.colours.size(); ++v) {
+        const float u = out.uvs[v].x;
+        const auto it = std::upper_bound(ringU.begin(), ringU.end(), u);
+        if (it == ringU.begin()) {
+            out.colours[v] = colourOf(0);
+        } else if (it == ringU.end()) {
+            out.colours[v] = colourOf(t.rings - 1);
+        } else {
+            const auto i = static_cast<std::uint32_t>(it - ringU.begin());
+            const float span = ringU[i] - ringU[i - 1];
+            const float w = span > 0.0f ? (u - ringU[i - 1]) / span : 1.0f;
+            out.colours[v] = colourOf(i - 1) + (colourOf(i) - colourOf(i - 1)) * w;
+        }
+    }
+}
 }  // namespace
 
 Result<void> subdivide(const SubdivisionPlan& plan, const Mesh& base, Mesh& out,
                        std::vector<glm::vec2>* uvMemo) {
     try {
-        return subdivideFast(plan, base, out, uvMemo);
+        Result<void> ok = subdivideFast(plan, base, out, uvMemo);
+        if (ok) colourFromRings(base, out);
+        return ok;
     } catch (const std::bad_alloc&) {
         if (uvMemo) uvMemo->clear();  // out's UVs may be half written
         return fail("out of memory while subdividing");
@@ -934,6 +966,7 @@ Result<void> subdivideReference(const SubdivisionPlan& plan, const Mesh& base, M
         out.normals[c] = unitOrZero(glm::cross(du, dv), degenerate);
     }
     if (degenerate) repairNormals(plan, out);
+    colourFromRings(base, out);
     return {};
 }
 

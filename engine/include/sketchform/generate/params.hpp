@@ -9,6 +9,8 @@
 
 #include <sketchform/geometry/polyline.hpp>
 
+#include <glm/vec3.hpp>
+
 #include <cstdint>
 #include <vector>
 
@@ -33,6 +35,38 @@ struct CrossSectionKey {
     bool operator==(const CrossSectionKey&) const = default;
 };
 
+// Functions along the generating curve (the lathe's profile, the sweep's central curve) of its
+// normalised arc length t: 0 at the start, 1 at the end, the proportion each ring's RingFrame::u and UV
+// u already carry. The paper's proposed extension (Discussion: "parameterizing other variables along arc
+// length ... colour gradients, offsets/rotations"). generate/along.hpp evaluates and checks them.
+//
+// twist and scale are drawn functions: points (t, value) in order of t (0 <= t <= 1, non-decreasing; two
+// points at one t make a step), >= 2 points, linear between points and flat outside them; empty for none.
+//   twist: degrees each ring turns about the curve's tangent, from its A axis towards its B axis (the
+//          section's shape and the UV seam turn with it), |value| <= kMaxTwistDegrees.
+//   scale: a multiplier of each ring's size (its radius, or a drawn cross section's extent), 0..kMaxScale.
+//          It tapers by length, not by x, so it works on a profile that doubles back.
+// colours: the colour gradient, stops in order of position (0..1, non-decreasing), >= 2 of them, linear
+//          RGB in 0..1; linear between stops, flat outside; empty for none (the component's own colour).
+//          Written into Mesh::colours (one per vertex, the colour at its ring's u).
+// None of them changes a vertex count (the constant-topology rule): they only move and colour rings.
+inline constexpr float kMaxTwistDegrees = 36000.0f;  // a hundred turns
+inline constexpr float kMaxScale = 1000.0f;
+inline constexpr std::size_t kMaxColourStops = 256;
+inline constexpr std::size_t kMaxAlongPoints = 4096;  // points of one drawn twist or scale function
+struct ColourStop {
+    float position = 0.0f;
+    glm::vec3 colour{1.0f};
+    bool operator==(const ColourStop&) const = default;
+};
+struct AlongParams {
+    Polyline twist;
+    Polyline scale;
+    std::vector<ColourStop> colours;
+    [[nodiscard]] bool empty() const { return twist.empty() && scale.empty() && colours.empty(); }
+    bool operator==(const AlongParams&) const = default;
+};
+
 struct LatheParams {
     Polyline profile;           // open or closed, >= 2 points; may double back in x
     float sampleLength = 0.1f;  // arc length between rings, > 0
@@ -43,6 +77,7 @@ struct LatheParams {
     bool capStart = false;      // close the first ring with one n-gon
     bool capEnd = false;        // close the last ring with one n-gon
     std::vector<CrossSectionKey> crossSections;  // empty: circles
+    AlongParams along;                           // twist, scale and colour along the profile
     bool operator==(const LatheParams&) const = default;
 };
 
@@ -54,6 +89,7 @@ struct SweepParams {
     bool capStart = false;
     bool capEnd = false;
     std::vector<CrossSectionKey> crossSections;
+    AlongParams along;  // twist, scale and colour along the central curve
     bool operator==(const SweepParams&) const = default;
 };
 

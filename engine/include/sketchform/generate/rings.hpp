@@ -72,6 +72,9 @@ struct RingSet {
     // so the per-vertex pass writes it as (a, b cos, b sin) with a and b per ring, without a square root
     // per vertex. The result equals the general formula up to rounding (tests compare the two).
     bool coaxialCircles = false;
+    // One linear RGB colour per ring (the colour gradient at its u: generate/along.hpp), or empty for
+    // none. expandRings writes it to every point of the ring (Mesh::colours).
+    std::vector<glm::vec3> ringColours;
 };
 
 // The unit circle as a section table entry: point j at angle 2*pi*j/n, counter-clockwise from +A.
