@@ -119,6 +119,28 @@ TEST(Evaluate, ConstantTopologyKeepsTheVertexCountAtEveryFrame) {
     EXPECT_NE(last.positions.size(), first.positions.size());
 }
 
+TEST(Evaluate, ConstantTopologyHoldsWhileTwistScaleAndGradientChange) {
+    Component a = latheComponent({{0, 1}, {2, 1}, {4, 1}});
+    a.lathe.pointsPerRing = 12;
+    Component b = a;
+    b.lathe.along.twist = Polyline{{{0, 0}, {0.3f, 40}, {0.7f, -20}, {1, 360}}, false};
+    b.lathe.along.scale = Polyline{{{0, 1}, {1, 0}}, false};
+    b.lathe.along.colours = {{0.0f, {1, 0, 0}}, {0.5f, {0, 1, 0}}, {1.0f, {0, 0, 1}}};
+    const Track track{{keyAt(0, a, EasingKind::Elastic), keyAt(29, b)}, true};
+    Mesh first;
+    ASSERT_TRUE(generateComponent(*evaluateAt(a, track, 0.0f), first));
+    EXPECT_TRUE(first.colours.empty());
+    for (int f = 1; f < 30; ++f) {
+        const Result<Component> c = evaluateAt(a, track, static_cast<float>(f));
+        ASSERT_TRUE(c) << c.error().message;
+        EXPECT_EQ(c->lathe.along.twist.size(), 4u) << "resampled to the most points any key has";
+        Mesh mesh;
+        ASSERT_TRUE(generateComponent(*c, mesh)) << "frame " << f;
+        EXPECT_EQ(mesh.positions.size(), first.positions.size()) << "frame " << f;
+        EXPECT_EQ(mesh.colours.size(), mesh.positions.size()) << "frame " << f;
+    }
+}
+
 TEST(Evaluate, ConstantTopologyHoldsASweepsRingCount) {
     Component a = sweepComponent(1.0f);
     Component b = sweepComponent(2.0f);

@@ -1,4 +1,5 @@
 #include <sketchform/anim/interpolate.hpp>
+#include <sketchform/generate/along.hpp>
 #include <sketchform/geometry/function.hpp>
 
 #include "anim/anim_fixtures.hpp"
@@ -148,6 +149,56 @@ TEST(Interpolate, OffsetsDrawnInOppositeDirectionsInterpolateAsFunctions) {
     EXPECT_FLOAT_EQ(f.minX(), 0.0f);
     EXPECT_FLOAT_EQ(f.maxX(), 2.0f) << "not collapsed to the middle";
     EXPECT_FLOAT_EQ(f.evaluate(1.0f), 1.0f);
+}
+
+TEST(Interpolate, TwistAndScaleLerpAsCurvesAndGrowInFromTheirIdentity) {
+    ComponentInputs a = latheInputs(), b = latheInputs();
+    a.lathe.along.twist = Polyline{{{0, 0}, {1, 90}}, false};
+    b.lathe.along.twist = Polyline{{{0, 0}, {1, 270}}, false};
+    b.lathe.along.scale = Polyline{{{0, 2}, {1, 0.5f}}, false};
+    const AlongParams m = interpolateInputs(ComponentKind::Lathe, a, b, 0.5f).lathe.along;
+    ASSERT_TRUE(validateAlong(m));
+    EXPECT_FLOAT_EQ(alongValue(m.twist, 1.0f), 180.0f);
+    EXPECT_FLOAT_EQ(alongValue(m.twist, 0.0f), 0.0f);
+    // Scale against none: the partner is scale 1 at the same t, so the values move half way to it.
+    EXPECT_FLOAT_EQ(alongValue(m.scale, 0.0f), 1.5f);
+    EXPECT_FLOAT_EQ(alongValue(m.scale, 1.0f), 0.75f);
+    EXPECT_FLOAT_EQ(m.scale.points.back().x, 1.0f) << "t samples stay put";
+    // Equal keys come back exactly; both empty stay empty.
+    EXPECT_EQ(interpolateInputs(ComponentKind::Lathe, a, a, 0.3f).lathe.along, a.lathe.along);
+    EXPECT_TRUE(interpolateInputs(ComponentKind::Lathe, a, b, 0.3f).lathe.along.colours.empty());
+}
+
+TEST(Interpolate, GradientsLerpStopByStopOrAtTheUnionOfTheirPositions) {
+    ComponentInputs a = latheInputs(), b = latheInputs();
+    a.sweep = sweepComponent().sweep;
+    b.sweep = a.sweep;
+    a.sweep.along.colours = {{0.0f, {1, 0, 0}}, {1.0f, {0, 0, 1}}};
+    b.sweep.along.colours = {{0.5f, {0, 1, 0}}, {1.0f, {0, 0, 0}}};
+    const std::vector<ColourStop> same =
+        interpolateInputs(ComponentKind::Sweep, a, b, 0.5f).sweep.along.colours;
+    ASSERT_EQ(same.size(), 2u);
+    EXPECT_FLOAT_EQ(same[0].position, 0.25f);
+    EXPECT_EQ(same[0].colour, glm::vec3(0.5f, 0.5f, 0));
+    // Three stops against two: sampled at 0, 0.5 and 1, each keeping its own look at its key.
+    b.sweep.along.colours = {{0.0f, {0, 1, 0}}, {0.5f, {1, 1, 1}}, {1.0f, {0, 1, 0}}};
+    const std::vector<ColourStop> mixed =
+        interpolateInputs(ComponentKind::Sweep, a, b, 0.5f).sweep.along.colours;
+    ASSERT_EQ(mixed.size(), 3u);
+    EXPECT_FLOAT_EQ(mixed[1].position, 0.5f);
+    EXPECT_EQ(mixed[1].colour, glm::vec3(0.75f, 0.5f, 0.75f));  // (0.5, 0, 0.5) against (1, 1, 1)
+    // An overshooting easing keeps colours in 0..1.
+    const std::vector<ColourStop> over =
+        interpolateInputs(ComponentKind::Sweep, a, b, 1.6f).sweep.along.colours;
+    for (const ColourStop& s : over) {
+        for (int c = 0; c < 3; ++c) EXPECT_TRUE(s.colour[c] >= 0.0f && s.colour[c] <= 1.0f);
+    }
+    // Against none it fades from white.
+    b.sweep.along.colours.clear();
+    const std::vector<ColourStop> fade =
+        interpolateInputs(ComponentKind::Sweep, b, a, 0.25f).sweep.along.colours;
+    ASSERT_EQ(fade.size(), 2u);
+    EXPECT_EQ(fade[0].colour, glm::vec3(1.0f, 0.75f, 0.75f));
 }
 
 TEST(Interpolate, CrossSectionsWithTheSameCountLerpByIndex) {

@@ -1,6 +1,7 @@
 // Interpolation of component inputs between keys, and constant topology. See interpolate.hpp for the
 // rules; the comments here say why they are what they are.
 #include <sketchform/anim/interpolate.hpp>
+#include <sketchform/generate/along.hpp>
 #include <sketchform/generate/sweep.hpp>
 #include <sketchform/geometry/function.hpp>
 
@@ -82,6 +83,75 @@ std::vector<CrossSectionKey> lerpSections(const std::vector<CrossSectionKey>& a,
     return out;
 }
 
+// A twist or scale function. Against none, the partner is the function's identity (twist 0, scale 1) at
+// the same t samples, so only the values move towards it, as offsets grow in from flat.
+Polyline lerpAlongFunction(const Polyline& a, const Polyline& b, float t, std::size_t count, float identity) {
+    if (a.empty() && b.empty()) return {};
+    if (a.empty() || b.empty()) {
+        Polyline out = a.empty() ? b : a;
+        const float weight = a.empty() ? t : 1.0f - t;
+        for (glm::vec2& p : out.points) p.y = identity + (p.y - identity) * weight;
+        return out;
+    }
+    return lerpCurve(a, b, t, count);
+}
+
+// Gradients: stop by stop when both have as many; otherwise both evaluated at every position either has
+// (their union, in order), so each keeps its look at its own key. Against none, a's or b's colours fade
+// to and from white, the colour a component without a gradient is multiplied by.
+std::vector<ColourStop> lerpGradient(const std::vector<ColourStop>& a, const std::vector<ColourStop>& b,
+                                     float t) {
+    if (a.empty() && b.empty()) return {};
+    const std::vector<ColourStop> white = {{0.0f, glm::vec3(1.0f)}, {1.0f, glm::vec3(1.0f)}};
+    const std::vector<ColourStop>& from = a.size() >= 2 ? a : white;
+    const std::vector<ColourStop>& to = b.size() >= 2 ? b : white;
+    std::vector<ColourStop> out;
+    if (from.size() == to.size()) {
+        out.resize(from.size());
+        for (std::size_t i = 0; i < from.size(); ++i) {
+            out[i].position = std::clamp(lerp(from[i].position, to[i].position, t), 0.0f, 1.0f);
+            out[i].colour = lerp(from[i].colour, to[i].colour, t);
+        }
+    } else {
+        std::vector<float> positions;
+        for (const ColourStop& s : from) positions.push_back(s.position);
+        for (const ColourStop& s : to) positions.push_back(s.position);
+        std::sort(positions.begin(), positions.end());
+        positions.erase(std::unique(positions.begin(), positions.end()), positions.end());
+        for (const float x : positions) {
+            out.push_back({x, lerp(gradientColour(from, x), gradientColour(to, x), t)});
+        }
+    }
+    // An overshooting easing stays within 0..1; std::clamp keeps a NaN, so it still fails validation.
+    for (ColourStop& s : out) {
+        for (int c = 0; c < 3; ++c) s.colour[c] = std::clamp(s.colour[c], 0.0f, 1.0f);
+    }
+    // Positions stay in order: two increasing lists lerp to an increasing list (clamped or not).
+    return out;
+}
+
+// An overshooting easing extrapolates, which can take t out of 0..1, out of order, or a scale below 0:
+// t is clamped and kept in order, values kept in their ranges (an overshoot pinches a scale to 0 rather
+// than turning the ring inside out). std::clamp and std::max keep a NaN, so it still fails validation.
+void keepInRange(Polyline& f, float lo, float hi) {
+    for (std::size_t i = 0; i < f.size(); ++i) {
+        glm::vec2& p = f.points[i];
+        p.x = std::clamp(p.x, 0.0f, 1.0f);
+        if (i > 0) p.x = std::max(p.x, f.points[i - 1].x);
+        p.y = std::clamp(p.y, lo, hi);
+    }
+}
+
+AlongParams lerpAlong(const AlongParams& a, const AlongParams& b, float t, const TopologyLock* lock) {
+    AlongParams out;
+    out.twist = lerpAlongFunction(a.twist, b.twist, t, lock ? lock->twistPoints : 0, 0.0f);
+    out.scale = lerpAlongFunction(a.scale, b.scale, t, lock ? lock->scalePoints : 0, 1.0f);
+    keepInRange(out.twist, -kMaxTwistDegrees, kMaxTwistDegrees);
+    keepInRange(out.scale, 0.0f, kMaxScale);
+    out.colours = lerpGradient(a.colours, b.colours, t);
+    return out;
+}
+
 // Resolution inputs never extrapolate: see interpolate.hpp.
 float lerpSampleLength(float a, float b, float t) {
     return lerp(a, b, std::clamp(t, 0.0f, 1.0f));
@@ -111,6 +181,7 @@ LatheParams lerpLathe(const LatheParams& a, const LatheParams& b, float t, const
     out.capEnd = pick(a.capEnd, b.capEnd, t);
     out.crossSections =
         lerpSections(a.crossSections, b.crossSections, t, lock ? lock->sectionShapePoints : 0);
+    out.along = lerpAlong(a.along, b.along, t, lock);
     return out;
 }
 
@@ -128,6 +199,7 @@ SweepParams lerpSweep(const SweepParams& a, const SweepParams& b, float t, const
     out.capEnd = pick(a.capEnd, b.capEnd, t);
     out.crossSections =
         lerpSections(a.crossSections, b.crossSections, t, lock ? lock->sectionShapePoints : 0);
+    out.along = lerpAlong(a.along, b.along, t, lock);
     return out;
 }
 
@@ -164,6 +236,9 @@ TopologyLock topologyLock(ComponentKind kind, const Track& track) {
         for (const CrossSectionKey& s : sections) {
             lock.sectionShapePoints = std::max(lock.sectionShapePoints, s.shape.size());
         }
+        const AlongParams& along = kind == ComponentKind::Lathe ? in.lathe.along : in.sweep.along;
+        lock.twistPoints = std::max(lock.twistPoints, along.twist.size());
+        lock.scalePoints = std::max(lock.scalePoints, along.scale.size());
         if (kind == ComponentKind::Sweep && !in.sweep.central.empty()) {
             lock.centralPoints = std::max(lock.centralPoints, in.sweep.central.size());
         }
@@ -205,6 +280,9 @@ TopologyLock topologyLock(ComponentKind kind, const Track& track) {
 void applyTopologyLock(ComponentKind kind, const TopologyLock& lock, ComponentInputs& inputs) {
     auto& sections = kind == ComponentKind::Lathe ? inputs.lathe.crossSections : inputs.sweep.crossSections;
     for (CrossSectionKey& s : sections) resampleTo(s.shape, lock.sectionShapePoints);
+    AlongParams& along = kind == ComponentKind::Lathe ? inputs.lathe.along : inputs.sweep.along;
+    resampleTo(along.twist, lock.twistPoints);
+    resampleTo(along.scale, lock.scalePoints);
     if (kind == ComponentKind::Lathe) {
         LatheParams& p = inputs.lathe;
         p.profile.closed = lock.profileClosed;

@@ -22,6 +22,15 @@
 //   Central curve (sweep) an empty central curve means the automatic one (sweep.hpp, autoCentralCurve of
 //                 that key's bounding curve), and is interpolated as that curve against a drawn one. Both
 //                 are read as open paths, as the sweep reads them.
+//   Along         twist and scale (generate/params.hpp, AlongParams) are functions of t drawn as curves:
+//                 interpolated as curves, by arc length. Against none, the partner is the identity
+//                 (twist 0, scale 1) at the same t, so only the values move. An overshooting easing
+//                 keeps t in 0..1 and in order, and the values in range (a scale pinches at 0). Colour
+//                 gradients with as
+//                 many stops lerp stop by stop (positions clamped to 0..1, colours clamped to 0..1);
+//                 otherwise both gradients are sampled at the union of their positions and those colours
+//                 lerp; against none, the other is white (the colour a gradient multiplies).
+//                 Resampling by arc length never changes a vertex count: these only move and colour rings.
 //   Cross sections with the same number of sections in both keys, matched by index: positions lerp
 //                 (clamped to 0..1), shapes as curves. With different numbers, a's whole list is held
 //                 while t < 0.5 and b's is used from t >= 0.5.
@@ -36,7 +45,8 @@
 //
 // Constant topology (Track::constantTopology): the mesh keeps the first key's vertex count and layout
 // at every frame. After interpolation (and at keys, and before the first and after the last key):
-//   - every curve is resampled to the largest point count that curve has in any key of the track;
+//   - every curve (the twist and scale functions included) is resampled to the largest point count
+//     that curve has in any key of the track;
 //   - pointsPerRing, capStart, capEnd and the closedness of the profile (lathe) are the first key's;
 //   - sampleLength is replaced by L / d, where L is the arc length of the generating curve at this frame
 //     (lathe: the profile; sweep: the central curve, automatic when empty) and d the number of segments
@@ -62,6 +72,8 @@ struct TopologyLock {
     std::size_t boundingPoints = 0;
     std::size_t centralPoints = 0;
     std::size_t sectionShapePoints = 0;
+    std::size_t twistPoints = 0;  // the along functions (interpolated as curves)
+    std::size_t scalePoints = 0;
     std::size_t samples = 0;  // n of interpolate.hpp: samples along the first key's generating curve
     int pointsPerRing = 32;
     bool capStart = false;
