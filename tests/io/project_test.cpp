@@ -1,3 +1,4 @@
+#include <sketchform/anim/keyframes.hpp>
 #include <sketchform/io/project.hpp>
 
 #include "io/io_fixtures.hpp"
@@ -226,13 +227,73 @@ TEST(ProjectFile, RejectsMissingRequiredFields) {
 }
 
 TEST(ProjectFile, RejectsNewerVersion) {
-    EXPECT_EQ(errorOf(project(latheJson(), 2)),
-              "input was written by a newer Sketchform (format version 2; this build reads up to 1)");
+    EXPECT_EQ(errorOf(project(latheJson(), 3)),
+              "input was written by a newer Sketchform (format version 3; this build reads up to 2)");
     auto result = parseProject(project("", 7), "scene.sketchform");
     ASSERT_FALSE(result.ok());
     EXPECT_EQ(
         result.error().message,
-        "scene.sketchform was written by a newer Sketchform (format version 7; this build reads up to 1)");
+        "scene.sketchform was written by a newer Sketchform (format version 7; this build reads up to 2)");
+}
+
+TEST(ProjectFile, AlongFunctionsRoundTripAsVersion2AndOlderFilesLoadWithout) {
+    Document doc = test::richDocument();
+    const ComponentId id = doc.components().front().id;
+    Component c = *doc.find(id);
+    AlongParams& along = c.kind == ComponentKind::Lathe ? c.lathe.along : c.sweep.along;
+    along.twist = Polyline{{{0.0f, 0.0f}, {0.5f, 30.0f}, {1.0f, 720.0f}}, false};
+    along.scale = Polyline{{{0.0f, 1.0f}, {1.0f, 0.125f}}, false};
+    along.colours = {{0.0f, {0.9f, 0.1f, 0.0f}}, {0.4f, {1.0f, 1.0f, 1.0f}}, {1.0f, {0.0f, 0.2f, 0.7f}}};
+    ASSERT_TRUE(doc.update(id, c));
+    const std::string text = serializeProject(doc);
+    EXPECT_NE(text.find(R"("version": 2)"), std::string::npos);
+    auto loaded = parseProject(text);
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    const Component& back = *loaded->find(id);
+    EXPECT_EQ(back.kind == ComponentKind::Lathe ? back.lathe.along : back.sweep.along, along);
+    EXPECT_EQ(serializeProject(*loaded), text);
+    // Without any, the file is version 1 and has no "along": what older Sketchforms wrote and read.
+    const std::string plain = serializeProject(test::richDocument());
+    EXPECT_NE(plain.find(R"("version": 1)"), std::string::npos);
+    EXPECT_EQ(plain.find("along"), std::string::npos);
+    auto old = parseProject(project(latheJson()));
+    ASSERT_TRUE(old.ok()) << old.error().message;
+    EXPECT_TRUE(old->components().front().lathe.along.empty());
+    // Only a gradient, only on a key: still version 2.
+    Document keyed = test::richDocument();
+    Component k = *keyed.find(id);
+    k.track.keys = {Key{0.0f, inputsOf(k), {}}, Key{10.0f, inputsOf(k), {}}};
+    (k.kind == ComponentKind::Lathe ? k.track.keys[1].inputs.lathe.along : k.track.keys[1].inputs.sweep.along)
+        .colours = {{0.0f, {0, 0, 0}}, {1.0f, {1, 1, 1}}};
+    ASSERT_TRUE(keyed.update(id, k));
+    EXPECT_NE(serializeProject(keyed).find(R"("version": 2)"), std::string::npos);
+}
+
+TEST(ProjectFile, RejectsBadAlongFunctionsNamingWhatIsWrong) {
+    const std::pair<const char*, const char*> cases[] = {
+        {R"({"twist": {"points": [[0, 1]]}})", "twist: a function needs at least 2 points"},
+        {R"({"scale": {"points": [[0, 1], [0.7, 1], [0.2, 1]]}})", "scale: the points are unsorted"},
+        {R"({"scale": {"points": [[0, 1], [1, -2]]}})", "scale: point 1 is -2"},
+        {R"({"colours": [{"position": 0, "colour": [2, 0, 0]}, {"position": 1}]})",
+         "colour gradient: stop 0's colour"},
+        {R"({"colours": [{"position": 0.5, "colour": [1, 0, 0]}]})",
+         "colour gradient: it needs at least 2 stops"},
+        {R"({"colours": 3})", "components[0].lathe.along.colours: expected an array"},
+        {R"({"twist": [[0, 0], [1, 1]]})", "components[0].lathe.along.twist: expected an object"},
+        {R"({"colours": [{"position": "start", "colour": [1, 0, 0]}]})",
+         "components[0].lathe.along.colours[0].position: expected a number"},
+    };
+    for (const auto& [along, message] : cases) {
+        const std::string text = R"({"id": 1, "kind": "lathe", "lathe": {"profile": {"points": [[0, 0.5], [2, 0.5]]},
+            "along": )" + std::string(along) + "}}";
+        const std::string error = errorOf(project(text, 2));
+        EXPECT_NE(error.find(message), std::string::npos) << along << ": " << error;
+    }
+    std::string many = R"({"id": 1, "kind": "lathe", "lathe": {"profile": {"points": [[0, 0.5], [2, 0.5]]},
+        "along": {"colours": [)";
+    for (int i = 0; i < 300; ++i) many += std::string(i ? "," : "") + R"({"position": 0})";
+    many += "]}}}";
+    EXPECT_NE(errorOf(project(many, 2)).find("more than the limit of 256"), std::string::npos);
 }
 
 TEST(ProjectFile, RejectsUnknownKind) {

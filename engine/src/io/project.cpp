@@ -121,6 +121,29 @@ void writeCrossSections(Out& ar, const std::vector<CrossSectionKey>& keys) {
     ar.finishNode();
 }
 
+// Left out when empty, and each function and the gradient only when present, so files without them are
+// written exactly as before (and as version 1: see serialize).
+void writeAlong(Out& ar, const AlongParams& along) {
+    if (along.empty()) return;
+    ar.setNextName("along");
+    ar.startNode();
+    if (!along.twist.empty()) writePolyline(ar, "twist", along.twist);
+    if (!along.scale.empty()) writePolyline(ar, "scale", along.scale);
+    if (!along.colours.empty()) {
+        ar.setNextName("colours");
+        ar.startNode();
+        ar.makeArray();
+        for (const ColourStop& stop : along.colours) {
+            ar.startNode();
+            ar(cereal::make_nvp("position", storedValue(stop.position)));
+            writeVec3(ar, "colour", stop.colour);
+            ar.finishNode();
+        }
+        ar.finishNode();
+    }
+    ar.finishNode();
+}
+
 void writeLathe(Out& ar, const LatheParams& p) {
     ar.setNextName("lathe");
     ar.startNode();
@@ -133,6 +156,7 @@ void writeLathe(Out& ar, const LatheParams& p) {
     ar(cereal::make_nvp("capStart", p.capStart));
     ar(cereal::make_nvp("capEnd", p.capEnd));
     writeCrossSections(ar, p.crossSections);
+    writeAlong(ar, p.along);
     ar.finishNode();
 }
 
@@ -146,6 +170,7 @@ void writeSweep(Out& ar, const SweepParams& p) {
     ar(cereal::make_nvp("capStart", p.capStart));
     ar(cereal::make_nvp("capEnd", p.capEnd));
     writeCrossSections(ar, p.crossSections);
+    writeAlong(ar, p.along);
     ar.finishNode();
 }
 
@@ -219,6 +244,18 @@ void writeComponent(Out& ar, const Component& c) {
     ar.finishNode();
 }
 
+bool usesAlong(const Component& c) {
+    if (!c.lathe.along.empty() || !c.sweep.along.empty()) return true;
+    return std::any_of(c.track.keys.begin(), c.track.keys.end(), [](const Key& key) {
+        return !key.inputs.lathe.along.empty() || !key.inputs.sweep.along.empty();
+    });
+}
+
+bool usesAlong(const Document& document) {
+    return std::any_of(document.components().begin(), document.components().end(),
+                       [](const Component& c) { return usesAlong(c); });
+}
+
 std::string serialize(const Document& document) {
     std::ostringstream stream;
     {
@@ -228,7 +265,10 @@ std::string serialize(const Document& document) {
         constexpr int kAllDecimals = rapidjson::Writer<rapidjson::OStreamWrapper>::kDefaultMaxDecimalPlaces;
         Out ar(stream, Out::Options(kAllDecimals, Out::Options::IndentChar::space, 2));
         ar(cereal::make_nvp("format", std::string(kFormatName)));
-        ar(cereal::make_nvp("version", kProjectVersion));
+        // Version 2 added "along"; a document that uses none is written as version 1, byte for byte as
+        // before, so older Sketchforms still open it. One that does is refused by them (a newer version)
+        // instead of opening with its twist, scale and gradients silently dropped.
+        ar(cereal::make_nvp("version", usesAlong(document) ? kProjectVersion : 1));
         ar.setNextName("components");
         ar.startNode();
         ar.makeArray();
@@ -633,6 +673,28 @@ public:
         leave();
     }
 
+    void field(const char* name, AlongParams& out) {
+        Scope scope(*this, name);
+        if (!enter(name, false, false)) return;
+        field("twist", out.twist);
+        field("scale", out.scale);
+        {
+            Scope colours(*this, "colours");
+            if (enter("colours", true, false)) {
+                out.colours.resize(arraySize(kMaxColourStops, "colour stops"));
+                for (std::size_t i = 0; i < out.colours.size(); ++i) {
+                    Scope element(*this, i);
+                    enter(nullptr, false, true);
+                    field("position", out.colours[i].position);
+                    field("colour", out.colours[i].colour);
+                    leave();
+                }
+                leave();
+            }
+        }
+        leave();
+    }
+
     [[nodiscard]] const std::string& path() const { return path_; }
 
 private:
@@ -674,6 +736,7 @@ void readLathe(Reader& r, LatheParams& p) {
     r.field("capStart", p.capStart);
     r.field("capEnd", p.capEnd);
     r.field("crossSections", p.crossSections);
+    r.field("along", p.along);
     r.leave();
 }
 
@@ -687,6 +750,7 @@ void readSweep(Reader& r, SweepParams& p) {
     r.field("capStart", p.capStart);
     r.field("capEnd", p.capEnd);
     r.field("crossSections", p.crossSections);
+    r.field("along", p.along);
     r.leave();
 }
 

@@ -20,7 +20,7 @@
 // "<source> is not valid JSON (line 4, column 2: ...)"): text that is not JSON, not UTF-8 or holds a NUL
 // byte; NaN/Infinity; nesting deeper than 32 levels; numbers over 1000 characters or a zero with a large
 // exponent; a newer version; more than kMaxComponents components, kMaxCurvePoints points per curve or
-// cross sections per list, or kMaxKeys keys per track (before allocating them); curve coordinates beyond
+// cross sections per list, kMaxColourStops colour stops, or kMaxKeys keys per track (before allocating them); curve coordinates beyond
 // kMaxCoordinate; duplicate ids, unknown parents and parent cycles; tracks failing validateTrack and a
 // timeline failing validateTimeline; unknown easing kinds; a mirror of nothing, of itself or of a
 // mirror, an unknown mirror axis, a mirror with a parent, keys or another kind than its source's; and
@@ -36,7 +36,10 @@
 
 namespace sf {
 
-inline constexpr int kProjectVersion = 1;
+// Version 2 added a lathe's or sweep's "along" (generate/params.hpp, AlongParams): {"twist": polyline,
+// "scale": polyline, "colours": [{"position": number, "colour": [r, g, b]}, ...]}, each member present
+// only when set. A document without any is still written as version 1.
+inline constexpr int kProjectVersion = 2;
 // rapidjson's in-memory tree takes several times the text's size, so the cap on the text is what bounds
 // a load's memory. 64 MiB holds about a million curve points, far more than any drawn scene.
 inline constexpr std::size_t kMaxProjectBytes = std::size_t{64} << 20;  // 64 MiB
