@@ -31,6 +31,7 @@ struct ParsedObj {
     std::vector<glm::vec3> v;
     std::vector<glm::vec2> vt;
     std::vector<glm::vec3> vn;
+    std::vector<glm::vec3> colours;  // of `v x y z r g b` lines, by v index
     std::vector<Object> objects;
     std::vector<std::string> problems;
 };
@@ -51,6 +52,11 @@ ParsedObj parseObj(const std::string& text) {
             glm::vec3 p;
             in >> p.x >> p.y >> p.z;
             (tag == "v" ? out.v : out.vn).push_back(p);
+            glm::vec3 colour;
+            if (tag == "v" && in >> colour.r >> colour.g >> colour.b) {
+                out.colours.resize(out.v.size() - 1, glm::vec3(-1.0f));  // -1: a vertex without one
+                out.colours.push_back(colour);
+            }
         } else if (tag == "vt") {
             glm::vec2 t;
             in >> t.x >> t.y;
@@ -204,6 +210,41 @@ TEST(ObjExport, AppliesWorldTransforms) {
         EXPECT_NEAR(lo[axis], local.lo[axis] + shift[axis], 1e-4f) << axis;
         EXPECT_NEAR(hi[axis], local.hi[axis] + shift[axis], 1e-4f) << axis;
     }
+}
+
+TEST(ObjExport, AGradientIsWrittenAsVertexColoursTimesTheComponentsColour) {
+    Document doc;
+    Component plain = test::cappedLathe("Plain", 12);
+    ASSERT_TRUE(doc.add(plain).ok());
+    Component horn = test::cappedLathe("Horn", 12);
+    horn.colour = {1.0f, 0.5f, 1.0f};
+    horn.lathe.along.colours = {{0.0f, {1.0f, 0.0f, 0.0f}}, {1.0f, {0.0f, 1.0f, 1.0f}}};
+    horn.subdivision = 0;
+    ASSERT_TRUE(doc.add(horn).ok());
+    Component smooth = horn;
+    smooth.name = "Smooth";
+    smooth.subdivision = 1;
+    ASSERT_TRUE(doc.add(smooth).ok());
+    const ParsedObj obj = parseObj(writeObj(doc));
+    ASSERT_TRUE(obj.problems.empty()) << obj.problems.front();
+    ASSERT_EQ(obj.objects.size(), 3u);
+    const std::size_t plainVertices = meshOf(doc.components()[0]).topology->weldedVertexCount();
+    ASSERT_EQ(obj.colours.size(), obj.v.size()) << "the last objects' vertices carry colours";
+    for (std::size_t k = 0; k < plainVertices; ++k) EXPECT_EQ(obj.colours[k], glm::vec3(-1.0f));
+    // Each coloured vertex: the gradient at its u times (1, 0.5, 1). The vt of a corner using it gives u.
+    std::size_t checked = 0;
+    for (std::size_t o = 1; o < 3; ++o) {
+        for (const auto& face : obj.objects[o].faces) {
+            for (const ParsedObj::Corner& c : face) {
+                const float u = std::clamp(obj.vt[c.vt].x, 0.0f, 1.0f);
+                const glm::vec3 want = glm::vec3(1.0f - u, u, u) * glm::vec3(1.0f, 0.5f, 1.0f);
+                ASSERT_NEAR(glm::distance(obj.colours[c.v], want), 0.0f, 2e-3f)
+                    << obj.objects[o].name << " vertex " << c.v << " at u " << u;
+                ++checked;
+            }
+        }
+    }
+    EXPECT_GT(checked, 1000u);
 }
 
 TEST(ObjExport, SeamQuadsUseTheExtraTextureColumn) {

@@ -67,6 +67,18 @@ void appendLine(std::string& out, const char* tag, const glm::vec3& v) {
     Line(tag).number(v.x).number(v.y).number(v.z).appendTo(out);
 }
 
+// A `v` line; with the mesh's colour gradient (Mesh::colours), the common `v x y z r g b` extension that
+// Blender, MeshLab and others read, its colour times the component's (the colour Sketchform draws).
+void appendVertex(std::string& out, const glm::vec3& p, const Mesh& mesh, std::size_t k, const glm::vec3& tint) {
+    Line line("v");
+    line.number(p.x).number(p.y).number(p.z);
+    if (mesh.colours.size() == mesh.positions.size()) {
+        const glm::vec3 c = mesh.colours[k] * tint;
+        line.number(c.r).number(c.g).number(c.b);
+    }
+    line.appendTo(out);
+}
+
 // OBJ statements end at a newline and names end at whitespace, and '#' starts a comment, so those
 // bytes become '_' (Blender would otherwise cut the name or misread the next line). Other bytes,
 // UTF-8 included, pass through.
@@ -106,8 +118,8 @@ void appendObjectHeader(std::string& out, const Component& component, bool withM
 
 // A subdivided mesh (surface/subdivide.hpp): all quads, each corner its own UV, one `v` and `vn` per
 // welded vertex (topology.welds), in order of their first corner.
-bool appendSubdividedObject(std::string& out, const Mesh& mesh, const glm::mat4& world, Offsets& offsets,
-                            std::string& error, std::size_t& vertices) {
+bool appendSubdividedObject(std::string& out, const Mesh& mesh, const glm::mat4& world, const glm::vec3& tint,
+                            Offsets& offsets, std::string& error, std::size_t& vertices) {
     const MeshTopology& topology = *mesh.topology;
     const std::size_t count = mesh.positions.size();
     if (topology.welds.size() != count || mesh.normals.size() != count || mesh.uvs.size() != count ||
@@ -129,7 +141,7 @@ bool appendSubdividedObject(std::string& out, const Mesh& mesh, const glm::mat4&
     for (std::size_t k = 0; k < count; ++k) {
         if (topology.welds[k] != k) continue;
         index[k] = static_cast<std::uint32_t>(written++);
-        appendLine(out, "v", glm::vec3(world * glm::vec4(mesh.positions[k], 1.0f)));
+        appendVertex(out, glm::vec3(world * glm::vec4(mesh.positions[k], 1.0f)), mesh, k, tint);
     }
     for (std::size_t k = 0; k < count; ++k) appendLine(out, "vt", mesh.uvs[k].x, mesh.uvs[k].y);
     for (std::size_t k = 0; k < count; ++k) {
@@ -162,7 +174,7 @@ bool appendObject(std::string& out, const Component& component, const Mesh& mesh
     const MeshTopology& topology = *mesh.topology;
     if (!topology.welds.empty()) {
         appendObjectHeader(out, component, withMaterial);
-        return appendSubdividedObject(out, mesh, world, offsets, error, vertices);
+        return appendSubdividedObject(out, mesh, world, component.colour, offsets, error, vertices);
     }
     const std::size_t perRing = topology.pointsPerRing;
     const std::size_t rings = topology.rings;
@@ -197,7 +209,7 @@ bool appendObject(std::string& out, const Component& component, const Mesh& mesh
         if (topology.weld(static_cast<std::uint32_t>(k)) != k) continue;
         index[k] = static_cast<std::uint32_t>(written++);
         worldPositions[k] = glm::vec3(world * glm::vec4(mesh.positions[k], 1.0f));
-        appendLine(out, "v", worldPositions[k]);
+        appendVertex(out, worldPositions[k], mesh, k, component.colour);
     }
     // One extra column per ring at v = 1: the mesh shares its seam vertices, but a texture must not wrap
     // from v = 1 back to 0 across the last quad of each ring. Texture coordinates stay per corner, so a

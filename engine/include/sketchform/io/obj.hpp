@@ -17,6 +17,9 @@
 //   quad, per pole triangle and per cap as `f v/vt/vn ...` with 1-based indices counted across the
 //   whole file. A component closed at both ends (caps or poles) or a closed profile is a closed
 //   2-manifold: no boundary edge, no two `v` at one position.
+// - A component with a colour gradient (generate/params.hpp, AlongParams::colours) writes each `v` as
+//   `v x y z r g b`: its vertex colour (Mesh::colours) times the component's colour, linear RGB 0..1,
+//   the colour Sketchform draws. Others write plain `v x y z`.
 // - Faces are counter-clockwise seen from outside, also under a mirroring (negative-scale) transform.
 // - A component with a subdivision level (scene/document.hpp; a mirror takes its source's) is written
 //   subdivided (surface/subdivide.hpp): quads only, one `v` and `vn` per vertex, one `vt` per distinct
