@@ -78,6 +78,12 @@ struct Gltf {
         for (std::size_t i = 0; i < out.size(); ++i) out[i] = {f[3 * i], f[3 * i + 1], f[3 * i + 2]};
         return out;
     }
+    [[nodiscard]] std::vector<glm::vec2> vec2s(std::size_t accessor) const {
+        const std::vector<float> f = floats(accessor);
+        std::vector<glm::vec2> out(f.size() / 2);
+        for (std::size_t i = 0; i < out.size(); ++i) out[i] = {f[2 * i], f[2 * i + 1]};
+        return out;
+    }
     [[nodiscard]] std::vector<std::uint32_t> indices(std::size_t accessor) const {
         const std::vector<float> f = floats(accessor);
         return {f.begin(), f.end()};

@@ -383,6 +383,48 @@ TEST(GltfExport, SubdividedComponentsAreWrittenAsTheirSubdividedSurface) {
     }
 }
 
+TEST(GltfExport, AGradientIsColour0AndOthersHaveNone) {
+    ScratchDir dir;
+    Document doc;
+    Component egg = poledEgg();
+    egg.lathe.along.colours = {{0.0f, {1.0f, 0.0f, 0.0f}}, {0.5f, {1.0f, 1.0f, 1.0f}}, {1.0f, {0.0f, 0.0f, 1.0f}}};
+    ASSERT_TRUE(doc.add(egg).ok());
+    Component smooth = egg;
+    smooth.name = "Smooth";
+    smooth.subdivision = 1;
+    ASSERT_TRUE(doc.add(smooth).ok());
+    Component plain = poledEgg();
+    plain.name = "Plain";
+    ASSERT_TRUE(doc.add(plain).ok());
+    const Exported e = exported(doc, dir / "eggs.glb");
+    const Gltf& g = e.gltf;
+    ASSERT_TRUE(g.ok);
+    for (std::size_t m = 0; m < 2; ++m) {
+        SCOPED_TRACE(m == 0 ? "rings" : "subdivided");
+        const auto& attributes = g.at("meshes", m)["primitives"][0]["attributes"];
+        ASSERT_TRUE(attributes.HasMember("COLOR_0"));
+        const std::vector<glm::vec3> colours = g.vec3s(attributes["COLOR_0"].GetUint64());
+        const std::vector<glm::vec2> uvs = g.vec2s(attributes["TEXCOORD_0"].GetUint64());
+        ASSERT_EQ(colours.size(), uvs.size());
+        if (m == 1) {
+            // Subdivided: the surface's own colours (surface/subdivide.hpp interpolates the rings').
+            Mesh base, subdivided;
+            ASSERT_TRUE(generateComponent(doc.components()[1], base).ok());
+            ASSERT_TRUE(subdivide(base, 1, subdivided));
+            EXPECT_EQ(colours, subdivided.colours);
+            continue;
+        }
+        for (std::size_t k = 0; k < colours.size(); ++k) {
+            // The gradient at the vertex's u: red to white to blue.
+            const float u = std::clamp(uvs[k].x, 0.0f, 1.0f);
+            const glm::vec3 want = u < 0.5f ? glm::vec3(1.0f, 2.0f * u, 2.0f * u)
+                                            : glm::vec3(2.0f - 2.0f * u, 2.0f - 2.0f * u, 1.0f);
+            ASSERT_NEAR(glm::distance(colours[k], want), 0.0f, 2e-3f) << "vertex " << k << " at u " << u;
+        }
+    }
+    EXPECT_FALSE(g.at("meshes", 2)["primitives"][0]["attributes"].HasMember("COLOR_0"));
+}
+
 TEST(GltfExport, LargeMeshesUse32BitIndices) {
     ScratchDir dir;
     Document doc;

@@ -161,8 +161,9 @@ struct Vertices {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
     std::vector<glm::vec2> uvs;
+    std::vector<glm::vec3> colours;  // COLOR_0, from a colour gradient (Mesh::colours), or empty
     [[nodiscard]] std::size_t bytes() const {
-        return positions.size() * (2 * sizeof(glm::vec3) + sizeof(glm::vec2));
+        return positions.size() * (2 * sizeof(glm::vec3) + sizeof(glm::vec2)) + colours.size() * sizeof(glm::vec3);
     }
 };
 
@@ -261,11 +262,19 @@ void fill(const Layout& l, const Mesh& mesh, Vertices& out) {
     std::copy(mesh.positions.begin(), mesh.positions.end(), out.positions.begin());
     std::copy(mesh.uvs.begin(), mesh.uvs.end(), out.uvs.begin());
     for (std::uint32_t k = 0; k < l.count; ++k) out.normals[k] = unit(mesh.normals[k], {1.0f, 0.0f, 0.0f});
+    const bool coloured = mesh.colours.size() == mesh.positions.size();
+    if (coloured) {
+        out.colours.resize(l.total);
+        std::copy(mesh.colours.begin(), mesh.colours.end(), out.colours.begin());
+    } else {
+        out.colours.clear();
+    }
     for (std::uint32_t i = 0; i < l.rings; ++i) {
         const std::uint32_t k = i * l.perRing;
         out.positions[l.seamFirst + i] = out.positions[k];
         out.normals[l.seamFirst + i] = out.normals[k];
         out.uvs[l.seamFirst + i] = {mesh.uvs[k].x, 1.0f};
+        if (coloured) out.colours[l.seamFirst + i] = mesh.colours[k];
     }
     auto cap = [&](const std::vector<std::uint32_t>& loop, std::uint32_t first, glm::vec3 fallback) {
         if (loop.empty()) return;
@@ -274,6 +283,7 @@ void fill(const Layout& l, const Mesh& mesh, Vertices& out) {
             out.positions[first + i] = mesh.positions[loop[i]];
             out.normals[first + i] = n;
             out.uvs[first + i] = mesh.uvs[loop[i]];
+            if (coloured) out.colours[first + i] = mesh.colours[loop[i]];
         }
     };
     // A cap collapsed to a point has no normal of its own: the axis, outwards, stands in.
@@ -337,6 +347,7 @@ struct Stretch {
     std::size_t triangles = 0;
     float tolerance = 0.0f;
     std::size_t indices = 0, position = 0, normal = 0, texcoord = 0;  // accessors of the base
+    std::size_t colour = SIZE_MAX;  // COLOR_0 of the base, when it has a gradient
     Shared base;
     std::vector<int> keyFrames;   // the frames of the keys; the first is the base
     std::vector<int> keyTargets;  // per key: its target, or -1 for the base itself
@@ -363,6 +374,7 @@ struct Stretch {
         position = buffer.vec3(vertices->positions, true);
         normal = buffer.vec3(vertices->normals, false);
         texcoord = buffer.vec2(vertices->uvs);
+        colour = vertices->colours.empty() ? SIZE_MAX : buffer.vec3(vertices->colours, false);
         float extent = 0.0f;
         if (tol.relative) {
             glm::vec3 lo = vertices->positions[0], hi = lo;
@@ -1142,6 +1154,7 @@ private:
         index(w, "POSITION", s.position);
         index(w, "NORMAL", s.normal);
         index(w, "TEXCOORD_0", s.texcoord);
+        if (s.colour != SIZE_MAX) index(w, "COLOR_0", s.colour);
         w.EndObject();
         index(w, "indices", s.indices);
         index(w, "material", m.material);

@@ -12,7 +12,9 @@
 //   POSITION, NORMAL, TEXCOORD_0 and 16-bit indices when the mesh has at most 65,535 vertices (32-bit
 //   otherwise). Each ring gets one more vertex at v = 1 (the UV seam) and each cap its own vertices with
 //   the cap's flat normal, as in the OBJ export. One metallic-roughness material per component: its
-//   colour (linear RGB) as the base colour, double-sided unless both ends are capped.
+//   colour (linear RGB) as the base colour, double-sided unless both ends are capped. A component with a
+//   colour gradient (generate/params.hpp, AlongParams::colours) also has COLOR_0 (float RGB, its
+//   Mesh::colours), which glTF multiplies by the base colour, as Sketchform draws it.
 // - Animated (more than one frame): whole frames sampled from the Evaluator, the evaluation the renderer
 //   draws. Frame f is at time (f - first) / framesPerSecond seconds.
 //   - A transform that changes gets translation / rotation / scale channels (LINEAR, one key a frame);
@@ -24,7 +26,8 @@
 //   - Visibility, and a topology that changes between stretches: each stretch is then a child node
 //     ("<name> [frames A-B]") whose scale switches between 1 and 0 (STEP, half a frame before the
 //     frame that switches, so a player sampling at the frame's time never lands on the wrong side).
-//   - Colour is the first frame's (core glTF cannot animate it).
+//   - Colour is the first frame's (core glTF cannot animate it); so is a gradient's COLOR_0 within each
+//     stretch (morph targets move positions and normals only).
 // - A component that fails to generate (or evaluate) at a frame shows its last good mesh there, as the
 //   renderer does; one that never generates is a node without a mesh. Each failure is one line in the
 //   report's errors ("frame F: name: message"). Hidden components' visible children still show.
