@@ -8,6 +8,7 @@ namespace {
 #include "line.frag.h"
 #include "line.vert.h"
 #include "mesh.frag.h"
+#include "mesh_coloured.vert.h"
 #include "mesh.vert.h"
 }  // namespace
 
@@ -15,6 +16,9 @@ namespace sf::shaders {
 
 std::span<const std::uint32_t> meshVert() {
     return sf_spv_mesh_vert;
+}
+std::span<const std::uint32_t> meshColouredVert() {
+    return sf_spv_mesh_coloured_vert;
 }
 std::span<const std::uint32_t> meshFrag() {
     return sf_spv_mesh_frag;

@@ -11,6 +11,8 @@
 namespace sf::shaders {
 
 [[nodiscard]] std::span<const std::uint32_t> meshVert();
+// mesh.vert built with VERTEX_COLOUR: a third stream, one linear RGB colour a vertex (binding 2).
+[[nodiscard]] std::span<const std::uint32_t> meshColouredVert();
 [[nodiscard]] std::span<const std::uint32_t> meshFrag();
 [[nodiscard]] std::span<const std::uint32_t> lineVert();
 [[nodiscard]] std::span<const std::uint32_t> lineFrag();

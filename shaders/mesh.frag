@@ -4,6 +4,7 @@
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
+layout(location = 2) in vec3 vertexColour;  // white unless the mesh has a colour gradient
 layout(location = 0) out vec4 outColour;
 
 // Phong (Blinn's half vector) with a rig that reads well on smooth, organic shapes: a hemisphere ambient
@@ -15,7 +16,7 @@ void main() {
     // Open meshes (a vase's mouth) show their inside: light it as the surface facing the viewer.
     if (!gl_FrontFacing) n = -n;
     vec3 v = normalize(frame.eye.xyz - worldPosition);
-    vec3 base = draw.colour.rgb;
+    vec3 base = draw.colour.rgb * vertexColour;
 
     vec3 ambient = mix(frame.groundColour.rgb, frame.skyColour.rgb, 0.5 + 0.5 * n.y);
     vec3 l = frame.keyDirection.xyz;

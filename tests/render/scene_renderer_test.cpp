@@ -411,6 +411,56 @@ TEST_P(SceneRendererUploads, RewritingAMeshWhileAFrameIsInFlightLeavesThatFrameI
 }
 
 // Direct writes and staging draw the same picture, frame after frame of an animated mesh.
+// A colour gradient (Mesh::colours) multiplies the component's colour: the ball red at -x and blue at +x
+// draws red on the left and blue on the right, on the CPU path; removing the colours (same counts) draws
+// it in its own colour again, so a buffer laid out for colours is not reused for a mesh without.
+TEST_F(SceneRendererTest, VertexColoursMultiplyTheComponentsColour) {
+    Mesh ball = ballMesh();
+    ball.colours.resize(ball.positions.size());
+    for (std::size_t i = 0; i < ball.positions.size(); ++i) {
+        ball.colours[i] = ball.positions[i].x < 0.0f ? glm::vec3(1.0f, 0.0f, 0.0f) : glm::vec3(0.0f, 0.0f, 1.0f);
+    }
+    Result<RenderTarget> target = RenderTarget::create(context(), {kSize, kSize, 4});
+    Result<SceneRenderer> renderer = SceneRenderer::create(context());
+    ASSERT_TRUE(target.ok() && renderer.ok());
+    Camera camera = frontCamera();
+    camera.yawDegrees = 0.0f;
+    camera.target = {0, 0, 0};
+    auto count = [&](const RgbaImage& image, bool left, bool red) {
+        std::size_t n = 0;
+        for (std::uint32_t y = 0; y < image.height; ++y) {
+            for (std::uint32_t x = left ? 0 : image.width / 2 + 8; x < (left ? image.width / 2 - 8 : image.width); ++x) {
+                const std::uint8_t* p = image.at(x, y);
+                if (red ? (p[0] > 60 && p[0] > 3 * p[2]) : (p[2] > 60 && p[2] > 3 * p[0])) ++n;
+            }
+        }
+        return n;
+    };
+    const DrawItem item{1, &ball, 1, glm::mat4(1.0f), {1.0f, 1.0f, 1.0f}};
+    ASSERT_TRUE(renderer->render(*target, camera, {&item, 1}).ok());
+    Result<RgbaImage> image = target->readback();
+    ASSERT_TRUE(image.ok());
+    EXPECT_GT(count(*image, true, true), 300u) << "red on the left";
+    EXPECT_GT(count(*image, false, false), 300u) << "blue on the right";
+    EXPECT_EQ(count(*image, true, false), 0u);
+    EXPECT_EQ(count(*image, false, true), 0u);
+    // The component's colour multiplies: a green component with a red-blue gradient is black.
+    const DrawItem green{1, &ball, 1, glm::mat4(1.0f), {0.0f, 1.0f, 0.0f}};
+    ASSERT_TRUE(renderer->render(*target, camera, {&green, 1}).ok());
+    Result<RgbaImage> dark = target->readback();
+    ASSERT_TRUE(dark.ok());
+    EXPECT_EQ(count(*dark, true, true) + count(*dark, false, false), 0u);
+    // Without colours, the same counts: drawn in its own (orange) colour everywhere.
+    ball.colours.clear();
+    const DrawItem plain{1, &ball, 2, glm::mat4(1.0f), {1.0f, 0.4f, 0.0f}};
+    ASSERT_TRUE(renderer->render(*target, camera, {&plain, 1}).ok());
+    Result<RgbaImage> orange = target->readback();
+    ASSERT_TRUE(orange.ok());
+    EXPECT_EQ(count(*orange, false, false), 0u) << "no blue left from the gradient's buffer";
+    EXPECT_GT(count(*orange, true, true), 300u) << "orange reads as red-dominant on both sides";
+    EXPECT_GT(count(*orange, false, true), 300u);
+}
+
 TEST_F(SceneRendererTest, DirectWritesAndStagingDrawTheSamePicture) {
     Mesh ball = ballMesh();
     const Mesh original = ball;

@@ -45,9 +45,15 @@ std::size_t indexCount(const Mesh& mesh) {
 }
 
 // GPU mesh layout: render/mesh_layout.hpp.
+// Whether the item has a colour gradient to draw: per vertex on the CPU path, per ring on the GPU path.
+bool coloured(const DrawItem& item) {
+    return item.rings ? !item.rings->ringColours.empty() && item.rings->ringColours.size() == item.rings->rings.size()
+                      : !item.mesh->colours.empty() && item.mesh->colours.size() == item.mesh->positions.size();
+}
+
 MeshLayout layoutOf(const DrawItem& item) {
     return render::meshLayout(static_cast<std::uint32_t>(vertexCount(item)),
-                              static_cast<std::uint32_t>(indexCount(*item.mesh)));
+                              static_cast<std::uint32_t>(indexCount(*item.mesh)), coloured(item));
 }
 
 // The faces a mesh buffer's indices were written from, so the GPU path rewrites them only when they
@@ -90,6 +96,7 @@ struct PerFrame {
 
 struct Pipelines {
     render::UniquePipeline mesh;
+    render::UniquePipeline meshColoured;  // with mesh.vert's colour stream (a colour gradient)
     render::UniquePipeline lines;
 };
 
@@ -180,7 +187,7 @@ struct SceneRenderer::Impl {
     render::UniqueDescriptorSetLayout setLayout;
     render::UniquePipelineLayout pipelineLayout;
     render::UniqueDescriptorPool descriptorPool;
-    render::UniqueShaderModule meshVert, meshFrag, lineVert, lineFrag;
+    render::UniqueShaderModule meshVert, meshColouredVert, meshFrag, lineVert, lineFrag;
     std::map<VkSampleCountFlagBits, Pipelines> pipelines;  // built on first use of each sample count
     std::array<PerFrame, render::kFramesInFlight> frames;
     render::Buffer lines;
@@ -194,7 +201,7 @@ struct SceneRenderer::Impl {
 
     Result<void> init();
     Result<Pipelines*> pipelinesFor(VkSampleCountFlagBits samples);
-    Result<render::UniquePipeline> buildPipeline(VkSampleCountFlagBits samples, bool lines);
+    Result<render::UniquePipeline> buildPipeline(VkSampleCountFlagBits samples, bool lines, bool colours);
 };
 
 Result<void> SceneRenderer::Impl::init() {
@@ -261,7 +268,8 @@ Result<void> SceneRenderer::Impl::init() {
     }
 
     for (auto [module, code] :
-         {std::pair{&meshVert, shaders::meshVert()}, std::pair{&meshFrag, shaders::meshFrag()},
+         {std::pair{&meshVert, shaders::meshVert()}, std::pair{&meshColouredVert, shaders::meshColouredVert()},
+          std::pair{&meshFrag, shaders::meshFrag()},
           std::pair{&lineVert, shaders::lineVert()}, std::pair{&lineFrag, shaders::lineFrag()}}) {
         Result<render::UniqueShaderModule> m = render::createShaderModule(*context, code);
         if (!m) return m.error();
@@ -280,11 +288,11 @@ Result<void> SceneRenderer::Impl::init() {
 }
 
 Result<render::UniquePipeline> SceneRenderer::Impl::buildPipeline(VkSampleCountFlagBits samples,
-                                                                  bool linePipeline) {
+                                                                  bool linePipeline, bool colours) {
     VkPipelineShaderStageCreateInfo stages[2]{};
     stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
     stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-    stages[0].module = linePipeline ? lineVert.get() : meshVert.get();
+    stages[0].module = linePipeline ? lineVert.get() : colours ? meshColouredVert.get() : meshVert.get();
     stages[0].pName = "main";
     stages[1] = stages[0];
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -292,8 +300,9 @@ Result<render::UniquePipeline> SceneRenderer::Impl::buildPipeline(VkSampleCountF
 
     // Meshes: positions (binding 0) and normals (binding 1) as separate tightly packed vec3 streams.
     // Lines: one interleaved LineVertex stream.
-    VkVertexInputBindingDescription bindings[2]{};
-    VkVertexInputAttributeDescription attributes[2]{};
+    // Coloured meshes: a third vec3 stream (binding 2), their colours.
+    VkVertexInputBindingDescription bindings[3]{};
+    VkVertexInputAttributeDescription attributes[3]{};
     std::uint32_t bindingCount = 0;
     if (linePipeline) {
         bindings[0] = {0, sizeof(render::LineVertex), VK_VERTEX_INPUT_RATE_VERTEX};
@@ -306,12 +315,17 @@ Result<render::UniquePipeline> SceneRenderer::Impl::buildPipeline(VkSampleCountF
         attributes[0] = {0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0};
         attributes[1] = {1, 1, VK_FORMAT_R32G32B32_SFLOAT, 0};
         bindingCount = 2;
+        if (colours) {
+            bindings[2] = {2, 12, VK_VERTEX_INPUT_RATE_VERTEX};
+            attributes[2] = {2, 2, VK_FORMAT_R32G32B32_SFLOAT, 0};
+            bindingCount = 3;
+        }
     }
     VkPipelineVertexInputStateCreateInfo vertexInput{};
     vertexInput.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
     vertexInput.vertexBindingDescriptionCount = bindingCount;
     vertexInput.pVertexBindingDescriptions = bindings;
-    vertexInput.vertexAttributeDescriptionCount = 2;
+    vertexInput.vertexAttributeDescriptionCount = linePipeline ? 2 : bindingCount;
     vertexInput.pVertexAttributeDescriptions = attributes;
 
     VkPipelineInputAssemblyStateCreateInfo assembly{};
@@ -388,11 +402,14 @@ Result<Pipelines*> SceneRenderer::Impl::pipelinesFor(VkSampleCountFlagBits sampl
     auto it = pipelines.find(samples);
     if (it != pipelines.end()) return &it->second;
     Pipelines p;
-    Result<render::UniquePipeline> mesh = buildPipeline(samples, false);
+    Result<render::UniquePipeline> mesh = buildPipeline(samples, false, false);
     if (!mesh) return mesh.error();
-    Result<render::UniquePipeline> line = buildPipeline(samples, true);
+    Result<render::UniquePipeline> meshColoured = buildPipeline(samples, false, true);
+    if (!meshColoured) return meshColoured.error();
+    Result<render::UniquePipeline> line = buildPipeline(samples, true, false);
     if (!line) return line.error();
     p.mesh = std::move(*mesh);
+    p.meshColoured = std::move(*meshColoured);
     p.lines = std::move(*line);
     return &pipelines.emplace(samples, std::move(p)).first->second;
 }
@@ -528,7 +545,8 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
         auto it = s.meshes.find(item->id);
         const bool counts = it != s.meshes.end() && it->second.buffer && item->mesh->topology &&
                             it->second.layout.vertices == vertexCount(*item) &&
-                            it->second.layout.indices == indexCount(*item->mesh);
+                            it->second.layout.indices == indexCount(*item->mesh) &&
+                            it->second.layout.coloured == coloured(*item);
         if (counts && it->second.revision == item->meshRevision) continue;
         if (Result<void> ok = checkMesh(*item, s.expander ? &s.expander->impl() : nullptr); !ok) {
             return ok.error();
@@ -588,8 +606,7 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
         GpuMesh& gpu = s.meshes[item->id];
         const MeshLayout layout = layoutOf(*item);
         const bool expand = item->rings != nullptr;
-        const bool sameCounts =
-            gpu.buffer && gpu.layout.vertices == layout.vertices && gpu.layout.indices == layout.indices;
+        const bool sameCounts = gpu.buffer && gpu.layout.sameShape(layout);
         if (sameCounts) {
             ++stats.buffersReused;
             // Never write a buffer an unfinished frame reads: use (or make) the spare. Direct writes
@@ -633,8 +650,11 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
         }
         const bool direct = s.direct && gpu.buffer.writable() && gpu.bufferUse <= ctx.completed;
         const bool indices = !expand || !gpu.indices.holds(*item->mesh);
-        if (!direct)
-            stagingBytes += expand ? (indices ? VkDeviceSize{layout.indices} * 4 : 0) : layout.uploadBytes();
+        if (!direct) {
+            const VkDeviceSize colourBytes = layout.coloured ? layout.streamBytes() : 0;
+            stagingBytes +=
+                expand ? (indices ? VkDeviceSize{layout.indices} * 4 : 0) + colourBytes : layout.uploadBytes();
+        }
         uploads.push_back({item, &gpu, direct, indices});
         if (expand) jobs.push_back({item->rings, gpu.buffer.get(), gpu.layout});
     }
@@ -692,6 +712,18 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
         if (!expand) {
             write(dst, u.direct, 0, m.positions.data(), vertexBytes);
             write(dst, u.direct, layout.normalsOffset, m.normals.data(), vertexBytes);
+            if (layout.coloured) write(dst, u.direct, layout.coloursOffset, m.colours.data(), vertexBytes);
+        } else if (layout.coloured) {
+            // The GPU path's colours: one per ring (RingSet::ringColours), repeated round the ring here. A
+            // fill of 12 bytes a vertex; the dispatch writes positions and normals only.
+            thread_local std::vector<glm::vec3> ringFill;
+            const RingSet& rings = *u.item->rings;
+            const std::size_t n = rings.sections.pointsPerRing;
+            ringFill.resize(rings.rings.size() * n);
+            for (std::size_t i = 0; i < rings.rings.size(); ++i) {
+                std::fill_n(ringFill.begin() + static_cast<std::ptrdiff_t>(i * n), n, rings.ringColours[i]);
+            }
+            write(dst, u.direct, layout.coloursOffset, ringFill.data(), vertexBytes);
         }
         if (u.indices) {
             write(dst, u.direct, layout.indicesOffset, m.topology->triangles.data(),
@@ -796,6 +828,7 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
 
     if (!drawn.empty()) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines->mesh.get());
+        bool colouredBound = false;  // the pipelines share their dynamic state and layout
         vkCmdSetViewport(cmd, 0, 1, &viewport);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
         for (const DrawItem* item : drawn) {
@@ -817,9 +850,15 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
             const bool cull = item->culling == Culling::Back || (item->culling == Culling::Auto && closed);
             vkCmdSetCullMode(cmd, cull ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE);
             vkCmdSetFrontFace(cmd, det < 0.0f ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-            const VkBuffer buffers[2] = {gpu.buffer.get(), gpu.buffer.get()};
-            const VkDeviceSize offsets[2] = {0, gpu.layout.normalsOffset};
-            vkCmdBindVertexBuffers(cmd, 0, 2, buffers, offsets);
+            const bool withColours = gpu.layout.coloured;
+            if (withColours != colouredBound) {
+                vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                                  withColours ? pipelines->meshColoured.get() : pipelines->mesh.get());
+                colouredBound = withColours;
+            }
+            const VkBuffer buffers[3] = {gpu.buffer.get(), gpu.buffer.get(), gpu.buffer.get()};
+            const VkDeviceSize offsets[3] = {0, gpu.layout.normalsOffset, gpu.layout.coloursOffset};
+            vkCmdBindVertexBuffers(cmd, 0, withColours ? 3 : 2, buffers, offsets);
             vkCmdBindIndexBuffer(cmd, gpu.buffer.get(), gpu.layout.indicesOffset, VK_INDEX_TYPE_UINT32);
             vkCmdDrawIndexed(cmd, gpu.layout.indices, 1, 0, 0, 0);
             ++stats.draws;
