@@ -11,7 +11,8 @@ add_executable(sketchform_make_assets
   gallery/biped.cpp
   gallery/crab.cpp
   gallery/porpoise.cpp
-  gallery/run_cycle.cpp)
+  gallery/run_cycle.cpp
+  gallery/drill_and_horn.cpp)
 target_link_libraries(sketchform_make_assets PRIVATE sf_io sf_anim)
 target_compile_definitions(sketchform_make_assets PRIVATE SKETCHFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sketchform_warnings(sketchform_make_assets)

@@ -270,6 +270,7 @@ int main(int argc, char** argv) {
         {"crab.sketchform", sf::assets::crab},
         {"porpoise.sketchform", sf::assets::porpoise},
         {"run_cycle.sketchform", sf::assets::runCycle},
+        {"drill_and_horn.sketchform", sf::assets::drillAndHorn},
     };
     int code = 0;
     for (const sf::Asset& asset : assets) {

@@ -17,5 +17,7 @@ namespace sf::assets {
 [[nodiscard]] Result<Document> crab();      // Figure 13: 21 components bouncing, looping
 [[nodiscard]] Result<Document> porpoise();  // Figure 14: calm to aghast, two keys, drawn easing
 [[nodiscard]] Result<Document> runCycle();  // Figure 15: two keys, the passing pose interpolated
+// The Discussion's proposed extension: twist, scale and colour along the arc length (issue 15).
+[[nodiscard]] Result<Document> drillAndHorn();
 
 }  // namespace sf::assets

@@ -5,7 +5,7 @@
 //
 //   SKETCHFORM_RECORD_GALLERY=1 ./build/release/tests/gallery/gallery_tests
 //
-// Hashes are FNV-1a over values quantised to 1e-4 (positions and normals, in the component's local
+// Hashes are FNV-1a over values quantised to 1e-4 (positions, normals and any vertex colours, in the component's local
 // frame) plus the face indices, so float noise far below what a viewer could see does not break them,
 // while any change a generator makes to a shape does. A second hash covers the placement (world matrix,
 // colour, visibility), so the diff says whether a component changed shape or only moved.
@@ -99,6 +99,8 @@ std::string meshHash(const Mesh& mesh) {
     Hash h;
     for (glm::vec3 p : mesh.positions) h.add(p);
     for (glm::vec3 n : mesh.normals) h.add(n);
+    // Vertex colours (a colour gradient) only where there are any, so meshes without keep their hashes.
+    for (glm::vec3 c : mesh.colours) h.add(c);
     if (mesh.topology) {
         for (const auto* indices : {&mesh.topology->quads, &mesh.topology->fans, &mesh.topology->capStartLoop,
                                     &mesh.topology->capEndLoop}) {
