@@ -8,8 +8,8 @@ namespace {
 #include "line.frag.h"
 #include "line.vert.h"
 #include "mesh.frag.h"
-#include "mesh_coloured.vert.h"
 #include "mesh.vert.h"
+#include "mesh_coloured.vert.h"
 }  // namespace
 
 namespace sf::shaders {

@@ -27,7 +27,8 @@ Polyline flutes(int count) {
 
 // A rounded triangle, flatter on one side, as a horn's section is.
 Polyline hornSection(int count) {
-    return radialShape(count, [](double theta) { return 1.0 + 0.18 * std::cos(3.0 * theta) + 0.08 * std::cos(theta); });
+    return radialShape(
+        count, [](double theta) { return 1.0 + 0.18 * std::cos(3.0 * theta) + 0.08 * std::cos(theta); });
 }
 
 Polyline function(std::initializer_list<glm::vec2> points) {
@@ -38,7 +39,8 @@ Polyline function(std::initializer_list<glm::vec2> points) {
 
 Result<Document> drillAndHorn() {
     // The drill, standing up: a straight profile, shank radius 0.28, body 0.3.
-    const Polyline drillProfile = openSpline({{0.0, 0.0}, {0.0, 0.28}, {1.6, 0.28}, {1.75, 0.3}, {5.0, 0.3}}, 6);
+    const Polyline drillProfile =
+        openSpline({{0.0, 0.0}, {0.0, 0.28}, {1.6, 0.28}, {1.75, 0.3}, {5.0, 0.3}}, 6);
     Component drill = lathe("Drill bit", drillProfile, 220, 64, {1.0f, 1.0f, 1.0f});
     drill.lathe.capStart = true;
     const float body = proportionAtX(drillProfile, 1.75);
@@ -57,7 +59,8 @@ Result<Document> drillAndHorn() {
     Component horn = lathe("Horn", hornProfile, 160, 48, {1.0f, 1.0f, 1.0f});
     horn.lathe.capStart = true;
     horn.lathe.yOffset = functionStroke(0.0, 6.0, 40, [](double x) { return 1.9 * std::sin(x * 0.75); });
-    horn.lathe.zOffset = functionStroke(0.0, 6.0, 40, [](double x) { return 1.6 * (1.0 - std::cos(x * 0.75)); });
+    horn.lathe.zOffset =
+        functionStroke(0.0, 6.0, 40, [](double x) { return 1.6 * (1.0 - std::cos(x * 0.75)); });
     horn.lathe.lean = 1.0f;
     horn.lathe.crossSections = {{0.0f, hornSection(72)}};
     horn.lathe.along.twist = function({{0.0f, 0.0f}, {1.0f, 180.0f}});

@@ -245,6 +245,7 @@ OnionSkins onionSkins(const Component& component, const LayerTarget& target, flo
     }
     auto curveAt = [&](const Key& key) -> std::optional<Polyline> {
         const Component posed = withInputs(component, key.inputs);
+        if (std::optional<Polyline> along = alongCurve(posed, target.layer)) return along;
         const Polyline* curve = layerCurve(posed, target);
         if (!curve) return std::nullopt;
         return *curve;

@@ -50,6 +50,8 @@ constexpr std::array<ActionInfo, kActionCount> kActions{{
     {Action::Duplicate, "duplicate", "Duplicate", {Key::D, kShift}},
     {Action::Hide, "hide", "Hide", {Key::H, 0}},
     {Action::Mirror, "mirror", "Mirror", {Key::M, kShift}},
+    {Action::NextLayer, "next-layer", "Next canvas layer", {Key::Tab, 0}},
+    {Action::PreviousLayer, "previous-layer", "Previous canvas layer", {Key::Tab, kShift}},
 }};
 
 constexpr bool tableInEnumOrder() {

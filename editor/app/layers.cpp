@@ -3,8 +3,11 @@
 #include "app/stroke.hpp"
 
 #include <sketchform/anim/easing.hpp>
+#include <sketchform/generate/along.hpp>
+#include <sketchform/generate/sweep.hpp>
 #include <sketchform/geometry/function.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
@@ -13,9 +16,26 @@
 namespace sf::editor {
 namespace {
 
-constexpr std::array kLatheLayers{Layer::Profile, Layer::YOffset, Layer::ZOffset, Layer::CrossSection,
-                                  Layer::Easing};
-constexpr std::array kSweepLayers{Layer::Bounding, Layer::Central, Layer::CrossSection, Layer::Easing};
+constexpr std::array kLatheLayers{Layer::Profile, Layer::YOffset,      Layer::ZOffset, Layer::Twist,
+                                  Layer::Scale,   Layer::CrossSection, Layer::Easing};
+constexpr std::array kSweepLayers{Layer::Bounding, Layer::Central,      Layer::Twist,
+                                  Layer::Scale,    Layer::CrossSection, Layer::Easing};
+
+AlongParams& alongOf(Component& c) {
+    return c.kind == ComponentKind::Lathe ? c.lathe.along : c.sweep.along;
+}
+const AlongParams& alongOf(const Component& c) {
+    return c.kind == ComponentKind::Lathe ? c.lathe.along : c.sweep.along;
+}
+Polyline& alongFunction(Component& c, Layer layer) {
+    return layer == Layer::Twist ? alongOf(c).twist : alongOf(c).scale;
+}
+const Polyline& alongFunction(const Component& c, Layer layer) {
+    return layer == Layer::Twist ? alongOf(c).twist : alongOf(c).scale;
+}
+float valueUnit(Layer layer) {
+    return layer == Layer::Twist ? kTwistDegreesPerUnit : 1.0f;
+}
 
 std::vector<CrossSectionKey>& sectionsOf(Component& c) {
     return c.kind == ComponentKind::Lathe ? c.lathe.crossSections : c.sweep.crossSections;
@@ -39,6 +59,8 @@ auto plainCurve(C& c, Layer layer) -> decltype(&c.lathe.profile) {
             return &c.sweep.bounding;
         case Layer::Central:
             return &c.sweep.central;
+        case Layer::Twist:
+        case Layer::Scale:
         case Layer::CrossSection:
         case Layer::Easing:
             break;
@@ -79,6 +101,10 @@ const char* toString(Layer layer) {
             return "bounding curve";
         case Layer::Central:
             return "central curve";
+        case Layer::Twist:
+            return "twist";
+        case Layer::Scale:
+            return "scale";
         case Layer::CrossSection:
             return "cross section";
         case Layer::Easing:
@@ -90,6 +116,19 @@ const char* toString(Layer layer) {
 std::span<const Layer> layersFor(ComponentKind kind) {
     if (kind == ComponentKind::Lathe) return kLatheLayers;
     return kSweepLayers;
+}
+
+LayerTarget stepLayer(ComponentKind kind, LayerTarget target, int step) {
+    const std::span<const Layer> layers = layersFor(kind);
+    const auto it = std::find(layers.begin(), layers.end(), target.layer);
+    if (it == layers.end()) {
+        target.layer = layers.front();
+        return target;
+    }
+    const auto n = static_cast<long>(layers.size());
+    const long at = ((static_cast<long>(it - layers.begin()) + step) % n + n) % n;
+    target.layer = layers[static_cast<std::size_t>(at)];
+    return target;
 }
 
 bool hasLayer(ComponentKind kind, Layer layer) {
@@ -112,6 +151,76 @@ const Polyline* layerCurve(const Component& component, const LayerTarget& target
         curve = plainCurve(component, target.layer);
     }
     return curve && !curve->empty() ? curve : nullptr;
+}
+
+AlongSpan alongSpan(const Component& component) {
+    Polyline curve;
+    if (component.kind == ComponentKind::Lathe) {
+        curve = component.lathe.profile;
+    } else if (!component.sweep.central.empty()) {
+        curve = component.sweep.central;
+    } else if (Result<Polyline> automatic = autoCentralCurve(component.sweep.bounding)) {
+        curve = std::move(*automatic);
+    }
+    AlongSpan span;
+    if (curve.points.size() >= 2 && std::isfinite(curve.points.front().x) &&
+        std::isfinite(curve.points.back().x)) {
+        // A closed profile returns to its start: its span runs over its whole x extent instead.
+        float x0 = curve.points.front().x, x1 = curve.points.back().x;
+        if (curve.closed || std::abs(x1 - x0) < 1e-4f) {
+            x0 = x1 = curve.points.front().x;
+            for (const glm::vec2 p : curve.points) x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
+        }
+        if (std::abs(x1 - x0) >= 1e-4f) span = {x0, x1};
+    }
+    return span;
+}
+
+Polyline alongToCanvas(const Polyline& function, const AlongSpan& span, Layer layer) {
+    Polyline out;
+    out.points.reserve(function.size());
+    for (const glm::vec2 p : function.points) {
+        out.points.push_back({span.x0 + p.x * (span.x1 - span.x0), p.y / valueUnit(layer)});
+    }
+    return out;
+}
+
+Result<Polyline> alongFromCanvas(const Polyline& stroke, const AlongSpan& span, Layer layer) {
+    const char* what = toString(layer);
+    Result<PiecewiseFunction> f = PiecewiseFunction::create(stroke);
+    if (!f) return fail(what, ": ", f.error().message);
+    // The function's points in t (a span drawn right to left reverses the order).
+    std::vector<glm::vec2> points;
+    for (const glm::vec2 p : f->points()) {
+        const float t = std::clamp((p.x - span.x0) / (span.x1 - span.x0), 0.0f, 1.0f);
+        float value = p.y * valueUnit(layer);
+        if (layer == Layer::Scale) value = std::max(value, 0.0f);
+        points.push_back({t, value});
+    }
+    if (span.x1 < span.x0) std::reverse(points.begin(), points.end());
+    // Parts drawn beyond an end collapse onto it: keep one point there (the nearest the curve's inside).
+    std::vector<glm::vec2> kept;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const bool beforeStart = points[i].x <= 0.0f && i + 1 < points.size() && points[i + 1].x <= 0.0f;
+        const bool afterEnd = points[i].x >= 1.0f && !kept.empty() && kept.back().x >= 1.0f;
+        if (!beforeStart && !afterEnd) kept.push_back(points[i]);
+    }
+    Polyline out{std::move(kept), false};
+    if (out.size() < 2 || out.points.front().x == out.points.back().x) {
+        return fail(what,
+                    ": the stroke must run along the curve (it has no length between the curve's ends)");
+    }
+    AlongParams probe;
+    (layer == Layer::Twist ? probe.twist : probe.scale) = out;
+    if (Result<void> ok = validateAlong(probe); !ok) return ok.error();
+    return out;
+}
+
+std::optional<Polyline> alongCurve(const Component& component, Layer layer) {
+    if (layer != Layer::Twist && layer != Layer::Scale) return std::nullopt;
+    const Polyline& f = alongFunction(component, layer);
+    if (f.empty()) return std::nullopt;
+    return alongToCanvas(f, alongSpan(component), layer);
 }
 
 Result<Component> applyStroke(const Component& component, const LayerTarget& target, const Polyline& stroke,
@@ -151,6 +260,17 @@ Result<Component> applyStroke(const Component& component, const LayerTarget& tar
                 if (!function) return function.error();
             }
             curve = std::move(next);
+            break;
+        }
+        case Layer::Twist:
+        case Layer::Scale: {
+            const AlongSpan span = alongSpan(component);
+            const Polyline old = alongCurve(component, target.layer).value_or(Polyline{});
+            Result<OversketchResult> drawn = oversketch(old, stroke, options.snap);
+            if (!drawn) return drawn.error();
+            Result<Polyline> function = alongFromCanvas(drawn->curve, span, target.layer);
+            if (!function) return function.error();
+            alongFunction(edited, target.layer) = std::move(*function);
             break;
         }
         case Layer::CrossSection: {
@@ -223,6 +343,10 @@ Result<Component> clearLayer(const Component& component, const LayerTarget& targ
         case Layer::ZOffset:
         case Layer::Central:
             *plainCurve(edited, target.layer) = Polyline{};
+            break;
+        case Layer::Twist:
+        case Layer::Scale:
+            alongFunction(edited, target.layer) = Polyline{};
             break;
         case Layer::CrossSection: {
             auto& sections = sectionsOf(edited);

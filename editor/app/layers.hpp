@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -28,6 +29,8 @@ enum class Layer : std::uint8_t {
     ZOffset,       // lathe: LatheParams::zOffset, likewise
     Bounding,      // sweep: SweepParams::bounding, the side-view outline; always closed
     Central,       // sweep: SweepParams::central, the centre line; open
+    Twist,         // lathe or sweep: AlongParams::twist, drawn along the generating curve (see alongSpan)
+    Scale,         // lathe or sweep: AlongParams::scale, likewise
     CrossSection,  // lathe or sweep: a CrossSectionKey's shape (always closed) at a position along the arc
     Easing,        // the drawn easing of the key segment that starts at LayerTarget::key
 };
@@ -66,6 +69,8 @@ struct StrokeEditOptions {
 //   - YOffset, ZOffset and Easing are functions y = f(x): the result must have some x extent
 //     (geometry/function.hpp's rule); Easing also needs its ends at different heights
 //     (anim/easing.hpp) and sets the segment's kind to Drawn;
+//   - Twist and Scale oversketch the function as alongToCanvas draws it and store alongFromCanvas of the
+//     result (so the stroke needs some x extent);
 //   - CrossSection adds a new key at `position` (0..1) or redraws the shape of an existing one, keeping
 //     its position.
 // Fails, with a sentence, for: a layer the component's kind does not have (a lathe has no bounding
@@ -77,8 +82,36 @@ struct StrokeEditOptions {
                                             const Polyline& stroke, const StrokeEditOptions& options = {});
 
 // The curve a layer currently holds (to draw it, faintly when inactive), or null when it has none
-// (an empty offset, no such cross section or key, or a kind without that layer).
+// (an empty offset, no such cross section or key, or a kind without that layer). Twist and Scale hold
+// functions of arc length, not canvas curves: for them it is null, and alongCurve gives what to draw.
 [[nodiscard]] const Polyline* layerCurve(const Component& component, const LayerTarget& target);
+
+// The twist and scale layers (generate/params.hpp, AlongParams) are functions of the normalised arc
+// length t of the generating curve (the lathe's profile, the sweep's central curve: drawn, or the
+// automatic one). On the canvas they are drawn along that curve's x extent, so an artist draws them
+// against the shape they change: canvas x0 is t = 0 and x1 is t = 1 (the curve's start and end x, in
+// the order the curve runs; a curve with no x extent spans 0..1). Canvas y is the value: for twist,
+// turns (one canvas unit is kTwistDegreesPerUnit degrees; 0 is untwisted), for scale the multiplier
+// itself (1 is unchanged, 0 a point).
+inline constexpr float kTwistDegreesPerUnit = 360.0f;
+struct AlongSpan {
+    float x0 = 0.0f;
+    float x1 = 1.0f;
+};
+[[nodiscard]] AlongSpan alongSpan(const Component& component);
+// A stored function in canvas units, and a stroke (canvas units) as the function it draws: reduced to
+// a function of x (geometry/function.hpp's rule: reversed if drawn right to left, backtracking
+// dropped), t = (x - x0) / (x1 - x0) clamped to 0..1 (the parts drawn beyond an end collapse onto it),
+// values below 0 on the scale layer clamped to 0. Twist and Scale only.
+[[nodiscard]] Polyline alongToCanvas(const Polyline& function, const AlongSpan& span, Layer layer);
+[[nodiscard]] Result<Polyline> alongFromCanvas(const Polyline& stroke, const AlongSpan& span, Layer layer);
+// What the twist or scale layer shows on the canvas, or nullopt when the component has none.
+[[nodiscard]] std::optional<Polyline> alongCurve(const Component& component, Layer layer);
+
+// The layer `step` places after (or, negative, before) the target's in layersFor(kind), wrapping round
+// (Tab and Shift+Tab on the canvas). A target on a layer the kind does not have goes to its first.
+// The cross section and key indices are kept.
+[[nodiscard]] LayerTarget stepLayer(ComponentKind kind, LayerTarget target, int step);
 
 // "Clear layer": empties an optional curve (offsets, central curve), removes a cross section, or
 // sets a segment's easing back to Linear (keeping the drawn curve, as Easing::drawn documents). The

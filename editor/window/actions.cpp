@@ -65,6 +65,13 @@ void App::runAction(Action action) {
                 }
             }
             break;
+        case Action::NextLayer:
+        case Action::PreviousLayer:
+            if (selected) {
+                state_.layer = stepLayer(selected->kind, state_.layer, action == Action::NextLayer ? 1 : -1);
+                state_.report(std::string("Drawing into the ") + toString(state_.layer.layer) + " layer");
+            }
+            break;
         case Action::Grab:
             viewport_.startTool(state_, TransformMode::Grab);
             break;

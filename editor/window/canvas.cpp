@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,12 @@ ImU32 layerColour(Layer layer, bool active) {
             break;
         case Layer::Central:
             r = 240, g = 200, b = 120;
+            break;
+        case Layer::Twist:
+            r = 255, g = 110, b = 150;
+            break;
+        case Layer::Scale:
+            r = 110, g = 230, b = 230;
             break;
         case Layer::CrossSection:
             r = 255, g = 160, b = 80;
@@ -116,6 +123,8 @@ struct ShownCurve {
     const Polyline* curve = nullptr;
     LayerTarget target;
     bool active = false;
+    std::shared_ptr<const Polyline>
+        owned;  // a twist or scale function mapped onto the canvas (curve points here)
 };
 std::vector<ShownCurve> shownCurves(const Component& shown, const LayerTarget& active) {
     std::vector<ShownCurve> out;
@@ -127,14 +136,20 @@ std::vector<ShownCurve> shownCurves(const Component& shown, const LayerTarget& a
                 target.crossSection = i;
                 const bool isActive = active.layer == Layer::CrossSection && active.crossSection == i;
                 if (const Polyline* curve = layerCurve(shown, target))
-                    out.push_back({curve, target, isActive});
+                    out.push_back({curve, target, isActive, nullptr});
+            }
+        } else if (layer == Layer::Twist || layer == Layer::Scale) {
+            if (std::optional<Polyline> along = alongCurve(shown, layer)) {
+                auto owned = std::make_shared<const Polyline>(std::move(*along));
+                out.push_back({owned.get(), target, active.layer == layer, owned});
             }
         } else if (layer == Layer::Easing) {
             if (active.layer != Layer::Easing) continue;
             target.key = active.key;
-            if (const Polyline* curve = layerCurve(shown, target)) out.push_back({curve, target, true});
+            if (const Polyline* curve = layerCurve(shown, target))
+                out.push_back({curve, target, true, nullptr});
         } else if (const Polyline* curve = layerCurve(shown, target)) {
-            out.push_back({curve, target, active.layer == layer});
+            out.push_back({curve, target, active.layer == layer, nullptr});
         }
     }
     return out;
@@ -147,6 +162,36 @@ void drawAxes(ImDrawList* list, const ToPixels& map, glm::vec2 origin, glm::vec2
     const float bottom = origin.y + size.y;
     if (zero.x >= origin.x && zero.x <= right) {
         list->AddLine({zero.x, origin.y}, {zero.x, bottom}, kAxisY, 1.0f);
+    }
+    if (shown && (active == Layer::Twist || active == Layer::Scale)) {
+        // The along layers: t = 0 and t = 1 at the curve's ends, and the value's reference lines (twist 0;
+        // scale 1 and 0).
+        const AlongSpan span = alongSpan(*shown);
+        for (const float x : {span.x0, span.x1}) {
+            const float px = map({x, 0.0f}).x;
+            list->AddLine({px, origin.y}, {px, bottom}, kFunctionAxis, 1.0f);
+        }
+        // Below the legend line, each label on the side of its line that has room.
+        const float labelY = origin.y + 2.0f * ImGui::GetTextLineHeightWithSpacing();
+        for (const auto& [x, text] :
+             {std::pair{span.x0, "start (t = 0)"}, std::pair{span.x1, "end (t = 1)"}}) {
+            const float px = map({x, 0.0f}).x;
+            const float width = ImGui::CalcTextSize(text).x;
+            const float left = px + 4.0f + width > right ? px - 4.0f - width : px + 4.0f;
+            list->AddText({left, labelY}, kFunctionAxis, text);
+        }
+        const bool twist = active == Layer::Twist;
+        const std::pair<float, const char*> lines[] = {
+            {0.0f, twist ? "twist 0 (one unit up: a full turn)" : "scale 0"}, {1.0f, twist ? "" : "scale 1"}};
+        for (const auto& [value, text] : lines) {
+            if (*text == '\0') continue;
+            const float y = map({0.0f, value}).y;
+            if (y < origin.y || y > bottom) continue;
+            list->AddLine({origin.x, y}, {right, y}, kFunctionAxis, 1.5f);
+            const ImVec2 textSize = ImGui::CalcTextSize(text);
+            list->AddText({right - textSize.x - 8.0f, y - textSize.y - 2.0f}, kFunctionAxis, text);
+        }
+        return;
     }
     if (zero.y < origin.y || zero.y > bottom) return;
     const bool function = active == Layer::YOffset || active == Layer::ZOffset || active == Layer::Easing;

@@ -19,7 +19,10 @@
 #include "window/panels.hpp"
 
 #include "app/edit.hpp"
+#include "app/gradient.hpp"
 #include "app/layers.hpp"
+
+#include <sketchform/generate/along.hpp>
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -135,6 +138,135 @@ void drawAppearance(EditorState& state, const Component& shown) {
         Component edited = shown;
         const bool changed = ImGui::Checkbox("Visible", &edited.visible);
         editWidget(state, id, edited, changed, edited.visible ? "Show" : "Hide");
+    }
+}
+
+// The colour gradient along the length (generate/params.hpp, AlongParams::colours; app/gradient.hpp):
+// a strip showing it, a marker under each stop. Clicking the strip away from a marker adds a stop there
+// (of the colour already there), dragging a marker moves its stop (never past its neighbours); the
+// selected stop's colour and position are edited below the strip. Keyed like every input.
+struct GradientSelection {
+    ComponentId id = kNoComponent;
+    std::size_t stop = 0;
+};
+GradientSelection g_stop;
+
+float toDisplay(float linear) {
+    linear = std::clamp(linear, 0.0f, 1.0f);
+    return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+}
+ImU32 displayColour(const glm::vec3& c) {
+    return ImGui::ColorConvertFloat4ToU32(ImVec4(toDisplay(c.r), toDisplay(c.g), toDisplay(c.b), 1.0f));
+}
+
+void drawGradient(EditorState& state, const Component& shown) {
+    const ComponentId id = shown.id;
+    const bool isLathe = shown.kind == ComponentKind::Lathe;
+    const std::vector<ColourStop>& stops = isLathe ? shown.lathe.along.colours : shown.sweep.along.colours;
+    auto withStops = [&](std::vector<ColourStop> next) {
+        Component edited = shown;
+        (isLathe ? edited.lathe.along.colours : edited.sweep.along.colours) = std::move(next);
+        return edited;
+    };
+    if (stops.empty()) {
+        Component edited = withStops(startGradient(shown.colour));
+        edited.colour = glm::vec3(1.0f);  // the gradient multiplies it: its stops now hold the colour
+        const bool changed = ImGui::Button("Add a colour gradient");
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip("Colours along the length of the %s (drawn, exported as vertex colours)",
+                              isLathe ? "profile" : "central curve");
+        }
+        editWidget(state, id, edited, changed, "Colour gradient");
+        return;
+    }
+    if (g_stop.id != id || g_stop.stop >= stops.size()) g_stop = {id, 0};
+
+    ImGui::TextUnformatted("Colour along the length");
+    const float width = std::max(ImGui::CalcItemWidth(), 40.0f);
+    const float height = ImGui::GetFrameHeight();
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    auto xOf = [&](float t) { return at.x + t * width; };
+    // Flat before the first stop and after the last, linear between.
+    list->AddRectFilled(at, {xOf(stops.front().position), at.y + height},
+                        displayColour(stops.front().colour));
+    for (std::size_t i = 0; i + 1 < stops.size(); ++i) {
+        // Subdivided so the sRGB display of a linear blend reads as it renders.
+        constexpr int kSteps = 8;
+        for (int k = 0; k < kSteps; ++k) {
+            const float span = stops[i + 1].position - stops[i].position;
+            const float a = stops[i].position + span * static_cast<float>(k) / kSteps;
+            const float b = stops[i].position + span * static_cast<float>(k + 1) / kSteps;
+            const ImU32 ca = displayColour(gradientColour(stops, a)),
+                        cb = displayColour(gradientColour(stops, b));
+            list->AddRectFilledMultiColor({xOf(a), at.y}, {xOf(b), at.y + height}, ca, cb, cb, ca);
+        }
+    }
+    list->AddRectFilled({xOf(stops.back().position), at.y}, {at.x + width, at.y + height},
+                        displayColour(stops.back().colour));
+    for (std::size_t i = 0; i < stops.size(); ++i) {
+        const float x = xOf(stops[i].position);
+        const ImU32 marker = i == g_stop.stop ? IM_COL32(255, 170, 60, 255) : IM_COL32(230, 230, 230, 255);
+        list->AddTriangleFilled({x, at.y + height}, {x - 6.0f, at.y + height + 9.0f},
+                                {x + 6.0f, at.y + height + 9.0f}, marker);
+    }
+    ImGui::InvisibleButton("gradient strip", {width, height + 10.0f});
+    const float mouseT = std::clamp((ImGui::GetIO().MousePos.x - at.x) / width, 0.0f, 1.0f);
+    {
+        std::vector<ColourStop> next = stops;
+        bool changed = false;
+        if (ImGui::IsItemActivated()) {
+            // The nearest marker within a few pixels is picked up; anywhere else adds a stop.
+            std::size_t nearest = stops.size();
+            float best = 7.0f;
+            for (std::size_t i = 0; i < stops.size(); ++i) {
+                const float d = std::abs(xOf(stops[i].position) - ImGui::GetIO().MousePos.x);
+                if (d < best) best = d, nearest = i;
+            }
+            if (nearest < stops.size()) {
+                g_stop.stop = nearest;
+            } else if (Result<std::vector<ColourStop>> added = addStop(stops, mouseT, &g_stop.stop); added) {
+                next = std::move(*added);
+                changed = true;
+            } else {
+                state.report(added.error().message, true);
+            }
+        } else if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
+            next = moveStop(stops, g_stop.stop, mouseT);
+            changed = next != stops;
+        }
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("Click to add a stop, drag a marker to move it");
+        editWidget(state, id, withStops(std::move(next)), changed, "Gradient stop");
+    }
+    if (g_stop.stop >= stops.size()) return;  // a stop was just added: its widgets come next frame
+    {
+        std::vector<ColourStop> next = stops;
+        bool changed =
+            ImGui::ColorEdit3("Stop colour", &next[g_stop.stop].colour.x, ImGuiColorEditFlags_Float);
+        changed = refuseNonFinite(state, changed, finite(next[g_stop.stop].colour), "a colour");
+        next[g_stop.stop].colour = glm::clamp(next[g_stop.stop].colour, glm::vec3{0.0f}, glm::vec3{1.0f});
+        editWidget(state, id, withStops(std::move(next)), changed, "Gradient stop colour");
+    }
+    {
+        float position = stops[g_stop.stop].position;
+        bool changed = ImGui::DragFloat("Stop position", &position, 0.002f, 0.0f, 1.0f, "%.3f",
+                                        ImGuiSliderFlags_AlwaysClamp);
+        changed = refuseNonFinite(state, changed, std::isfinite(position), "a stop's position");
+        editWidget(state, id, withStops(moveStop(stops, g_stop.stop, position)), changed, "Gradient stop");
+    }
+    {
+        Result<std::vector<ColourStop>> removed = removeStop(stops, g_stop.stop);
+        ImGui::BeginDisabled(!removed);
+        const bool changed = ImGui::Button("Remove stop");
+        ImGui::EndDisabled();
+        if (changed && removed) g_stop.stop = g_stop.stop == 0 ? 0 : g_stop.stop - 1;
+        editWidget(state, id, withStops(removed ? std::move(*removed) : stops), changed && removed.ok(),
+                   "Remove gradient stop");
+    }
+    ImGui::SameLine();
+    {
+        const bool changed = ImGui::Button("Clear gradient");
+        editWidget(state, id, withStops({}), changed, "Clear colour gradient");
     }
 }
 
@@ -387,6 +519,8 @@ void drawPropertiesPanel(EditorState& state) {
         drawMirror(state, shown);
     } else {
         drawShape(state, shown);
+        ImGui::Separator();
+        drawGradient(state, shown);
         ImGui::Separator();
         drawTransform(state, shown);
         ImGui::Separator();

@@ -1,6 +1,8 @@
 #include "app/layers.hpp"
 
 #include <sketchform/anim/keyframes.hpp>
+#include <sketchform/generate/along.hpp>
+#include <sketchform/generate/sweep.hpp>
 
 #include <gtest/gtest.h>
 
@@ -25,7 +27,10 @@ TEST(Layers, EachKindListsItsOwnLayers) {
     EXPECT_TRUE(hasLayer(ComponentKind::Sweep, Layer::Central));
     EXPECT_FALSE(hasLayer(ComponentKind::Sweep, Layer::Profile));
     EXPECT_TRUE(hasLayer(ComponentKind::Sweep, Layer::CrossSection));
-    EXPECT_EQ(layersFor(ComponentKind::Lathe).size(), 5u);
+    EXPECT_EQ(layersFor(ComponentKind::Lathe).size(), 7u);
+    EXPECT_TRUE(hasLayer(ComponentKind::Sweep, Layer::Twist));
+    EXPECT_TRUE(hasLayer(ComponentKind::Lathe, Layer::Scale));
+    EXPECT_STREQ(toString(Layer::Twist), "twist");
     EXPECT_STREQ(toString(Layer::Bounding), "bounding curve");
 }
 
@@ -184,6 +189,81 @@ TEST(LayerCurve, ReturnsWhatEachLayerHolds) {
     EXPECT_EQ(layerCurve(c, {Layer::YOffset}), nullptr) << "empty";
     EXPECT_EQ(layerCurve(c, {Layer::Bounding}), nullptr) << "not a sweep";
     EXPECT_EQ(layerCurve(c, {Layer::CrossSection, 0}), nullptr);
+}
+
+// The starter lathe's profile runs from x = -1 to x = 1: the along layers span it.
+TEST(AlongLayers, ATwistStrokeMapsTheProfilesXToArcLengthAndHeightToTurns) {
+    const Component c = starterLathe();
+    const AlongSpan span = alongSpan(c);
+    EXPECT_FLOAT_EQ(span.x0, -1.0f);
+    EXPECT_FLOAT_EQ(span.x1, 1.0f);
+    Result<Component> twisted = applyStroke(c, {Layer::Twist}, line({{-1, 0}, {0, 0.25f}, {1, 1}}));
+    ASSERT_TRUE(twisted.ok()) << twisted.error().message;
+    const Polyline& f = twisted->lathe.along.twist;
+    ASSERT_EQ(f.size(), 3u);
+    EXPECT_EQ(f.points[0], glm::vec2(0.0f, 0.0f));
+    EXPECT_EQ(f.points[1], glm::vec2(0.5f, 90.0f)) << "a quarter of a unit up is a quarter turn";
+    EXPECT_EQ(f.points[2], glm::vec2(1.0f, 360.0f));
+    EXPECT_TRUE(validateComponent(*twisted).ok());
+    // What the canvas draws is the stroke again.
+    const std::optional<Polyline> shown = alongCurve(*twisted, Layer::Twist);
+    ASSERT_TRUE(shown.has_value());
+    EXPECT_EQ(shown->points[1], glm::vec2(0.0f, 0.25f));
+    EXPECT_EQ(layerCurve(*twisted, {Layer::Twist}), nullptr) << "not a canvas curve: alongCurve draws it";
+    EXPECT_FALSE(alongCurve(c, Layer::Scale).has_value());
+}
+
+TEST(AlongLayers, AScaleStrokeIsClampedAtZeroReadLeftToRightAndCutAtTheCurvesEnds) {
+    const Component c = starterLathe();
+    // Drawn right to left, starting beyond the end and dipping below zero.
+    Result<Component> scaled =
+        applyStroke(c, {Layer::Scale}, line({{2, 1}, {1.5f, 1}, {0, -0.5f}, {-1.5f, 1}}));
+    ASSERT_TRUE(scaled.ok()) << scaled.error().message;
+    const Polyline& f = scaled->lathe.along.scale;
+    ASSERT_TRUE(validateAlong(AlongParams{{}, f, {}}).ok());
+    EXPECT_EQ(f.points.front().x, 0.0f);
+    EXPECT_EQ(f.points.back().x, 1.0f);
+    EXPECT_FLOAT_EQ(alongValue(f, 0.5f), 0.0f) << "below zero is a pinch, not an inside-out ring";
+    EXPECT_FLOAT_EQ(alongValue(f, 0.0f), 1.0f);
+    for (std::size_t i = 1; i < f.size(); ++i) EXPECT_LE(f.points[i - 1].x, f.points[i].x);
+    // Oversketching the middle keeps the ends.
+    Result<Component> again =
+        applyStroke(*scaled, {Layer::Scale}, line({{-0.5f, 0.5f}, {0, 2}, {0.5f, 0.5f}}));
+    ASSERT_TRUE(again.ok()) << again.error().message;
+    EXPECT_FLOAT_EQ(alongValue(again->lathe.along.scale, 0.5f), 2.0f);
+    EXPECT_FLOAT_EQ(alongValue(again->lathe.along.scale, 0.0f), 1.0f);
+}
+
+TEST(AlongLayers, ASweepSpansItsCentralCurveAndStrokesWithoutLengthAreRefused) {
+    const Component sweep = starterSweep();
+    const AlongSpan span = alongSpan(sweep);
+    const Polyline central = *autoCentralCurve(sweep.sweep.bounding);
+    EXPECT_FLOAT_EQ(span.x0, central.points.front().x);
+    EXPECT_FLOAT_EQ(span.x1, central.points.back().x);
+    Result<Component> twisted = applyStroke(sweep, {Layer::Twist}, line({{span.x0, 0}, {span.x1, -0.5f}}));
+    ASSERT_TRUE(twisted.ok()) << twisted.error().message;
+    EXPECT_FLOAT_EQ(alongValue(twisted->sweep.along.twist, 1.0f), -180.0f);
+    EXPECT_TRUE(mentions(applyStroke(sweep, {Layer::Twist}, line({{0.3f, 0}, {0.3f, 1}})), "twist"));
+    EXPECT_TRUE(mentions(applyStroke(sweep, {Layer::Scale}, line({{5, 0}, {6, 1}})), "run along the curve"))
+        << "drawn wholly beyond the end";
+    EXPECT_TRUE(mentions(applyStroke(sweep, {Layer::Twist}, line({{-1, 0}, {1, 200}})), "twist: point"))
+        << "two hundred turns is past the limit";
+    Result<Component> cleared = clearLayer(*twisted, {Layer::Twist});
+    ASSERT_TRUE(cleared.ok());
+    EXPECT_TRUE(cleared->sweep.along.twist.empty());
+}
+
+TEST(Layers, TabStepsThroughTheKindsLayersAndWrapsRound) {
+    LayerTarget t{Layer::Profile};
+    t.crossSection = 2;
+    t = stepLayer(ComponentKind::Lathe, t, 1);
+    EXPECT_EQ(t.layer, Layer::YOffset);
+    EXPECT_EQ(t.crossSection, 2u) << "indices are kept";
+    EXPECT_EQ(stepLayer(ComponentKind::Lathe, {Layer::Profile}, -1).layer, Layer::Easing);
+    EXPECT_EQ(stepLayer(ComponentKind::Lathe, {Layer::Easing}, 1).layer, Layer::Profile);
+    EXPECT_EQ(stepLayer(ComponentKind::Sweep, {Layer::Central}, 1).layer, Layer::Twist);
+    EXPECT_EQ(stepLayer(ComponentKind::Sweep, {Layer::Profile}, 1).layer, Layer::Bounding)
+        << "a layer the kind lacks goes to its first";
 }
 
 TEST(ClearLayer, EmptiesOptionalLayersAndRefusesRequiredOnes) {

@@ -630,6 +630,54 @@ TEST_F(EditorWindowTest, ClickSelectsInTheViewportAndGMovesTheSelection) {
     }
 }
 
+// Issue 15, arc-length parameters in the editor: Tab steps the canvas to the twist layer (profile,
+// y-offset, z-offset, twist), a stroke across the canvas redraws the drill's twist, Ctrl+S saves it. The
+// twist is stored in arc length (0..1) and degrees, valid, and changed; nothing else moved.
+TEST_F(EditorWindowTest, TabToTheTwistLayerAndAStrokeRedrawsTheTwist) {
+    const ScratchDir scratch;
+    const fs::path file = scratch.path() / "drill_and_horn.sketchform";
+    fs::copy_file(fs::path(SKETCHFORM_SOURCE_DIR) / "assets" / "drill_and_horn.sketchform", file);
+    Result<Document> before = loadProject(file);
+    ASSERT_TRUE(before.ok());
+    Editor editor(display(), scratch.path(), {file.string()});
+    ASSERT_NO_FATAL_FAILURE(start(editor));
+    const std::optional<std::string> selected = editor.waitForLine("selected ", 30s);
+    ASSERT_TRUE(selected.has_value());  // the drill, the first component
+    std::this_thread::sleep_for(500ms);
+    ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
+    for (int i = 0; i < 3; ++i) ASSERT_TRUE(key("Tab"));
+    // A falling line across the whole canvas: it starts before the profile and ends after it, so the
+    // twist runs over the whole length, from high to low.
+    std::vector<std::array<int, 2>> line;
+    for (int i = 0; i <= 20; ++i) {
+        const int x = canvas_.x + 10 + (canvas_.w - 20) * i / 20;
+        const int y = canvas_.cy() - canvas_.h / 4 + (canvas_.h / 2) * i / 20;
+        line.push_back({x, y});
+    }
+    ASSERT_NO_FATAL_FAILURE(stroke(line));
+    keep("drill-twist-drawn");
+    ASSERT_TRUE(key("ctrl+s"));
+    ASSERT_TRUE(editor.waitForLine("saved ", 30s).has_value()) << editor.stderrText();
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
+
+    Result<Document> after = loadProject(file);
+    ASSERT_TRUE(after.ok()) << after.error().message;
+    const Component& drill = after->components().front();
+    const Component& old = before->components().front();
+    ASSERT_EQ(drill.name, "Drill bit");
+    const Polyline& twist = drill.lathe.along.twist;
+    EXPECT_NE(twist, old.lathe.along.twist) << "the stroke redrew the twist";
+    ASSERT_GE(twist.size(), 2u);
+    EXPECT_EQ(twist.points.front().x, 0.0f);
+    EXPECT_EQ(twist.points.back().x, 1.0f);
+    EXPECT_GT(twist.points.front().y, twist.points.back().y) << "drawn falling: it untwists along the length";
+    EXPECT_EQ(drill.lathe.profile, old.lathe.profile);
+    EXPECT_EQ(drill.lathe.along.scale, old.lathe.along.scale);
+    EXPECT_EQ(drill.lathe.along.colours, old.lathe.along.colours);
+    EXPECT_EQ(after->components()[1].track, before->components()[1].track) << "the horn is untouched";
+}
+
 // Key bindings live in the config directory and the window obeys them: with save moved to Ctrl+W,
 // Ctrl+W saves and Ctrl+S (now unbound) does not.
 TEST_F(EditorWindowTest, KeyBindingsFromTheConfigDirectoryAreTheOnesThatWork) {

@@ -5,10 +5,10 @@
 //
 //   SKETCHFORM_RECORD_GALLERY=1 ./build/release/tests/gallery/gallery_tests
 //
-// Hashes are FNV-1a over values quantised to 1e-4 (positions, normals and any vertex colours, in the component's local
-// frame) plus the face indices, so float noise far below what a viewer could see does not break them,
-// while any change a generator makes to a shape does. A second hash covers the placement (world matrix,
-// colour, visibility), so the diff says whether a component changed shape or only moved.
+// Hashes are FNV-1a over values quantised to 1e-4 (positions, normals and any vertex colours, in the
+// component's local frame) plus the face indices, so float noise far below what a viewer could see does not
+// break them, while any change a generator makes to a shape does. A second hash covers the placement (world
+// matrix, colour, visibility), so the diff says whether a component changed shape or only moved.
 #include "generate/mesh_properties.hpp"
 
 #include <sketchform/anim/easing.hpp>

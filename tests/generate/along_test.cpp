@@ -51,7 +51,9 @@ TEST(Along, ALinearTwistTurnsEachRingByItsAngle) {
             // angle, from A (+y) towards B (+z).
             for (std::size_t j = 0; j < n; j += 5) {
                 const glm::vec3 q = mesh->positions[i * n + j];
-                const float expected = glm::radians(90.0f * u) + 2.0f * glm::pi<float>() * static_cast<float>(j) / static_cast<float>(n);
+                const float expected = glm::radians(90.0f * u) + 2.0f * glm::pi<float>() *
+                                                                     static_cast<float>(j) /
+                                                                     static_cast<float>(n);
                 const glm::vec3 want(q.x, std::cos(expected), std::sin(expected));
                 EXPECT_NEAR(glm::distance(q, want), 0.0f, 1e-5f) << "ring " << i << " point " << j;
             }
@@ -203,17 +205,25 @@ TEST(Along, BadFunctionsAreErrorsThatSayWhatIsWrong) {
     const Case cases[] = {
         {"one point", {function({{0.5f, 10.0f}}), {}, {}}, "twist: a function needs at least 2 points"},
         {"NaN", {function({{0.0f, 0.0f}, {1.0f, nan}}), {}, {}}, "twist: point 1 is not a finite number"},
-        {"unsorted", {{}, function({{0.0f, 1.0f}, {0.6f, 1.0f}, {0.4f, 2.0f}}), {}}, "scale: the points are unsorted"},
+        {"unsorted",
+         {{}, function({{0.0f, 1.0f}, {0.6f, 1.0f}, {0.4f, 2.0f}}), {}},
+         "scale: the points are unsorted"},
         {"t past 1", {{}, function({{0.0f, 1.0f}, {1.5f, 1.0f}}), {}}, "scale: point 1 is at t = 1.5"},
         {"negative scale", {{}, function({{0.0f, 1.0f}, {1.0f, -0.5f}}), {}}, "scale: point 1 is -0.5"},
         {"huge twist", {function({{0.0f, 0.0f}, {1.0f, 1e6f}}), {}, {}}, "twist: point 1 is 1e+06 degrees"},
         {"one stop", {{}, {}, {{0.5f, glm::vec3(1.0f)}}}, "colour gradient: it needs at least 2 stops"},
-        {"unsorted stops", {{}, {}, {{0.8f, glm::vec3(1.0f)}, {0.2f, glm::vec3(0.0f)}}},
+        {"unsorted stops",
+         {{}, {}, {{0.8f, glm::vec3(1.0f)}, {0.2f, glm::vec3(0.0f)}}},
          "colour gradient: the stops are unsorted"},
-        {"NaN stop", {{}, {}, {{nan, glm::vec3(1.0f)}, {1.0f, glm::vec3(0.0f)}}}, "colour gradient: stop 0 is at"},
-        {"colour past 1", {{}, {}, {{0.0f, glm::vec3(2.0f, 0.0f, 0.0f)}, {1.0f, glm::vec3(0.0f)}}},
+        {"NaN stop",
+         {{}, {}, {{nan, glm::vec3(1.0f)}, {1.0f, glm::vec3(0.0f)}}},
+         "colour gradient: stop 0 is at"},
+        {"colour past 1",
+         {{}, {}, {{0.0f, glm::vec3(2.0f, 0.0f, 0.0f)}, {1.0f, glm::vec3(0.0f)}}},
          "colour gradient: stop 0's colour"},
-        {"NaN colour", {{}, {}, {{0.0f, glm::vec3(nan)}, {1.0f, glm::vec3(0.0f)}}}, "colour gradient: stop 0's colour"},
+        {"NaN colour",
+         {{}, {}, {{0.0f, glm::vec3(nan)}, {1.0f, glm::vec3(0.0f)}}},
+         "colour gradient: stop 0's colour"},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.name);

@@ -387,7 +387,8 @@ TEST(GltfExport, AGradientIsColour0AndOthersHaveNone) {
     ScratchDir dir;
     Document doc;
     Component egg = poledEgg();
-    egg.lathe.along.colours = {{0.0f, {1.0f, 0.0f, 0.0f}}, {0.5f, {1.0f, 1.0f, 1.0f}}, {1.0f, {0.0f, 0.0f, 1.0f}}};
+    egg.lathe.along.colours = {
+        {0.0f, {1.0f, 0.0f, 0.0f}}, {0.5f, {1.0f, 1.0f, 1.0f}}, {1.0f, {0.0f, 0.0f, 1.0f}}};
     ASSERT_TRUE(doc.add(egg).ok());
     Component smooth = egg;
     smooth.name = "Smooth";

@@ -284,8 +284,10 @@ TEST(ProjectFile, RejectsBadAlongFunctionsNamingWhatIsWrong) {
          "components[0].lathe.along.colours[0].position: expected a number"},
     };
     for (const auto& [along, message] : cases) {
-        const std::string text = R"({"id": 1, "kind": "lathe", "lathe": {"profile": {"points": [[0, 0.5], [2, 0.5]]},
-            "along": )" + std::string(along) + "}}";
+        const std::string text =
+            R"({"id": 1, "kind": "lathe", "lathe": {"profile": {"points": [[0, 0.5], [2, 0.5]]},
+            "along": )" +
+            std::string(along) + "}}";
         const std::string error = errorOf(project(text, 2));
         EXPECT_NE(error.find(message), std::string::npos) << along << ": " << error;
     }

@@ -418,7 +418,8 @@ TEST_F(SceneRendererTest, VertexColoursMultiplyTheComponentsColour) {
     Mesh ball = ballMesh();
     ball.colours.resize(ball.positions.size());
     for (std::size_t i = 0; i < ball.positions.size(); ++i) {
-        ball.colours[i] = ball.positions[i].x < 0.0f ? glm::vec3(1.0f, 0.0f, 0.0f) : glm::vec3(0.0f, 0.0f, 1.0f);
+        ball.colours[i] =
+            ball.positions[i].x < 0.0f ? glm::vec3(1.0f, 0.0f, 0.0f) : glm::vec3(0.0f, 0.0f, 1.0f);
     }
     Result<RenderTarget> target = RenderTarget::create(context(), {kSize, kSize, 4});
     Result<SceneRenderer> renderer = SceneRenderer::create(context());
@@ -429,7 +430,8 @@ TEST_F(SceneRendererTest, VertexColoursMultiplyTheComponentsColour) {
     auto count = [&](const RgbaImage& image, bool left, bool red) {
         std::size_t n = 0;
         for (std::uint32_t y = 0; y < image.height; ++y) {
-            for (std::uint32_t x = left ? 0 : image.width / 2 + 8; x < (left ? image.width / 2 - 8 : image.width); ++x) {
+            for (std::uint32_t x = left ? 0 : image.width / 2 + 8;
+                 x < (left ? image.width / 2 - 8 : image.width); ++x) {
                 const std::uint8_t* p = image.at(x, y);
                 if (red ? (p[0] > 60 && p[0] > 3 * p[2]) : (p[2] > 60 && p[2] > 3 * p[0])) ++n;
             }

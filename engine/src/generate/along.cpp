@@ -47,16 +47,19 @@ std::size_t lastAtOrBefore(std::span<const T> items, float t, Key key) {
 }  // namespace
 
 Result<void> validateAlong(const AlongParams& along) {
-    if (Result<void> ok = validateFunction(along.twist, "twist", -kMaxTwistDegrees, kMaxTwistDegrees, " degrees");
+    if (Result<void> ok =
+            validateFunction(along.twist, "twist", -kMaxTwistDegrees, kMaxTwistDegrees, " degrees");
         !ok) {
         return ok;
     }
     if (Result<void> ok = validateFunction(along.scale, "scale", 0.0f, kMaxScale, ""); !ok) return ok;
     const std::vector<ColourStop>& stops = along.colours;
     if (stops.empty()) return {};
-    if (stops.size() < 2) return fail("colour gradient: it needs at least 2 stops (it has ", stops.size(), ")");
+    if (stops.size() < 2)
+        return fail("colour gradient: it needs at least 2 stops (it has ", stops.size(), ")");
     if (stops.size() > kMaxColourStops) {
-        return fail("colour gradient: ", stops.size(), " stops, more than the ", kMaxColourStops, " it may have");
+        return fail("colour gradient: ", stops.size(), " stops, more than the ", kMaxColourStops,
+                    " it may have");
     }
     for (std::size_t i = 0; i < stops.size(); ++i) {
         const ColourStop& s = stops[i];

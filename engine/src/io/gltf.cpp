@@ -163,7 +163,8 @@ struct Vertices {
     std::vector<glm::vec2> uvs;
     std::vector<glm::vec3> colours;  // COLOR_0, from a colour gradient (Mesh::colours), or empty
     [[nodiscard]] std::size_t bytes() const {
-        return positions.size() * (2 * sizeof(glm::vec3) + sizeof(glm::vec2)) + colours.size() * sizeof(glm::vec3);
+        return positions.size() * (2 * sizeof(glm::vec3) + sizeof(glm::vec2)) +
+               colours.size() * sizeof(glm::vec3);
     }
 };
 

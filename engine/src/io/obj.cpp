@@ -69,7 +69,8 @@ void appendLine(std::string& out, const char* tag, const glm::vec3& v) {
 
 // A `v` line; with the mesh's colour gradient (Mesh::colours), the common `v x y z r g b` extension that
 // Blender, MeshLab and others read, its colour times the component's (the colour Sketchform draws).
-void appendVertex(std::string& out, const glm::vec3& p, const Mesh& mesh, std::size_t k, const glm::vec3& tint) {
+void appendVertex(std::string& out, const glm::vec3& p, const Mesh& mesh, std::size_t k,
+                  const glm::vec3& tint) {
     Line line("v");
     line.number(p.x).number(p.y).number(p.z);
     if (mesh.colours.size() == mesh.positions.size()) {

@@ -47,7 +47,8 @@ struct MeshLayout {
     l.coloured = coloured;
     l.normalsOffset = alignUp(VkDeviceSize{vertices} * 12, kSectionAlignment);
     l.coloursOffset = alignUp(l.normalsOffset + VkDeviceSize{vertices} * 12, kSectionAlignment);
-    l.indicesOffset = alignUp(l.coloursOffset + (coloured ? VkDeviceSize{vertices} * 12 : 0), kSectionAlignment);
+    l.indicesOffset =
+        alignUp(l.coloursOffset + (coloured ? VkDeviceSize{vertices} * 12 : 0), kSectionAlignment);
     l.size = l.indicesOffset + VkDeviceSize{indices} * 4;
     return l;
 }

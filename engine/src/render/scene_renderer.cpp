@@ -47,8 +47,10 @@ std::size_t indexCount(const Mesh& mesh) {
 // GPU mesh layout: render/mesh_layout.hpp.
 // Whether the item has a colour gradient to draw: per vertex on the CPU path, per ring on the GPU path.
 bool coloured(const DrawItem& item) {
-    return item.rings ? !item.rings->ringColours.empty() && item.rings->ringColours.size() == item.rings->rings.size()
-                      : !item.mesh->colours.empty() && item.mesh->colours.size() == item.mesh->positions.size();
+    return item.rings
+               ? !item.rings->ringColours.empty() &&
+                     item.rings->ringColours.size() == item.rings->rings.size()
+               : !item.mesh->colours.empty() && item.mesh->colours.size() == item.mesh->positions.size();
 }
 
 MeshLayout layoutOf(const DrawItem& item) {
@@ -268,9 +270,10 @@ Result<void> SceneRenderer::Impl::init() {
     }
 
     for (auto [module, code] :
-         {std::pair{&meshVert, shaders::meshVert()}, std::pair{&meshColouredVert, shaders::meshColouredVert()},
-          std::pair{&meshFrag, shaders::meshFrag()},
-          std::pair{&lineVert, shaders::lineVert()}, std::pair{&lineFrag, shaders::lineFrag()}}) {
+         {std::pair{&meshVert, shaders::meshVert()},
+          std::pair{&meshColouredVert, shaders::meshColouredVert()},
+          std::pair{&meshFrag, shaders::meshFrag()}, std::pair{&lineVert, shaders::lineVert()},
+          std::pair{&lineFrag, shaders::lineFrag()}}) {
         Result<render::UniqueShaderModule> m = render::createShaderModule(*context, code);
         if (!m) return m.error();
         *module = std::move(*m);
@@ -652,8 +655,8 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
         const bool indices = !expand || !gpu.indices.holds(*item->mesh);
         if (!direct) {
             const VkDeviceSize colourBytes = layout.coloured ? layout.streamBytes() : 0;
-            stagingBytes +=
-                expand ? (indices ? VkDeviceSize{layout.indices} * 4 : 0) + colourBytes : layout.uploadBytes();
+            stagingBytes += expand ? (indices ? VkDeviceSize{layout.indices} * 4 : 0) + colourBytes
+                                   : layout.uploadBytes();
         }
         uploads.push_back({item, &gpu, direct, indices});
         if (expand) jobs.push_back({item->rings, gpu.buffer.get(), gpu.layout});

@@ -20,10 +20,10 @@
 // "<source> is not valid JSON (line 4, column 2: ...)"): text that is not JSON, not UTF-8 or holds a NUL
 // byte; NaN/Infinity; nesting deeper than 32 levels; numbers over 1000 characters or a zero with a large
 // exponent; a newer version; more than kMaxComponents components, kMaxCurvePoints points per curve or
-// cross sections per list, kMaxColourStops colour stops, or kMaxKeys keys per track (before allocating them); curve coordinates beyond
-// kMaxCoordinate; duplicate ids, unknown parents and parent cycles; tracks failing validateTrack and a
-// timeline failing validateTimeline; unknown easing kinds; a mirror of nothing, of itself or of a
-// mirror, an unknown mirror axis, a mirror with a parent, keys or another kind than its source's; and
+// cross sections per list, kMaxColourStops colour stops, or kMaxKeys keys per track (before allocating them);
+// curve coordinates beyond kMaxCoordinate; duplicate ids, unknown parents and parent cycles; tracks failing
+// validateTrack and a timeline failing validateTimeline; unknown easing kinds; a mirror of nothing, of itself
+// or of a mirror, an unknown mirror axis, a mirror with a parent, keys or another kind than its source's; and
 // components that fail validateComponent.
 #pragma once
 
