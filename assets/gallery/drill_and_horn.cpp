@@ -40,7 +40,7 @@ Polyline function(std::initializer_list<glm::vec2> points) {
 Result<Document> drillAndHorn() {
     // The drill, standing up: a straight profile, shank radius 0.28, body 0.3.
     const Polyline drillProfile =
-        openSpline({{0.0, 0.0}, {0.0, 0.28}, {1.6, 0.28}, {1.75, 0.3}, {5.0, 0.3}}, 6);
+        openSpline({{0.0, 0.0}, {0.0, 0.28}, {1.6, 0.28}, {1.75, 0.3}, {5.0, 0.3}}, 12);
     Component drill = lathe("Drill bit", drillProfile, 220, 64, {1.0f, 1.0f, 1.0f});
     drill.lathe.capStart = true;
     const float body = proportionAtX(drillProfile, 1.75);
@@ -55,7 +55,7 @@ Result<Document> drillAndHorn() {
     drill.transform = place({-1.8f, 0.0f, 0.0f}, kStandUp);
 
     // The horn: a straight profile (the radius comes from scale), curled by its offsets.
-    const Polyline hornProfile = function({{0.0f, 0.55f}, {6.0f, 0.55f}});
+    const Polyline hornProfile = functionStroke(0.0, 6.0, 60, [](double) { return 0.55; });
     Component horn = lathe("Horn", hornProfile, 160, 48, {1.0f, 1.0f, 1.0f});
     horn.lathe.capStart = true;
     horn.lathe.yOffset = functionStroke(0.0, 6.0, 40, [](double x) { return 1.9 * std::sin(x * 0.75); });

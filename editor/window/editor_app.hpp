@@ -184,6 +184,7 @@ private:
     std::uint64_t presentedHash_ = 0;
     std::uint64_t framesPresented_ = 0;
     ComponentId printedSelection_ = kNoComponent;
+    Layer printedLayer_ = Layer::Profile;
     glm::vec2 canvasMin_{0.0f};
     glm::vec2 canvasSize_{0.0f};
     int framesDrawn_ = 0;

@@ -258,12 +258,16 @@ void App::frame() {
 }
 
 // --print-layout: how frames reach the window and where the canvas and viewport are, once the first
-// frames are drawn; then the selection whenever it changes.
+// frames are drawn; then the selection and the canvas layer whenever they change.
 void App::printLayout() {
     if (printedLayout_ && state_.selected != printedSelection_) {
         printedSelection_ = state_.selected;
         const Component* c = state_.selectedComponent();
         out_ << "selected " << state_.selected << ' ' << (c ? c->name : std::string("(none)")) << std::endl;
+    }
+    if (printedLayout_ && state_.layer.layer != printedLayer_) {
+        printedLayer_ = state_.layer.layer;
+        out_ << "layer " << toString(printedLayer_) << std::endl;
     }
     if (!printedLayout_ && framesDrawn_ >= 2) {
         printedLayout_ = true;

@@ -645,7 +645,13 @@ TEST_F(EditorWindowTest, TabToTheTwistLayerAndAStrokeRedrawsTheTwist) {
     ASSERT_TRUE(selected.has_value());  // the drill, the first component
     std::this_thread::sleep_for(500ms);
     ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
-    for (int i = 0; i < 3; ++i) ASSERT_TRUE(key("Tab"));
+    for (const char* layer : {"y-offset", "z-offset", "twist"}) {
+        ASSERT_TRUE(key("Tab"));
+        const std::optional<std::string> now = editor.waitForLine("layer ", 30s);
+        ASSERT_TRUE(now.has_value()) << editor.stderrText();
+        ASSERT_EQ(*now, std::string("layer ") + layer);
+    }
+    std::this_thread::sleep_for(300ms);
     // A falling line across the whole canvas: it starts before the profile and ends after it, so the
     // twist runs over the whole length, from high to low.
     std::vector<std::array<int, 2>> line;
