@@ -323,14 +323,44 @@ std::string uniqueComponentName(const Document& document, const std::string& bas
 
 // --- Committing a stroke
 
+std::string strokeSnapHint(const LayerTarget& target, glm::vec2 pointer, float unitsPerPixel,
+                           const StrokeSnap& snap) {
+    std::string hint;
+    if (snap.grid && std::isfinite(snap.gridSpacing) && snap.gridSpacing > 0.0f) {
+        char text[64];
+        std::snprintf(text, sizeof text, "Ctrl: snapping to the grid (%g)",
+                      static_cast<double>(snap.gridSpacing));
+        hint = text;
+    }
+    const bool nearAxis = std::isfinite(unitsPerPixel) && unitsPerPixel > 0.0f &&
+                          std::abs(pointer.y) <= kAxisSnapPixels * unitsPerPixel;
+    if (target.layer == Layer::Profile && nearAxis) {
+        if (!hint.empty()) hint += "; ";
+        hint += "on the axis: this end closes the lathe at a pole";
+    }
+    return hint;
+}
+
 Result<StrokeCommit> commitStroke(EditorSession& session, ComponentId selected, const LayerTarget& target,
-                                  float frame, std::span<const StrokeSample> samples, float unitsPerPixel) {
+                                  float frame, std::span<const StrokeSample> samples, float unitsPerPixel,
+                                  const StrokeSnap& snap) {
     if (!std::isfinite(unitsPerPixel) || unitsPerPixel <= 0.0f) {
         return fail("the canvas scale must be a positive number of units per pixel, not ", unitsPerPixel);
     }
     Result<Polyline> stroke = cleanStroke(samples, StrokeOptions::forPixelSize(unitsPerPixel));
     if (!stroke) return stroke.error();
     const StrokeEditOptions options = strokeEditOptionsForPixelSize(unitsPerPixel);
+    StrokeCommit commit;
+    if (snap.grid && std::isfinite(snap.gridSpacing) && snap.gridSpacing > 0.0f) {
+        *stroke = snapToGrid(*stroke, snap.gridSpacing);
+        if (stroke->size() < 2) {
+            return fail("the stroke stays within one grid cell of ", snap.gridSpacing,
+                        " (grid snapping is on): draw further, or zoom in for a finer grid");
+        }
+        commit.grid = true;
+    }
+    if (target.layer == Layer::Profile)
+        commit.axis = snapEndsToAxis(*stroke, kAxisSnapPixels * unitsPerPixel);
 
     if (const Component* base = session.document().find(selected)) {
         const Component shown = shownAt(*base, frame);
@@ -348,7 +378,8 @@ Result<StrokeCommit> commitStroke(EditorSession& session, ComponentId selected, 
             Result<void> done = applyEdit(session, selected, *edited, frame, label);
             if (!done) return done.error();
         }
-        return StrokeCommit{selected, false};
+        commit.component = selected;
+        return commit;
     }
 
     if (target.layer != Layer::Profile) {
@@ -365,7 +396,9 @@ Result<StrokeCommit> commitStroke(EditorSession& session, ComponentId selected, 
     if (Result<void> ok = validateComponent(*drawn); !ok) return ok.error();
     Result<ComponentId> id = session.addComponent(std::move(*drawn), "Draw lathe");
     if (!id) return id.error();
-    return StrokeCommit{*id, true};
+    commit.component = *id;
+    commit.created = true;
+    return commit;
 }
 
 std::vector<glm::vec2> crossSectionAnchors(const Component& component) {

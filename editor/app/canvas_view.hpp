@@ -203,7 +203,21 @@ struct OnionSkins {
 struct StrokeCommit {
     ComponentId component = kNoComponent;  // the component drawn into, or the lathe it made
     bool created = false;                  // a new lathe was added (select it)
+    AxisSnap axis;                         // which ends of a profile stroke landed on the axis
+    bool grid = false;                     // the stroke was snapped to the grid
 };
+// How a stroke snaps (issue 17): a profile's ends within kAxisSnapPixels of the axis land on it
+// (always); with `grid` (the modifier held while drawing), every point goes to the grid of `gridSpacing`.
+inline constexpr float kAxisSnapPixels = 8.0f;
+struct StrokeSnap {
+    bool grid = false;
+    float gridSpacing = 0.0f;
+};
+// The status line while drawing: what the stroke will snap to where the pointer is now ("on the axis:
+// this end closes the lathe at a pole" on the profile layer within kAxisSnapPixels of the axis; "Ctrl:
+// snapping to the grid (0.5)" with the modifier held), or empty.
+[[nodiscard]] std::string strokeSnapHint(const LayerTarget& target, glm::vec2 pointer, float unitsPerPixel,
+                                         const StrokeSnap& snap);
 // Cleans `samples` (cleanStroke with StrokeOptions::forPixelSize(unitsPerPixel)), then:
 //   - `selected` names a component of the session: applyStroke to its pose at `frame` (shownAt) with
 //     strokeEditOptionsForPixelSize, recorded with applyEdit(..., frame, "Draw <layer>");
@@ -214,9 +228,12 @@ struct StrokeCommit {
 // Fails, changing nothing, with a sentence for: a stroke cleanStroke refuses (a click, too short), an
 // invalid unitsPerPixel, no component and a layer other than Profile, and whatever applyStroke,
 // validateComponent or the session refuses.
+// Before either, the stroke is snapped: to the grid (snap.grid; refused when it then stays within one
+// grid cell), and on the profile layer its ends to the axis (snapEndsToAxis, kAxisSnapPixels on screen).
 [[nodiscard]] Result<StrokeCommit> commitStroke(EditorSession& session, ComponentId selected,
                                                 const LayerTarget& target, float frame,
-                                                std::span<const StrokeSample> samples, float unitsPerPixel);
+                                                std::span<const StrokeSample> samples, float unitsPerPixel,
+                                                const StrokeSnap& snap = {});
 
 // Where each cross section of `component` is keyed on its generating curve (the lathe's profile, the
 // sweep's central curve or, without one, autoCentralCurve of its outline), in canvas units, in the

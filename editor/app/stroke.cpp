@@ -1,5 +1,7 @@
 #include "app/stroke.hpp"
 
+#include <glm/common.hpp>
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -206,6 +208,32 @@ Result<Polyline> cleanStroke(std::span<const StrokeSample> samples, const Stroke
     dropRepeats(points);
     if (points.size() < 2) return fail("the stroke is too short to use");
     return Polyline{std::move(points), false};
+}
+
+AxisSnap snapEndsToAxis(Polyline& stroke, float tolerance) {
+    AxisSnap snapped;
+    if (stroke.points.empty() || !std::isfinite(tolerance) || tolerance < 0.0f) return snapped;
+    auto snap = [tolerance](glm::vec2& p) {
+        if (!(std::abs(p.y) <= tolerance)) return false;
+        p.y = 0.0f;
+        return true;
+    };
+    snapped.start = snap(stroke.points.front());
+    if (stroke.points.size() > 1) snapped.end = snap(stroke.points.back());
+    return snapped;
+}
+
+Polyline snapToGrid(const Polyline& stroke, float spacing) {
+    if (!std::isfinite(spacing) || !(spacing > 0.0f)) return stroke;
+    Polyline out;
+    out.closed = stroke.closed;
+    out.points.reserve(stroke.points.size());
+    for (const glm::vec2 p : stroke.points) {
+        const glm::vec2 q = glm::round(p / spacing) * spacing;
+        if (out.points.empty() || out.points.back() != q) out.points.push_back(q);
+    }
+    if (out.closed && out.points.size() > 1 && out.points.back() == out.points.front()) out.points.pop_back();
+    return out;
 }
 
 Polyline closeIfEndsMeet(Polyline stroke, float gap) {

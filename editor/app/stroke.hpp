@@ -61,6 +61,21 @@ struct StrokeOptions {
 // returns it closed without the duplicate end point; otherwise returns it unchanged.
 [[nodiscard]] Polyline closeIfEndsMeet(Polyline stroke, float gap);
 
+// Snapping (issue 17). snapEndsToAxis puts an end of `stroke` that lies within `tolerance` canvas units
+// of the line y = 0 (a lathe's axis of revolution) exactly on it, so a profile drawn down to the axis
+// closes at a pole instead of leaving a pinhole; it says which ends moved. A non-finite or negative
+// tolerance snaps nothing.
+struct AxisSnap {
+    bool start = false;
+    bool end = false;
+};
+AxisSnap snapEndsToAxis(Polyline& stroke, float tolerance);
+// Every point moved to the nearest grid point (multiples of `spacing` in x and y), consecutive
+// duplicates dropped, so a stroke drawn with the grid modifier held runs along grid points (a cylinder's
+// straight profile, an exact radius). A spacing that is not a positive finite number leaves the stroke
+// as it is. The result may have a single point (a stroke within one cell): the caller refuses it.
+[[nodiscard]] Polyline snapToGrid(const Polyline& stroke, float spacing);
+
 // The nearest point of a polyline (closed ones include their closing segment) to `point`.
 struct CurvePoint {
     glm::vec2 point{0.0f};  // the nearest point itself

@@ -261,8 +261,9 @@ void Canvas::finishStroke(EditorState& state, glm::vec2 mouse) {
     StrokeEnd end = recorder_.release(view_, mouse, ImGui::GetTime());
     if (end.event != StrokeEvent::Finished) return;  // a click: nothing to draw
     if (refuseMirror(state)) return;                 // the selection became a mirror mid-stroke (an undo)
+    const StrokeSnap snap{ImGui::GetIO().KeyCtrl, gridLines(view_).spacing.spacing};
     Result<StrokeCommit> done = commitStroke(state.session, state.selected, state.layer, state.keyFrame(),
-                                             end.samples, view_.unitsPerPixel());
+                                             end.samples, view_.unitsPerPixel(), snap);
     if (!done) {
         state.report(done.error().message, true);
         return;
@@ -271,10 +272,18 @@ void Canvas::finishStroke(EditorState& state, glm::vec2 mouse) {
     framedFor_ = done->component;  // the lathe was drawn where the artist is looking: keep the view
     const Component* c = state.session.document().find(done->component);
     const std::string name = c ? c->name : std::string("the component");
+    std::string snapped;
+    if (done->grid) snapped += ", on the grid";
+    if (done->axis.start && done->axis.end) {
+        snapped += ", both ends on the axis (closed at poles)";
+    } else if (done->axis.start || done->axis.end) {
+        snapped +=
+            std::string(", its ") + (done->axis.start ? "start" : "end") + " on the axis (closed at a pole)";
+    }
     if (done->created) {
-        state.report("Drew a profile: made " + name);
+        state.report("Drew a profile" + snapped + ": made " + name);
     } else {
-        state.report(std::string("Drew the ") + toString(state.layer.layer) + " of " + name);
+        state.report(std::string("Drew the ") + toString(state.layer.layer) + " of " + name + snapped);
     }
 }
 
@@ -411,7 +420,14 @@ void Canvas::draw(EditorState& state) {
 
     // The legend and the hint, top left.
     const std::string legend = canvasLegend(selected, state.layer);
-    const std::string hint = canvasHint(selected, state.layer);
+    std::string hint = canvasHint(selected, state.layer);
+    if (recorder_.active() && hint.empty()) {
+        // While drawing: what the stroke snaps to where the pen is (the axis, the grid).
+        const glm::vec2 pen = view_.toCanvas(glm::vec2(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y) -
+                                             glm::vec2(cursor.x, cursor.y));
+        hint = strokeSnapHint(state.layer, pen, view_.unitsPerPixel(),
+                              StrokeSnap{ImGui::GetIO().KeyCtrl, gridLines(view_).spacing.spacing});
+    }
     const ImVec2 legendAt{cursor.x + 8.0f, cursor.y + 6.0f};
     list->AddText(legendAt, kText, legend.c_str());
     if (!hint.empty()) {

@@ -531,7 +531,74 @@ TEST(CommitStroke, AStrokeOverTheHiddenStarterProfileDoesNotOversketchIt) {
     float highest = 0.0f;
     for (glm::vec2 p : profile.points) highest = std::max(highest, p.y);
     EXPECT_GT(highest, 1.5f) << "the stroke itself is the profile";
-    EXPECT_EQ(profile.points.front(), glm::vec2(-1, 0.05f));
+    // 5 pixels above the axis: the end also lands on it (CommitStroke.AProfileEndNearTheAxis...).
+    EXPECT_EQ(profile.points.front(), glm::vec2(-1, 0.0f));
+}
+
+TEST(CommitStroke, AProfileEndNearTheAxisLandsOnItAndClosesTheLatheAtAPole) {
+    EditorSession session;
+    // 6 and 3 pixels above the axis at the default zoom (kAxisSnapPixels is 8).
+    const auto samples = strokeThrough({{-2, 0.06f}, {0, 1}, {2, 0.03f}});
+    Result<StrokeCommit> r =
+        commitStroke(session, kNoComponent, layer(Layer::Profile), 1.0f, samples, kUnitsPerPixel);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_TRUE(r->axis.start && r->axis.end);
+    const Component& made = *session.document().find(r->component);
+    EXPECT_EQ(made.lathe.profile.points.front(), glm::vec2(-2, 0));
+    EXPECT_EQ(made.lathe.profile.points.back(), glm::vec2(2, 0));
+    Mesh mesh;
+    ASSERT_TRUE(generateComponent(made, mesh).ok());
+    EXPECT_TRUE(mesh.topology->poleStart && mesh.topology->poleEnd) << "closed at both ends";
+    // Further than 8 pixels: left where it was drawn.
+    const auto far = strokeThrough({{-2, 0.09f}, {0, 1}, {2, 0.5f}});
+    Result<StrokeCommit> kept =
+        commitStroke(session, kNoComponent, layer(Layer::Profile), 1.0f, far, kUnitsPerPixel);
+    ASSERT_TRUE(kept.ok());
+    EXPECT_FALSE(kept->axis.start || kept->axis.end);
+    EXPECT_EQ(session.document().find(kept->component)->lathe.profile.points.front(), glm::vec2(-2, 0.09f));
+    // Only the profile snaps: an offset drawn near its zero line stays as drawn.
+    const auto offset = strokeThrough({{-1, 0.02f}, {0, 0.5f}, {1, 0.02f}});
+    Result<StrokeCommit> y =
+        commitStroke(session, kept->component, layer(Layer::YOffset), 1.0f, offset, kUnitsPerPixel);
+    ASSERT_TRUE(y.ok()) << y.error().message;
+    EXPECT_FALSE(y->axis.start || y->axis.end);
+    EXPECT_EQ(session.document().find(kept->component)->lathe.yOffset.points.front(), glm::vec2(-1, 0.02f));
+}
+
+TEST(CommitStroke, WithTheGridModifierEveryPointIsAGridPoint) {
+    EditorSession session;
+    const auto samples = strokeThrough({{-1.9f, 0.3f}, {-0.1f, 1.2f}, {1.7f, 0.9f}});
+    Result<StrokeCommit> r = commitStroke(session, kNoComponent, layer(Layer::Profile), 1.0f, samples,
+                                          kUnitsPerPixel, StrokeSnap{true, 0.5f});
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_TRUE(r->grid);
+    const Polyline& profile = session.document().find(r->component)->lathe.profile;
+    ASSERT_GE(profile.size(), 2u);
+    for (const glm::vec2 p : profile.points) {
+        EXPECT_FLOAT_EQ(std::remainder(p.x, 0.5f), 0.0f) << p.x;
+        EXPECT_FLOAT_EQ(std::remainder(p.y, 0.5f), 0.0f) << p.y;
+    }
+    EXPECT_EQ(profile.points.front(), glm::vec2(-2.0f, 0.5f));
+    // A stroke within one grid cell is refused, changing nothing.
+    const std::size_t steps = session.undoSteps();
+    const auto tiny = strokeThrough({{0.1f, 0.1f}, {0.2f, 0.15f}});
+    Result<StrokeCommit> refused = commitStroke(session, kNoComponent, layer(Layer::Profile), 1.0f, tiny,
+                                                kUnitsPerPixel, StrokeSnap{true, 1.0f});
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.error().message.find("one grid cell"), std::string::npos) << refused.error().message;
+    EXPECT_EQ(session.undoSteps(), steps);
+}
+
+TEST(StrokeSnapHint, SaysWhatTheStrokeWillSnapTo) {
+    EXPECT_EQ(strokeSnapHint(layer(Layer::Profile), {1.0f, 0.05f}, kUnitsPerPixel, {}),
+              "on the axis: this end closes the lathe at a pole");
+    EXPECT_EQ(strokeSnapHint(layer(Layer::Profile), {1.0f, 0.5f}, kUnitsPerPixel, {}), "");
+    EXPECT_EQ(strokeSnapHint(layer(Layer::YOffset), {1.0f, 0.0f}, kUnitsPerPixel, {}), "");
+    EXPECT_EQ(strokeSnapHint(layer(Layer::Bounding), {1.0f, 2.0f}, kUnitsPerPixel, {true, 0.25f}),
+              "Ctrl: snapping to the grid (0.25)");
+    EXPECT_EQ(strokeSnapHint(layer(Layer::Profile), {1.0f, -0.01f}, kUnitsPerPixel, {true, 0.5f}),
+              "Ctrl: snapping to the grid (0.5); on the axis: this end closes the lathe at a pole");
+    EXPECT_EQ(strokeSnapHint(layer(Layer::Profile), {1.0f, 0.0f}, kNaN, {}), "");
 }
 
 TEST(CommitStroke, WithoutASelectionOnlyTheProfileLayerDraws) {

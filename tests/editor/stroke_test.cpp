@@ -324,3 +324,36 @@ TEST(Oversketch, RejectsBadInput) {
 
 }  // namespace
 }  // namespace sf::editor
+
+namespace sf::editor {
+namespace {
+
+TEST(Snap, EndsWithinTheToleranceLandOnTheAxisAndOthersStay) {
+    Polyline stroke{{{0, 0.04f}, {1, 1}, {2, -0.03f}}, false};
+    const AxisSnap both = snapEndsToAxis(stroke, 0.05f);
+    EXPECT_TRUE(both.start && both.end);
+    EXPECT_EQ(stroke.points.front(), glm::vec2(0, 0));
+    EXPECT_EQ(stroke.points.back(), glm::vec2(2, 0));
+    EXPECT_EQ(stroke.points[1], glm::vec2(1, 1)) << "only the ends";
+    Polyline far{{{0, 0.2f}, {1, 0.01f}, {2, 0.3f}}, false};
+    const AxisSnap none = snapEndsToAxis(far, 0.05f);
+    EXPECT_FALSE(none.start || none.end);
+    EXPECT_EQ(far.points[1], glm::vec2(1, 0.01f));
+    Polyline nan{{{0, 0.0f}, {1, 0.0f}}, false};
+    EXPECT_FALSE(snapEndsToAxis(nan, std::numeric_limits<float>::quiet_NaN()).start);
+}
+
+TEST(Snap, TheGridMovesEveryPointToItsNearestGridPointAndDropsRepeats) {
+    const Polyline stroke{{{0.1f, 0.1f}, {0.2f, 0.1f}, {0.6f, 0.4f}, {1.1f, 0.9f}}, false};
+    const Polyline snapped = snapToGrid(stroke, 0.5f);
+    ASSERT_EQ(snapped.size(), 3u);
+    EXPECT_EQ(snapped.points[0], glm::vec2(0.0f, 0.0f));
+    EXPECT_EQ(snapped.points[1], glm::vec2(0.5f, 0.5f));
+    EXPECT_EQ(snapped.points[2], glm::vec2(1.0f, 1.0f));
+    EXPECT_EQ(snapToGrid(stroke, 0.0f), stroke) << "no grid: unchanged";
+    EXPECT_EQ(snapToGrid(stroke, std::numeric_limits<float>::infinity()), stroke);
+    EXPECT_EQ(snapToGrid(Polyline{{{0.1f, 0.1f}, {0.2f, 0.2f}}, false}, 1.0f).size(), 1u);
+}
+
+}  // namespace
+}  // namespace sf::editor
