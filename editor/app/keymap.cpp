@@ -52,6 +52,8 @@ constexpr std::array<ActionInfo, kActionCount> kActions{{
     {Action::Mirror, "mirror", "Mirror", {Key::M, kShift}},
     {Action::NextLayer, "next-layer", "Next canvas layer", {Key::Tab, 0}},
     {Action::PreviousLayer, "previous-layer", "Previous canvas layer", {Key::Tab, kShift}},
+    {Action::CopyCurve, "copy-curve", "Copy the layer's curve", {Key::C, kCtrl}},
+    {Action::PasteCurve, "paste-curve", "Paste the curve into the layer", {Key::V, kCtrl}},
 }};
 
 constexpr bool tableInEnumOrder() {

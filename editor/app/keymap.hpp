@@ -73,7 +73,7 @@ enum class Action : std::uint8_t {
     PlayPause, NextFrame, PreviousFrame, AddKey,
     FrameSelected, ViewFront, ViewSide, ViewTop,
     Delete, Duplicate, Hide, Mirror,
-    NextLayer, PreviousLayer,
+    NextLayer, PreviousLayer, CopyCurve, PasteCurve,
     Count_,  // not an action: the number of actions
 };
 // clang-format on

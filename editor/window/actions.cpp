@@ -72,6 +72,39 @@ void App::runAction(Action action) {
                 state_.report(std::string("Drawing into the ") + toString(state_.layer.layer) + " layer");
             }
             break;
+        case Action::CopyCurve:
+            if (selected) {
+                Result<CurveClipboard> copied = copyCurve(shownAt(*selected, frame), state_.layer);
+                if (!copied) {
+                    state_.report(copied.error().message, true);
+                } else {
+                    state_.clipboard = std::move(*copied);
+                    state_.report(std::string("Copied the ") + toString(state_.layer.layer) + " of " +
+                                  selected->name);
+                }
+            }
+            break;
+        case Action::PasteCurve:
+            if (!state_.clipboard) {
+                state_.report("nothing to paste: Ctrl+C copies the active layer's curve", true);
+            } else if (selected && selected->mirrorOf != kNoComponent) {
+                state_.report(selected->name + " is a mirror: its curves are its source's", true);
+            } else if (selected) {
+                Result<Component> pasted =
+                    pasteCurve(shownAt(*selected, frame), state_.layer, *state_.clipboard);
+                const std::string label = std::string("Paste ") + toString(state_.layer.layer);
+                if (!pasted) {
+                    state_.report(pasted.error().message, true);
+                } else if (state_.layer.layer == Layer::Easing) {
+                    // The easing lives in the track, not in the keyed inputs (as commitStroke does it).
+                    Component next = *selected;
+                    next.track = pasted->track;
+                    report(session.updateComponent(selected->id, std::move(next), label));
+                } else {
+                    report(applyEdit(session, selected->id, *pasted, frame, label));
+                }
+            }
+            break;
         case Action::Grab:
             viewport_.startTool(state_, TransformMode::Grab);
             break;

@@ -13,6 +13,7 @@
 // check it with selectedComponent().
 #pragma once
 
+#include "app/clipboard.hpp"
 #include "app/history.hpp"
 #include "app/keymap.hpp"
 #include "app/layers.hpp"
@@ -50,9 +51,10 @@ struct EditorState {
     std::filesystem::path path;  // the file the document was opened from or saved to; empty: untitled
 
     ComponentId selected = kNoComponent;
-    LayerTarget layer;     // what the canvas draws into (app/layers.hpp)
-    float frame = 1.0f;    // the current frame, whole numbers except while playing
-    bool playing = false;  // the timeline advances at its frames per second
+    LayerTarget layer;                        // what the canvas draws into (app/layers.hpp)
+    std::optional<CurveClipboard> clipboard;  // Ctrl+C's curve (app/clipboard.hpp)
+    float frame = 1.0f;                       // the current frame, whole numbers except while playing
+    bool playing = false;                     // the timeline advances at its frames per second
 
     Keymap keymap = Keymap::defaults();
     Preferences preferences;

@@ -684,6 +684,45 @@ TEST_F(EditorWindowTest, TabToTheTwistLayerAndAStrokeRedrawsTheTwist) {
     EXPECT_EQ(after->components()[1].track, before->components()[1].track) << "the horn is untouched";
 }
 
+// Issue 17, copy and paste of curves: Ctrl+C on the vase's profile, Tab to its cross-section layer,
+// Ctrl+V adds the profile there as a closed cross section, one undo step; Ctrl+S saves it.
+TEST_F(EditorWindowTest, CtrlCAProfileAndCtrlVItIntoACrossSection) {
+    const ScratchDir scratch;
+    const fs::path file = scratch.path() / "vase.sketchform";
+    fs::copy_file(fs::path(SKETCHFORM_SOURCE_DIR) / "assets" / "vase.sketchform", file);
+    Result<Document> before = loadProject(file);
+    ASSERT_TRUE(before.ok());
+    ASSERT_TRUE(before->components().front().lathe.crossSections.empty());
+    Editor editor(display(), scratch.path(), {file.string()});
+    ASSERT_NO_FATAL_FAILURE(start(editor));
+    ASSERT_TRUE(editor.waitForLine("selected ", 30s).has_value());
+    std::this_thread::sleep_for(500ms);
+    ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
+    ASSERT_TRUE(key("ctrl+c"));
+    for (const char* layer : {"y-offset", "z-offset", "twist", "scale", "cross section"}) {
+        ASSERT_TRUE(key("Tab"));
+        const std::optional<std::string> now = editor.waitForLine("layer ", 30s);
+        ASSERT_TRUE(now.has_value()) << editor.stderrText();
+        ASSERT_EQ(*now, std::string("layer ") + layer);
+    }
+    std::this_thread::sleep_for(300ms);
+    ASSERT_TRUE(key("ctrl+v"));
+    std::this_thread::sleep_for(300ms);
+    keep("vase-profile-pasted");
+    ASSERT_TRUE(key("ctrl+s"));
+    ASSERT_TRUE(editor.waitForLine("saved ", 30s).has_value()) << editor.stderrText();
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
+
+    Result<Document> after = loadProject(file);
+    ASSERT_TRUE(after.ok()) << after.error().message;
+    const LatheParams& vase = after->components().front().lathe;
+    ASSERT_EQ(vase.crossSections.size(), 1u);
+    EXPECT_TRUE(vase.crossSections[0].shape.closed);
+    EXPECT_EQ(vase.crossSections[0].shape.points, before->components().front().lathe.profile.points);
+    EXPECT_EQ(vase.profile, before->components().front().lathe.profile);
+}
+
 // Key bindings live in the config directory and the window obeys them: with save moved to Ctrl+W,
 // Ctrl+W saves and Ctrl+S (now unbound) does not.
 TEST_F(EditorWindowTest, KeyBindingsFromTheConfigDirectoryAreTheOnesThatWork) {
