@@ -261,6 +261,36 @@ OnionSkins onionSkins(const Component& component, const LayerTarget& target, flo
     return skins;
 }
 
+std::vector<LayerSkins> allOnionSkins(const Component& component, const LayerTarget& active, float frame) {
+    std::vector<LayerSkins> out;
+    if (component.track.keys.empty()) return out;
+    // Every key's cross sections, so one a later key adds still shows its skin.
+    std::size_t sections = 0;
+    for (const Key& key : component.track.keys) {
+        const auto& keyed = component.kind == ComponentKind::Lathe ? key.inputs.lathe.crossSections
+                                                                   : key.inputs.sweep.crossSections;
+        sections = std::max(sections, keyed.size());
+    }
+    auto add = [&](const LayerTarget& target, bool isActive) {
+        OnionSkins skins = onionSkins(component, target, frame);
+        if (skins.previous || skins.next) out.push_back({target, std::move(skins), isActive});
+    };
+    for (const Layer layer : layersFor(component.kind)) {
+        if (layer == Layer::Easing) continue;
+        LayerTarget target;
+        target.layer = layer;
+        if (layer == Layer::CrossSection) {
+            for (std::size_t i = 0; i < sections; ++i) {
+                target.crossSection = i;
+                add(target, active.layer == Layer::CrossSection && active.crossSection == i);
+            }
+        } else {
+            add(target, active.layer == layer);
+        }
+    }
+    return out;
+}
+
 // --- Legend
 
 namespace {

@@ -185,6 +185,16 @@ struct OnionSkins {
 // are absent when `frame` is exactly on a key (the shown pose is that key), when the component has no
 // keys, for a non-finite frame, and for the Easing layer (easing is not a keyed input).
 [[nodiscard]] OnionSkins onionSkins(const Component& component, const LayerTarget& target, float frame);
+// The onion skins of every layer of the component (issue 17): each layer of its kind but Easing, and each
+// of its cross sections, that has a skin at `frame`, in layersFor order; `active` (the layer being drawn)
+// is marked so the canvas can draw it over the others.
+struct LayerSkins {
+    LayerTarget target;
+    OnionSkins skins;
+    bool active = false;
+};
+[[nodiscard]] std::vector<LayerSkins> allOnionSkins(const Component& component, const LayerTarget& active,
+                                                    float frame);
 
 // --- The legend and the hint line.
 // "Drawing: profile of Lathe 2", "Drawing: cross section 2 of Vase", "Drawing: new cross section at 50%

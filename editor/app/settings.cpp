@@ -115,7 +115,7 @@ std::string boolText(bool value) {
 }
 
 // One table: the file lists the preferences in this order, and the parser looks names up here.
-const std::array<PreferenceInfo, 11> kPreferences{{
+const std::array<PreferenceInfo, 12> kPreferences{{
     {"autosave-minutes",
      [](Preferences& p, std::string_view v) { return setInt(p.autosaveMinutes, v, 1, 60); },
      [](const Preferences& p) { return std::to_string(p.autosaveMinutes); }},
@@ -146,6 +146,9 @@ const std::array<PreferenceInfo, 11> kPreferences{{
      [](const Preferences& p) { return formatFloat(p.uiScale); }},
     {"onion-skins", [](Preferences& p, std::string_view v) { return setBool(p.onionSkins, v); },
      [](const Preferences& p) { return boolText(p.onionSkins); }},
+    {"onion-skins-all-layers",
+     [](Preferences& p, std::string_view v) { return setBool(p.onionSkinsAllLayers, v); },
+     [](const Preferences& p) { return boolText(p.onionSkinsAllLayers); }},
     {"threads", [](Preferences& p, std::string_view v) { return setInt(p.threads, v, 0, 256); },
      [](const Preferences& p) { return std::to_string(p.threads); }},
     {"vertex-pass",

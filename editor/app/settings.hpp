@@ -33,7 +33,8 @@ struct Preferences {
     float frameBudgetMs = 33.0f;  // 4..1000: the frame time the preview detail aims for
     float uiScale = 1.0f;         // 0.5..3: the size of text and widgets
     bool onionSkins = true;       // the canvas shows the previous and next keys' curves while animating
-    int threads = 0;              // 0..256 regeneration threads; 0: the machine's cores
+    bool onionSkinsAllLayers = true;  // of every layer of the selected component (false: the active one)
+    int threads = 0;                  // 0..256 regeneration threads; 0: the machine's cores
     // Where vertices are made each frame: "auto", "cpu" or "gpu" (render/scene_renderer.hpp,
     // chooseVertexPass); the command line's --regen wins for that run.
     std::string vertexPass = "auto";

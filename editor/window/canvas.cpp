@@ -26,6 +26,8 @@ constexpr ImU32 kLatheAxis = IM_COL32(230, 150, 70, 200);  // y = 0 as the axis 
 constexpr ImU32 kFunctionAxis = IM_COL32(120, 200, 230, 170);
 constexpr ImU32 kPreviousSkin = IM_COL32(255, 110, 100, 120);
 constexpr ImU32 kNextSkin = IM_COL32(100, 220, 150, 120);
+constexpr ImU32 kPreviousSkinFaint = IM_COL32(255, 110, 100, 55);  // the other layers' skins
+constexpr ImU32 kNextSkinFaint = IM_COL32(100, 220, 150, 55);
 constexpr ImU32 kStroke = IM_COL32(255, 235, 90, 255);
 constexpr ImU32 kText = IM_COL32(235, 235, 235, 255);
 constexpr ImU32 kHintText = IM_COL32(235, 235, 235, 150);
@@ -385,9 +387,20 @@ void Canvas::draw(EditorState& state) {
 
     if (selected) {
         if (state.preferences.onionSkins && !selected->track.keys.empty()) {
-            const OnionSkins skins = onionSkins(*selected, state.layer, state.keyFrame());
-            if (skins.previous) drawCurve(list, map, *skins.previous, kPreviousSkin, kSkinWidth);
-            if (skins.next) drawCurve(list, map, *skins.next, kNextSkin, kSkinWidth);
+            // Every layer's skins faintly (the preference limits them to the active one), the active
+            // layer's over them at full strength.
+            const std::vector<LayerSkins> layers = allOnionSkins(*selected, state.layer, state.keyFrame());
+            for (const bool activePass : {false, true}) {
+                for (const LayerSkins& l : layers) {
+                    if (l.active != activePass || (!l.active && !state.preferences.onionSkinsAllLayers))
+                        continue;
+                    const float width = l.active ? kSkinWidth : kFaintWidth;
+                    const ImU32 previous = l.active ? kPreviousSkin : kPreviousSkinFaint;
+                    const ImU32 next = l.active ? kNextSkin : kNextSkinFaint;
+                    if (l.skins.previous) drawCurve(list, map, *l.skins.previous, previous, width);
+                    if (l.skins.next) drawCurve(list, map, *l.skins.next, next, width);
+                }
+            }
         }
         // Faint layers first so the active one is drawn over them.
         const std::vector<ShownCurve> curves = shownCurves(shown, state.layer);

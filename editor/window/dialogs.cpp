@@ -145,6 +145,10 @@ void App::preferencesWindow() {
                              "8x\0"))
                 p.msaaSamples = 1 << msaa;
             ImGui::Checkbox("Onion skins", &p.onionSkins);
+            ImGui::BeginDisabled(!p.onionSkins);
+            ImGui::SameLine();
+            ImGui::Checkbox("of every layer", &p.onionSkinsAllLayers);
+            ImGui::EndDisabled();
             ImGui::SliderInt("Threads (0: all cores)", &p.threads, 0, 64);
             int pass = p.vertexPass == "cpu" ? 1 : p.vertexPass == "gpu" ? 2 : 0;
             if (ImGui::Combo("Vertex pass", &pass,

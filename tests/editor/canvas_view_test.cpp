@@ -406,6 +406,27 @@ TEST(OnionSkins, OutsideTheKeysOnlyTheSideThatHasOne) {
     EXPECT_FALSE(after.next.has_value());
 }
 
+TEST(OnionSkins, EveryLayerWithACurveAtTheKeysHasSkinsAndTheActiveOneIsMarked) {
+    Component c = animatedLathe();  // profiles at every key, a y-offset at 10
+    c.track.keys[2].inputs.lathe.along.twist = line({{0, 0}, {1, 90}});
+    c.track.keys[2].inputs.lathe.crossSections = {{0.5f, line({{1, 0}, {0, 1}, {-1, 0}}, true)}};
+    const std::vector<LayerSkins> skins = allOnionSkins(c, layer(Layer::YOffset), 15.0f);
+    std::vector<Layer> layers;
+    for (const LayerSkins& s : skins) layers.push_back(s.target.layer);
+    EXPECT_EQ(layers,
+              (std::vector<Layer>{Layer::Profile, Layer::YOffset, Layer::Twist, Layer::CrossSection}));
+    ASSERT_EQ(skins.size(), 4u);
+    EXPECT_FALSE(skins[0].active);
+    EXPECT_TRUE(skins[1].active);
+    EXPECT_TRUE(skins[1].skins.previous.has_value()) << "the key at 10 has the y-offset";
+    EXPECT_FALSE(skins[1].skins.next.has_value()) << "the key at 20 has none";
+    EXPECT_TRUE(skins[2].skins.next.has_value()) << "the twist at 20, as the canvas draws it";
+    EXPECT_EQ(skins[2].skins.next->points.back(), glm::vec2(1.0f, 0.25f));
+    EXPECT_EQ(skins[3].target.crossSection, 0u) << "a cross section only a later key has";
+    EXPECT_TRUE(allOnionSkins(c, layer(Layer::Profile), 10.0f).empty()) << "on a key: none";
+    EXPECT_TRUE(allOnionSkins(starterLathe(), layer(Layer::Profile), 5.0f).empty()) << "static: none";
+}
+
 TEST(OnionSkins, AKeyWithoutTheLayersCurveHasNoSkin) {
     const Component c = animatedLathe();  // only the key at 10 has a y-offset
     const OnionSkins skins = onionSkins(c, layer(Layer::YOffset), 5.0f);

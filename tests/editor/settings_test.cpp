@@ -26,6 +26,7 @@ Preferences changedPreferences() {
     p.frameBudgetMs = 16.6f;
     p.uiScale = 1.25f;
     p.onionSkins = false;
+    p.onionSkinsAllLayers = false;
     p.threads = 3;
     p.vertexPass = "gpu";
     return p;
