@@ -27,6 +27,7 @@ packages=(
   # window in the end-to-end test
   libimgui-dev libglfw3-dev xdotool
   libxcb-shm0-dev               # the editor puts lavapipe's frames into its X window through MIT-SHM
+  fonts-dejavu-core             # the editor's interface font, DejaVu Sans
   # tools/slurm's test (tests/slurm) starts a real one-node Slurm cluster in a temporary folder: munged,
   # slurmctld, slurmd and the client commands (sbatch, squeue, scontrol, sinfo); never as services
   munge slurmctld slurmd slurm-client

@@ -2,6 +2,8 @@
 // policy) and atomic saving. See app/settings.hpp for the formats and the contract.
 #include "app/settings.hpp"
 
+#include "app/appearance.hpp"
+
 #include <sketchform/io/atomic_file.hpp>
 
 #include <algorithm>
@@ -115,7 +117,7 @@ std::string boolText(bool value) {
 }
 
 // One table: the file lists the preferences in this order, and the parser looks names up here.
-const std::array<PreferenceInfo, 12> kPreferences{{
+const std::array<PreferenceInfo, 13> kPreferences{{
     {"autosave-minutes",
      [](Preferences& p, std::string_view v) { return setInt(p.autosaveMinutes, v, 1, 60); },
      [](const Preferences& p) { return std::to_string(p.autosaveMinutes); }},
@@ -144,6 +146,14 @@ const std::array<PreferenceInfo, 12> kPreferences{{
      [](const Preferences& p) { return formatFloat(p.frameBudgetMs); }},
     {"ui-scale", [](Preferences& p, std::string_view v) { return setFloat(p.uiScale, v, 0.5f, 3.0f); },
      [](const Preferences& p) { return formatFloat(p.uiScale); }},
+    {"theme",
+     [](Preferences& p, std::string_view v) -> std::optional<std::string> {
+         Theme theme = Theme::Dark;
+         if (!parseTheme(v, theme)) return quoted(v) + " is not dark or light";
+         p.theme = toString(theme);
+         return std::nullopt;
+     },
+     [](const Preferences& p) { return p.theme; }},
     {"onion-skins", [](Preferences& p, std::string_view v) { return setBool(p.onionSkins, v); },
      [](const Preferences& p) { return boolText(p.onionSkins); }},
     {"onion-skins-all-layers",

@@ -32,6 +32,7 @@ struct Preferences {
     bool previewDetail = true;    // coarser meshes while the frame time is over budget (render/detail.hpp)
     float frameBudgetMs = 33.0f;  // 4..1000: the frame time the preview detail aims for
     float uiScale = 1.0f;         // 0.5..3: the size of text and widgets
+    std::string theme = "dark";   // "dark" or "light" (app/appearance.hpp)
     bool onionSkins = true;       // the canvas shows the previous and next keys' curves while animating
     bool onionSkinsAllLayers = true;  // of every layer of the selected component (false: the active one)
     int threads = 0;                  // 0..256 regeneration threads; 0: the machine's cores

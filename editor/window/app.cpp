@@ -145,16 +145,45 @@ Result<void> App::applyVertexPass() {
     return {};
 }
 
+void applyTheme(const std::string& name) {
+    Theme theme = Theme::Dark;
+    (void)parseTheme(name, theme);  // the preferences hold only valid names; anything else is dark
+    ImGuiStyle& style = ImGui::GetStyle();
+    if (theme == Theme::Light) {
+        ImGui::StyleColorsLight(&style);
+    } else {
+        ImGui::StyleColorsDark(&style);
+    }
+    // Pop-ups and modal dialogs (PopupBg) opaque, the rest dimmed behind a modal: a dialog's text never
+    // shows what is behind it.
+    style.Colors[ImGuiCol_PopupBg].w = 1.0f;
+    style.Colors[ImGuiCol_ModalWindowDimBg] = ImVec4(0.0f, 0.0f, 0.0f, 0.55f);
+}
+
 Result<void> App::initImGui() {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     imguiContext_ = true;
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // the layout is fixed; nothing to remember in an imgui.ini
-    ImGui::StyleColorsDark();
+    applyTheme(state_.preferences.theme);
     const float scale = state_.preferences.uiScale;
     ImGui::GetStyle().ScaleAllSizes(scale);
-    io.FontGlobalScale = scale;
+    // DejaVu Sans at the scale's own pixel size (app/appearance.hpp), or the built-in font scaled.
+    uiFont_ = chooseUiFont(scale, defaultFontCandidates());
+    if (!uiFont_.path.empty()) {
+        ImFontConfig config;
+        config.OversampleH = 2;  // sharper horizontal positioning of small text
+        config.OversampleV = 1;
+        config.PixelSnapH = true;
+        if (!io.Fonts->AddFontFromFileTTF(uiFont_.path.c_str(), uiFont_.pixels, &config)) {
+            uiFont_ = chooseUiFont(scale, {});
+            uiFont_.note = "the UI font could not be read; using the built-in font";
+        }
+    }
+    if (uiFont_.path.empty()) io.Fonts->AddFontDefault();
+    io.FontGlobalScale = uiFont_.globalScale;
+    if (!uiFont_.note.empty()) state_.report(uiFont_.note, true);
 
     VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 8}};
     VkDescriptorPoolCreateInfo pool{};

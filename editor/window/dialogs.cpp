@@ -159,6 +159,13 @@ void App::preferencesWindow() {
             }
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", vertexPassReason_.c_str());
             ImGui::SliderFloat("Interface scale (at next start)", &p.uiScale, 0.5f, 3.0f, "%.2f");
+            int theme = p.theme == "light" ? 1 : 0;
+            if (ImGui::Combo("Theme", &theme,
+                             "dark\0"
+                             "light\0")) {
+                p.theme = theme == 1 ? "light" : "dark";
+                applyTheme(p.theme);
+            }
             ImGui::Checkbox("Vsync (at next start)", &p.vsync);
             if (p.vertexPass != before.vertexPass) {
                 if (Result<void> applied = applyVertexPass(); !applied) {

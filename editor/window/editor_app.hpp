@@ -11,6 +11,7 @@
 // Who may include: those files only. runEditor (window/app.hpp) is the way in from outside.
 #pragma once
 
+#include "app/appearance.hpp"
 #include "app/autosave.hpp"
 #include "view/scene_view.hpp"
 #include "window/app.hpp"
@@ -51,6 +52,10 @@ enum class DialogPurpose : std::uint8_t { Open, SaveAs, ExportObj, ExportGltf, R
 
 // What to do once the unsaved-changes question is answered (and a save, if chosen, succeeded).
 enum class Pending : std::uint8_t { None, Quit, NewFile, OpenFile };
+
+// Dear ImGui's colours for a theme name of the preferences (app/appearance.hpp): at start, and when
+// Preferences changes it.
+void applyTheme(const std::string& name);
 
 class App {
 public:
@@ -183,6 +188,7 @@ private:
     bool forcePresent_ = true;
     std::uint64_t presentedHash_ = 0;
     std::uint64_t framesPresented_ = 0;
+    UiFont uiFont_;  // the interface font initImGui loaded (app/appearance.hpp)
     ComponentId printedSelection_ = kNoComponent;
     Layer printedLayer_ = Layer::Profile;
     glm::vec2 canvasMin_{0.0f};

@@ -272,6 +272,8 @@ void App::printLayout() {
     if (!printedLayout_ && framesDrawn_ >= 2) {
         printedLayout_ = true;
         out_ << "present " << (hostFrame_ ? "shm" : "swapchain") << std::endl;
+        out_ << "font " << (uiFont_.path.empty() ? std::string("built-in") : uiFont_.path.filename().string())
+             << ' ' << uiFont_.pixels << std::endl;
         const glm::vec2 c0 = canvasMin_, cs = canvasSize_;
         const glm::vec2 v0 = viewport_.regionMin(), vs = viewport_.regionSize();
         out_ << "layout canvas " << std::lround(c0.x) << ' ' << std::lround(c0.y) << ' ' << std::lround(cs.x)

@@ -27,6 +27,7 @@ Preferences changedPreferences() {
     p.uiScale = 1.25f;
     p.onionSkins = false;
     p.onionSkinsAllLayers = false;
+    p.theme = "light";
     p.threads = 3;
     p.vertexPass = "gpu";
     return p;
@@ -81,11 +82,11 @@ TEST(Preferences, MissingNamesKeepTheirDefaultsAndLooseSpellingReads) {
 
 TEST(Preferences, UnknownNamesAreSkippedWithANote) {
     Result<ParsedPreferences> parsed =
-        parsePreferences("sketchform-preferences 1\ntheme = dark\nthreads = 5\nhdr = on\n");
+        parsePreferences("sketchform-preferences 1\nsound = loud\nthreads = 5\nhdr = on\n");
     ASSERT_TRUE(parsed.ok()) << parsed.error().message;
     EXPECT_EQ(parsed->preferences.threads, 5);
     ASSERT_EQ(parsed->notes.size(), 2u);
-    EXPECT_EQ(parsed->notes[0], "line 2: unknown preference 'theme' skipped");
+    EXPECT_EQ(parsed->notes[0], "line 2: unknown preference 'sound' skipped");
     EXPECT_EQ(parsed->notes[1], "line 4: unknown preference 'hdr' skipped");
 }
 
@@ -126,6 +127,7 @@ TEST(Preferences, RejectsBadValuesNamingTheLine) {
         {"vsync = 2", "vsync: '2' is not true or false"},
         {"preview-detail = ", "preview-detail: '' is not true or false"},
         {"onion-skins = yesplease", "onion-skins: 'yesplease' is not true or false"},
+        {"theme = purple", "theme: 'purple' is not dark or light"},
         {"msaa-samples = 3", "line 3: msaa-samples: '3' is not 1, 2, 4 or 8"},
         {"msaa-samples = 16", "msaa-samples: '16' is out of range (1 to 8)"},
         {"msaa-samples = 0", "msaa-samples: '0' is out of range (1 to 8)"},

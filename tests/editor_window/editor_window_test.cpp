@@ -723,6 +723,37 @@ TEST_F(EditorWindowTest, CtrlCAProfileAndCtrlVItIntoACrossSection) {
     EXPECT_EQ(vase.profile, before->components().front().lathe.profile);
 }
 
+// Issue 17, a readable interface: the editor draws its text in DejaVu Sans rasterised at the interface
+// scale (15 pixels at 1, 30 at 2), in the theme the preferences name; the light theme's panels are light.
+TEST_F(EditorWindowTest, TheInterfaceIsDejaVuSansAtItsScaleInTheChosenTheme) {
+    const ScratchDir scratch;
+    fs::create_directories(scratch.path() / "config" / "sketchform");
+    {
+        std::ofstream preferences(scratch.path() / "config" / "sketchform" / "preferences.txt");
+        preferences << "sketchform-preferences 1\nui-scale = 2\ntheme = light\n";
+    }
+    Editor editor(display(), scratch.path(), {(scratch.path() / "new.sketchform").string()});
+    ASSERT_TRUE(editor.started());
+    const std::optional<std::string> font = editor.waitForLine("font ", 120s);
+    ASSERT_TRUE(font.has_value()) << editor.stderrText();
+    EXPECT_EQ(*font, "font DejaVuSans.ttf 30");
+    ASSERT_NO_FATAL_FAILURE(start(editor));
+    std::this_thread::sleep_for(500ms);
+    keep("light-theme-2x");
+    // The components panel (top left, left of the canvas) is light: most of its pixels are bright.
+    const Rect panel{8, 40, std::max(canvas_.x - 16, 8), 120};
+    const std::vector<std::uint32_t> pixels = screenshot(display(), window_, panel);
+    ASSERT_FALSE(pixels.empty());
+    std::size_t bright = 0;
+    for (const std::uint32_t p : pixels) {
+        const int r = (p >> 16) & 0xFF, g = (p >> 8) & 0xFF, b = p & 0xFF;
+        if (r + g + b > 3 * 180) ++bright;
+    }
+    EXPECT_GT(bright, pixels.size() / 2) << bright << " of " << pixels.size() << " bright";
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
+}
+
 // Key bindings live in the config directory and the window obeys them: with save moved to Ctrl+W,
 // Ctrl+W saves and Ctrl+S (now unbound) does not.
 TEST_F(EditorWindowTest, KeyBindingsFromTheConfigDirectoryAreTheOnesThatWork) {
