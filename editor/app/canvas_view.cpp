@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <set>
 #include <utility>
 
@@ -371,9 +372,44 @@ std::string strokeSnapHint(const LayerTarget& target, glm::vec2 pointer, float u
     return hint;
 }
 
+namespace {
+bool finite3(const glm::vec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+}  // namespace
+
+SceneScale sceneScale(const glm::vec3& target, float distance, float fovYDegrees) {
+    SceneScale scene;
+    scene.target = target;
+    const float height = 2.0f * distance * std::tan(0.5f * fovYDegrees * std::numbers::pi_v<float> / 180.0f);
+    if (std::isfinite(height) && height > 0.0f && finite3(target)) scene.viewHeight = height;
+    if (!finite3(target)) scene.target = glm::vec3(0.0f);
+    return scene;
+}
+
+float canvasZoomForScene(const SceneScale& scene, float canvasHeightPixels) {
+    if (!(scene.viewHeight > 0.0f) || !std::isfinite(canvasHeightPixels) || canvasHeightPixels <= 0.0f) {
+        return kDefaultCanvasZoom;
+    }
+    return std::clamp(canvasHeightPixels / scene.viewHeight, kMinCanvasZoom, kMaxCanvasZoom);
+}
+
+Component placedStarter(Component starter, const SceneScale& scene) {
+    if (!(scene.viewHeight > 0.0f) || !std::isfinite(scene.viewHeight)) return starter;
+    // The starters are about 2 units across (layers.hpp).
+    const float s = std::clamp(kStarterViewFraction * scene.viewHeight / 2.0f, 1e-4f, 1e4f);
+    for (Polyline* curve : {&starter.lathe.profile, &starter.sweep.bounding, &starter.sweep.central}) {
+        for (glm::vec2& p : curve->points) p *= s;
+    }
+    starter.lathe.sampleLength *= s;
+    starter.sweep.sampleLength *= s;
+    starter.transform.translate = scene.target;
+    return starter;
+}
+
 Result<StrokeCommit> commitStroke(EditorSession& session, ComponentId selected, const LayerTarget& target,
                                   float frame, std::span<const StrokeSample> samples, float unitsPerPixel,
-                                  const StrokeSnap& snap) {
+                                  const StrokeSnap& snap, const glm::vec3& newAt) {
     if (!std::isfinite(unitsPerPixel) || unitsPerPixel <= 0.0f) {
         return fail("the canvas scale must be a positive number of units per pixel, not ", unitsPerPixel);
     }
@@ -420,6 +456,7 @@ Result<StrokeCommit> commitStroke(EditorSession& session, ComponentId selected, 
     // happened to start on it must not oversketch it.
     Component lathe = starterLathe(uniqueComponentName(session.document(), "Lathe"));
     lathe.lathe.profile = Polyline{};
+    if (finite3(newAt)) lathe.transform.translate = newAt;
     Result<Component> drawn = applyStroke(lathe, LayerTarget{}, *stroke, options);
     if (!drawn) return drawn.error();
     // applyStroke validates only components that were valid before; this one had no profile.

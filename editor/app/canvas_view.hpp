@@ -89,6 +89,25 @@ private:
     float zoom_ = kDefaultCanvasZoom;
 };
 
+// The scene's scale (issue 17): where the viewport looks and how much of the world it shows, so a new
+// component starts there at the size of what is on screen, and an empty canvas draws at that scale.
+// `viewHeight` is the world height the viewport shows at its target (2 distance tan(fov / 2), the same
+// for the orthographic view); 0 when unknown.
+struct SceneScale {
+    glm::vec3 target{0.0f};
+    float viewHeight = 0.0f;
+};
+[[nodiscard]] SceneScale sceneScale(const glm::vec3& target, float distance, float fovYDegrees);
+// The canvas zoom (pixels per unit) at which a canvas `canvasHeightPixels` tall shows the viewport's
+// height: a stroke across a third of the canvas makes something a third of the viewport's height.
+// kDefaultCanvasZoom for an unknown scale; clamped to the zoom range.
+[[nodiscard]] float canvasZoomForScene(const SceneScale& scene, float canvasHeightPixels);
+// A starter component (starterLathe, starterSweep: about 2 units across) at the scene's scale: its curves
+// and sample length scaled so it is kStarterViewFraction of the view's height across (so it keeps its
+// ring count), and placed at the viewport's target. An unknown scale leaves it as it is, at the origin.
+inline constexpr float kStarterViewFraction = 0.35f;
+[[nodiscard]] Component placedStarter(Component starter, const SceneScale& scene);
+
 // The grid for a zoom: lines every `spacing` canvas units, 1, 2 or 5 times a power of ten, the smallest
 // such step at least kMinGridPixels apart on screen. Consecutive steps differ by at most 2.5 times, so
 // the lines are always 40..100 px apart (inside the 20..100 px the issue asks for, and never so dense
@@ -240,10 +259,11 @@ struct StrokeSnap {
 // validateComponent or the session refuses.
 // Before either, the stroke is snapped: to the grid (snap.grid; refused when it then stays within one
 // grid cell), and on the profile layer its ends to the axis (snapEndsToAxis, kAxisSnapPixels on screen).
+// A new lathe is placed at `newAt` (the viewport's target: SceneScale::target), the canvas origin.
 [[nodiscard]] Result<StrokeCommit> commitStroke(EditorSession& session, ComponentId selected,
                                                 const LayerTarget& target, float frame,
                                                 std::span<const StrokeSample> samples, float unitsPerPixel,
-                                                const StrokeSnap& snap = {});
+                                                const StrokeSnap& snap = {}, const glm::vec3& newAt = {});
 
 // Where each cross section of `component` is keyed on its generating curve (the lathe's profile, the
 // sweep's central curve or, without one, autoCentralCurve of its outline), in canvas units, in the

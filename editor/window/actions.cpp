@@ -40,8 +40,10 @@ void App::runAction(Action action) {
             const bool lathe = action == Action::NewLathe;
             const std::string name =
                 std::string(lathe ? "Lathe " : "Sweep ") + std::to_string(session.document().size() + 1);
-            Result<ComponentId> added = session.addComponent(lathe ? starterLathe(name) : starterSweep(name),
-                                                             lathe ? "New lathe" : "New sweep");
+            // Where the viewport looks, at the size of what it shows (app/canvas_view.hpp).
+            Result<ComponentId> added = session.addComponent(
+                placedStarter(lathe ? starterLathe(name) : starterSweep(name), state_.scene),
+                lathe ? "New lathe" : "New sweep");
             if (!added) {
                 state_.report(added.error().message, true);
                 break;

@@ -225,10 +225,18 @@ void drawGrid(ImDrawList* list, const CanvasView& view, const ToPixels& map, glm
         const float y = map({0.0f, line.at}).y;
         list->AddLine({origin.x, y}, {origin.x + size.x, y}, line.major ? kGridMajor : kGridMinor, 1.0f);
     }
+    // The scale bar: one grid step long, labelled with its length in model units.
     char scale[64];
-    std::snprintf(scale, sizeof scale, "grid %g", static_cast<double>(grid.spacing.spacing));
+    std::snprintf(scale, sizeof scale, "%g unit%s (grid)", static_cast<double>(grid.spacing.spacing),
+                  grid.spacing.spacing == 1.0f ? "" : "s");
     const float lineHeight = ImGui::GetTextLineHeight();
-    list->AddText({origin.x + 8.0f, origin.y + size.y - lineHeight - 6.0f}, kHintText, scale);
+    const float barY = origin.y + size.y - 0.5f * lineHeight - 6.0f;
+    const float barX = origin.x + 8.0f;
+    const float barLength = grid.spacing.spacing * view.zoom();
+    list->AddLine({barX, barY}, {barX + barLength, barY}, kHintText, 2.0f);
+    for (const float x : {barX, barX + barLength})
+        list->AddLine({x, barY - 4.0f}, {x, barY + 4.0f}, kHintText, 2.0f);
+    list->AddText({barX + barLength + 8.0f, origin.y + size.y - lineHeight - 6.0f}, kHintText, scale);
 }
 
 }  // namespace
@@ -239,6 +247,10 @@ void Canvas::frameShown(const EditorState& state) {
     if (const Component* selected = state.selectedComponent()) {
         shown = shownAt(*selected, state.keyFrame());
         for (const ShownCurve& c : shownCurves(shown, state.layer)) curves.push_back(c.curve);
+    }
+    if (curves.empty()) {
+        view_.setView({0.0f, 0.0f}, canvasZoomForScene(state.scene, view_.viewport().y));
+        return;
     }
     view_.frame(curves);
 }
@@ -265,7 +277,7 @@ void Canvas::finishStroke(EditorState& state, glm::vec2 mouse) {
     if (refuseMirror(state)) return;                 // the selection became a mirror mid-stroke (an undo)
     const StrokeSnap snap{ImGui::GetIO().KeyCtrl, gridLines(view_).spacing.spacing};
     Result<StrokeCommit> done = commitStroke(state.session, state.selected, state.layer, state.keyFrame(),
-                                             end.samples, view_.unitsPerPixel(), snap);
+                                             end.samples, view_.unitsPerPixel(), snap, state.scene.target);
     if (!done) {
         state.report(done.error().message, true);
         return;
@@ -367,6 +379,13 @@ void Canvas::draw(EditorState& state) {
     if (selected && selected->id != framedFor_) {
         frameRequest_ = true;
         framedFor_ = selected->id;
+    }
+    // With nothing selected (at the start, or after a deselect) the canvas shows the scene's scale: a
+    // stroke across a third of it makes something a third of the viewport's height, at its target.
+    if (!selected && (framedFor_ != kNoComponent || !framedScene_)) {
+        frameRequest_ = true;
+        framedFor_ = kNoComponent;
+        framedScene_ = true;
     }
     if (frameRequest_) {
         frameShown(state);

@@ -41,6 +41,7 @@ private:
     StrokeRecorder recorder_;
     bool panning_ = false;                  // a middle or Alt + left drag is moving the view
     ComponentId framedFor_ = kNoComponent;  // the selection the view was last framed for
+    bool framedScene_ = false;              // the empty canvas was set to the scene's scale
     bool frameRequest_ = false;             // Home or a middle double click this frame
 };
 

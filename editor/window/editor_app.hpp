@@ -191,6 +191,7 @@ private:
     UiFont uiFont_;  // the interface font initImGui loaded (app/appearance.hpp)
     ComponentId printedSelection_ = kNoComponent;
     Layer printedLayer_ = Layer::Profile;
+    SceneScale printedScene_;
     glm::vec2 canvasMin_{0.0f};
     glm::vec2 canvasSize_{0.0f};
     int framesDrawn_ = 0;

@@ -265,6 +265,12 @@ void App::printLayout() {
         const Component* c = state_.selectedComponent();
         out_ << "selected " << state_.selected << ' ' << (c ? c->name : std::string("(none)")) << std::endl;
     }
+    if (printedLayout_ && (state_.scene.target != printedScene_.target ||
+                           state_.scene.viewHeight != printedScene_.viewHeight)) {
+        printedScene_ = state_.scene;
+        out_ << "scene " << printedScene_.target.x << ' ' << printedScene_.target.y << ' '
+             << printedScene_.target.z << " height " << printedScene_.viewHeight << std::endl;
+    }
     if (printedLayout_ && state_.layer.layer != printedLayer_) {
         printedLayer_ = state_.layer.layer;
         out_ << "layer " << toString(printedLayer_) << std::endl;

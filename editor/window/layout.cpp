@@ -51,6 +51,8 @@ void App::layoutPanels() {
         const ImVec2 avail = ImGui::GetContentRegionAvail();
         canvasMin_ = {at.x, at.y};
         canvasSize_ = {avail.x, avail.y};
+        const Camera& camera = viewport_.camera;
+        state_.scene = sceneScale(camera.target, camera.distance, camera.fovYDegrees);
         canvas_.draw(state_);
     }
     ImGui::End();

@@ -13,6 +13,7 @@
 // check it with selectedComponent().
 #pragma once
 
+#include "app/canvas_view.hpp"
 #include "app/clipboard.hpp"
 #include "app/history.hpp"
 #include "app/keymap.hpp"
@@ -53,8 +54,9 @@ struct EditorState {
     ComponentId selected = kNoComponent;
     LayerTarget layer;                        // what the canvas draws into (app/layers.hpp)
     std::optional<CurveClipboard> clipboard;  // Ctrl+C's curve (app/clipboard.hpp)
-    float frame = 1.0f;                       // the current frame, whole numbers except while playing
-    bool playing = false;                     // the timeline advances at its frames per second
+    SceneScale scene;      // where the viewport looks and how much it shows (app/canvas_view.hpp), each frame
+    float frame = 1.0f;    // the current frame, whole numbers except while playing
+    bool playing = false;  // the timeline advances at its frames per second
 
     Keymap keymap = Keymap::defaults();
     Preferences preferences;

@@ -751,5 +751,43 @@ TEST(CrossSectionAnchors, EmptyWithoutSectionsOrWithABrokenCurve) {
     EXPECT_TRUE(crossSectionAnchors(c).empty());
 }
 
+// --- The scene's scale (issue 17)
+
+TEST(SceneScale, TheViewportsHeightAtItsTargetSetsTheEmptyCanvasAndNewComponents) {
+    const SceneScale scene = sceneScale({1, 2, 3}, 10.0f, 90.0f);
+    EXPECT_EQ(scene.target, glm::vec3(1, 2, 3));
+    EXPECT_NEAR(scene.viewHeight, 20.0f, 1e-4f) << "2 d tan(45 degrees)";
+    EXPECT_NEAR(canvasZoomForScene(scene, 400.0f), 20.0f, 1e-4f) << "400 pixels show the 20 units";
+    EXPECT_EQ(canvasZoomForScene(SceneScale{}, 400.0f), kDefaultCanvasZoom) << "unknown scale";
+    EXPECT_EQ(canvasZoomForScene(scene, kNaN), kDefaultCanvasZoom);
+    EXPECT_EQ(sceneScale({0, 0, 0}, kNaN, 40.0f).viewHeight, 0.0f);
+    EXPECT_EQ(sceneScale({kNaN, 0, 0}, 5.0f, 40.0f).target, glm::vec3(0.0f));
+    // A huge scene zooms out no further than the canvas allows.
+    EXPECT_EQ(canvasZoomForScene(sceneScale({}, 1e6f, 90.0f), 400.0f), kMinCanvasZoom);
+
+    // A new lathe in a scene seen from 10 units away is 0.35 of the 20 units across, at the target, with
+    // as many rings as the starter has.
+    const Component starter = starterLathe();
+    const Component placed = placedStarter(starter, scene);
+    EXPECT_EQ(placed.transform.translate, glm::vec3(1, 2, 3));
+    const float width = placed.lathe.profile.points.back().x - placed.lathe.profile.points.front().x;
+    EXPECT_NEAR(width, 0.35f * 20.0f, 1e-3f);
+    Mesh a, b;
+    ASSERT_TRUE(generateComponent(starter, a).ok());
+    ASSERT_TRUE(generateComponent(placed, b).ok());
+    EXPECT_EQ(a.vertexCount(), b.vertexCount());
+    EXPECT_TRUE(validateComponent(placedStarter(starterSweep(), scene)).ok());
+    EXPECT_EQ(placedStarter(starter, SceneScale{}).lathe.profile, starter.lathe.profile) << "unknown scale";
+}
+
+TEST(CommitStroke, ALatheDrawnOnAnEmptyCanvasIsPlacedWhereTheViewportLooks) {
+    EditorSession session;
+    const auto samples = strokeThrough({{-2, 0.5f}, {0, 1}, {2, 0.5f}});
+    Result<StrokeCommit> r = commitStroke(session, kNoComponent, layer(Layer::Profile), 1.0f, samples,
+                                          kUnitsPerPixel, {}, glm::vec3(4, 0, -2));
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(session.document().find(r->component)->transform.translate, glm::vec3(4, 0, -2));
+}
+
 }  // namespace
 }  // namespace sf::editor

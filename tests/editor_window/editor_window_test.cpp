@@ -754,6 +754,49 @@ TEST_F(EditorWindowTest, TheInterfaceIsDejaVuSansAtItsScaleInTheChosenTheme) {
     EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
 }
 
+// Issue 17, a canvas at the scene's scale: N makes a lathe where the viewport looks, at the size of what
+// it shows (a third of its height across), not a 2-unit starter at the origin. The editor prints the
+// viewport's target and height (--print-layout), which is what the saved lathe is checked against.
+TEST_F(EditorWindowTest, ANewLatheStartsWhereTheViewportLooksAtTheScenesSize) {
+    const ScratchDir scratch;
+    const fs::path file = scratch.path() / "crab.sketchform";
+    fs::copy_file(fs::path(SKETCHFORM_SOURCE_DIR) / "assets" / "crab.sketchform", file);
+    Editor editor(display(), scratch.path(), {file.string()});
+    ASSERT_NO_FATAL_FAILURE(start(editor));
+    std::optional<std::string> scene = editor.waitForLine("scene ", 30s);
+    ASSERT_TRUE(scene.has_value()) << editor.stderrText();
+    std::this_thread::sleep_for(500ms);
+    // Zoom the viewport out (the wheel over it) so the scene's scale differs from the starter's.
+    ASSERT_TRUE(moveTo(viewport_.cx(), viewport_.cy()));
+    for (int i = 0; i < 4; ++i) ASSERT_TRUE(xdotool(display(), {"click", "5"}));
+    std::optional<std::string> latest;
+    while (std::optional<std::string> line = editor.waitForLine("scene ", 2s)) latest = line;
+    if (latest) scene = latest;
+    glm::vec3 target{0.0f};
+    float height = 0.0f;
+    ASSERT_EQ(
+        std::sscanf(scene->c_str(), "scene %f %f %f height %f", &target.x, &target.y, &target.z, &height), 4)
+        << *scene;
+    ASSERT_GT(height, 0.0f);
+    ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
+    ASSERT_TRUE(key("n"));
+    ASSERT_TRUE(editor.waitForLine("selected ", 30s).has_value());
+    std::this_thread::sleep_for(300ms);
+    keep("new-lathe-at-scene-scale");
+    ASSERT_TRUE(key("ctrl+s"));
+    ASSERT_TRUE(editor.waitForLine("saved ", 30s).has_value()) << editor.stderrText();
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
+
+    Result<Document> after = loadProject(file);
+    ASSERT_TRUE(after.ok()) << after.error().message;
+    const Component& made = after->components().back();
+    EXPECT_EQ(made.kind, ComponentKind::Lathe);
+    EXPECT_LT(glm::distance(made.transform.translate, target), 1e-3f * std::max(1.0f, height));
+    const float width = made.lathe.profile.points.back().x - made.lathe.profile.points.front().x;
+    EXPECT_NEAR(width, 0.35f * height, 0.01f * height) << "a third of the view across";
+}
+
 // Key bindings live in the config directory and the window obeys them: with save moved to Ctrl+W,
 // Ctrl+W saves and Ctrl+S (now unbound) does not.
 TEST_F(EditorWindowTest, KeyBindingsFromTheConfigDirectoryAreTheOnesThatWork) {
