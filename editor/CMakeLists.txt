@@ -34,7 +34,7 @@ add_library(sf_editor_core STATIC app/history.cpp app/stroke.cpp app/layers.cpp 
                                   app/paths.cpp app/autosave.cpp app/transform_tool.cpp app/edit.cpp
                                   app/settings.cpp app/file_browser.cpp app/canvas_view.cpp
                                   app/timeline_view.cpp app/keymap_editing.cpp app/gradient.cpp
-                                  app/clipboard.cpp app/appearance.cpp)
+                                  app/clipboard.cpp app/appearance.cpp app/selection.cpp)
 target_include_directories(sf_editor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_editor_core PUBLIC sf_io sf_anim sf_scene sf_geometry sf_core)
 sketchform_warnings(sf_editor_core)

@@ -27,12 +27,26 @@ void App::runAction(Action action) {
     const auto report = [&](const Result<void>& r) {
         if (!r) state_.report(r.error().message, true);
     };
-    const auto select = [&](const Result<ComponentId>& made) {
-        if (made) {
-            state_.selected = *made;
-        } else {
-            state_.report(made.error().message, true);
+    // Runs `edit` for every selected component (the active one first) as one undo step, `label`; the
+    // first failure is reported and undoes the others (nothing is half done).
+    const auto forEachSelected = [&](const std::string& label, const auto& edit) {
+        const std::vector<ComponentId> members = state_.selection();
+        if (members.size() == 1) {
+            report(edit(members.front()));
+            return;
         }
+        if (Result<void> begun = session.begin(label); !begun) {
+            state_.report(begun.error().message, true);
+            return;
+        }
+        for (const ComponentId id : members) {
+            if (Result<void> done = edit(id); !done) {
+                session.cancel();
+                state_.report(done.error().message, true);
+                return;
+            }
+        }
+        session.commit();
     };
     switch (action) {
         case Action::NewLathe:
@@ -153,7 +167,7 @@ void App::runAction(Action action) {
         }
         case Action::AddKey:
             if (selected) {
-                report(addKeyAt(session, selected->id, frame));
+                forEachSelected("Add key", [&](ComponentId id) { return addKeyAt(session, id, frame); });
             } else {
                 state_.report("Add key: select a component first", true);
             }
@@ -172,23 +186,46 @@ void App::runAction(Action action) {
             break;
         case Action::Delete:
             if (selected) {
-                const std::string name = selected->name;
-                report(session.removeComponent(selected->id, "Delete " + name));
-                state_.selected = kNoComponent;
+                const std::string label =
+                    state_.selection().size() > 1
+                        ? "Delete " + std::to_string(state_.selection().size()) + " components"
+                        : "Delete " + selected->name;
+                forEachSelected(label, [&](ComponentId id) -> Result<void> {
+                    if (!session.document().find(id)) return {};  // a mirror removed with its source
+                    return session.removeComponent(id, label);
+                });
+                state_.select(kNoComponent, false);
             }
             break;
         case Action::Duplicate:
-            if (selected) select(session.duplicateComponent(selected->id));
+        case Action::Mirror:
+            if (selected) {
+                // Each copy (or mirror) is made; the copies become the selection, as Blender does.
+                const bool mirror = action == Action::Mirror;
+                std::vector<ComponentId> made;
+                forEachSelected(mirror ? "Mirror" : "Duplicate", [&](ComponentId id) -> Result<void> {
+                    Result<ComponentId> copy =
+                        mirror ? mirrorComponent(session, id, 0) : session.duplicateComponent(id);
+                    if (!copy) return copy.error();
+                    made.push_back(*copy);
+                    return {};
+                });
+                for (std::size_t i = 0; i < made.size(); ++i) state_.select(made[i], i > 0);
+            }
             break;
         case Action::Hide:
             if (selected) {
-                Component edited = shownAt(*selected, frame);
-                edited.visible = !edited.visible;
-                report(applyEdit(session, selected->id, edited, frame, edited.visible ? "Show" : "Hide"));
+                // All take the active one's new state, so a mixed selection is hidden (or shown) as one.
+                const bool show = !shownAt(*selected, frame).visible;
+                forEachSelected(show ? "Show" : "Hide", [&](ComponentId id) -> Result<void> {
+                    const Component* c = session.document().find(id);
+                    if (!c) return {};
+                    Component edited = shownAt(*c, frame);
+                    if (edited.visible == show) return {};
+                    edited.visible = show;
+                    return applyEdit(session, id, edited, frame, show ? "Show" : "Hide");
+                });
             }
-            break;
-        case Action::Mirror:
-            if (selected) select(mirrorComponent(session, selected->id, 0));
             break;
         case Action::Count_:
             break;

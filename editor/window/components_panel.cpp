@@ -71,7 +71,7 @@ void drawRow(EditorState& state, const Component& c, const Children& children, P
     ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_SpanAvailWidth |
                                ImGuiTreeNodeFlags_DefaultOpen | ImGuiTreeNodeFlags_AllowItemOverlap;
     if (!hasChildren) flags |= ImGuiTreeNodeFlags_Leaf;
-    if (state.selected == c.id) flags |= ImGuiTreeNodeFlags_Selected;
+    if (state.isSelected(c.id)) flags |= ImGuiTreeNodeFlags_Selected;
 
     const bool visible = visibleNow(state, c);
     const bool renaming = g_rename.id == c.id;
@@ -84,7 +84,9 @@ void drawRow(EditorState& state, const Component& c, const Children& children, P
     const bool open = ImGui::TreeNodeEx(label.c_str(), flags);
     if (!visible) ImGui::PopStyleColor();
 
-    if (ImGui::IsItemClicked(ImGuiMouseButton_Left) && !ImGui::IsItemToggledOpen()) state.selected = c.id;
+    if (ImGui::IsItemClicked(ImGuiMouseButton_Left) && !ImGui::IsItemToggledOpen()) {
+        state.select(c.id, ImGui::GetIO().KeyShift);  // Shift+click adds to the selection
+    }
     if (!renaming && ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
         g_rename.id = c.id;
         g_rename.text = c.name;

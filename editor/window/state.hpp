@@ -18,6 +18,7 @@
 #include "app/history.hpp"
 #include "app/keymap.hpp"
 #include "app/layers.hpp"
+#include "app/selection.hpp"
 #include "app/settings.hpp"
 
 #include <sketchform/eval/evaluator.hpp>
@@ -51,7 +52,31 @@ struct EditorState {
     EditorSession session;
     std::filesystem::path path;  // the file the document was opened from or saved to; empty: untitled
 
-    ComponentId selected = kNoComponent;
+    ComponentId selected = kNoComponent;  // the active component (app/selection.hpp)
+    // Selected with it (Shift+click). Code that sets `selected` directly selects just that: the others
+    // are dropped on the next call of selection() (select() keeps them where it should).
+    std::vector<ComponentId> alsoSelected;
+    ComponentId selectionActive = kNoComponent;  // `selected` as select() last left it
+
+    // A click on `clicked` in the viewport or the component list; `add` is Shift (clickSelect).
+    void select(ComponentId clicked, bool add) {
+        Selection s = selectionNow();
+        clickSelect(s, clicked, add);
+        selected = selectionActive = s.active;
+        alsoSelected = std::move(s.others);
+    }
+    // Every selected component still in the document, the active one first (members()).
+    std::vector<ComponentId> selection() {
+        Selection s = selectionNow();
+        std::vector<ComponentId> out = members(s, session.document());
+        selected = selectionActive = s.active;
+        alsoSelected = std::move(s.others);
+        return out;
+    }
+    [[nodiscard]] bool isSelected(ComponentId id) const {
+        if (selected != selectionActive) return id != kNoComponent && id == selected;
+        return editor::isSelected(Selection{selected, alsoSelected}, id);
+    }
     LayerTarget layer;                        // what the canvas draws into (app/layers.hpp)
     std::optional<CurveClipboard> clipboard;  // Ctrl+C's curve (app/clipboard.hpp)
     SceneScale scene;      // where the viewport looks and how much it shows (app/canvas_view.hpp), each frame
@@ -87,6 +112,15 @@ struct EditorState {
     }
 
     [[nodiscard]] const Component* selectedComponent() const { return session.document().find(selected); }
+
+private:
+    // The selection as select() left it, or just `selected` when other code has set that since.
+    [[nodiscard]] Selection selectionNow() const {
+        if (selected != selectionActive) return Selection{selected, {}};
+        return Selection{selected, alsoSelected};
+    }
+
+public:
     // The current frame as a key frame: whole while paused (keys land on frames the timeline shows).
     [[nodiscard]] float keyFrame() const { return playing ? frame : std::round(frame); }
 };

@@ -140,9 +140,16 @@ void Viewport::pick(EditorState& state, glm::vec2 local) {
     const Ray ray = camera.screenRay(local, regionSize_);
     picker_.update(state.session.document(), *state.evaluator, &ray);  // only what the click can reach
     const std::optional<PickHit> hit = picker_.pick(ray);
-    state.selected = hit ? hit->component : kNoComponent;
+    const bool add = ImGui::GetIO().KeyShift;  // Shift+click adds to (or takes from) the selection
+    state.select(hit ? hit->component : kNoComponent, add);
     if (hit) {
-        if (const Component* c = state.selectedComponent()) state.report("Selected " + c->name);
+        const std::size_t count = state.selection().size();
+        if (const Component* c = state.session.document().find(hit->component)) {
+            state.report(count > 1
+                             ? (state.isSelected(c->id) ? "Added " + c->name : "Took " + c->name + " out") +
+                                   ": " + std::to_string(count) + " selected"
+                             : "Selected " + c->name);
+        }
     }
 }
 
@@ -215,18 +222,34 @@ bool Viewport::startTool(EditorState& state, TransformMode mode) {
                      true);
         return false;
     }
-    TransformTool::Item item;
-    item.id = selected->id;
-    item.original = shownAt(*selected, state.keyFrame()).transform;
-    if (selected->parent != kNoComponent && state.evaluator) {
-        if (const Placement* parent = state.evaluator->placement(selected->parent)) {
-            item.worldToParent = glm::inverse(glm::mat3(parent->world));
+    // Every selected component but mirrors (they follow their sources) and those whose parent is also
+    // selected (they move with it): one drag, one undo step. The active one is the pivot.
+    const std::vector<ComponentId> members = state.selection();
+    const Document& doc = state.session.document();
+    std::vector<TransformTool::Item> items;
+    for (const ComponentId id : members) {
+        const Component* c = doc.find(id);
+        if (!c || c->mirrorOf != kNoComponent) continue;
+        bool parentMoves = false;
+        for (ComponentId p = c->parent; p != kNoComponent && !parentMoves;
+             p = doc.find(p) ? doc.find(p)->parent : kNoComponent) {
+            parentMoves = std::find(members.begin(), members.end(), p) != members.end();
         }
+        if (parentMoves) continue;
+        TransformTool::Item item;
+        item.id = id;
+        item.original = shownAt(*c, state.keyFrame()).transform;
+        if (c->parent != kNoComponent && state.evaluator) {
+            if (const Placement* parent = state.evaluator->placement(c->parent)) {
+                item.worldToParent = glm::inverse(glm::mat3(parent->world));
+            }
+        }
+        items.push_back(item);
     }
     ImGuiIO& io = ImGui::GetIO();
     const glm::vec2 mouse{io.MousePos.x - regionMin_.x, io.MousePos.y - regionMin_.y};
     const glm::vec2 start = finite(mouse) ? mouse : regionSize_ * 0.5f;
-    if (!tool_.start(mode, {item}, start, basisFor(state, selected->id))) return false;
+    if (!tool_.start(mode, items, start, basisFor(state, selected->id))) return false;
     if (Result<void> begun = state.session.begin(tool_.label()); !begun) {
         tool_.key(Key::Escape);
         state.report(begun.error().message, true);
@@ -331,7 +354,7 @@ Result<RenderStats> Viewport::render(Context& context, SceneRenderer& renderer, 
             framed_ = true;
         }
     }
-    for (DrawItem& item : items) item.selected = item.id == state.selected;
+    for (DrawItem& item : items) item.selected = state.isSelected(item.id);
     ViewOptions view;
     view.grid = view.axes = state.preferences.showGrid;
 

@@ -2,5 +2,5 @@ sketchform_test(editor_tests
   SOURCES history_test.cpp stroke_test.cpp layers_test.cpp keymap_test.cpp paths_test.cpp autosave_test.cpp
           transform_tool_test.cpp edit_test.cpp settings_test.cpp file_browser_test.cpp
           canvas_view_test.cpp timeline_view_test.cpp
-          keymap_editing_test.cpp gradient_test.cpp clipboard_test.cpp appearance_test.cpp
+          keymap_editing_test.cpp gradient_test.cpp clipboard_test.cpp appearance_test.cpp selection_test.cpp
   LIBS sf_editor_core)

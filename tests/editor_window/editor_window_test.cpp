@@ -797,6 +797,82 @@ TEST_F(EditorWindowTest, ANewLatheStartsWhereTheViewportLooksAtTheScenesSize) {
     EXPECT_NEAR(width, 0.35f * height, 0.01f * height) << "a third of the view across";
 }
 
+// Issue 17, many at once: two balls side by side (and a third behind); the front view (1), a click on the
+// left one and a Shift+click on the right one select both, G moves both by the same amount as one undo
+// step, and the third stays.
+TEST_F(EditorWindowTest, ShiftClickTwoComponentsAndGMovesBoth) {
+    const ScratchDir scratch;
+    const fs::path file = scratch.path() / "balls.sketchform";
+    {
+        Document doc;
+        for (const glm::vec3 at : {glm::vec3(-1.2f, 0, 0), glm::vec3(1.2f, 0, 0), glm::vec3(0, 0, -6)}) {
+            Component ball;
+            ball.name = "Ball";
+            ball.kind = ComponentKind::Lathe;
+            for (int i = 0; i <= 16; ++i) {
+                const float a = 3.14159265f * static_cast<float>(i) / 16.0f;
+                ball.lathe.profile.points.push_back({-0.6f * std::cos(a), 0.6f * std::sin(a)});
+            }
+            ball.lathe.sampleLength = 0.08f;
+            ball.transform.translate = at;
+            ASSERT_TRUE(doc.add(ball).ok());
+        }
+        ASSERT_TRUE(saveProject(doc, file).ok());
+    }
+    Result<Document> before = loadProject(file);
+    ASSERT_TRUE(before.ok());
+    Editor editor(display(), scratch.path(), {file.string()});
+    ASSERT_NO_FATAL_FAILURE(start(editor));
+    ASSERT_TRUE(editor.waitForLine("selected ", 30s).has_value());
+    ASSERT_TRUE(moveTo(viewport_.cx(), viewport_.cy()));
+    ASSERT_TRUE(key("1"));  // the front view: x runs across the screen
+    std::this_thread::sleep_for(700ms);
+    // A click on the background first: the first ball is selected at start, and a click that does not
+    // change the selection prints nothing.
+    ASSERT_TRUE(moveTo(viewport_.x + 20, viewport_.y + 60));
+    ASSERT_TRUE(xdotool(display(), {"click", "1"}));
+    ASSERT_TRUE(editor.waitForLine("selected 0 ", 30s).has_value()) << editor.stderrText();
+    const int left = viewport_.cx() - viewport_.w / 5, right = viewport_.cx() + viewport_.w / 5;
+    ASSERT_TRUE(moveTo(left, viewport_.cy()));
+    ASSERT_TRUE(xdotool(display(), {"click", "1"}));
+    const std::optional<std::string> first = editor.waitForLine("selected ", 30s);
+    ASSERT_TRUE(first.has_value()) << editor.stderrText();
+    ASSERT_TRUE(moveTo(right, viewport_.cy()));
+    ASSERT_TRUE(xdotool(display(), {"keydown", "shift"}));
+    ASSERT_TRUE(xdotool(display(), {"click", "1"}));
+    ASSERT_TRUE(xdotool(display(), {"keyup", "shift"}));
+    const std::optional<std::string> second = editor.waitForLine("selected ", 30s);
+    ASSERT_TRUE(second.has_value()) << editor.stderrText();
+    ComponentId a = kNoComponent, b = kNoComponent;
+    std::istringstream(first->substr(9)) >> a;
+    std::istringstream(second->substr(9)) >> b;
+    ASSERT_NE(a, kNoComponent);
+    ASSERT_NE(b, kNoComponent);
+    ASSERT_NE(a, b) << "the two clicks landed on the two balls";
+    std::this_thread::sleep_for(500ms);
+    keep("two-selected");
+    ASSERT_TRUE(key("g"));
+    ASSERT_TRUE(moveTo(right + 60, viewport_.cy() - 40));
+    std::this_thread::sleep_for(300ms);
+    ASSERT_TRUE(xdotool(display(), {"click", "1"}));
+    std::this_thread::sleep_for(300ms);
+    ASSERT_TRUE(key("ctrl+s"));
+    ASSERT_TRUE(editor.waitForLine("saved ", 30s).has_value()) << editor.stderrText();
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
+
+    Result<Document> after = loadProject(file);
+    ASSERT_TRUE(after.ok());
+    const glm::vec3 da = after->find(a)->transform.translate - before->find(a)->transform.translate;
+    const glm::vec3 db = after->find(b)->transform.translate - before->find(b)->transform.translate;
+    EXPECT_GT(glm::length(da), 0.05f) << "G moved the first";
+    EXPECT_LT(glm::distance(da, db), 1e-4f) << "and the second by the same";
+    for (const Component& c : after->components()) {
+        if (c.id == a || c.id == b) continue;
+        EXPECT_EQ(c.transform.translate, before->find(c.id)->transform.translate) << "the third stays";
+    }
+}
+
 // Key bindings live in the config directory and the window obeys them: with save moved to Ctrl+W,
 // Ctrl+W saves and Ctrl+S (now unbound) does not.
 TEST_F(EditorWindowTest, KeyBindingsFromTheConfigDirectoryAreTheOnesThatWork) {
