@@ -12,6 +12,7 @@ packages=(
   libglm-dev libcereal-dev rapidjson-dev
   libtbb-dev                    # the evaluator's worker pool (oneTBB)
   libosd-dev                    # OpenSubdiv: Catmull-Clark subdivision (engine/surface)
+  libopenvdb-dev libboost-dev   # OpenVDB level sets: fuse (engine/surface); its headers need Boost's
   # test and benchmark
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev   # libFuzzer for the project-file fuzzer

@@ -6,7 +6,7 @@
 #   sf_generate  lathe, sweep, cross sections, topology      uses geometry
 #   sf_scene     Document, components, transforms           uses generate
 #   sf_anim      keyframes, easing, timeline, evaluation     uses scene
-#   sf_surface   Catmull-Clark subdivision                  uses geometry, generate; OpenSubdiv (private)
+#   sf_surface   Catmull-Clark subdivision, fuse            uses geometry, generate; OpenSubdiv, OpenVDB (private)
 #   sf_eval      per-frame evaluation, dirty tracking, mesh cache  uses anim, scene, surface
 #   sf_io        project files (cereal), OBJ and glTF export uses scene, anim, eval
 #   sf_render    Vulkan device, targets, buffers, camera, PNG     uses scene; Vulkan, libpng (private)
@@ -49,14 +49,26 @@ find_library(OPENSUBDIV_CPU_LIBRARY osdCPU REQUIRED)
 add_library(sf_opensubdiv INTERFACE)
 target_include_directories(sf_opensubdiv SYSTEM INTERFACE ${OPENSUBDIV_INCLUDE_DIR})
 target_link_libraries(sf_opensubdiv INTERFACE ${OPENSUBDIV_CPU_LIBRARY})
+# Fuse (issue 15): Debian's libopenvdb-dev 10, also only in this module and only in its sources (its
+# headers are heavy; none of surface's public headers includes them). Found by hand too: Debian's
+# FindOpenVDB.cmake asks for Boost's iostreams CMake package, which its dependencies do not install.
+# Its headers need Boost's (header-only parts: libboost-dev), Imath (half) and oneTBB; libopenvdb.so
+# links Blosc, zlib and Boost iostreams itself.
+find_path(OPENVDB_INCLUDE_DIR openvdb/openvdb.h REQUIRED)
+find_library(OPENVDB_LIBRARY openvdb REQUIRED)
+find_path(OPENVDB_BOOST_INCLUDE_DIR boost/numeric/conversion/conversion_traits.hpp REQUIRED)
+find_package(Imath CONFIG REQUIRED)
+find_package(TBB REQUIRED)
+add_library(sf_openvdb INTERFACE)
+target_include_directories(sf_openvdb SYSTEM INTERFACE ${OPENVDB_INCLUDE_DIR} ${OPENVDB_BOOST_INCLUDE_DIR})
+target_link_libraries(sf_openvdb INTERFACE ${OPENVDB_LIBRARY} Imath::Imath TBB::tbb)
 sketchform_module(surface
-  SOURCES src/surface/subdivide.cpp
+  SOURCES src/surface/subdivide.cpp src/surface/fuse.cpp
   DEPS sf_geometry sf_generate
-  PRIVATE_DEPS sf_opensubdiv)
+  PRIVATE_DEPS sf_opensubdiv sf_openvdb)
 
 find_package(cereal REQUIRED)
-# oneTBB (Debian's libtbb-dev) is the worker pool: persistent threads and work stealing.
-find_package(TBB REQUIRED)
+# oneTBB (Debian's libtbb-dev) is the worker pool: persistent threads and work stealing (found above).
 sketchform_module(eval
   SOURCES src/eval/evaluator.cpp src/eval/synthetic_scene.cpp
   DEPS sf_anim sf_scene sf_surface
@@ -66,6 +78,7 @@ sketchform_module(eval
 # header library, also cereal's) writes the glTF JSON.
 sketchform_module(io
   SOURCES src/io/atomic_file.cpp src/io/project.cpp src/io/obj.cpp src/io/gltf.cpp
+          src/io/fused.cpp
   DEPS sf_scene sf_anim sf_eval sf_surface
   PRIVATE_DEPS cereal::cereal)
 
