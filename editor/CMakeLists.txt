@@ -16,7 +16,7 @@ target_include_directories(sf_scene_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_scene_view PUBLIC sf_eval sf_render)
 sketchform_warnings(sf_scene_view)
 
-add_executable(sketchform main.cpp cli/commands.cpp cli/bench.cpp cli/render.cpp)
+add_executable(sketchform main.cpp cli/commands.cpp cli/bench.cpp cli/render.cpp cli/fuse_export.cpp)
 target_link_libraries(sketchform PRIVATE sf_cli_args sf_editor_window sf_scene_view sf_io sf_eval sf_render)
 # The source dir is baked in so `sketchform` with no FILE finds assets/default.sketchform from any
 # working directory (see cli/commands.hpp, defaultScenePath).

@@ -50,6 +50,9 @@ int run(int argc, char** argv) {
             options.toleranceRelative = invocation->toleranceRelative;
             options.generator = std::string("Sketchform ") + SKETCHFORM_VERSION;
             options.subdivide = invocation->subdivide;
+            options.fuse = invocation->fuse;
+            options.voxel = invocation->voxel;
+            options.smooth = invocation->smooth;
             return sf::cli::runExport(options, std::cout, std::cerr);
         }
         case sf::cli::Command::Render: {

@@ -5,6 +5,7 @@
 #include "cli/args.hpp"
 
 #include <sketchform/generate/params.hpp>
+#include <sketchform/surface/fuse.hpp>
 
 #include <algorithm>
 #include <array>
@@ -57,6 +58,8 @@ enum class ValueOption : std::uint8_t {
     Csv,
     Detail,
     Samples,
+    Voxel,
+    Smooth,
     kCount
 };
 struct ValueOptionSpec {
@@ -86,6 +89,8 @@ constexpr std::array<ValueOptionSpec, static_cast<std::size_t>(ValueOption::kCou
     {"--csv", "a CSV file to write"},
     {"--detail", "a level of detail: full, screen or preview"},
     {"--samples", "a sample count: 1 or 4"},
+    {"--voxel", "a voxel size in model units, such as 0.02"},
+    {"--smooth", "a number of smoothing iterations"},
 }};
 
 // A whole decimal number, all of `text`, in [lo, hi].
@@ -147,6 +152,19 @@ Result<std::pair<float, bool>> toleranceOption(std::string_view text) {
             quoted(text), ")");
     }
     return std::pair{static_cast<float>(percent ? value / 100.0 : value), percent};
+}
+
+// --voxel SIZE: model units, finite and positive (at most 1e6, far beyond any model).
+Result<float> voxelOption(std::string_view text) {
+    double value = 0.0;
+    const char* end = text.data() + text.size();
+    auto [ptr, ec] = std::from_chars(text.data(), end, value);
+    if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value) || value <= 0.0 ||
+        value > 1e6 || static_cast<float>(value) <= 0.0f) {
+        return fail("option --voxel needs a positive voxel size in model units, such as 0.02 (got ",
+                    quoted(text), ")");
+    }
+    return static_cast<float>(value);
 }
 
 // I/N: whole numbers, 1 <= I <= N <= the range's frame count.
@@ -254,6 +272,7 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
     bool printLayout = false;
     bool draw = false;
     bool skipExisting = false;
+    bool fuse = false;
     bool optionsEnded = false;
     // Whether the first positional came after `--`: then it is a FILE even if it reads like a command.
     bool firstPositionalIsFile = false;
@@ -303,6 +322,7 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
                          : arg == "--print-layout"  ? &printLayout
                          : arg == "--draw"          ? &draw
                          : arg == "--skip-existing" ? &skipExisting
+                         : arg == "--fuse"          ? &fuse
                                                     : nullptr) {
             *flag = true;
             continue;
@@ -458,6 +478,23 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
             invocation.tolerance = tolerance->first;
             invocation.toleranceRelative = tolerance->second;
         }
+        if (command == Command::Export && fuse) {
+            if (invocation.tolerance) {
+                return fail("option --tolerance is for glTF morph targets; a fused export has none (--fuse)");
+            }
+            invocation.fuse = true;
+            if (auto text = value(ValueOption::Voxel)) {
+                Result<float> voxel = voxelOption(*text);
+                if (!voxel) return voxel.error();
+                invocation.voxel = *voxel;
+            }
+            if (auto text = value(ValueOption::Smooth)) {
+                Result<int> passes =
+                    countOption("--smooth", *text, 0, kMaxFuseSmoothIterations, "iterations");
+                if (!passes) return passes.error();
+                invocation.smooth = *passes;
+            }
+        }
     } else {
         if (value(ValueOption::Chunk)) return onlyFor("--chunk", "export and render");
         if (skipExisting) return onlyFor("--skip-existing", "export and render");
@@ -469,6 +506,13 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
             return fail(
                 "option --frames is only for export and render (--frames A-B) and bench (--frames N)");
         }
+    }
+    if (!invocation.fuse) {
+        if (fuse) return onlyFor("--fuse", "export");
+        if (value(ValueOption::Voxel))
+            return fail("option --voxel needs --fuse (export FILE --fuse -o OUT.obj --voxel SIZE)");
+        if (value(ValueOption::Smooth))
+            return fail("option --smooth needs --fuse (export FILE --fuse -o OUT.obj --smooth ITER)");
     }
     if (renders) {
         if (auto text = value(ValueOption::Size)) {
@@ -670,6 +714,12 @@ std::string usageText(std::string_view program) {
       (transforms, visibility, and shapes as morph targets within --tolerance: model units,
       or a percentage of each component's size; default 0.1%). --frame N writes the pose at
       N as a still; --frames A-B animates only those frames.
+  {p} export FILE --fuse -o OUT.obj|OUT.glb [--voxel SIZE] [--smooth ITER] [--frame N | --frames A-B]
+      Write FILE's visible components as ONE closed mesh (OpenVDB: each component to a signed
+      distance field, their union, meshed back to quads): OBJ with vertex colours, or .glb with
+      COLOR_0. --voxel SIZE in model units (default: the longest side / 256), --smooth ITER rounds
+      the creases where components meet (default 0). --frames A-B fuses each frame into its own
+      file, named as for the OBJ frames.
   {p} render FILE -o OUT.png [--frame N | --frames A-B] [--size WxH] [--camera VIEW] [--regen MODE]
         [--detail MODE] [--samples N]
       Draw FILE with the Vulkan renderer, without a window. --frames A-B writes numbered PNGs
@@ -703,6 +753,11 @@ Options:
       --subdivide N  export, bench: every component subdivided N times (0 to 3, Catmull-Clark
                      on the limit surface, as Blender's Subdivision Surface); default: each
                      component's own level
+      --fuse         export: all visible components as one closed mesh (.obj or .glb)
+      --voxel SIZE   export --fuse: the voxel size in model units (default: longest side / 256;
+                     refused when it would need more than 4 GB)
+      --smooth ITER  export --fuse: mean-curvature passes on the creases where components meet
+                     (0 to 100, default 0)
       --save OUT     bench: also write the scene benchmarked (with --subdivide) as a project, to
                      open in the editor or export for another tool
       --chunk I/N    export, render with --frames: only part I of N near-equal parts of the

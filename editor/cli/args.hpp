@@ -6,6 +6,8 @@
 //   sketchform info FILE
 //   sketchform export FILE -o (OUT.obj | OUT.glb | OUT.gltf) [--frame N | --frames A-B] [--tolerance T]
 //                     [--chunk I/N] [--skip-existing] [--threads K]
+//   sketchform export FILE --fuse -o (OUT.obj | OUT.glb) [--voxel SIZE] [--smooth ITER] [--frame N |
+//                     --frames A-B] [--chunk I/N] [--skip-existing] [--threads K]
 //   sketchform bench (FILE | --synthetic N [--animated K] [--rings R] [--points P]) [--frames N]
 //                    [--threads K] [--json] [--plot OUT.svg] [--csv OUT.csv]
 //                    [--render [--size WxH] [--readback] [--detail MODE | --preview] [--samples N]
@@ -128,6 +130,12 @@ struct Invocation {
     // Export and bench: --subdivide N (0..kMaxSubdivisionLevel) sets every component's subdivision
     // level; absent, each component's own applies.
     std::optional<int> subdivide;
+    // Export: --fuse writes the visible components as one closed mesh (surface/fuse.hpp) at --voxel
+    // SIZE (model units, finite, > 0, at most 1e6; absent: the default) with --smooth ITER crease
+    // smoothing passes (0..kMaxFuseSmoothIterations; absent: 0). --voxel and --smooth need --fuse.
+    bool fuse = false;
+    std::optional<float> voxel;
+    std::optional<int> smooth;
     std::string save;  // bench --save OUT: the benchmarked scene written as a project (empty: none)
     // Bench: frames to play (--frames N, 1..kMaxBenchFrames; absent: the timeline's length), JSON output,
     // and the synthetic scene used in place of FILE: --synthetic N lathes (1..kMaxSyntheticComponents),

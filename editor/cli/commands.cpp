@@ -4,6 +4,7 @@
 #include "cli/commands.hpp"
 
 #include "cli/args.hpp"
+#include "cli/fuse_export.hpp"
 #include "cli/progress.hpp"
 
 #include <sketchform/anim/evaluate.hpp>
@@ -321,6 +322,16 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
     if (fs::equivalent(options.file, options.output, ec)) {
         err << "sketchform: refusing to write '" << options.output.string() << "': it is the input project\n";
         return kExitUsage;
+    }
+    if (options.fuse) {
+        if (const int code = checkFusedExport(options, err); code != kExitOk) return code;
+        Result<Document> document = load(options.file);
+        if (!document) {
+            err << "sketchform: " << document.error().message << '\n';
+            return kExitFailure;
+        }
+        if (options.subdivide) setSubdivisionEverywhere(*document, *options.subdivide);
+        return runFusedExport(options, *document, out, err);
     }
     const bool folder = options.output.string().ends_with('/') || fs::is_directory(options.output, ec);
     // No extension is an OBJ (as it always was, and the OUT_0001 names of --frames); another one is a

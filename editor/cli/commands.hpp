@@ -33,6 +33,9 @@ struct ExportOptions {
     bool toleranceRelative = false;
     std::string generator = "Sketchform";  // glTF asset.generator ("Sketchform <version>")
     std::optional<int> subdivide;          // --subdivide N: every component at subdivision level N
+    bool fuse = false;                     // --fuse: one closed mesh (cli/fuse_export.hpp)
+    std::optional<float> voxel;            // --voxel SIZE (with fuse)
+    std::optional<int> smooth;             // --smooth ITER (with fuse)
 };
 
 // `sketchform export FILE -o OUT`: writes the visible components as OBJ (sf::exportObj, atomic) and
@@ -51,6 +54,8 @@ struct ExportOptions {
 // in one animated file, with --frame N the pose at N. An extension other than .obj, .glb and .gltf is
 // refused (exit 2; none at all is OBJ), as is --tolerance for OBJ; a bad --frames range for glTF and an
 // unwritable path are exit 1 with nothing written.
+//
+// With --fuse, runFusedExport (cli/fuse_export.hpp) writes the one fused mesh instead.
 int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err);
 
 // The file --frames writes frame `frame` to (see runExport), for a range whose largest |frame| is
