@@ -62,10 +62,12 @@ inline constexpr float kFuseCreaseRadius = 2.5f;
 inline constexpr int kMaxFuseSmoothIterations = 100;
 // Pieces of the meshed surface enclosing less than this many voxels of volume are dropped as specks.
 inline constexpr double kFuseMinPieceVoxels = 8.0;
-// The memory a fuse may use (estimated before it starts; see fuseMemoryEstimate).
-inline constexpr std::size_t kFuseMemoryBudget = std::size_t{4} << 30;  // 4 GiB
-// Bytes of grids and output per narrow-band voxel, measured on the examples (README, "Fuse").
-inline constexpr double kFuseBytesPerBandVoxel = 40.0;
+// The memory a fuse may use, estimated before it starts (see fuseMemoryEstimate): 4 GB.
+inline constexpr std::size_t kFuseMemoryBudget = 4'000'000'000;
+// Peak bytes per narrow-band voxel (grids, the meshed output and its file text, which grow alike):
+// measured on the crab at 1x, 2x and 4x the default resolution, 2x to 2.3x the 40 bytes the grids
+// alone take (README, "Fuse").
+inline constexpr double kFuseBytesPerBandVoxel = 96.0;
 // The largest grid side in voxels (OpenVDB's coordinates are 32-bit; this keeps every index well inside).
 inline constexpr double kFuseMaxVoxelsPerSide = 1 << 20;
 
@@ -115,7 +117,8 @@ enum class FuseErrorKind : std::uint8_t { None, NothingToFuse, Parameters, Faile
 
 // The estimated peak memory in bytes of fusing `sources` at `voxelSize`: the narrow band's voxels (each
 // source's world surface area / voxelSize^2 times the band's 2 * kFuseHalfWidth voxels, an open one's
-// twice) times kFuseBytesPerBandVoxel. Saturates instead of overflowing.
+// 2 * (kFuseHalfWidth + kFuseShellHalfThickness)) times kFuseBytesPerBandVoxel. Saturates instead of
+// overflowing.
 [[nodiscard]] double fuseMemoryEstimate(std::span<const FuseSource> sources, float voxelSize);
 
 // Checks the parameters alone (a voxel size finite and >= 0, smoothing 0..kMaxFuseSmoothIterations,
