@@ -10,3 +10,10 @@ target_compile_definitions(cli_tests PRIVATE
   SKETCHFORM_EXE="$<TARGET_FILE:sketchform>"
   SKETCHFORM_MAKE_ASSETS_EXE="$<TARGET_FILE:sketchform_make_assets>"
   SKETCHFORM_EXPECTED_VERSION="${PROJECT_VERSION}")
+
+# export --fuse (issue 15): its own executable, so it links only the parser and io.
+sketchform_test(fuse_cli_tests
+  SOURCES fuse_commands_test.cpp
+  LIBS sf_cli_args sf_io)
+add_dependencies(fuse_cli_tests sketchform)
+target_compile_definitions(fuse_cli_tests PRIVATE SKETCHFORM_EXE="$<TARGET_FILE:sketchform>")

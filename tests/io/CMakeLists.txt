@@ -8,3 +8,9 @@ sketchform_test(io_tests
 sketchform_test(gltf_clients_tests
   SOURCES gltf_clients_test.cpp
   LIBS sf_io)
+
+# The fused export (issue 15): OBJ read back, the glb through the Khronos validator, Blender's manifold
+# check of the fused crab.
+sketchform_test(fused_export_tests
+  SOURCES fused_test.cpp
+  LIBS sf_io)
