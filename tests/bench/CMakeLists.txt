@@ -48,3 +48,12 @@ sketchform_warnings(surface_bench)
 add_test(NAME surface_bench_runs
          COMMAND surface_bench --benchmark_min_time=0.001 --benchmark_filter=level:1)
 set_tests_properties(surface_bench_runs PROPERTIES FAIL_REGULAR_EXPRESSION "Failed to match")
+
+# Fuse (issue 15): the crab, biped and snail at the default voxel size (target: at most 5 s each).
+add_executable(fuse_bench fuse_bench.cpp)
+target_link_libraries(fuse_bench PRIVATE sf_io benchmark::benchmark)
+target_compile_definitions(fuse_bench PRIVATE SKETCHFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+sketchform_warnings(fuse_bench)
+add_test(NAME fuse_bench_runs
+         COMMAND fuse_bench --benchmark_min_time=0.001 --benchmark_filter=snail)
+set_tests_properties(fuse_bench_runs PROPERTIES FAIL_REGULAR_EXPRESSION "Failed to match")
