@@ -50,7 +50,8 @@ add_library(sf_editor_window STATIC window/app.cpp window/platform.cpp window/sh
                                     window/components_panel.cpp window/properties_panel.cpp
                                     window/timeline_panel.cpp window/keymap_panel.cpp window/file_dialog.cpp
                                     window/frame_loop.cpp window/layout.cpp window/actions.cpp
-                                    window/file_actions.cpp window/dialogs.cpp)
+                                    window/file_actions.cpp window/dialogs.cpp
+                                    window/fuse_action.cpp)
 target_include_directories(sf_editor_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_editor_window PUBLIC sf_editor_core sf_scene_view sf_eval sf_pick sf_render
                                        PRIVATE PkgConfig::IMGUI PkgConfig::GLFW PkgConfig::XCB_SHM Vulkan::Vulkan)

@@ -202,6 +202,15 @@ void drawComponentsPanel(EditorState& state) {
     ImGui::SameLine();
     if (ImGui::Button("Delete")) state.request(Action::Delete);
     ImGui::EndDisabled();
+    ImGui::BeginDisabled(doc.size() == 0);
+    ImGui::SameLine();
+    if (ImGui::Button("Fuse")) state.fuseRequested = true;
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip(
+            "Export the selected component and its visible children (or every visible component) as one\n"
+            "closed mesh, their overlaps remeshed (.obj or .glb); the components stay as they are");
+    }
+    ImGui::EndDisabled();
     ImGui::Separator();
 
     if (g_rename.id != kNoComponent && !doc.find(g_rename.id)) g_rename = Rename{};  // an undo removed it

@@ -47,7 +47,7 @@ namespace sf::editor {
 using Clock = std::chrono::steady_clock;
 
 // What a file dialog was opened for.
-enum class DialogPurpose : std::uint8_t { Open, SaveAs, ExportObj, ExportGltf, RenderPng };
+enum class DialogPurpose : std::uint8_t { Open, SaveAs, ExportObj, ExportGltf, RenderPng, ExportFused };
 
 // What to do once the unsaved-changes question is answered (and a save, if chosen, succeeded).
 enum class Pending : std::uint8_t { None, Quit, NewFile, OpenFile };
@@ -112,6 +112,10 @@ private:
     void exportObj(const std::filesystem::path& path);
     void exportGltf(const std::filesystem::path& path);
     void renderPng(const std::filesystem::path& path);
+    // Fuse (fuse_action.cpp): startFuse notes what to fuse (the selection's subtree, or every visible
+    // component) and opens the save dialog; exportFused fuses that at the current frame and writes it.
+    void startFuse();
+    void exportFused(const std::filesystem::path& path);
 
     // The dialogs of "Never lose work" and the Preferences window (dialogs.cpp).
     void dialogs();
@@ -150,6 +154,7 @@ private:
     ScreenDetail screen_;    // the viewport's level of detail (Preferences::screenDetail)
     Canvas canvas_;
     Viewport viewport_;
+    ComponentId fuseRoot_ = kNoComponent;  // startFuse's selection (none: every visible component)
     FileDialog fileDialog_;
     DialogPurpose dialogPurpose_ = DialogPurpose::Open;
     ImGuiPlatform platform_;

@@ -107,6 +107,11 @@ void App::openDialog(DialogPurpose purpose) {
         case DialogPurpose::RenderPng:
             fileDialog_.open(FileDialogMode::Save, "Render PNG", dialogFolder(), ".png", stem + ".png");
             break;
+        case DialogPurpose::ExportFused:
+            // No extension filter: the name chooses .obj or .glb (none: .obj, see fuse_action.cpp).
+            fileDialog_.open(FileDialogMode::Save, "Export fused mesh (.obj or .glb)", dialogFolder(), "",
+                             stem + "_fused.obj");
+            break;
     }
 }
 
@@ -137,6 +142,9 @@ void App::fileChosen(const fs::path& path) {
             break;
         case DialogPurpose::RenderPng:
             renderPng(path);
+            break;
+        case DialogPurpose::ExportFused:
+            exportFused(path);
             break;
     }
 }

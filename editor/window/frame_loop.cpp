@@ -387,6 +387,10 @@ void App::buildUi() {
     // Requests from the panels and the shortcuts, in order; an action may queue another.
     for (std::size_t i = 0; i < state_.requests.size() && i < 64; ++i) runAction(state_.requests[i]);
     state_.requests.clear();
+    if (state_.fuseRequested) {
+        state_.fuseRequested = false;
+        startFuse();
+    }
     if (state_.openRequest) {
         const fs::path path = *state_.openRequest;
         state_.openRequest.reset();
