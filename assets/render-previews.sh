@@ -52,4 +52,10 @@ if command -v blender >/dev/null; then
     { cat "$work/blender.log" >&2; exit 1; }
   ffmpeg -v error -y -framerate 24 -i "$work/frame%04d.png" \
     -vf "split[a][b];[a]palettegen[p];[b][p]paletteuse" -loop 0 assets/previews/crab-blender.gif
+  # The crab fused into one mesh (README, "Fuse"): its glb, with vertex colours, as a still.
+  "$bin" export assets/crab.sketchform --fuse -o "$work/fused.glb"
+  blender -b --factory-startup --python-exit-code 1 --python assets/blender_gltf_preview.py -- \
+    "$work/fused.glb" "$work/fused" 320 240 >"$work/blender.log" 2>&1 ||
+    { cat "$work/blender.log" >&2; exit 1; }
+  cp "$work/fused0000.png" assets/previews/crab-fused.png
 fi
