@@ -119,6 +119,8 @@ TEST(FuseCommand, RefusesBadArgumentsWithOneLineAndWritesNothing) {
         {"export", crab, "--fuse", "-o", (dir.path() / "a.gltf").string()},
         {"export", crab, "--fuse", "-o", (dir.path() / "a.ply").string()},
         {"export", crab, "--fuse", "-o", (dir.path() / "folder/").string()},
+        // So coarse that nothing of the crab is left.
+        {"export", crab, "--fuse", "-o", (dir.path() / "a.obj").string(), "--voxel", "100"},
         // Too fine for the memory budget: refused before any grid is made.
         {"export", crab, "--fuse", "-o", (dir.path() / "a.obj").string(), "--voxel", "0.0005"},
     };
@@ -173,6 +175,12 @@ TEST(FuseCommand, FramesFuseEachFrameIntoFilesNamedAsObjFrames) {
         EXPECT_TRUE(contains(texts.back(), "o Fused"));
     }
     EXPECT_NE(texts[0], texts[1]) << "the figure runs: its frames differ";
+    // --frame N: the pose at N, the same mesh as that frame of the range.
+    const fs::path one = dir.path() / "pose2.obj";
+    const ProcessResult posed = sketchform({"export", kAssets + "run_cycle.sketchform", "--fuse", "--frame",
+                                            "2", "-o", one.string(), "--voxel", "0.05"});
+    ASSERT_EQ(posed.exitCode, 0) << posed.err;
+    EXPECT_EQ(test::readText(one), texts[1]);
     // .glb frames with an OUT name, and --skip-existing leaves what is there.
     const fs::path named = dir.path() / "walk.glb";
     ASSERT_EQ(sketchform({"export", kAssets + "run_cycle.sketchform", "--fuse", "--frames", "2-3", "-o",
