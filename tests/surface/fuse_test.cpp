@@ -16,6 +16,7 @@
 #include <glm/vec4.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -174,21 +175,26 @@ TEST(Fuse, SmoothingRoundsTheCreaseAndLeavesTheRestInPlace) {
     const Mesh a = sphere();
     const FuseSource sources[] = {{&a, glm::mat4(1.0f), {1, 1, 1}},
                                   {&a, glm::translate(glm::mat4(1.0f), glm::vec3(1.2f, 0, 0)), {1, 1, 1}}};
+    // A coarse grid (80 voxels across) and few passes: the filter is OpenVDB's header code, which the
+    // debug build's sanitisers make a hundred times slower.
     FuseParams params;
+    params.voxelSize = 0.04f;
     Result<FusedMesh> sharp = fuse(sources, params);
-    params.smoothIterations = 20;
+    params.smoothIterations = 8;
     Result<FusedMesh> smooth = fuse(sources, params);
     ASSERT_TRUE(sharp.ok() && smooth.ok());
     EXPECT_TRUE(closedManifold(*smooth));
     const float dx = smooth->voxelSize;
     // The crease is the circle x = 0.6, r = 0.8: smoothing fills it in (moves it out from the axis).
-    auto creaseRadius = [](const FusedMesh& m) {
+    auto creaseRadius = [dx](const FusedMesh& m) {
         float r = 1e9f;
         for (const glm::vec3& p : m.positions) {
-            if (std::abs(p.x - 0.6f) < 0.01f) r = std::min(r, std::hypot(p.y, p.z));
+            if (std::abs(p.x - 0.6f) < 0.5f * dx) r = std::min(r, std::hypot(p.y, p.z));
         }
         return r;
     };
+    std::printf("[ smooth   ] crease radius %.4f sharp, %.4f smoothed (voxel %.3f)\n", creaseRadius(*sharp),
+                creaseRadius(*smooth), dx);
     EXPECT_GT(creaseRadius(*smooth), creaseRadius(*sharp) + 0.5f * dx);
     // Away from it (more than the crease radius from both surfaces' meeting), nothing moved.
     for (const glm::vec3& p : smooth->positions) {
