@@ -33,7 +33,7 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/assets ${CMAKE_CURRENT_BINARY_DIR}/assets
 add_library(sf_editor_core STATIC app/history.cpp app/stroke.cpp app/layers.cpp app/keymap.cpp
                                   app/paths.cpp app/autosave.cpp app/transform_tool.cpp app/edit.cpp
                                   app/settings.cpp app/file_browser.cpp app/canvas_view.cpp
-                                  app/timeline_view.cpp app/keymap_editing.cpp)
+                                  app/timeline_view.cpp app/keymap_editing.cpp app/fuse_selection.cpp)
 target_include_directories(sf_editor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_editor_core PUBLIC sf_io sf_anim sf_scene sf_geometry sf_core)
 sketchform_warnings(sf_editor_core)

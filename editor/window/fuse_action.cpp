@@ -5,11 +5,12 @@
 // second or two for the examples at the default voxel size).
 #include "window/editor_app.hpp"
 
+#include "app/fuse_selection.hpp"
+
 #include <sketchform/anim/evaluate.hpp>
 #include <sketchform/io/fused.hpp>
 
 #include <string>
-#include <unordered_set>
 #include <vector>
 
 namespace sf::editor {
@@ -33,23 +34,9 @@ void App::exportFused(const fs::path& chosen) {
         return;
     }
     const Document& doc = posed->document;
-    std::vector<ComponentId> subtree;
     const bool selection = fuseRoot_ != kNoComponent && doc.find(fuseRoot_) != nullptr;
-    if (selection) {
-        // The selected component and its visible descendants (document order keeps parents first only
-        // sometimes, so grow the set until it stops changing).
-        std::unordered_set<ComponentId> in = {fuseRoot_};
-        for (bool grew = true; grew;) {
-            grew = false;
-            for (const Component& c : doc.components()) {
-                if (c.parent != kNoComponent && in.contains(c.parent) && in.insert(c.id).second) grew = true;
-            }
-        }
-        for (const Component& c : doc.components()) {
-            if (in.contains(c.id) && (c.visible || c.id == fuseRoot_)) subtree.push_back(c.id);
-        }
-    }
-    Result<FuseReport> report = fuseDocument(doc, {}, selection ? &subtree : nullptr);
+    const std::vector<ComponentId> components = fuseSelection(doc, fuseRoot_);
+    Result<FuseReport> report = fuseDocument(doc, {}, selection ? &components : nullptr);
     if (!report) {
         state_.report("Fuse failed: " + report.error().message, true);
         return;

@@ -4,3 +4,8 @@ sketchform_test(editor_tests
           canvas_view_test.cpp timeline_view_test.cpp
           keymap_editing_test.cpp
   LIBS sf_editor_core)
+
+# The components panel's Fuse (issue 15): which components it takes.
+sketchform_test(fuse_selection_tests
+  SOURCES fuse_selection_test.cpp
+  LIBS sf_editor_core)
