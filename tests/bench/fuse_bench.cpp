@@ -23,6 +23,7 @@ void BM_Fuse(benchmark::State& state, const char* example) {
     }
     std::size_t vertices = 0, quads = 0, faces = 0;
     float voxel = 0.0f;
+    FusedMesh::Seconds seconds;
     for (auto _ : state) {
         Result<FuseReport> report = fuseDocument(*doc);
         if (!report) {
@@ -33,12 +34,18 @@ void BM_Fuse(benchmark::State& state, const char* example) {
         quads = report->mesh.quadCount();
         faces = report->mesh.faceCount();
         voxel = report->mesh.voxelSize;
+        seconds = report->mesh.seconds;
         benchmark::DoNotOptimize(report->mesh.positions.data());
     }
     state.counters["vertices"] = static_cast<double>(vertices);
     state.counters["quads%"] =
         faces > 0 ? 100.0 * static_cast<double>(quads) / static_cast<double>(faces) : 0.0;
     state.counters["voxel"] = voxel;
+    // The last run's phases (fuse.hpp, FusedMesh::seconds), in ms.
+    state.counters["fields_ms"] = 1e3 * seconds.fields;
+    state.counters["fold_ms"] = 1e3 * seconds.fold;
+    state.counters["mesh_ms"] = 1e3 * seconds.mesh;
+    state.counters["finish_ms"] = 1e3 * seconds.finish;
 }
 BENCHMARK_CAPTURE(BM_Fuse, crab, "crab")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Fuse, biped, "biped")->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -30,6 +30,7 @@
 #include <glm/vec4.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -305,8 +306,15 @@ Result<FusedMesh> fuseInArena(std::span<const FuseSource> sources, const FusePar
     for (std::size_t i = 0; i < welded.size(); ++i) {
         firstPolygon[i + 1] = firstPolygon[i] + static_cast<std::int32_t>(welded[i].polygons.size());
     }
+    using Clock = std::chrono::steady_clock;
+    auto since = [](Clock::time_point start) {
+        return std::chrono::duration<double>(Clock::now() - start).count();
+    };
     for (std::size_t i = 0; i < welded.size(); ++i) {
+        Clock::time_point start = Clock::now();
         SourceField field = sourceField(welded[i], xform, firstPolygon[i]);
+        out.seconds.fields += since(start);
+        start = Clock::now();
         // Before the union: the voxels where this source is nearer than the union so far take its
         // polygon (the colour lookup below), and those near both its surface and an earlier one's are
         // creases. A voxel near two surfaces but deep inside a third is not a crease; the final pass
@@ -330,7 +338,9 @@ Result<FusedMesh> fuseInArena(std::span<const FuseSource> sources, const FusePar
         }
         field.polygon.reset();
         openvdb::tools::csgUnion(*unionGrid, *field.distance);
+        out.seconds.fold += since(start);
     }
+    Clock::time_point start = Clock::now();
     openvdb::tools::pruneLevelSet(unionGrid->tree());
 
     if (smoothing && crease->activeVoxelCount() > 0) {
@@ -350,12 +360,16 @@ Result<FusedMesh> fuseInArena(std::span<const FuseSource> sources, const FusePar
         for (int k = 0; k < params.smoothIterations; ++k) filter.meanCurvature(crease.get());
     }
     crease.reset();
+    out.seconds.smooth = since(start);
+    start = Clock::now();
     out.activeVoxels = static_cast<std::size_t>(unionGrid->activeVoxelCount());
 
     std::vector<Vec3s> points;
     std::vector<openvdb::Vec3I> triangles;
     std::vector<Vec4I> quads;
     openvdb::tools::volumeToMesh(*unionGrid, points, triangles, quads, 0.0, params.adaptivity);
+    out.seconds.mesh = since(start);
+    start = Clock::now();
     if (points.empty() || (quads.empty() && triangles.empty())) {
         coarse = true;
         return fail("nothing is left of the model at a voxel size of ", dx,
@@ -454,6 +468,7 @@ Result<FusedMesh> fuseInArena(std::span<const FuseSource> sources, const FusePar
             out.colours[k] = colour;
         }
     });
+    out.seconds.finish = since(start);
     return out;
 }
 

@@ -98,6 +98,12 @@ struct FusedMesh {
     std::size_t specks = 0;                // pieces under kFuseMinPieceVoxels dropped
     std::size_t activeVoxels = 0;          // of the union's grid, before meshing
     std::size_t estimatedBytes = 0;        // fuseMemoryEstimate for this voxel size
+    // Where the time went, in seconds (wall clock): the sources' fields (meshToVolume), folding them
+    // into the union (colour owners, creases, csgUnion), smoothing, meshing (volumeToMesh), and the rest
+    // (dropping inner pieces, normals, colours).
+    struct Seconds {
+        double fields = 0.0, fold = 0.0, smooth = 0.0, mesh = 0.0, finish = 0.0;
+    } seconds;
 
     [[nodiscard]] std::size_t quadCount() const { return quads.size() / 4; }
     [[nodiscard]] std::size_t triangleCount() const { return triangles.size() / 3; }
