@@ -300,11 +300,22 @@ bool inside(const MeshBvh& bvh, glm::vec3 p) {
     return crossings % 2 == 1;
 }
 
+// Under the sanitisers (the debug preset) OpenVDB's header code and these checks run tens of times
+// slower (all examples: over 20 minutes), so that build checks three that cover the cases (many
+// components and open shells, an open end with a cap, a single shell); the release build checks all.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
 TEST(Fuse, EveryExampleIsOneClosedManifoldOfQuadsWithinAVoxelOfItsComponents) {
     const std::filesystem::path assets = std::filesystem::path(SKETCHFORM_SOURCE_DIR) / "assets";
+    const std::set<std::string> sanitizedExamples = {"crab", "gourd", "vase"};
     std::size_t examples = 0;
     for (const auto& entry : std::filesystem::directory_iterator(assets)) {
         if (entry.path().extension() != ".sketchform") continue;
+        if (kSanitized && !sanitizedExamples.contains(entry.path().stem().string())) continue;
         SCOPED_TRACE(entry.path().filename().string());
         ++examples;
         Result<Document> doc = loadProject(entry.path());
@@ -408,7 +419,7 @@ TEST(Fuse, EveryExampleIsOneClosedManifoldOfQuadsWithinAVoxelOfItsComponents) {
             entry.path().filename().string().c_str(), m.positions.size(), 100.0 * test::quadShare(m), pieces,
             m.shells, worstOut / dx, worstIn / dx, lost, checked);
     }
-    EXPECT_GE(examples, 10u);
+    EXPECT_GE(examples, kSanitized ? sanitizedExamples.size() : 10u);
 }
 
 TEST(Fuse, EmptyOrFullyHiddenScenesAreErrorsThatSaySo) {
