@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -23,13 +24,15 @@ using test::ScratchDir;
 
 const std::string kSource = SKETCHFORM_SOURCE_DIR;
 
-FusedMesh fusedExample(const std::string& name) {
+// An example fused at the default voxel, once per test program (several tests write the crab).
+const FusedMesh& fusedExample(const std::string& name) {
+    static std::map<std::string, FusedMesh> made;
+    if (auto it = made.find(name); it != made.end()) return it->second;
     Result<Document> doc = loadProject(kSource + "/assets/" + name + ".sketchform");
     EXPECT_TRUE(doc.ok());
-    if (!doc) return {};
-    Result<FuseReport> report = fuseDocument(*doc);
+    Result<FuseReport> report = doc ? fuseDocument(*doc) : Result<FuseReport>(Error{"not loaded"});
     EXPECT_TRUE(report.ok()) << report.error().message;
-    return report ? std::move(report->mesh) : FusedMesh{};
+    return made[name] = report ? std::move(report->mesh) : FusedMesh{};
 }
 
 std::string quote(const std::string& text) {
@@ -44,7 +47,7 @@ int run(const std::string& command, const std::filesystem::path& log) {
 }
 
 TEST(FusedObj, ReadsBackWithTheMeshsCountsPositionsAndColours) {
-    const FusedMesh mesh = fusedExample("crab");
+    const FusedMesh& mesh = fusedExample("crab");
     ASSERT_FALSE(mesh.positions.empty());
     ScratchDir dir;
     ASSERT_TRUE(writeFused(mesh, dir / "crab.obj").ok());
@@ -92,7 +95,7 @@ TEST(FusedObj, ReadsBackWithTheMeshsCountsPositionsAndColours) {
 }
 
 TEST(FusedExport, RefusesOtherExtensionsAndLeavesTheOldFile) {
-    const FusedMesh mesh = fusedExample("vase");
+    const FusedMesh& mesh = fusedExample("vase");
     ScratchDir dir;
     for (const char* name : {"x.gltf", "x.ply", "x"}) {
         Result<void> r = writeFused(mesh, dir / name);
@@ -117,7 +120,7 @@ TEST(FusedGlb, PassesTheKhronosValidator) {
     std::vector<std::filesystem::path> files;
     // The crab (32-bit indices) and the pot at a coarse voxel (under 65,536 vertices: 16-bit indices).
     files.push_back(dir / "crab.glb");
-    const FusedMesh crab = fusedExample("crab");
+    const FusedMesh& crab = fusedExample("crab");
     ASSERT_GT(crab.positions.size(), 65535u);
     ASSERT_TRUE(writeFused(crab, files.back()).ok());
     Result<Document> pot = loadProject(kSource + "/assets/pot.sketchform");
@@ -156,7 +159,7 @@ TEST(FusedObj, BlenderImportsTheFusedCrabWithEveryEdgeManifold) {
     if (std::system("command -v blender >/dev/null 2>&1") != 0) {
         GTEST_SKIP() << "Blender is not installed (no `blender` on PATH; SKETCHFORM_NO_BLENDER=1 skips it)";
     }
-    const FusedMesh mesh = fusedExample("crab");
+    const FusedMesh& mesh = fusedExample("crab");
     ScratchDir dir;
     ASSERT_TRUE(writeFused(mesh, dir / "crab.obj").ok());
     const std::string command = "blender -b --factory-startup --python-exit-code 1 --python " +
