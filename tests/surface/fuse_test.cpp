@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace sf {
@@ -370,7 +371,7 @@ TEST(Fuse, EveryExampleIsOneClosedManifoldOfQuadsWithinAVoxelOfItsComponents) {
         // the piece the source went to. Inputs inside a closed other source overlap it.
         const test::TriangleGrid output(m.positions, test::fusedTriangles(m), 2.0f * dx);
         const std::vector<std::uint32_t> outputTriangles = test::fusedTriangles(m);
-        const MeshBvh solidOutput(m.positions, outputTriangles);
+        std::optional<MeshBvh> solidOutput;  // built when first needed: most examples never need it
         float worstIn = 0.0f;
         std::size_t checked = 0, lost = 0;
         std::vector<std::map<std::uint32_t, std::size_t>> votes(sources.size());
@@ -388,7 +389,9 @@ TEST(Fuse, EveryExampleIsOneClosedManifoldOfQuadsWithinAVoxelOfItsComponents) {
                 if (d <= reach) {
                     ++votes[i][pieceOf[output.corner(triangle)]];
                     worstIn = std::max(worstIn, d);
-                } else if (!inside(solidOutput, p)) {
+                } else if (!inside(
+                               solidOutput ? *solidOutput : solidOutput.emplace(m.positions, outputTriangles),
+                               p)) {
                     ++lost;
                     worstIn = std::max(worstIn, std::isfinite(d) ? d : 4.0f * dx);
                 }
