@@ -1,4 +1,4 @@
-// app/fuse_selection.hpp: which components the components panel's Fuse takes (issue 15).
+// app/fuse_selection.hpp: which components the editor's Fuse takes (issue 15).
 //
 // Who may include: editor/ only. No ImGui, GLFW or Vulkan.
 #pragma once

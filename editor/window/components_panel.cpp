@@ -97,6 +97,18 @@ void drawRow(EditorState& state, const Component& c, const Children& children, P
         ImGui::EndDragDropSource();
     }
     acceptDrop(pending, c.id);
+    // The row's own menu (right click): Fuse takes this component and its visible children
+    // (window/fuse_action.cpp); the app opens the save dialog after the panels have drawn.
+    if (ImGui::BeginPopupContextItem("##component menu")) {
+        state.selected = c.id;
+        if (ImGui::MenuItem("Fuse...")) state.fuseRequested = true;
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip(
+                "Export this component and its visible children as one closed mesh, their overlaps\n"
+                "remeshed (.obj or .glb); the components stay as they are");
+        }
+        ImGui::EndPopup();
+    }
 
     if (renaming) {
         ImGui::SameLine();
@@ -201,15 +213,6 @@ void drawComponentsPanel(EditorState& state) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("A mirrored copy across x that follows its source");
     ImGui::SameLine();
     if (ImGui::Button("Delete")) state.request(Action::Delete);
-    ImGui::EndDisabled();
-    ImGui::BeginDisabled(doc.size() == 0);
-    ImGui::SameLine();
-    if (ImGui::Button("Fuse")) state.fuseRequested = true;
-    if (ImGui::IsItemHovered()) {
-        ImGui::SetTooltip(
-            "Export the selected component and its visible children (or every visible component) as one\n"
-            "closed mesh, their overlaps remeshed (.obj or .glb); the components stay as they are");
-    }
     ImGui::EndDisabled();
     ImGui::Separator();
 

@@ -1,8 +1,8 @@
-// window/fuse_action.cpp: the components panel's Fuse (issue 15): the selected component and its visible
-// descendants, or every visible component, fused into one closed mesh (io/fused.hpp) at the current
-// frame and exported through the save dialog. The Document is not touched: the components stay
-// editable, and the fused mesh is only the file. It runs on the UI thread like the other exports (a
-// second or two for the examples at the default voxel size).
+// window/fuse_action.cpp: Fuse (issue 15), from a component row's context menu or Edit > Fuse: the
+// selected component and its visible descendants, or every visible component, fused into one closed
+// mesh (io/fused.hpp) at the current frame and exported through the save dialog. The Document is not touched:
+// the components stay editable, and the fused mesh is only the file. It runs on the UI thread like the other
+// exports (a second or two for the examples at the default voxel size).
 #include "window/editor_app.hpp"
 
 #include "app/fuse_selection.hpp"

@@ -109,6 +109,12 @@ void App::menuBar() {
         menuItem(Action::Delete, selected);
         menuItem(Action::Hide, selected);
         menuItem(Action::ClearLayer, selected);
+        // Fuse (window/fuse_action.cpp): the selection and its visible children, or every visible
+        // component; no Action (and so no key binding) of its own.
+        if (ImGui::MenuItem(selected ? "Fuse selection..." : "Fuse visible...", nullptr, false,
+                            state_.session.document().size() > 0)) {
+            state_.fuseRequested = true;
+        }
         ImGui::Separator();
         menuItem(Action::Grab, selected);
         menuItem(Action::Scale, selected);

@@ -73,7 +73,8 @@ struct EditorState {
     std::vector<Action> requests;
     std::optional<std::filesystem::path> openRequest;  // a recent file or a dialog's choice to open
     void request(Action action) { requests.push_back(action); }
-    // The components panel's Fuse: the app asks where to export the fused mesh (window/fuse_action.cpp).
+    // Fuse (a component row's menu, Edit > Fuse): the app asks where to export the fused mesh
+    // (window/fuse_action.cpp).
     bool fuseRequested = false;
 
     // One line for the status bar, and whether it is an error (shown in red, kept longer).
