@@ -205,6 +205,27 @@ TEST(Fuse, SmoothingRoundsTheCreaseAndLeavesTheRestInPlace) {
     }
 }
 
+TEST(Fuse, AdaptivityMergesFlatCellsAndStaysClosed) {
+    const Mesh a = sphere();
+    const FuseSource sources[] = {{&a, glm::mat4(1.0f), {1, 0, 0}},
+                                  {&a, glm::translate(glm::mat4(1.0f), glm::vec3(1.2f, 0, 0)), {0, 0, 1}}};
+    FuseParams plain, adaptive;
+    adaptive.adaptivity = 0.5f;
+    Result<FusedMesh> p = fuse(sources, plain), q = fuse(sources, adaptive);
+    ASSERT_TRUE(p.ok() && q.ok());
+    EXPECT_TRUE(closedManifold(*q));
+    EXPECT_LT(q->faceCount(), p->faceCount());
+    // And a model with thin parts and shells.
+    Result<Document> crab = loadProject(std::string(SKETCHFORM_SOURCE_DIR) + "/assets/crab.sketchform");
+    ASSERT_TRUE(crab.ok());
+    adaptive.adaptivity = 0.3f;
+    Result<FuseReport> r = fuseDocument(*crab, adaptive);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_TRUE(closedManifold(r->mesh));
+    std::printf("[ adaptive ] spheres %zu faces from %zu; crab %zu faces, %zu triangles\n", q->faceCount(),
+                p->faceCount(), r->mesh.faceCount(), r->mesh.triangleCount());
+}
+
 TEST(Fuse, ThreadCountDoesNotChangeTheResult) {
     const Mesh a = sphere();
     const FuseSource sources[] = {{&a, glm::mat4(1.0f), {1, 0, 0}},
