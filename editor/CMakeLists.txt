@@ -16,7 +16,7 @@ target_include_directories(sf_scene_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_scene_view PUBLIC sf_eval sf_render)
 sketchform_warnings(sf_scene_view)
 
-add_executable(sketchform main.cpp cli/commands.cpp cli/bench.cpp cli/render.cpp)
+add_executable(sketchform main.cpp cli/commands.cpp cli/bench.cpp cli/render.cpp cli/fuse_export.cpp)
 target_link_libraries(sketchform PRIVATE sf_cli_args sf_editor_window sf_scene_view sf_io sf_eval sf_render)
 # The source dir is baked in so `sketchform` with no FILE finds assets/default.sketchform from any
 # working directory (see cli/commands.hpp, defaultScenePath).
@@ -34,7 +34,8 @@ add_library(sf_editor_core STATIC app/history.cpp app/stroke.cpp app/layers.cpp 
                                   app/paths.cpp app/autosave.cpp app/transform_tool.cpp app/edit.cpp
                                   app/settings.cpp app/file_browser.cpp app/canvas_view.cpp
                                   app/timeline_view.cpp app/keymap_editing.cpp app/gradient.cpp
-                                  app/clipboard.cpp app/appearance.cpp app/selection.cpp)
+                                  app/clipboard.cpp app/appearance.cpp app/selection.cpp
+                                  app/fuse_selection.cpp)
 target_include_directories(sf_editor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_editor_core PUBLIC sf_io sf_anim sf_scene sf_geometry sf_core)
 sketchform_warnings(sf_editor_core)
@@ -51,7 +52,8 @@ add_library(sf_editor_window STATIC window/app.cpp window/platform.cpp window/sh
                                     window/components_panel.cpp window/properties_panel.cpp
                                     window/timeline_panel.cpp window/keymap_panel.cpp window/file_dialog.cpp
                                     window/frame_loop.cpp window/layout.cpp window/actions.cpp
-                                    window/file_actions.cpp window/dialogs.cpp)
+                                    window/file_actions.cpp window/dialogs.cpp
+                                    window/fuse_action.cpp)
 target_include_directories(sf_editor_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_editor_window PUBLIC sf_editor_core sf_scene_view sf_eval sf_pick sf_render
                                        PRIVATE PkgConfig::IMGUI PkgConfig::GLFW PkgConfig::XCB_SHM Vulkan::Vulkan)

@@ -48,7 +48,7 @@ namespace sf::editor {
 using Clock = std::chrono::steady_clock;
 
 // What a file dialog was opened for.
-enum class DialogPurpose : std::uint8_t { Open, SaveAs, ExportObj, ExportGltf, RenderPng };
+enum class DialogPurpose : std::uint8_t { Open, SaveAs, ExportObj, ExportGltf, RenderPng, ExportFused };
 
 // What to do once the unsaved-changes question is answered (and a save, if chosen, succeeded).
 enum class Pending : std::uint8_t { None, Quit, NewFile, OpenFile };
@@ -117,6 +117,10 @@ private:
     void exportObj(const std::filesystem::path& path);
     void exportGltf(const std::filesystem::path& path);
     void renderPng(const std::filesystem::path& path);
+    // Fuse (fuse_action.cpp): startFuse notes what to fuse (the selection's subtree, or every visible
+    // component) and opens the save dialog; exportFused fuses that at the current frame and writes it.
+    void startFuse();
+    void exportFused(const std::filesystem::path& path);
 
     // The dialogs of "Never lose work" and the Preferences window (dialogs.cpp).
     void dialogs();
@@ -155,6 +159,7 @@ private:
     ScreenDetail screen_;    // the viewport's level of detail (Preferences::screenDetail)
     Canvas canvas_;
     Viewport viewport_;
+    ComponentId fuseRoot_ = kNoComponent;  // startFuse's selection (none: every visible component)
     FileDialog fileDialog_;
     DialogPurpose dialogPurpose_ = DialogPurpose::Open;
     ImGuiPlatform platform_;
@@ -192,6 +197,7 @@ private:
     ComponentId printedSelection_ = kNoComponent;
     Layer printedLayer_ = Layer::Profile;
     SceneScale printedScene_;
+    std::string printedStatus_;
     glm::vec2 canvasMin_{0.0f};
     glm::vec2 canvasSize_{0.0f};
     int framesDrawn_ = 0;

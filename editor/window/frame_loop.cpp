@@ -258,7 +258,8 @@ void App::frame() {
 }
 
 // --print-layout: how frames reach the window and where the canvas and viewport are, once the first
-// frames are drawn; then the selection and the canvas layer whenever they change.
+// frames are drawn; then the selection, the canvas layer, the scene's scale and the status line whenever
+// they change.
 void App::printLayout() {
     if (printedLayout_ && state_.selected != printedSelection_) {
         printedSelection_ = state_.selected;
@@ -270,6 +271,10 @@ void App::printLayout() {
         printedScene_ = state_.scene;
         out_ << "scene " << printedScene_.target.x << ' ' << printedScene_.target.y << ' '
              << printedScene_.target.z << " height " << printedScene_.viewHeight << std::endl;
+    }
+    if (printedLayout_ && state_.status != printedStatus_) {
+        printedStatus_ = state_.status;
+        out_ << "status " << printedStatus_ << std::endl;
     }
     if (printedLayout_ && state_.layer.layer != printedLayer_) {
         printedLayer_ = state_.layer.layer;
@@ -399,6 +404,10 @@ void App::buildUi() {
     // Requests from the panels and the shortcuts, in order; an action may queue another.
     for (std::size_t i = 0; i < state_.requests.size() && i < 64; ++i) runAction(state_.requests[i]);
     state_.requests.clear();
+    if (state_.fuseRequested) {
+        state_.fuseRequested = false;
+        startFuse();
+    }
     if (state_.openRequest) {
         const fs::path path = *state_.openRequest;
         state_.openRequest.reset();

@@ -138,6 +138,12 @@ public:
     }
 
     [[nodiscard]] std::string stderrText() const { return test::readText(errPath_); }
+    // Every stdout line read so far, one a line: what a failed wait shows.
+    [[nodiscard]] std::string linesText() const {
+        std::string text;
+        for (const std::string& line : lines_) text += line + "\n";
+        return text;
+    }
 
 private:
     pid_t pid_ = 0;
@@ -274,13 +280,15 @@ protected:
                        {"mousemove", "--window", windowName_, std::to_string(x), std::to_string(y)});
     }
     // A stroke through `points` (window coordinates) with the left button held, a few ms apart.
-    void stroke(const std::vector<std::array<int, 2>>& points) {
+    // `step` apart: a longer one keeps the press and the release in different frames of an editor slowed
+    // by a loaded machine (Dear ImGui 1.86 reads the button once a frame).
+    void stroke(const std::vector<std::array<int, 2>>& points, std::chrono::milliseconds step = 30ms) {
         ASSERT_TRUE(moveTo(points.front()[0], points.front()[1]));
         std::this_thread::sleep_for(100ms);
         ASSERT_TRUE(xdotool(display(), {"mousedown", "1"}));
         for (const auto& p : points) {
             ASSERT_TRUE(moveTo(p[0], p[1]));
-            std::this_thread::sleep_for(30ms);
+            std::this_thread::sleep_for(step);
         }
         ASSERT_TRUE(xdotool(display(), {"mouseup", "1"}));
         std::this_thread::sleep_for(300ms);
@@ -660,7 +668,10 @@ TEST_F(EditorWindowTest, TabToTheTwistLayerAndAStrokeRedrawsTheTwist) {
         const int y = canvas_.cy() - canvas_.h / 4 + (canvas_.h / 2) * i / 20;
         line.push_back({x, y});
     }
-    ASSERT_NO_FATAL_FAILURE(stroke(line));
+    ASSERT_NO_FATAL_FAILURE(stroke(line, 100ms));
+    const std::optional<std::string> drew = editor.waitForLine("status Drew", 30s);
+    ASSERT_TRUE(drew.has_value()) << editor.linesText() << editor.stderrText();
+    EXPECT_EQ(*drew, "status Drew the twist of Drill bit");
     keep("drill-twist-drawn");
     ASSERT_TRUE(key("ctrl+s"));
     ASSERT_TRUE(editor.waitForLine("saved ", 30s).has_value()) << editor.stderrText();
