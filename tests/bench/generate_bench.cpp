@@ -61,6 +61,17 @@ void BM_LatheOffsetsLeanSections(benchmark::State& state) {
 }
 BENCHMARK(BM_LatheOffsetsLeanSections)->Args({200, 64})->Args({2000, 256})->Unit(benchmark::kMicrosecond);
 
+// Issue 15: twist, scale and a colour gradient along the length (generate/along.hpp), against BM_Lathe at
+// the same counts. The twist takes the lathe off its coaxial fast path; the gradient adds a colour stream.
+void BM_LatheAlong(benchmark::State& state) {
+    LatheParams p = latheOf(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+    p.along.twist = Polyline{{{0.0f, 0.0f}, {0.5f, 90.0f}, {1.0f, 720.0f}}, false};
+    p.along.scale = Polyline{{{0.0f, 1.0f}, {0.8f, 0.7f}, {1.0f, 0.2f}}, false};
+    p.along.colours = {{0.0f, {1.0f, 0.5f, 0.0f}}, {0.5f, {1.0f, 1.0f, 1.0f}}, {1.0f, {0.0f, 0.3f, 1.0f}}};
+    regenerateLathe(state, p);
+}
+BENCHMARK(BM_LatheAlong)->Args({200, 64})->Args({2000, 256})->Unit(benchmark::kMicrosecond);
+
 void BM_LatheCold(benchmark::State& state) {
     const LatheParams p = latheOf(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
     std::size_t vertices = 0;
