@@ -227,6 +227,21 @@ TEST(Evaluator, MemoryUseCountsEachCacheAndSharedFacesOnce) {
     EXPECT_LT(gpu.vertexStreams, use.vertexStreams / 10) << "the vertices are the GPU's";
 }
 
+TEST(Evaluator, MemoryUseCountsAGradientsColours) {
+    Document doc;
+    Component c = lathe(1.0f);
+    const ComponentId id = *doc.add(c);
+    Evaluator eval;
+    eval.evaluate(doc, 1.0f);
+    const MemoryUse plain = eval.memoryUse();
+    c.lathe.along.colours = {{0.0f, {1, 0, 0}}, {1.0f, {0, 0, 1}}};
+    ASSERT_TRUE(doc.update(id, c).ok());
+    eval.evaluate(doc, 2.0f);
+    const MemoryUse coloured = eval.memoryUse();
+    ASSERT_EQ(eval.mesh(id)->colours.size(), eval.mesh(id)->vertexCount());
+    EXPECT_GE(coloured.vertexStreams, plain.vertexStreams + coloured.vertices * 12) << "a vec3 a vertex";
+}
+
 TEST(Evaluator, AMeshRegeneratedCoarserGivesBackItsMemory) {
     Document doc;
     Component fine = lathe(1.0f);

@@ -67,7 +67,8 @@ std::size_t bytesOf(const std::vector<CrossSectionKey>& keys) {
 }
 
 std::size_t streamBytes(const Mesh& mesh) {
-    return bytesOf(mesh.positions) + bytesOf(mesh.normals) + bytesOf(mesh.uvs) + bytesOf(mesh.capTriangles);
+    return bytesOf(mesh.positions) + bytesOf(mesh.normals) + bytesOf(mesh.uvs) + bytesOf(mesh.colours) +
+           bytesOf(mesh.capTriangles);
 }
 
 std::size_t topologyBytes(const MeshTopology& t) {
@@ -84,11 +85,12 @@ void releaseSlack(Mesh& mesh) {
     mesh.positions.shrink_to_fit();
     mesh.normals.shrink_to_fit();
     mesh.uvs.shrink_to_fit();
+    mesh.colours.shrink_to_fit();
     mesh.capTriangles.shrink_to_fit();
 }
 
 std::size_t ringBytes(const RingSet& set) {
-    return bytesOf(set.rings) + bytesOf(set.sections.points);
+    return bytesOf(set.rings) + bytesOf(set.sections.points) + bytesOf(set.ringColours);
 }
 
 }  // namespace
