@@ -244,9 +244,12 @@ void drawGrid(ImDrawList* list, const CanvasView& view, const ToPixels& map, glm
 void Canvas::frameShown(const EditorState& state) {
     std::vector<const Polyline*> curves;
     Component shown;
+    // Kept until the framing is done: a twist or scale curve is owned by its ShownCurve.
+    std::vector<ShownCurve> shownList;
     if (const Component* selected = state.selectedComponent()) {
         shown = shownAt(*selected, state.keyFrame());
-        for (const ShownCurve& c : shownCurves(shown, state.layer)) curves.push_back(c.curve);
+        shownList = shownCurves(shown, state.layer);
+        for (const ShownCurve& c : shownList) curves.push_back(c.curve);
     }
     if (curves.empty()) {
         view_.setView({0.0f, 0.0f}, canvasZoomForScene(state.scene, view_.viewport().y));
