@@ -10,13 +10,6 @@ namespace sf::editor {
 
 namespace {
 
-Polyline closed(Polyline curve) {
-    if (curve.closed) return curve;
-    if (curve.points.size() > 2 && curve.points.back() == curve.points.front()) curve.points.pop_back();
-    curve.closed = true;
-    return curve;
-}
-
 Result<Polyline> asFunction(const Polyline& curve, const char* what) {
     Polyline open = curve;
     open.closed = false;
@@ -84,12 +77,9 @@ Result<Component> pasteCurve(const Component& component, const LayerTarget& targ
         }
         case Layer::Bounding:
         case Layer::CrossSection: {
-            Polyline shape = closed(clipboard.curve);
-            if (Result<void> ok = validateCurve(shape, what, 3); !ok) return ok.error();
-            const double length = arcLength(shape);
-            if (std::abs(signedArea(shape)) <= 1.0e-4 * length * length) {
-                return fail("a ", what, " must enclose an area; the copied curve is a straight line");
-            }
+            Result<Polyline> enclosed = enclosedShape(clipboard.curve, what, "the copied curve");
+            if (!enclosed) return enclosed.error();
+            Polyline shape = std::move(*enclosed);
             if (target.layer == Layer::Bounding) {
                 edited.sweep.bounding = std::move(shape);
                 break;

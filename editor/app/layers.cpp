@@ -153,6 +153,17 @@ const Polyline* layerCurve(const Component& component, const LayerTarget& target
     return curve && !curve->empty() ? curve : nullptr;
 }
 
+Result<Polyline> enclosedShape(Polyline curve, const char* what, const char* source) {
+    Polyline shape = closedShape(std::move(curve));
+    if (Result<void> ok = validateCurve(shape, what, 3); !ok) return ok.error();
+    // Relative to the size, so float noise on a straight line does not count as an area.
+    const double length = arcLength(shape);
+    if (std::abs(signedArea(shape)) <= 1.0e-4 * length * length) {
+        return fail("a ", what, " must enclose an area; ", source, " is a straight line");
+    }
+    return shape;
+}
+
 AlongSpan alongSpan(const Component& component) {
     Polyline curve;
     if (component.kind == ComponentKind::Lathe) {
@@ -289,14 +300,10 @@ Result<Component> applyStroke(const Component& component, const LayerTarget& tar
             const Polyline& old = redraw ? sections[target.crossSection].shape : empty;
             Result<OversketchResult> drawn = oversketch(old, stroke, options.snap);
             if (!drawn) return drawn.error();
-            Polyline shape = closedShape(closeIfEndsMeet(std::move(drawn->curve), options.closeGap));
-            Result<void> ok = validateCurve(shape, what, 3);
-            if (!ok) return ok.error();
-            // Relative to the size, so float noise on a straight stroke does not count as an area.
-            const double length = arcLength(shape);
-            if (std::abs(signedArea(shape)) <= 1.0e-4 * length * length) {
-                return fail("a cross section must enclose an area; this stroke is a straight line");
-            }
+            Result<Polyline> enclosed = enclosedShape(
+                closeIfEndsMeet(std::move(drawn->curve), options.closeGap), what, "this stroke");
+            if (!enclosed) return enclosed.error();
+            Polyline shape = std::move(*enclosed);
             if (redraw) {
                 sections[target.crossSection].shape = std::move(shape);
             } else {

@@ -81,6 +81,13 @@ struct StrokeEditOptions {
 [[nodiscard]] Result<Component> applyStroke(const Component& component, const LayerTarget& target,
                                             const Polyline& stroke, const StrokeEditOptions& options = {});
 
+// The closed shape a curve makes for a cross section or an outline, as applyStroke and the clipboard
+// (app/clipboard.hpp) make it: closed (a duplicate end point on the start dropped), at least 3 points
+// (validateCurve), enclosing an area (more than 1e-4 of its length squared, so float noise on a straight
+// line is no area). `what` names the layer and `source` the curve in the message ("a cross section must
+// enclose an area; this stroke is a straight line").
+[[nodiscard]] Result<Polyline> enclosedShape(Polyline curve, const char* what, const char* source);
+
 // The curve a layer currently holds (to draw it, faintly when inactive), or null when it has none
 // (an empty offset, no such cross section or key, or a kind without that layer). Twist and Scale hold
 // functions of arc length, not canvas curves: for them it is null, and alongCurve gives what to draw.
