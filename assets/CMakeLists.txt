@@ -12,7 +12,9 @@ add_executable(sketchform_make_assets
   gallery/crab.cpp
   gallery/porpoise.cpp
   gallery/run_cycle.cpp
-  gallery/drill_and_horn.cpp)
-target_link_libraries(sketchform_make_assets PRIVATE sf_io sf_anim)
+  gallery/drill_and_horn.cpp
+  gallery/traced_vase.cpp)
+# stb_image_write encodes the traced vase's reference picture (PkgConfig::STB: editor/CMakeLists.txt).
+target_link_libraries(sketchform_make_assets PRIVATE sf_io sf_anim PkgConfig::STB)
 target_compile_definitions(sketchform_make_assets PRIVATE SKETCHFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sketchform_warnings(sketchform_make_assets)

@@ -14,6 +14,7 @@
 #include "gallery/shapes.hpp"
 
 #include <sketchform/generate/sweep.hpp>
+#include <sketchform/io/atomic_file.hpp>
 #include <sketchform/io/project.hpp>
 #include <sketchform/scene/document.hpp>
 
@@ -23,6 +24,9 @@
 #include <filesystem>
 #include <string>
 #include <system_error>
+#include <vector>
+
+#include <stb_image_write.h>
 
 namespace sf {
 namespace {
@@ -271,8 +275,31 @@ int main(int argc, char** argv) {
         {"porpoise.sketchform", sf::assets::porpoise},
         {"run_cycle.sketchform", sf::assets::runCycle},
         {"drill_and_horn.sketchform", sf::assets::drillAndHorn},
+        {"traced_vase.sketchform", sf::assets::tracedVase},
     };
     int code = 0;
+    // The traced vase's picture, where its reference image points (relative to the project).
+    {
+        const fs::path picture = dir / sf::assets::tracedVaseReference().path;
+        fs::create_directories(picture.parent_path(), ec);
+        const sf::assets::PictureSize size = sf::assets::kTracedVasePicture;
+        const std::vector<std::uint8_t> rgba = sf::assets::tracedVasePicture();
+        std::string bytes;
+        const auto append = [](void* context, void* data, int length) {
+            static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                                       static_cast<std::size_t>(length));
+        };
+        if (!stbi_write_png_to_func(append, &bytes, size.width, size.height, 4, rgba.data(),
+                                    size.width * 4)) {
+            std::fprintf(stderr, "sketchform_make_assets: could not encode %s\n", picture.string().c_str());
+            code = 1;
+        } else if (sf::Result<void> written = sf::writeFileAtomically(picture, bytes); !written) {
+            std::fprintf(stderr, "sketchform_make_assets: %s\n", written.error().message.c_str());
+            code = 1;
+        } else {
+            std::printf("wrote %s (%d x %d)\n", picture.string().c_str(), size.width, size.height);
+        }
+    }
     for (const sf::Asset& asset : assets) {
         const fs::path path = dir / asset.file;
         sf::Result<sf::Document> doc = asset.make();

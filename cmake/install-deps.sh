@@ -10,6 +10,7 @@ packages=(
   # build
   cmake ninja-build g++ pkg-config
   libglm-dev libcereal-dev rapidjson-dev
+  libstb-dev                    # stb_image: the editor reads reference images (PNG, JPEG)
   libtbb-dev                    # the evaluator's worker pool (oneTBB)
   libosd-dev                    # OpenSubdiv: Catmull-Clark subdivision (engine/surface)
   libopenvdb-dev libboost-dev   # OpenVDB level sets: fuse (engine/surface); its headers need Boost's

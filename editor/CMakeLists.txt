@@ -24,6 +24,11 @@ target_compile_definitions(sketchform PRIVATE SKETCHFORM_VERSION="${PROJECT_VERS
                                               SKETCHFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sketchform_warnings(sketchform)
 
+# stb (Debian's libstb-dev, which builds its implementations): stb_image reads the editor's reference
+# images (issue 17), stb_image_write makes the example's picture.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)  # GLOBAL: tests/editor writes pictures too
+
 # Builds the projects in assets/ from code (see assets/README.md). Part of the normal build so an API
 # change breaks it at once, and tests/cli checks that the committed files are what it makes.
 add_subdirectory(${PROJECT_SOURCE_DIR}/assets ${CMAKE_CURRENT_BINARY_DIR}/assets)
@@ -35,8 +40,9 @@ add_library(sf_editor_core STATIC app/history.cpp app/stroke.cpp app/layers.cpp 
                                   app/settings.cpp app/file_browser.cpp app/canvas_view.cpp
                                   app/timeline_view.cpp app/keymap_editing.cpp app/gradient.cpp
                                   app/clipboard.cpp app/appearance.cpp app/selection.cpp
-                                  app/fuse_selection.cpp)
+                                  app/fuse_selection.cpp app/reference.cpp)
 target_include_directories(sf_editor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sf_editor_core PRIVATE PkgConfig::STB)
 target_link_libraries(sf_editor_core PUBLIC sf_io sf_anim sf_scene sf_geometry sf_core)
 sketchform_warnings(sf_editor_core)
 
@@ -53,7 +59,7 @@ add_library(sf_editor_window STATIC window/app.cpp window/platform.cpp window/sh
                                     window/timeline_panel.cpp window/keymap_panel.cpp window/file_dialog.cpp
                                     window/frame_loop.cpp window/layout.cpp window/actions.cpp
                                     window/file_actions.cpp window/dialogs.cpp
-                                    window/fuse_action.cpp)
+                                    window/fuse_action.cpp window/reference_images.cpp)
 target_include_directories(sf_editor_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_editor_window PUBLIC sf_editor_core sf_scene_view sf_eval sf_pick sf_render
                                        PRIVATE PkgConfig::IMGUI PkgConfig::GLFW PkgConfig::XCB_SHM Vulkan::Vulkan)

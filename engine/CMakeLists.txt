@@ -33,7 +33,7 @@ sketchform_module(generate
   DEPS sf_geometry)
 
 sketchform_module(scene
-  SOURCES src/scene/document.cpp
+  SOURCES src/scene/document.cpp src/scene/reference.cpp
   DEPS sf_generate)
 
 sketchform_module(anim

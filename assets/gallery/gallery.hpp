@@ -6,6 +6,9 @@
 #include <sketchform/core/result.hpp>
 #include <sketchform/scene/document.hpp>
 
+#include <cstdint>
+#include <vector>
+
 namespace sf::assets {
 
 [[nodiscard]] Result<Document> snail();     // Figure 11: lathes only
@@ -19,5 +22,17 @@ namespace sf::assets {
 [[nodiscard]] Result<Document> runCycle();  // Figure 15: two keys, the passing pose interpolated
 // The Discussion's proposed extension: twist, scale and colour along the arc length (issue 15).
 [[nodiscard]] Result<Document> drillAndHorn();
+// A reference image to trace (issue 17): the vase drawn in pencil, and the lathe traced over it. The
+// picture is made here too (tracedVasePicture, RGBA rows top to bottom), and make_assets writes it to
+// the reference's path beside the project.
+struct PictureSize {
+    int width;
+    int height;
+    float pixelsPerUnit;
+};
+inline constexpr PictureSize kTracedVasePicture{480, 800, 200.0f};
+[[nodiscard]] Result<Document> tracedVase();
+[[nodiscard]] ReferenceImage tracedVaseReference();
+[[nodiscard]] std::vector<std::uint8_t> tracedVasePicture();
 
 }  // namespace sf::assets

@@ -35,6 +35,26 @@ bool endsWithIgnoringCase(std::string_view text, std::string_view suffix) {
                       [](char a, char b) { return lower(a) == lower(b); });
 }
 
+// `list` is one extension or several separated by spaces (".png .jpg .jpeg").
+std::vector<std::string_view> extensionsOf(std::string_view list) {
+    std::vector<std::string_view> out;
+    while (!list.empty()) {
+        const std::size_t space = list.find(' ');
+        const std::string_view one = list.substr(0, space);
+        if (!one.empty()) out.push_back(one);
+        if (space == std::string_view::npos) break;
+        list.remove_prefix(space + 1);
+    }
+    return out;
+}
+
+bool hasExtension(std::string_view name, std::string_view list) {
+    const std::vector<std::string_view> extensions = extensionsOf(list);
+    return extensions.empty() || std::any_of(extensions.begin(), extensions.end(), [&](std::string_view e) {
+               return endsWithIgnoringCase(name, e);
+           });
+}
+
 bool lessIgnoringCase(const std::string& a, const std::string& b) {
     const bool less = std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(),
                                                    [](char x, char y) { return lower(x) < lower(y); });
@@ -109,7 +129,7 @@ Result<std::vector<FileEntry>> listFolder(const fs::path& folder, const ListOpti
             entry.isFolder = true;
             folders.push_back(std::move(entry));
         } else if (fs::is_regular_file(entryStatus)) {
-            if (!options.extension.empty() && !endsWithIgnoringCase(entry.name, options.extension)) continue;
+            if (!hasExtension(entry.name, options.extension)) continue;
             entryError.clear();
             const std::uintmax_t size = it->file_size(entryError);
             entry.size = entryError ? 0 : size;
@@ -200,9 +220,10 @@ Result<fs::path> resolveChoice(std::string_view typed, const fs::path& folder, B
 
     if (mode == BrowseMode::Save) {
         std::string name = path.filename().string();
-        if (!extension.empty() && !endsWithIgnoringCase(name, extension)) {
-            if (extension.front() == '.' && name.ends_with('.')) name.pop_back();
-            name += extension;
+        const std::vector<std::string_view> extensions = extensionsOf(extension);
+        if (!extensions.empty() && !hasExtension(name, extension)) {
+            if (extensions.front().front() == '.' && name.ends_with('.')) name.pop_back();
+            name += extensions.front();
             path = path.parent_path() / name;
             if (isFolder(path)) return folderRefused(path);
         }
@@ -212,10 +233,12 @@ Result<fs::path> resolveChoice(std::string_view typed, const fs::path& folder, B
 
     std::error_code ec;
     if (fs::exists(path, ec)) return path;
-    if (!extension.empty() && !endsWithIgnoringCase(path.filename().string(), extension)) {
-        fs::path withExtension = path;
-        withExtension += std::string(extension);
-        if (fs::exists(withExtension, ec) && !isFolder(withExtension)) return withExtension;
+    if (!hasExtension(path.filename().string(), extension)) {
+        for (std::string_view one : extensionsOf(extension)) {
+            fs::path withExtension = path;
+            withExtension += std::string(one);
+            if (fs::exists(withExtension, ec) && !isFolder(withExtension)) return withExtension;
+        }
     }
     if (Result<void> parent = checkParent(path); !parent) return parent.error();
     return fail("there is no file ", path.string());

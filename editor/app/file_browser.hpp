@@ -34,8 +34,9 @@ struct FileEntry {
 };
 
 struct ListOptions {
-    // Files shown: those whose name ends with this (".sketchform", compared case-insensitively);
-    // empty shows every file. Folders are always shown.
+    // Files shown: those whose name ends with this (".sketchform", compared case-insensitively), or with
+    // any of several separated by spaces (".png .jpg .jpeg"); empty shows every file. Folders are always
+    // shown. resolveChoice takes the same form (Save adds the first).
     std::string extension;
     bool showHidden = false;  // names starting with '.' are left out unless this is set
 };

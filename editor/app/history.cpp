@@ -107,6 +107,7 @@ EditorSession::State EditorSession::snapshot(const State* previous) const {
     }
     State state;
     state.timeline = document_.timeline();
+    state.references = document_.references();
     state.components.reserve(document_.size());
     for (const Component& c : document_.components()) {
         const auto it = before.find(c.id);
@@ -151,6 +152,7 @@ void EditorSession::restore(const State& state) {
     }
     if (inPlace) {
         if (!(document_.timeline() == state.timeline)) document_.setTimeline(state.timeline);
+        if (!(document_.references() == state.references)) document_.setReferences(state.references);
         return;
     }
     std::vector<Component> components;
@@ -159,7 +161,10 @@ void EditorSession::restore(const State& state) {
     Result<Document> rebuilt = Document::fromComponents(std::move(components), state.timeline);
     // Every state was a valid Document when it was recorded, so this cannot fail.
     assert(rebuilt.ok());
-    if (rebuilt.ok()) document_ = std::move(rebuilt).value();
+    if (rebuilt.ok()) {
+        document_ = std::move(rebuilt).value();
+        document_.setReferences(state.references);
+    }
 }
 
 bool EditorSession::dirty() const {
@@ -191,7 +196,8 @@ std::string EditorSession::redoLabel() const {
 bool EditorSession::recordStep(std::string label) {
     State next = snapshot(&states_[current_]);
     const State& now = states_[current_];
-    const bool unchanged = next.timeline == now.timeline && next.components == now.components;
+    const bool unchanged = next.timeline == now.timeline && next.references == now.references &&
+                           next.components == now.components;
     if (unchanged) return false;
     next.label = std::move(label);
     for (std::size_t i = current_ + 1; i < states_.size(); ++i) heldBytes_ -= states_[i].bytes;
@@ -280,6 +286,15 @@ Result<void> EditorSession::setTimeline(const Timeline& timeline, std::string la
     if (!ok) return ok;
     return apply(std::move(label), [&](Document& doc) -> Result<void> {
         doc.setTimeline(timeline);
+        return {};
+    });
+}
+
+Result<void> EditorSession::setReferences(const References& references, std::string label) {
+    Result<void> ok = validateReferences(references);
+    if (!ok) return ok;
+    return apply(std::move(label), [&](Document& doc) -> Result<void> {
+        doc.setReferences(references);
         return {};
     });
 }

@@ -79,6 +79,9 @@ public:
     Result<void> setParent(ComponentId child, ComponentId parent, std::string label = "Set parent");
     // Fails for a timeline that does not pass validateTimeline.
     Result<void> setTimeline(const Timeline& timeline, std::string label = "Edit timeline");
+    // The reference images under the canvas (scene/reference.hpp). Fails for placements that do not pass
+    // validateReferences. Which picture a path holds is not checked here (app/reference.hpp loads it).
+    Result<void> setReferences(const References& references, std::string label = "Edit reference image");
 
     // Keys (anim/keyframes.hpp): setKey inserts or replaces the key at key.frame. moveKey fails when
     // no key is at `from` or another key is already at `to`; deleteKey when no key is at `frame`.
@@ -128,6 +131,7 @@ private:
     struct State {
         std::vector<std::shared_ptr<const Component>> components;  // in document order
         Timeline timeline;
+        References references;
         std::string label;      // of the step that led here; empty for the first state
         std::size_t bytes = 0;  // of the components not shared with the state before
     };

@@ -3,6 +3,7 @@
 // info followed by export, so both reuse one loaded Document instead of reading the file twice.
 #include "cli/commands.hpp"
 
+#include "app/reference.hpp"
 #include "cli/args.hpp"
 #include "cli/fuse_export.hpp"
 #include "cli/progress.hpp"
@@ -188,6 +189,20 @@ std::size_t printSummary(const fs::path& file, const Document& document, std::os
     }
     out << ", " << totalVertices << " vertices, " << totalFaces << " faces, bounds " << formatBounds(total)
         << '\n';
+    // The pictures under the canvas (issue 17): no part of the model, so one that cannot be read is said
+    // and is no failure.
+    std::error_code ec;
+    const fs::path folder = fs::absolute(file, ec).parent_path();
+    for (std::size_t v = 0; v < kReferenceViewCount; ++v) {
+        const ReferenceImage& image = document.references().views[v];
+        if (image.empty()) continue;
+        const Result<editor::ReferenceSize> size = editor::referenceSize(image.path);
+        out << "reference "
+            << editor::describeReference(static_cast<ReferenceView>(v), image, folder,
+                                         size ? &*size : nullptr,
+                                         size ? std::string_view() : std::string_view(size.error().message))
+            << '\n';
+    }
     return failed;
 }
 

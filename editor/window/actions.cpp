@@ -49,6 +49,9 @@ void App::runAction(Action action) {
         session.commit();
     };
     switch (action) {
+        case Action::ToggleReference:
+            toggleReference();
+            break;
         case Action::NewLathe:
         case Action::NewSweep: {
             const bool lathe = action == Action::NewLathe;

@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -169,20 +171,7 @@ Result<void> App::initImGui() {
     applyTheme(state_.preferences.theme);
     const float scale = state_.preferences.uiScale;
     ImGui::GetStyle().ScaleAllSizes(scale);
-    // DejaVu Sans at the scale's own pixel size (app/appearance.hpp), or the built-in font scaled.
-    uiFont_ = chooseUiFont(scale, defaultFontCandidates());
-    if (!uiFont_.path.empty()) {
-        ImFontConfig config;
-        config.OversampleH = 2;  // sharper horizontal positioning of small text
-        config.OversampleV = 1;
-        config.PixelSnapH = true;
-        if (!io.Fonts->AddFontFromFileTTF(uiFont_.path.c_str(), uiFont_.pixels, &config)) {
-            uiFont_ = chooseUiFont(scale, {});
-            uiFont_.note = "the UI font could not be read; using the built-in font";
-        }
-    }
-    if (uiFont_.path.empty()) io.Fonts->AddFontDefault();
-    io.FontGlobalScale = uiFont_.globalScale;
+    addInterfaceFonts(scale);
     if (!uiFont_.note.empty()) state_.report(uiFont_.note, true);
 
     VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 8}};
@@ -196,6 +185,30 @@ Result<void> App::initImGui() {
     if (r != VK_SUCCESS) return fail("vkCreateDescriptorPool for Dear ImGui failed");
 
     platform_.install(window_);  // after keyCallback, which it chains to
+    return startImGuiVulkan();
+}
+
+// The fonts of the interface texture (ImGui's font atlas): DejaVu Sans at the scale's own pixel size
+// (app/appearance.hpp), or the built-in font scaled.
+void App::addInterfaceFonts(float scale) {
+    ImGuiIO& io = ImGui::GetIO();
+    uiFont_ = chooseUiFont(scale, defaultFontCandidates());
+    if (!uiFont_.path.empty()) {
+        ImFontConfig config;
+        config.OversampleH = 2;  // sharper horizontal positioning of small text
+        config.OversampleV = 1;
+        config.PixelSnapH = true;
+        if (!io.Fonts->AddFontFromFileTTF(uiFont_.path.c_str(), uiFont_.pixels, &config)) {
+            uiFont_ = chooseUiFont(scale, {});
+            uiFont_.note = "the UI font could not be read; using the built-in font";
+        }
+    }
+    if (uiFont_.path.empty()) io.Fonts->AddFontDefault();
+    io.FontGlobalScale = uiFont_.globalScale;
+}
+
+// Dear ImGui's Vulkan backend and its one texture (the font atlas, with the reference images in it).
+Result<void> App::startImGuiVulkan() {
     ImGui_ImplVulkan_InitInfo init{};
     init.Instance = vulkan::instance(*context_);
     init.PhysicalDevice = vulkan::physicalDevice(*context_);
@@ -220,6 +233,57 @@ Result<void> App::initImGui() {
     if (!fonts) return fonts.error();
     ImGui_ImplVulkan_DestroyFontUploadObjects();
     return {};
+}
+
+// Dear ImGui 1.86's Vulkan backend draws from one texture, the font atlas (DESIGN.md), so a reference
+// image is a custom rectangle of the atlas: the atlas is rebuilt with the fonts and the pictures, and
+// the backend restarted to upload it (its font texture cannot be replaced otherwise). Between frames
+// only: the atlas is locked inside one.
+Result<void> App::rebuildInterfaceTexture(std::span<const ReferencePixels* const> pictures,
+                                          std::span<ReferenceShown> shown) {
+    context_->waitIdle();
+    ImGui_ImplVulkan_Shutdown();
+    imguiVulkan_ = false;
+    // The backend allocates its descriptor set from our pool and never frees it: start the pool afresh.
+    vkResetDescriptorPool(vulkan::device(*context_), imguiPool_, 0);
+
+    ImGuiIO& io = ImGui::GetIO();
+    io.Fonts->Clear();
+    addInterfaceFonts(state_.preferences.uiScale);
+    // Wide enough for the pictures side by side (each at most kReferenceDisplaySide), so packing never
+    // fails for want of width; the height is what the packing needs (no power of two).
+    int width = 0;
+    std::vector<int> ids(pictures.size(), -1);
+    for (std::size_t i = 0; i < pictures.size(); ++i) {
+        if (!pictures[i]) continue;
+        width += pictures[i]->width + 2;
+        ids[i] = io.Fonts->AddCustomRectRegular(pictures[i]->width, pictures[i]->height);
+    }
+    io.Fonts->TexDesiredWidth = width > 0 ? std::max(1024, width) : 0;
+    io.Fonts->Flags |= ImFontAtlasFlags_NoPowerOfTwoHeight;
+    unsigned char* pixels = nullptr;
+    int atlasWidth = 0, atlasHeight = 0;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &atlasWidth, &atlasHeight);
+    for (std::size_t i = 0; i < pictures.size(); ++i) {
+        if (ids[i] < 0 || !pixels) continue;
+        const ImFontAtlasCustomRect* rect = io.Fonts->GetCustomRectByIndex(ids[i]);
+        if (!rect || !rect->IsPacked()) {
+            shown[i].ready = false;
+            shown[i].problem = "it does not fit in the interface texture";
+            continue;
+        }
+        const ReferencePixels& p = *pictures[i];
+        const std::size_t row = static_cast<std::size_t>(p.width) * 4;
+        for (int y = 0; y < p.height; ++y) {
+            std::memcpy(pixels + (static_cast<std::size_t>(rect->Y + y) * atlasWidth + rect->X) * 4,
+                        p.rgba.data() + static_cast<std::size_t>(y) * row, row);
+        }
+        ImVec2 uv0, uv1;
+        io.Fonts->CalcCustomRectUV(rect, &uv0, &uv1);
+        shown[i].ready = true;
+        shown[i].u0 = uv0.x, shown[i].v0 = uv0.y, shown[i].u1 = uv1.x, shown[i].v1 = uv1.y;
+    }
+    return startImGuiVulkan();
 }
 
 void App::loadSettings() {

@@ -1,12 +1,14 @@
 #include "window/canvas.hpp"
 
 #include "app/edit.hpp"
+#include "app/reference.hpp"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -32,6 +34,10 @@ constexpr ImU32 kStroke = IM_COL32(255, 235, 90, 255);
 constexpr ImU32 kText = IM_COL32(235, 235, 235, 255);
 constexpr ImU32 kHintText = IM_COL32(235, 235, 235, 150);
 constexpr ImU32 kAnchor = IM_COL32(255, 170, 60, 230);
+
+// One wheel notch while adjusting the reference image.
+constexpr float kReferenceWheelScale = 1.1f;
+constexpr float kReferenceWheelDegrees = 5.0f;
 
 constexpr float kBoldWidth = 2.5f;
 constexpr float kFaintWidth = 1.25f;
@@ -239,6 +245,34 @@ void drawGrid(ImDrawList* list, const CanvasView& view, const ToPixels& map, glm
     list->AddText({barX + barLength + 8.0f, origin.y + size.y - lineHeight - 6.0f}, kHintText, scale);
 }
 
+// The canvas view's reference image when it is shown and its pixels are ready; else null.
+const ReferenceImage* shownReference(const EditorState& state) {
+    const ReferenceView view = referenceViewFor(state.selectedComponent());
+    const ReferenceImage& image = state.session.document().references()[view];
+    const ReferenceShown& shown = state.referenceShown[static_cast<std::size_t>(view)];
+    if (image.empty() || !image.visible || !shown.ready || shown.path != image.path) return nullptr;
+    return &image;
+}
+
+void drawReference(ImDrawList* list, const ToPixels& map, const EditorState& state) {
+    const ReferenceImage* image = shownReference(state);
+    if (!image || image->opacity <= 0.0f) return;
+    const ReferenceShown& shown =
+        state.referenceShown[static_cast<std::size_t>(referenceViewFor(state.selectedComponent()))];
+    const std::array<glm::vec2, 4> corners = referenceCorners(*image, shown.aspect);
+    const int alpha = static_cast<int>(std::lround(255.0f * std::clamp(image->opacity, 0.0f, 1.0f)));
+    // Dear ImGui 1.86's Vulkan backend binds its one texture, which holds the picture (see
+    // App::rebuildInterfaceTexture): the font atlas's id is that texture.
+    list->AddImageQuad(ImGui::GetIO().Fonts->TexID, map(corners[0]), map(corners[1]), map(corners[2]),
+                       map(corners[3]), {shown.u0, shown.v0}, {shown.u1, shown.v0}, {shown.u1, shown.v1},
+                       {shown.u0, shown.v1}, IM_COL32(255, 255, 255, alpha));
+    if (state.adjustReference) {
+        std::array<ImVec2, 4> outline{};
+        for (std::size_t i = 0; i < 4; ++i) outline[i] = map(corners[i]);
+        list->AddPolyline(outline.data(), 4, kAnchor, ImDrawFlags_Closed, 1.5f);
+    }
+}
+
 }  // namespace
 
 void Canvas::frameShown(const EditorState& state) {
@@ -250,6 +284,15 @@ void Canvas::frameShown(const EditorState& state) {
         shown = shownAt(*selected, state.keyFrame());
         shownList = shownCurves(shown, state.layer);
         for (const ShownCurve& c : shownList) curves.push_back(c.curve);
+    }
+    // The picture being traced is framed with the curves (alone when there are none).
+    Polyline outline;
+    if (const ReferenceImage* image = shownReference(state)) {
+        outline = referenceOutline(
+            *image,
+            state.referenceShown[static_cast<std::size_t>(referenceViewFor(state.selectedComponent()))]
+                .aspect);
+        curves.push_back(&outline);
     }
     if (curves.empty()) {
         view_.setView({0.0f, 0.0f}, canvasZoomForScene(state.scene, view_.viewport().y));
@@ -320,10 +363,39 @@ void Canvas::handleInput(EditorState& state, glm::vec2 mouse, bool mouseValid, b
         }
     }
 
-    // Starting: a left press draws, unless Alt turns it into a pan; a middle press pans.
-    if (hovered && mouseValid && !recorder_.active() && !panning_) {
+    // Adjusting the reference image (EditorState::adjustReference): a left drag moves it instead of
+    // drawing, as one undo step; Escape puts it back.
+    const bool adjustable = state.adjustReference && shownReference(state) != nullptr;
+    const ReferenceView referenceView = referenceViewFor(state.selectedComponent());
+    const auto setReference = [&](const ReferenceImage& image, const char* label) {
+        References references = state.session.document().references();
+        references[referenceView] = image;
+        if (Result<void> set = state.session.setReferences(references, label); !set) {
+            state.report(set.error().message, true);
+        }
+    };
+    if (adjusting_) {
+        const ReferenceImage* image = shownReference(state);
+        if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) || !image) {
+            state.session.cancel();
+            adjusting_ = false;
+        } else if (!io.MouseDown[0]) {
+            state.session.commit();
+            adjusting_ = false;
+        } else if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
+            const glm::vec2 delta{io.MouseDelta.x * view_.unitsPerPixel(),
+                                  -io.MouseDelta.y * view_.unitsPerPixel()};
+            setReference(movedReference(*image, delta), "Move reference image");
+        }
+    }
+
+    // Starting: a left press draws, unless Alt turns it into a pan (or the reference image is being
+    // adjusted); a middle press pans.
+    if (hovered && mouseValid && !recorder_.active() && !panning_ && !adjusting_) {
         if (io.MouseClicked[0] && io.KeyAlt) {
             panning_ = true;
+        } else if (io.MouseClicked[0] && adjustable) {
+            adjusting_ = state.session.begin("Move reference image").ok();
         } else if (io.MouseClicked[0]) {
             if (!refuseMirror(state)) recorder_.press(view_, mouse, now);
         } else if (io.MouseClicked[2]) {
@@ -349,7 +421,22 @@ void Canvas::handleInput(EditorState& state, glm::vec2 mouse, bool mouseValid, b
         }
     }
 
-    if (hovered && mouseValid && io.MouseWheel != 0.0f) view_.zoomWheel(mouse, io.MouseWheel);
+    if (hovered && mouseValid && io.MouseWheel != 0.0f) {
+        if (adjustable && !adjusting_) {
+            // The wheel scales the picture about the pointer (Shift: turns it) instead of zooming.
+            const glm::vec2 about = view_.toCanvas(mouse);
+            const ReferenceImage& image = *shownReference(state);
+            if (io.KeyShift) {
+                setReference(rotatedReference(image, about, kReferenceWheelDegrees * io.MouseWheel),
+                             "Rotate reference image");
+            } else {
+                setReference(scaledReference(image, about, std::pow(kReferenceWheelScale, io.MouseWheel)),
+                             "Scale reference image");
+            }
+        } else {
+            view_.zoomWheel(mouse, io.MouseWheel);
+        }
+    }
 
     const bool canvasHasKeys =
         (hovered || ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows)) && !io.WantTextInput;
@@ -400,6 +487,7 @@ void Canvas::draw(EditorState& state) {
     list->PushClipRect(cursor, end, true);
     list->AddRectFilled(cursor, end, kBackground);
     const ToPixels map{view_, origin};
+    drawReference(list, map, state);  // under the grid, so the grid reads over the picture
 
     drawGrid(list, view_, map, origin, size);
 
@@ -462,6 +550,12 @@ void Canvas::draw(EditorState& state) {
                                              glm::vec2(cursor.x, cursor.y));
         hint = strokeSnapHint(state.layer, pen, view_.unitsPerPixel(),
                               StrokeSnap{ImGui::GetIO().KeyCtrl, gridLines(view_).spacing.spacing});
+    }
+    if (state.adjustReference && hint.empty()) {
+        hint = shownReference(state)
+                   ? "Adjusting the reference image: drag moves it, the wheel scales it, Shift + "
+                     "wheel turns it"
+                   : "Adjusting the reference image: this view has none shown (Shift+R shows it)";
     }
     const ImVec2 legendAt{cursor.x + 8.0f, cursor.y + 6.0f};
     list->AddText(legendAt, kText, legend.c_str());

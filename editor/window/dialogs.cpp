@@ -23,6 +23,7 @@ void App::dialogs() {
         pending_ = Pending::None;  // Save As was cancelled: stay (afterSave(false))
     }
     preferencesWindow();
+    referenceWindow();
 }
 
 // Unsaved changes: save, discard or cancel before quitting, a new file or opening another.

@@ -5,6 +5,7 @@
 //   layout.cpp        where the panels go, the menu bar, the status bar
 //   actions.cpp       the action table: what each Action (app/keymap.hpp) does, and the shortcuts
 //   file_actions.cpp  the File menu and its files: new, open, save, export, render, the file dialog's use
+//   reference_images.cpp  the reference images: loading them into the interface texture, their window
 //   dialogs.cpp       the dialogs of "Never lose work" (unsaved changes, a file that failed to open, crash
 //                     recovery) and the Preferences window
 //
@@ -13,6 +14,7 @@
 
 #include "app/appearance.hpp"
 #include "app/autosave.hpp"
+#include "app/reference.hpp"
 #include "view/scene_view.hpp"
 #include "window/app.hpp"
 #include "window/canvas.hpp"
@@ -48,7 +50,15 @@ namespace sf::editor {
 using Clock = std::chrono::steady_clock;
 
 // What a file dialog was opened for.
-enum class DialogPurpose : std::uint8_t { Open, SaveAs, ExportObj, ExportGltf, RenderPng, ExportFused };
+enum class DialogPurpose : std::uint8_t {
+    Open,
+    SaveAs,
+    ExportObj,
+    ExportGltf,
+    RenderPng,
+    ExportFused,
+    ReferenceImage
+};
 
 // What to do once the unsaved-changes question is answered (and a save, if chosen, succeeded).
 enum class Pending : std::uint8_t { None, Quit, NewFile, OpenFile };
@@ -71,6 +81,10 @@ private:
     // Setup and teardown (app.cpp).
     Result<void> openWindow();
     Result<void> initImGui();
+    void addInterfaceFonts(float scale);
+    Result<void> startImGuiVulkan();
+    Result<void> rebuildInterfaceTexture(std::span<const ReferencePixels* const> pictures,
+                                         std::span<ReferenceShown> shown);
     void loadSettings();
     void startSession();
     void shutdown();
@@ -120,6 +134,11 @@ private:
     // Fuse (fuse_action.cpp): startFuse notes what to fuse (the selection's subtree, or every visible
     // component) and opens the save dialog; exportFused fuses that at the current frame and writes it.
     void startFuse();
+    // reference_images.cpp: the pictures under the canvas (issue 17).
+    void syncReferences();
+    void referenceWindow();
+    void chooseReference(const std::filesystem::path& path);
+    void toggleReference();
     void exportFused(const std::filesystem::path& path);
 
     // The dialogs of "Never lose work" and the Preferences window (dialogs.cpp).
@@ -193,6 +212,8 @@ private:
     bool forcePresent_ = true;
     std::uint64_t presentedHash_ = 0;
     std::uint64_t framesPresented_ = 0;
+    // The decoded reference pictures per view (what the interface texture was last built with).
+    std::array<std::optional<ReferencePixels>, kReferenceViewCount> referencePixels_;
     UiFont uiFont_;  // the interface font initImGui loaded (app/appearance.hpp)
     ComponentId printedSelection_ = kNoComponent;
     Layer printedLayer_ = Layer::Profile;

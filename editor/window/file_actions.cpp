@@ -51,6 +51,14 @@ void App::fileMenu() {
         menuItem(Action::ExportGltf, true, "Export glTF...");
         menuItem(Action::RenderPng, true, "Render PNG...");
         ImGui::Separator();
+        // The canvas view's picture to trace: its window, and the file dialog when it has none yet.
+        if (ImGui::MenuItem("Reference image...")) {
+            state_.showReferenceWindow = true;
+            const ReferenceView view = referenceViewFor(state_.selectedComponent());
+            if (state_.session.document().references()[view].empty()) state_.referenceRequested = true;
+        }
+        menuItem(Action::ToggleReference, true, "Show / hide reference image");
+        ImGui::Separator();
         if (ImGui::MenuItem("Preferences...")) showPreferences_ = true;
         if (ImGui::MenuItem("Key bindings...")) showKeymap_ = true;
         ImGui::Separator();
@@ -107,6 +115,10 @@ void App::openDialog(DialogPurpose purpose) {
         case DialogPurpose::RenderPng:
             fileDialog_.open(FileDialogMode::Save, "Render PNG", dialogFolder(), ".png", stem + ".png");
             break;
+        case DialogPurpose::ReferenceImage:
+            fileDialog_.open(FileDialogMode::Open, "Reference image (PNG or JPEG)", dialogFolder(),
+                             ".png .jpg .jpeg");
+            break;
         case DialogPurpose::ExportFused:
             // No extension filter: the name chooses .obj or .glb (none: .obj, see fuse_action.cpp).
             fileDialog_.open(FileDialogMode::Save, "Export fused mesh (.obj or .glb)", dialogFolder(), "",
@@ -145,6 +157,9 @@ void App::fileChosen(const fs::path& path) {
             break;
         case DialogPurpose::ExportFused:
             exportFused(path);
+            break;
+        case DialogPurpose::ReferenceImage:
+            chooseReference(path);
             break;
     }
 }

@@ -233,9 +233,17 @@ std::optional<fs::path> FileDialog::draw() {
     }
 
     drawPathBar();
-    const std::string& extension = browser_.options().extension;
-    ImGui::TextDisabled("%s", extension.empty() ? "Showing folders and all files"
-                                                : ("Showing folders and *" + extension + " files").c_str());
+    std::string extensions;  // "*.png, *.jpg" from ".png .jpg"
+    for (char c : browser_.options().extension) {
+        if (c == ' ') {
+            extensions += ", ";
+        } else {
+            if (extensions.empty() || extensions.back() == ' ') extensions += '*';
+            extensions += c;
+        }
+    }
+    ImGui::TextDisabled("%s", extensions.empty() ? "Showing folders and all files"
+                                                 : ("Showing folders and " + extensions + " files").c_str());
     ImGui::SameLine();
     bool hidden = browser_.options().showHidden;
     if (ImGui::Checkbox("Hidden", &hidden)) {

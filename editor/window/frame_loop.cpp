@@ -381,6 +381,7 @@ void App::regenerate() {
 }
 
 void App::buildUi() {
+    syncReferences();  // may rebuild the interface texture: before the frame begins
     ImGui_ImplVulkan_NewFrame();
     platform_.newFrame();
     if (options_.benchmarkFrames && options_.benchmarkDraws) scriptStroke();

@@ -23,7 +23,9 @@
 
 #include <sketchform/eval/evaluator.hpp>
 #include <sketchform/scene/document.hpp>
+#include <sketchform/scene/reference.hpp>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -46,6 +48,17 @@ struct FrameTimes {
     double totalMs = 0.0;    // from the start of one frame to the start of the next
     FrameStats regen;        // what the Evaluator did on the last frame of that half second
     int detailPressure = 0;  // render/detail.hpp's pressure level (0: full detail)
+};
+
+// A view's reference image as the canvas can draw it (window/reference_images.cpp keeps it in step with
+// the Document): its pixels' rectangle in the interface texture, or why there are none.
+struct ReferenceShown {
+    std::filesystem::path path;  // the picture these describe; empty: none
+    bool ready = false;          // in the interface texture: the canvas draws it
+    float u0 = 0.0f, v0 = 0.0f, u1 = 0.0f, v1 = 0.0f;
+    float aspect = 1.0f;  // width over height
+    int sourceWidth = 0, sourceHeight = 0;
+    std::string problem;  // why it is not ready (a missing file, not a picture)
 };
 
 struct EditorState {
@@ -105,6 +118,14 @@ struct EditorState {
     // Fuse (a component row's menu, Edit > Fuse): the app asks where to export the fused mesh
     // (window/fuse_action.cpp).
     bool fuseRequested = false;
+    // File > Reference image, or Choose in its window: the app asks for a picture for the canvas's view.
+    bool referenceRequested = false;
+
+    // The reference images (scene/reference.hpp), per view, as drawn; the Reference image window is open;
+    // the canvas's mouse moves, scales and rotates the picture instead of drawing.
+    std::array<ReferenceShown, kReferenceViewCount> referenceShown;
+    bool showReferenceWindow = false;
+    bool adjustReference = false;
 
     // One line for the status bar, and whether it is an error (shown in red, kept longer).
     std::string status;

@@ -3,7 +3,8 @@ sketchform_test(editor_tests
           transform_tool_test.cpp edit_test.cpp settings_test.cpp file_browser_test.cpp
           canvas_view_test.cpp timeline_view_test.cpp
           keymap_editing_test.cpp gradient_test.cpp clipboard_test.cpp appearance_test.cpp selection_test.cpp
-  LIBS sf_editor_core)
+          reference_test.cpp
+  LIBS sf_editor_core PkgConfig::STB)
 
 # The components panel's Fuse (issue 15): which components it takes.
 sketchform_test(fuse_selection_tests

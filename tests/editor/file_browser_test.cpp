@@ -86,6 +86,24 @@ TEST(FileBrowser, ListsEveryFileWithoutAnExtensionButNoSpecialOrDanglingEntries)
     EXPECT_EQ(names(*listed), expected);
 }
 
+TEST(FileBrowser, SeveralExtensionsSeparatedBySpacesEachShow) {
+    Tree tree;
+    Result<std::vector<FileEntry>> listed = listFolder(tree.root(), only(".obj .txt"));
+    ASSERT_TRUE(listed.ok()) << listed.error().message;
+    const std::vector<std::string> expected{"alpha/",           "Beta/", "link-to-alpha/",
+                                            "proj.sketchform/", "c.obj", "readme.txt"};
+    EXPECT_EQ(names(*listed), expected);
+    // Open finds a name with any of them added; Save adds the first.
+    EXPECT_EQ(*resolveChoice("readme", tree.root(), BrowseMode::Open, ".obj .txt", tree.root()),
+              tree.root() / "readme.txt");
+    EXPECT_EQ(*resolveChoice("c", tree.root(), BrowseMode::Open, ".obj .txt", tree.root()),
+              tree.root() / "c.obj");
+    EXPECT_EQ(*resolveChoice("shot", tree.root(), BrowseMode::Save, ".png .jpg", tree.root()),
+              tree.root() / "shot.png");
+    EXPECT_EQ(*resolveChoice("shot.JPG", tree.root(), BrowseMode::Save, ".png .jpg", tree.root()),
+              tree.root() / "shot.JPG");
+}
+
 TEST(FileBrowser, HiddenNamesShowOnlyWhenAsked) {
     Tree tree;
     Result<std::vector<FileEntry>> listed = listFolder(tree.root(), only(".sketchform", true));

@@ -741,3 +741,119 @@ TEST(ProjectFile, LoadNamesTheFileInErrors) {
 
 }  // namespace
 }  // namespace sf
+
+namespace sf {
+namespace {
+
+// Reference images (issue 17): saved relative to the project's folder, resolved against it on load.
+References oneReference(const std::filesystem::path& path) {
+    References references;
+    ReferenceImage& image = references[ReferenceView::Sweep];
+    image.path = path;
+    image.centre = {1.25f, -0.5f};
+    image.height = 3.5f;
+    image.rotation = -90.0f;
+    image.opacity = 0.3f;
+    image.visible = false;
+    return references;
+}
+
+TEST(ProjectReferences, AreSavedRelativeToTheProjectAndResolvedOnLoad) {
+    ScratchDir dir;
+    Document doc = test::richDocument();
+    doc.setReferences(oneReference(dir / "pictures" / "side.png"));
+    ASSERT_TRUE(saveProject(doc, dir / "scene.sketchform").ok());
+    const std::string text = slurp(dir / "scene.sketchform");
+    EXPECT_NE(text.find(R"("path": "pictures/side.png")"), std::string::npos) << text;
+    EXPECT_EQ(text.find(dir.path().string()), std::string::npos) << "no absolute path is kept";
+    const std::size_t references = text.find(R"("references")");
+    ASSERT_NE(references, std::string::npos);
+    EXPECT_EQ(text.find(R"("lathe")", references), std::string::npos)
+        << "a view without a picture is left out";
+
+    auto loaded = loadProject(dir / "scene.sketchform");
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    EXPECT_EQ(loaded->references(), oneReference(dir / "pictures" / "side.png"));
+    test::expectSameComponents(doc, *loaded);
+}
+
+TEST(ProjectReferences, MoveWithTheProjectFolder) {
+    ScratchDir dir;
+    Document doc;
+    ASSERT_TRUE(doc.add(test::cappedLathe("Pot")).ok());
+    doc.setReferences(oneReference(dir / "a" / "refs" / "pot.jpg"));
+    std::filesystem::create_directories(dir / "a");
+    ASSERT_TRUE(saveProject(doc, dir / "a" / "pot.sketchform").ok());
+    std::filesystem::rename(dir / "a", dir / "b");
+    auto loaded = loadProject(dir / "b" / "pot.sketchform");
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    EXPECT_EQ(loaded->references()[ReferenceView::Sweep].path, dir / "b" / "refs" / "pot.jpg");
+}
+
+TEST(ProjectReferences, APictureOutsideTheFolderIsReachedWithDotDot) {
+    ScratchDir dir;
+    Document doc;
+    ASSERT_TRUE(doc.add(test::cappedLathe("Pot")).ok());
+    doc.setReferences(oneReference(dir / "pictures" / "pot.png"));
+    std::filesystem::create_directories(dir / "projects");
+    ASSERT_TRUE(saveProject(doc, dir / "projects" / "pot.sketchform").ok());
+    EXPECT_NE(slurp(dir / "projects" / "pot.sketchform").find(R"("path": "../pictures/pot.png")"),
+              std::string::npos);
+    auto loaded = loadProject(dir / "projects" / "pot.sketchform");
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    EXPECT_EQ(loaded->references()[ReferenceView::Sweep].path, dir / "pictures" / "pot.png");
+}
+
+TEST(ProjectReferences, ADocumentWithoutThemIsWrittenAsBefore) {
+    const Document doc = test::richDocument();
+    EXPECT_EQ(serializeProject(doc).find("references"), std::string::npos);
+}
+
+TEST(ProjectReferences, BadPlacementsAreRefusedNamingThePlace) {
+    const auto withReferences = [](const std::string& references) {
+        std::string text = project(latheJson());
+        text.pop_back();
+        return text + R"(, "references": )" + references + "}";
+    };
+    EXPECT_EQ(errorOf(withReferences(R"({"lathe": {"path": "a.png", "opacity": 2}})")),
+              "input: references.lathe: the reference image's opacity must be 0 to 1");
+    EXPECT_EQ(errorOf(withReferences(R"({"lathe": {"path": "a.png", "height": 0}})")),
+              "input: references.lathe: the reference image's height must be 0.0001 to 100000 units");
+    EXPECT_EQ(errorOf(withReferences(R"({"sweep": {"path": "a.png", "centre": [1]}})")),
+              "input: references.sweep.centre: expected [x, y], an array of 2 numbers");
+    EXPECT_EQ(errorOf(withReferences(R"({"sweep": {"path": "a.png", "centre": [1e6, 0]}})")),
+              "input: references.sweep.centre[0]: 1e+06 is beyond the coordinate limit of 1e+05");
+    EXPECT_EQ(errorOf(withReferences(R"({"lathe": {"centre": [0, 0]}})")),
+              "input: references.lathe.path: is missing");
+    EXPECT_EQ(errorOf(withReferences(R"({"lathe": {"path": ""}})")),
+              "input: references.lathe.path: is empty");
+    EXPECT_EQ(errorOf(withReferences(R"({"lathe": {"path": 3}})")),
+              "input: references.lathe.path: expected a string");
+    EXPECT_EQ(errorOf(withReferences(R"({"lathe": {"path": ")" + std::string(5000, 'a') + R"("}})")),
+              "input: references.lathe.path: is longer than 4096 bytes");
+    EXPECT_EQ(errorOf(withReferences(R"({"lathe": {"path": "a.png", "rotation": 40000}})")),
+              "input: references.lathe: the reference image's rotation must be within 36000 degrees");
+    // An unknown view is ignored, as unknown members are; a relative path without a base stays relative.
+    auto loaded =
+        parseProject(withReferences(R"({"front": {"path": "x.png"}, "lathe": {"path": "r/a.png"}})"));
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    EXPECT_EQ(loaded->references()[ReferenceView::Lathe].path, std::filesystem::path("r/a.png"));
+    EXPECT_TRUE(loaded->references()[ReferenceView::Sweep].empty());
+}
+
+TEST(ProjectReferences, SaveRefusesAnInvalidPlacementAndWritesNothing) {
+    ScratchDir dir;
+    Document doc;
+    ASSERT_TRUE(doc.add(test::cappedLathe("Pot")).ok());
+    References references = oneReference(dir / "a.png");
+    references[ReferenceView::Sweep].opacity = std::numeric_limits<float>::quiet_NaN();
+    doc.setReferences(references);
+    const auto result = saveProject(doc, dir / "scene.sketchform");
+    ASSERT_FALSE(result.ok());
+    EXPECT_NE(result.error().message.find("sweep view: the reference image's opacity"), std::string::npos)
+        << result.error().message;
+    EXPECT_TRUE(dir.entries().empty());
+}
+
+}  // namespace
+}  // namespace sf

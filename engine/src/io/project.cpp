@@ -256,7 +256,33 @@ bool usesAlong(const Document& document) {
                        [](const Component& c) { return usesAlong(c); });
 }
 
-std::string serialize(const Document& document) {
+// A reference image's path as the file keeps it: relative to the project's folder `base` when there is
+// one (so a project and its pictures move together), else as it is; '/' separated either way.
+std::string storedPath(const std::filesystem::path& path, const std::filesystem::path& base) {
+    if (base.empty() || path.is_relative()) return path.generic_string();
+    return path.lexically_normal().lexically_proximate(base.lexically_normal()).generic_string();
+}
+
+void writeReferences(Out& ar, const References& references, const std::filesystem::path& base) {
+    ar.setNextName("references");
+    ar.startNode();
+    for (std::size_t v = 0; v < kReferenceViewCount; ++v) {
+        const ReferenceImage& image = references.views[v];
+        if (image.empty()) continue;
+        ar.setNextName(toString(static_cast<ReferenceView>(v)));
+        ar.startNode();
+        ar(cereal::make_nvp("path", storedPath(image.path, base)));
+        writeNumbers(ar, "centre", {image.centre.x, image.centre.y});
+        ar(cereal::make_nvp("height", storedValue(image.height)));
+        ar(cereal::make_nvp("rotation", storedValue(image.rotation)));
+        ar(cereal::make_nvp("opacity", storedValue(image.opacity)));
+        ar(cereal::make_nvp("visible", image.visible));
+        ar.finishNode();
+    }
+    ar.finishNode();
+}
+
+std::string serialize(const Document& document, const std::filesystem::path& base) {
     std::ostringstream stream;
     {
         // The archive writes its closing brace when destroyed, hence the scope. Decimal places must not
@@ -284,6 +310,9 @@ std::string serialize(const Document& document) {
             ar(cereal::make_nvp("loop", t.loop));
             ar.finishNode();
         }
+        // Left out when there are none. Not a reason for a new version: an older Sketchform ignores the
+        // member (the pictures are an aid to drawing, not part of the model).
+        if (!document.references().empty()) writeReferences(ar, document.references(), base);
     }
     stream << '\n';
     return std::move(stream).str();
@@ -962,6 +991,47 @@ Timeline readTimeline(Reader& r) {
     r.error(valid.error().message);
 }
 
+// "references": {"lathe": {...}, "sweep": {...}}, each view optional; a relative path is resolved against
+// the project's folder `base` (when known).
+References readReferences(Reader& r, const std::filesystem::path& base) {
+    References references;
+    Reader::Scope scope(r, "references");
+    if (!r.enter("references", false, false)) return references;
+    for (std::size_t v = 0; v < kReferenceViewCount; ++v) {
+        const char* name = toString(static_cast<ReferenceView>(v));
+        Reader::Scope view(r, name);
+        if (!r.enter(name, false, false)) continue;
+        ReferenceImage& image = references.views[v];
+        {
+            Reader::Scope at(r, "path");
+            std::string path;
+            r.value("path", path, true);
+            if (path.empty()) r.error("is empty");
+            if (path.size() > kMaxReferencePathBytes) {
+                r.error("is longer than " + std::to_string(kMaxReferencePathBytes) + " bytes");
+            }
+            image.path = std::filesystem::path(path);
+            if (image.path.is_relative() && !base.empty())
+                image.path = (base / image.path).lexically_normal();
+        }
+        {
+            Reader::Scope at(r, "centre");
+            if (r.enter("centre", true, false)) {
+                const auto c = r.numbers<2>(kMaxReferenceExtent);
+                image.centre = glm::vec2(c[0], c[1]);
+            }
+        }
+        r.field("height", image.height);
+        r.field("rotation", image.rotation);
+        r.field("opacity", image.opacity);
+        r.field("visible", image.visible);
+        r.leave();
+        if (Result<void> valid = validateReference(image); !valid) r.error(valid.error().message);
+    }
+    r.leave();
+    return references;
+}
+
 // Ids and parents are checked here, with paths, although Document::fromComponents checks them too:
 // "components[7].parent: 12 is not the id of any component" is what someone fixing a file needs.
 void checkHierarchy(const std::vector<Component>& components) {
@@ -1037,9 +1107,10 @@ void checkHierarchy(const std::vector<Component>& components) {
 struct Project {
     std::vector<Component> components;
     Timeline timeline;
+    References references;
 };
 
-Project readProject(std::string_view text) {
+Project readProject(std::string_view text, const std::filesystem::path& base) {
     checkSyntax(text);
     ViewBuffer buffer(text);
     std::istream stream(&buffer);
@@ -1086,6 +1157,7 @@ Project readProject(std::string_view text) {
     }
     checkHierarchy(components);
     project.timeline = readTimeline(r);
+    project.references = readReferences(r, base);
     return project;
 }
 
@@ -1107,20 +1179,22 @@ bool isValidUtf8(std::string_view text) {
 
 }  // namespace
 
-std::string serializeProject(const Document& document) {
+std::string serializeProject(const Document& document, const std::filesystem::path& baseDirectory) {
     try {
-        return serialize(document);
+        return serialize(document, baseDirectory);
     } catch (...) {
         // Only allocation can fail here; an empty text is refused by saveProject and by parseProject.
         return {};
     }
 }
 
-Result<Document> parseProject(std::string_view text, std::string_view source) {
+Result<Document> parseProject(std::string_view text, std::string_view source,
+                              const std::filesystem::path& baseDirectory) {
     try {
-        Project project = readProject(text);
+        Project project = readProject(text, baseDirectory);
         auto document = Document::fromComponents(std::move(project.components), project.timeline);
         if (!document) return fail(source, ": ", document.error().message);
+        if (!project.references.empty()) document->setReferences(project.references);
         return std::move(document).value();
     } catch (const LoadError& e) {
         return Error{describe(source, e)};
@@ -1152,9 +1226,23 @@ Result<void> saveProject(const Document& document, const std::filesystem::path& 
     if (auto valid = validateTimeline(document.timeline()); !valid) {
         return fail("cannot save ", path.string(), ": timeline: ", valid.error().message);
     }
+    if (auto valid = validateReferences(document.references()); !valid) {
+        return fail("cannot save ", path.string(), ": ", valid.error().message);
+    }
+    for (const ReferenceImage& image : document.references().views) {
+        if (!isValidUtf8(image.path.native())) {
+            return fail("cannot save ", path.string(), ": the reference image's path is not valid UTF-8");
+        }
+        if (image.path.native().size() > kMaxReferencePathBytes) {
+            return fail("cannot save ", path.string(), ": the reference image's path is longer than ",
+                        kMaxReferencePathBytes, " bytes");
+        }
+    }
+    std::error_code ec;
+    const std::filesystem::path base = std::filesystem::absolute(path, ec).parent_path();
     std::string text;
     try {
-        text = serialize(document);
+        text = serialize(document, ec ? std::filesystem::path() : base);
     } catch (...) {
         return fail("cannot save ", path.string(), ": out of memory");
     }
@@ -1164,7 +1252,9 @@ Result<void> saveProject(const Document& document, const std::filesystem::path& 
 Result<Document> loadProject(const std::filesystem::path& path) {
     auto text = readFile(path, kMaxProjectBytes);
     if (!text) return text.error();
-    return parseProject(*text, path.string());
+    std::error_code ec;
+    const std::filesystem::path base = std::filesystem::absolute(path, ec).parent_path();
+    return parseProject(*text, path.string(), ec ? std::filesystem::path() : base);
 }
 
 }  // namespace sf

@@ -126,7 +126,7 @@ void copyShape(const Component& source, Component& mirror) {
     mirror.subdivision = source.subdivision;
 }
 
-std::string quoted(const std::string& name) {
+std::string quotedName(const std::string& name) {
     const std::string shown = name.size() > 40 ? name.substr(0, 37) + "..." : name;
     return name.empty() ? std::string("an unnamed component") : "'" + shown + "'";
 }
@@ -163,25 +163,25 @@ bool Document::wouldCycle(ComponentId child, ComponentId parent) const {
 
 Result<void> Document::checkMirror(const Component& c, ComponentId id) const {
     if (c.mirrorOf == kNoComponent) return {};
-    const std::string who = quoted(c.name);
+    const std::string who = quotedName(c.name);
     if (c.mirrorOf == id) return fail(who, " cannot be a mirror of itself");
     if (c.mirrorAxis > 2) return fail(who, " has mirror axis ", int{c.mirrorAxis}, " (expected 0, 1 or 2)");
     const Component* source = find(c.mirrorOf);
     if (!source) return fail(who, " mirrors component ", c.mirrorOf, ", which does not exist");
     if (source->mirrorOf != kNoComponent) {
-        return fail(who, " cannot mirror ", quoted(source->name), ", which is itself a mirror");
+        return fail(who, " cannot mirror ", quotedName(source->name), ", which is itself a mirror");
     }
     if (c.parent != kNoComponent) return fail(who, " is a mirror and cannot have a parent");
     if (!c.track.keys.empty()) {
         return fail(who, " is a mirror and cannot have keys (it follows its source's animation)");
     }
     if (c.kind != source->kind) {
-        return fail(who, " is a ", toString(c.kind), " but mirrors ", quoted(source->name), ", a ",
+        return fail(who, " is a ", toString(c.kind), " but mirrors ", quotedName(source->name), ", a ",
                     toString(source->kind));
     }
     for (const Component& other : components_) {
         if (other.mirrorOf == id && other.id != id) {
-            return fail(who, " has mirrors (", quoted(other.name), ") and cannot become a mirror itself");
+            return fail(who, " has mirrors (", quotedName(other.name), ") and cannot become a mirror itself");
         }
     }
     if (wouldCycle(id, c.mirrorOf)) return fail(who, " cannot mirror one of its own descendants");
@@ -193,7 +193,7 @@ Result<ComponentId> Document::add(Component component) {
         return fail("cannot add '", component.name, "': its parent ", component.parent, " does not exist");
     }
     if (Result<void> ok = checkMirror(component, nextId_); !ok) {
-        return fail("cannot add ", quoted(component.name), ": ", ok.error().message);
+        return fail("cannot add ", quotedName(component.name), ": ", ok.error().message);
     }
     if (component.mirrorOf != kNoComponent) copyShape(*find(component.mirrorOf), component);
     component.id = nextId_++;
@@ -278,6 +278,11 @@ glm::mat4 Document::worldMatrix(ComponentId id) const {
 
 void Document::setTimeline(const Timeline& timeline) {
     timeline_ = timeline;
+    revision_ = nextRevision();
+}
+
+void Document::setReferences(const References& references) {
+    references_ = references;
     revision_ = nextRevision();
 }
 

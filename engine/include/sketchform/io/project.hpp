@@ -14,6 +14,12 @@
 // defaults, as a component's "visible", "colour", "transform", "lathe" and "sweep". "timeline" is
 // {"framesPerSecond", "startFrame", "endFrame", "loop"}.
 //
+// Reference images (scene/reference.hpp): "references" is {"lathe": image, "sweep": image}, each view
+// present only when it has one; an image is {"path": string (required, relative to the project file's
+// folder, '/' separated), "centre": [x, y], "height", "rotation", "opacity", "visible"}. Written only when
+// a view has one, and without a new version: an older Sketchform ignores the member and opens the model.
+// The pictures themselves are never read here: a missing one is the editor's to report.
+//
 // Loading accepts any version up to kProjectVersion, returns a new Document or an error, and never
 // crashes or touches a Document the caller has. It refuses, with a message naming the place
 // ("<source>: components[3].lathe.profile.points[2][0]: expected a number", or for the file as a whole
@@ -45,18 +51,27 @@ inline constexpr int kProjectVersion = 2;
 inline constexpr std::size_t kMaxProjectBytes = std::size_t{64} << 20;  // 64 MiB
 inline constexpr std::size_t kMaxComponents = 100000;
 
+inline constexpr std::size_t kMaxReferencePathBytes = 4096;
+
 // Serialises to the JSON text of a project file. Returns an empty string only if memory runs out.
-[[nodiscard]] std::string serializeProject(const Document& document);
+// Reference image paths are written relative to `baseDirectory` (the project file's folder) when it is
+// given, else as they are.
+[[nodiscard]] std::string serializeProject(const Document& document,
+                                           const std::filesystem::path& baseDirectory = {});
 
-// Parses JSON text. `source` names the text in error messages (a path, or "input").
-[[nodiscard]] Result<Document> parseProject(std::string_view text, std::string_view source = "input");
+// Parses JSON text. `source` names the text in error messages (a path, or "input"). Relative reference
+// image paths are resolved against `baseDirectory` when it is given, else kept relative.
+[[nodiscard]] Result<Document> parseProject(std::string_view text, std::string_view source = "input",
+                                            const std::filesystem::path& baseDirectory = {});
 
-// Saves atomically, keeping the previous file as `path`.bak. Fails (and writes nothing) for a document
-// that does not validate (validateComponent, validateTrack, validateTimeline), or with a component name that
-// is not valid UTF-8 (it could not be loaded).
+// Saves atomically, keeping the previous file as `path`.bak, with reference paths relative to its folder.
+// Fails (and writes nothing) for a document that does not validate (validateComponent, validateTrack,
+// validateTimeline, validateReferences), or with a component name or reference path that is not valid
+// UTF-8 (it could not be loaded).
 [[nodiscard]] Result<void> saveProject(const Document& document, const std::filesystem::path& path);
 
-// readFile (at most kMaxProjectBytes), then parseProject with the path as the source.
+// readFile (at most kMaxProjectBytes), then parseProject with the path as the source and its folder as
+// the base of reference paths.
 [[nodiscard]] Result<Document> loadProject(const std::filesystem::path& path);
 
 }  // namespace sf

@@ -31,6 +31,7 @@
 #include <sketchform/generate/rings.hpp>
 #include <sketchform/geometry/mesh.hpp>
 #include <sketchform/scene/animation.hpp>
+#include <sketchform/scene/reference.hpp>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -135,6 +136,11 @@ public:
     [[nodiscard]] const Timeline& timeline() const { return timeline_; }
     void setTimeline(const Timeline& timeline);
 
+    // The reference images under the canvas, one per view (scene/reference.hpp). Saved, never drawn into
+    // the model. Setting them bumps the revision; the caller validates them first (validateReferences).
+    [[nodiscard]] const References& references() const { return references_; }
+    void setReferences(const References& references);
+
     // For loaders: rebuilds a document from saved components, keeping their ids. Fails on duplicate or
     // zero ids, unknown parents, cycles, or a broken mirror rule (see above).
     [[nodiscard]] static Result<Document> fromComponents(std::vector<Component> components,
@@ -149,6 +155,7 @@ private:
     std::vector<Component> components_;
     std::unordered_map<ComponentId, std::size_t> index_;  // id -> position in components_
     Timeline timeline_;
+    References references_;
     ComponentId nextId_ = 1;
     std::uint64_t revision_ = 0;
 };

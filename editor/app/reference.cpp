@@ -1,0 +1,211 @@
+#include "app/reference.hpp"
+
+#include <sketchform/io/atomic_file.hpp>
+
+#include <stb_image.h>
+#include <stb_image_resize.h>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+
+namespace sf::editor {
+namespace {
+
+bool finite(glm::vec2 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y);
+}
+
+glm::vec2 clampCentre(glm::vec2 c) {
+    return glm::clamp(c, glm::vec2(-kMaxReferenceExtent), glm::vec2(kMaxReferenceExtent));
+}
+
+glm::vec2 rotate(glm::vec2 v, float degrees) {
+    const float r = glm::radians(degrees);
+    const float c = std::cos(r);
+    const float s = std::sin(r);
+    return {c * v.x - s * v.y, s * v.x + c * v.y};
+}
+
+float usableAspect(float aspect) {
+    return std::isfinite(aspect) && aspect > 0.0f ? aspect : 1.0f;
+}
+
+// -180..180, so a long drag of turns does not walk towards the rotation limit.
+float wrapDegrees(float degrees) {
+    float d = std::fmod(degrees, 360.0f);
+    if (d > 180.0f) d -= 360.0f;
+    if (d < -180.0f) d += 360.0f;
+    return d;
+}
+
+std::string number(float value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", static_cast<double>(value));
+    return text;
+}
+
+Result<std::string> readPicture(const std::filesystem::path& path) {
+    return readFile(path, kMaxReferenceFileBytes);  // "cannot open PATH: why", "PATH is larger than..."
+}
+
+std::span<const std::uint8_t> asBytes(const std::string& text) {
+    return {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()};
+}
+
+}  // namespace
+
+ReferenceView referenceViewFor(const Component* shown) {
+    return shown && shown->kind == ComponentKind::Sweep ? ReferenceView::Sweep : ReferenceView::Lathe;
+}
+
+Result<ReferencePixels> decodeReferencePixels(std::span<const std::uint8_t> bytes, std::string_view source,
+                                              int maxSide) {
+    maxSide = std::clamp(maxSide, 1, kMaxReferenceSide);
+    if (bytes.empty()) return fail(source, " is empty, not a picture");
+    if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+        return fail(source, " is too large to be a picture");
+    }
+    const int length = static_cast<int>(bytes.size());
+    int width = 0, height = 0, channels = 0;
+    // The header first: a huge picture is refused before a byte of it is decoded.
+    if (!stbi_info_from_memory(bytes.data(), length, &width, &height, &channels)) {
+        return fail(source, " is not a picture Sketchform can read (PNG or JPEG): ", stbi_failure_reason());
+    }
+    if (width < 1 || height < 1) return fail(source, " has no pixels");
+    if (width > kMaxReferenceSide || height > kMaxReferenceSide) {
+        return fail(source, " is ", width, " x ", height, " pixels; a reference image may be at most ",
+                    kMaxReferenceSide, " pixels on each side");
+    }
+    std::unique_ptr<stbi_uc, void (*)(void*)> decoded(
+        stbi_load_from_memory(bytes.data(), length, &width, &height, &channels, 4), stbi_image_free);
+    if (!decoded) return fail(source, " could not be decoded: ", stbi_failure_reason());
+
+    ReferencePixels out;
+    out.sourceWidth = width;
+    out.sourceHeight = height;
+    const int longer = std::max(width, height);
+    if (longer <= maxSide) {
+        out.width = width;
+        out.height = height;
+        const std::size_t size = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4;
+        out.rgba.assign(decoded.get(), decoded.get() + size);
+        return out;
+    }
+    const double scale = static_cast<double>(maxSide) / static_cast<double>(longer);
+    out.width = std::max(1, static_cast<int>(std::lround(width * scale)));
+    out.height = std::max(1, static_cast<int>(std::lround(height * scale)));
+    out.rgba.resize(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height) * 4);
+    // In linear light (the picture is sRGB), alpha in channel 3: thin pencil lines keep their weight.
+    if (!stbir_resize_uint8_srgb(decoded.get(), width, height, 0, out.rgba.data(), out.width, out.height, 0,
+                                 4, 3, 0)) {
+        return fail(source, " could not be scaled down (out of memory)");
+    }
+    return out;
+}
+
+Result<ReferencePixels> loadReferencePixels(const std::filesystem::path& path, int maxSide) {
+    Result<std::string> bytes = readPicture(path);
+    if (!bytes) return bytes.error();
+    return decodeReferencePixels(asBytes(*bytes), path.string(), maxSide);
+}
+
+Result<ReferenceSize> referenceSize(const std::filesystem::path& path) {
+    Result<std::string> bytes = readPicture(path);
+    if (!bytes) return bytes.error();
+    ReferenceSize size;
+    int channels = 0;
+    const std::span<const std::uint8_t> data = asBytes(*bytes);
+    if (data.empty() || data.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()) ||
+        !stbi_info_from_memory(data.data(), static_cast<int>(data.size()), &size.width, &size.height,
+                               &channels)) {
+        return fail(path.string(), " is not a picture Sketchform can read (PNG or JPEG)");
+    }
+    return size;
+}
+
+std::array<glm::vec2, 4> referenceCorners(const ReferenceImage& image, float aspect) {
+    const float halfH = 0.5f * image.height;
+    const float halfW = halfH * usableAspect(aspect);
+    const std::array<glm::vec2, 4> local{glm::vec2(-halfW, halfH), glm::vec2(halfW, halfH),
+                                         glm::vec2(halfW, -halfH), glm::vec2(-halfW, -halfH)};
+    std::array<glm::vec2, 4> out{};
+    for (std::size_t i = 0; i < 4; ++i) out[i] = image.centre + rotate(local[i], image.rotation);
+    return out;
+}
+
+Polyline referenceOutline(const ReferenceImage& image, float aspect) {
+    const std::array<glm::vec2, 4> corners = referenceCorners(image, aspect);
+    Polyline outline;
+    outline.points.assign(corners.begin(), corners.end());
+    outline.closed = true;
+    return outline;
+}
+
+bool referenceContains(const ReferenceImage& image, float aspect, glm::vec2 point) {
+    if (!finite(point)) return false;
+    const glm::vec2 local = rotate(point - image.centre, -image.rotation);
+    const float halfH = 0.5f * image.height;
+    const float halfW = halfH * usableAspect(aspect);
+    return std::abs(local.x) <= halfW && std::abs(local.y) <= halfH;
+}
+
+ReferenceImage placedReference(std::filesystem::path path, glm::vec2 canvasCentre, float visibleHeight) {
+    ReferenceImage image;
+    image.path = std::move(path);
+    image.centre = finite(canvasCentre) ? clampCentre(canvasCentre) : glm::vec2(0.0f);
+    if (std::isfinite(visibleHeight) && visibleHeight > 0.0f) {
+        image.height =
+            std::clamp(kNewReferenceFraction * visibleHeight, kMinReferenceHeight, kMaxReferenceExtent);
+    }
+    image.opacity = kNewReferenceOpacity;
+    return image;
+}
+
+ReferenceImage movedReference(ReferenceImage image, glm::vec2 deltaCanvas) {
+    if (!finite(deltaCanvas)) return image;
+    image.centre = clampCentre(image.centre + deltaCanvas);
+    return image;
+}
+
+ReferenceImage scaledReference(ReferenceImage image, glm::vec2 about, float factor) {
+    if (!finite(about) || !std::isfinite(factor) || factor <= 0.0f) return image;
+    const float height = std::clamp(image.height * factor, kMinReferenceHeight, kMaxReferenceExtent);
+    const float applied = height / image.height;  // after the clamp: the point stays put exactly so
+    image.centre = clampCentre(about + (image.centre - about) * applied);
+    image.height = height;
+    return image;
+}
+
+ReferenceImage rotatedReference(ReferenceImage image, glm::vec2 about, float degrees) {
+    if (!finite(about) || !std::isfinite(degrees)) return image;
+    image.centre = clampCentre(about + rotate(image.centre - about, degrees));
+    image.rotation = wrapDegrees(image.rotation + degrees);
+    return image;
+}
+
+std::string describeReference(ReferenceView view, const ReferenceImage& image,
+                              const std::filesystem::path& folder, const ReferenceSize* size,
+                              std::string_view problem) {
+    std::string path = image.path.generic_string();
+    if (!folder.empty() && image.path.is_absolute()) {
+        path = image.path.lexically_normal().lexically_proximate(folder.lexically_normal()).generic_string();
+    }
+    std::string line = std::string(toString(view)) + " view: " + path;
+    if (size) {
+        line += " (" + std::to_string(size->width) + " x " + std::to_string(size->height) + ")";
+    } else {
+        line += " (cannot be read: " + std::string(problem) + ")";
+    }
+    line += ", centre (" + number(image.centre.x) + ", " + number(image.centre.y) + "), height " +
+            number(image.height) + ", rotation " + number(image.rotation) + ", opacity " +
+            number(image.opacity) + (image.visible ? ", shown" : ", hidden");
+    return line;
+}
+
+}  // namespace sf::editor

@@ -1,0 +1,307 @@
+// Reference images without a window (app/reference.hpp): reading pictures, refusing what is not one,
+// where a picture lies on the canvas, and moving, scaling and turning it; and the session's undo of them.
+#include "app/reference.hpp"
+#include "app/history.hpp"
+
+#include "temp_dir.hpp"
+
+#include <sketchform/io/atomic_file.hpp>
+
+#include <gtest/gtest.h>
+#include <stb_image_write.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace sf::editor {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A w x h picture: red growing to the right, green downwards, opaque.
+std::vector<std::uint8_t> gradient(int w, int h) {
+    std::vector<std::uint8_t> rgba(static_cast<std::size_t>(w) * h * 4);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            std::uint8_t* p = &rgba[(static_cast<std::size_t>(y) * w + x) * 4];
+            p[0] = static_cast<std::uint8_t>(255 * x / std::max(1, w - 1));
+            p[1] = static_cast<std::uint8_t>(255 * y / std::max(1, h - 1));
+            p[2] = 40;
+            p[3] = 255;
+        }
+    }
+    return rgba;
+}
+
+void appendTo(void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                               static_cast<std::size_t>(size));
+}
+
+std::string png(int w, int h) {
+    std::string bytes;
+    const std::vector<std::uint8_t> rgba = gradient(w, h);
+    EXPECT_TRUE(stbi_write_png_to_func(appendTo, &bytes, w, h, 4, rgba.data(), w * 4));
+    return bytes;
+}
+
+std::string jpeg(int w, int h) {
+    std::string bytes;
+    const std::vector<std::uint8_t> rgba = gradient(w, h);
+    EXPECT_TRUE(stbi_write_jpg_to_func(appendTo, &bytes, w, h, 4, rgba.data(), 90));
+    return bytes;
+}
+
+std::span<const std::uint8_t> bytesOf(const std::string& s) {
+    return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
+}
+
+void write(const fs::path& path, const std::string& bytes) {
+    ASSERT_TRUE(writeFileAtomically(path, bytes).ok());
+}
+
+void expectNear(glm::vec2 a, glm::vec2 b, float tolerance = 1e-4f) {
+    EXPECT_NEAR(a.x, b.x, tolerance);
+    EXPECT_NEAR(a.y, b.y, tolerance);
+}
+
+TEST(ReferencePixels, APngIsReadAsItsRgbaRows) {
+    Result<ReferencePixels> pixels = decodeReferencePixels(bytesOf(png(6, 4)), "p.png");
+    ASSERT_TRUE(pixels.ok()) << pixels.error().message;
+    EXPECT_EQ(pixels->width, 6);
+    EXPECT_EQ(pixels->height, 4);
+    EXPECT_EQ(pixels->sourceWidth, 6);
+    EXPECT_EQ(pixels->rgba, gradient(6, 4));
+    EXPECT_FLOAT_EQ(pixels->aspect(), 1.5f);
+}
+
+TEST(ReferencePixels, AJpegIsReadToo) {
+    Result<ReferencePixels> pixels = decodeReferencePixels(bytesOf(jpeg(64, 32)), "p.jpg");
+    ASSERT_TRUE(pixels.ok()) << pixels.error().message;
+    EXPECT_EQ(pixels->width, 64);
+    EXPECT_EQ(pixels->height, 32);
+    // Lossy, but the gradient's ends are where they were: dark red at the left, bright at the right.
+    const auto red = [&](int x, int y) { return pixels->rgba[(static_cast<std::size_t>(y) * 64 + x) * 4]; };
+    EXPECT_LT(red(1, 16), 40);
+    EXPECT_GT(red(62, 16), 215);
+}
+
+TEST(ReferencePixels, ALargePictureIsKeptDownscaledToTheDisplaySide) {
+    Result<ReferencePixels> pixels = decodeReferencePixels(bytesOf(png(400, 100)), "wide.png", 100);
+    ASSERT_TRUE(pixels.ok()) << pixels.error().message;
+    EXPECT_EQ(pixels->width, 100);
+    EXPECT_EQ(pixels->height, 25);
+    EXPECT_EQ(pixels->sourceWidth, 400);
+    EXPECT_EQ(pixels->sourceHeight, 100);
+    EXPECT_EQ(pixels->rgba.size(), 100u * 25u * 4u);
+    // The gradient survives the filter: left dark, right bright.
+    EXPECT_LT(pixels->rgba[(12 * 100 + 0) * 4], 10);
+    EXPECT_GT(pixels->rgba[(12 * 100 + 99) * 4], 245);
+}
+
+TEST(ReferencePixels, WhatIsNotAPictureIsRefusedWithASentence) {
+    const std::string text = "this is a project file, not a picture";
+    Result<ReferencePixels> notPicture = decodeReferencePixels(bytesOf(text), "notes.png");
+    ASSERT_FALSE(notPicture.ok());
+    EXPECT_EQ(
+        notPicture.error().message.rfind("notes.png is not a picture Sketchform can read (PNG or JPEG)", 0),
+        0u)
+        << notPicture.error().message;
+    Result<ReferencePixels> empty = decodeReferencePixels({}, "empty.png");
+    ASSERT_FALSE(empty.ok());
+    EXPECT_EQ(empty.error().message, "empty.png is empty, not a picture");
+    // A PNG cut short after its header: the header reads, the pixels do not.
+    const std::string whole = png(32, 32);
+    Result<ReferencePixels> cut = decodeReferencePixels(bytesOf(whole.substr(0, 60)), "cut.png");
+    ASSERT_FALSE(cut.ok());
+    EXPECT_NE(cut.error().message.find("cut.png"), std::string::npos) << cut.error().message;
+}
+
+TEST(ReferencePixels, AHugePictureIsRefusedFromItsHeaderBeforeDecoding) {
+    // A real PNG header claiming 9000 x 20 pixels, with no pixel data at all: refused for its size
+    // (stb_image would fail on the missing data, so the size message proves the header was read first).
+    std::string bytes = png(20, 20);
+    // IHDR's width is the 4 bytes at offset 16 (big-endian); 9000 = 0x2328. Its CRC is not checked by
+    // stb_image's header pass.
+    bytes[16] = 0, bytes[17] = 0, bytes[18] = 0x23, bytes[19] = 0x28;
+    bytes.resize(33);
+    Result<ReferencePixels> huge = decodeReferencePixels(bytesOf(bytes), "huge.png");
+    ASSERT_FALSE(huge.ok());
+    EXPECT_EQ(huge.error().message,
+              "huge.png is 9000 x 20 pixels; a reference image may be at most 8192 pixels on each side");
+}
+
+TEST(ReferencePixels, FilesAreReadAndAMissingOneSaysSo) {
+    test::TempDir dir("reference");
+    write(dir.path() / "a.png", png(8, 8));
+    Result<ReferencePixels> read = loadReferencePixels(dir.path() / "a.png");
+    ASSERT_TRUE(read.ok()) << read.error().message;
+    EXPECT_EQ(read->width, 8);
+    Result<ReferenceSize> size = referenceSize(dir.path() / "a.png");
+    ASSERT_TRUE(size.ok());
+    EXPECT_EQ(size->width, 8);
+    Result<ReferencePixels> missing = loadReferencePixels(dir.path() / "gone.png");
+    ASSERT_FALSE(missing.ok());
+    EXPECT_NE(missing.error().message.find("gone.png"), std::string::npos) << missing.error().message;
+    EXPECT_FALSE(referenceSize(dir.path() / "gone.png").ok());
+    write(dir.path() / "text.png", "hello");
+    Result<ReferenceSize> text = referenceSize(dir.path() / "text.png");
+    ASSERT_FALSE(text.ok());
+    EXPECT_NE(text.error().message.find("is not a picture"), std::string::npos);
+}
+
+TEST(ReferencePlacement, CornersFollowCentreHeightAspectAndRotation) {
+    ReferenceImage image;
+    image.centre = {1.0f, 2.0f};
+    image.height = 2.0f;
+    const auto upright = referenceCorners(image, 1.5f);
+    expectNear(upright[0], {-0.5f, 3.0f});  // top left
+    expectNear(upright[1], {2.5f, 3.0f});
+    expectNear(upright[2], {2.5f, 1.0f});
+    expectNear(upright[3], {-0.5f, 1.0f});
+    // A quarter turn clockwise: the picture's top now points along +x.
+    image.rotation = -90.0f;
+    const auto turned = referenceCorners(image, 1.5f);
+    expectNear(turned[0], {2.0f, 3.5f});
+    expectNear(turned[1], {2.0f, 0.5f});
+    expectNear(turned[2], {0.0f, 0.5f});
+    expectNear(turned[3], {0.0f, 3.5f});
+    EXPECT_TRUE(referenceContains(image, 1.5f, {1.9f, 3.4f}));
+    EXPECT_FALSE(referenceContains(image, 1.5f, {2.1f, 2.0f}));  // inside the upright box only
+    EXPECT_FALSE(referenceContains(image, 1.5f, {std::nanf(""), 2.0f}));
+    const Polyline outline = referenceOutline(image, 1.5f);
+    EXPECT_TRUE(outline.closed);
+    ASSERT_EQ(outline.points.size(), 4u);
+    // A bad aspect ratio counts as square rather than collapsing the picture.
+    expectNear(referenceCorners(ReferenceImage{}, 0.0f)[1], {1.0f, 1.0f});
+}
+
+TEST(ReferencePlacement, ANewPictureFillsMostOfTheCanvasHeightAtItsCentre) {
+    const ReferenceImage image = placedReference("/p/a.png", {3.0f, -1.0f}, 10.0f);
+    EXPECT_EQ(image.path, fs::path("/p/a.png"));
+    expectNear(image.centre, {3.0f, -1.0f});
+    EXPECT_FLOAT_EQ(image.height, 8.0f);
+    EXPECT_FLOAT_EQ(image.opacity, kNewReferenceOpacity);
+    EXPECT_FLOAT_EQ(image.rotation, 0.0f);
+    EXPECT_TRUE(image.visible);
+    EXPECT_TRUE(validateReference(image).ok());
+    const ReferenceImage odd = placedReference("a.png", {std::nanf(""), 1e9f}, -1.0f);
+    EXPECT_TRUE(validateReference(odd).ok()) << "bad input still places a valid picture";
+    EXPECT_FLOAT_EQ(odd.height, ReferenceImage{}.height);
+}
+
+TEST(ReferencePlacement, MovingScalingAndTurningStayWithinTheLimits) {
+    ReferenceImage image;
+    image.centre = {1.0f, 1.0f};
+    image.height = 2.0f;
+    expectNear(movedReference(image, {0.5f, -2.0f}).centre, {1.5f, -1.0f});
+    EXPECT_FLOAT_EQ(movedReference(image, {1e9f, 0.0f}).centre.x, kMaxReferenceExtent);
+    EXPECT_EQ(movedReference(image, {std::nanf(""), 0.0f}), image);
+
+    // Scaling about a point keeps that point where it is on the picture.
+    const glm::vec2 about{2.0f, 0.0f};
+    const ReferenceImage scaled = scaledReference(image, about, 2.0f);
+    EXPECT_FLOAT_EQ(scaled.height, 4.0f);
+    expectNear(scaled.centre, {0.0f, 2.0f});
+    const ReferenceImage tiny = scaledReference(image, about, 1e-9f);
+    EXPECT_FLOAT_EQ(tiny.height, kMinReferenceHeight);
+    EXPECT_TRUE(validateReference(tiny).ok());
+    EXPECT_EQ(scaledReference(image, about, 0.0f), image);
+    EXPECT_EQ(scaledReference(image, about, std::numeric_limits<float>::infinity()), image);
+
+    // Turning about a point moves the centre round it; the angle wraps into -180..180.
+    const ReferenceImage turned = rotatedReference(image, {0.0f, 0.0f}, 90.0f);
+    expectNear(turned.centre, {-1.0f, 1.0f});
+    EXPECT_FLOAT_EQ(turned.rotation, 90.0f);
+    ReferenceImage spun = image;
+    for (int i = 0; i < 100; ++i) spun = rotatedReference(spun, spun.centre, 45.0f);
+    EXPECT_LE(std::abs(spun.rotation), 180.0f);
+    EXPECT_TRUE(validateReference(spun).ok());
+    EXPECT_EQ(rotatedReference(image, {0.0f, 0.0f}, std::nanf("")), image);
+}
+
+TEST(ReferencePlacement, TheViewFollowsTheShownComponentsKind) {
+    Component sweep;
+    sweep.kind = ComponentKind::Sweep;
+    Component lathe;
+    EXPECT_EQ(referenceViewFor(&sweep), ReferenceView::Sweep);
+    EXPECT_EQ(referenceViewFor(&lathe), ReferenceView::Lathe);
+    EXPECT_EQ(referenceViewFor(nullptr), ReferenceView::Lathe) << "a stroke on an empty canvas makes a lathe";
+}
+
+TEST(ReferencePlacement, DescribedForInfoRelativeToTheProject) {
+    ReferenceImage image;
+    image.path = "/work/proj/refs/vase.png";
+    image.centre = {1.5f, 0.0f};
+    image.height = 4.0f;
+    image.rotation = -90.0f;
+    image.opacity = 0.6f;
+    const ReferenceSize size{480, 800};
+    EXPECT_EQ(
+        describeReference(ReferenceView::Lathe, image, "/work/proj", &size),
+        "lathe view: refs/vase.png (480 x 800), centre (1.5, 0), height 4, rotation -90, opacity 0.6, shown");
+    image.visible = false;
+    EXPECT_EQ(
+        describeReference(ReferenceView::Sweep, image, {}, nullptr, "no such file"),
+        "sweep view: /work/proj/refs/vase.png (cannot be read: no such file), centre (1.5, 0), height 4, "
+        "rotation -90, opacity 0.6, hidden");
+}
+
+TEST(ReferenceSession, SettingOneIsAnUndoStepAndInvalidOnesAreRefused) {
+    EditorSession session;
+    References references;
+    references[ReferenceView::Lathe] = placedReference("/p/a.png", {0.0f, 0.0f}, 5.0f);
+    ASSERT_TRUE(session.setReferences(references, "Set reference image").ok());
+    EXPECT_EQ(session.document().references(), references);
+    EXPECT_TRUE(session.dirty());
+    EXPECT_EQ(session.undoLabel(), "Set reference image");
+
+    // A drag coalesces into one step.
+    ASSERT_TRUE(session.begin("Move reference image").ok());
+    for (int i = 0; i < 5; ++i) {
+        references[ReferenceView::Lathe] = movedReference(references[ReferenceView::Lathe], {0.1f, 0.0f});
+        ASSERT_TRUE(session.setReferences(references).ok());
+    }
+    EXPECT_TRUE(session.commit());
+    EXPECT_EQ(session.undoSteps(), 2u);
+
+    References bad = references;
+    bad[ReferenceView::Sweep].path = "/p/b.png";
+    bad[ReferenceView::Sweep].height = -1.0f;
+    const Result<void> refused = session.setReferences(bad);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_EQ(refused.error().message,
+              "sweep view: the reference image's height must be 0.0001 to 100000 units");
+    EXPECT_EQ(session.document().references(), references) << "a refused edit changes nothing";
+
+    ASSERT_TRUE(session.undo());
+    EXPECT_NEAR(session.document().references()[ReferenceView::Lathe].centre.x, 0.0f, 1e-6f);
+    ASSERT_TRUE(session.undo());
+    EXPECT_TRUE(session.document().references().empty());
+    EXPECT_FALSE(session.dirty());
+    ASSERT_TRUE(session.redo());
+    EXPECT_FALSE(session.document().references().empty());
+}
+
+TEST(ReferenceSession, UndoingADeleteKeepsThePictures) {
+    // Undoing a delete rebuilds the Document (app/history.hpp): the pictures must come back with it.
+    EditorSession session;
+    Component lathe;
+    lathe.name = "Pot";
+    lathe.lathe.profile.points = {{0.0f, 0.5f}, {1.0f, 1.0f}, {2.0f, 0.5f}};
+    Result<ComponentId> id = session.addComponent(lathe);
+    ASSERT_TRUE(id.ok()) << id.error().message;
+    References references;
+    references[ReferenceView::Lathe] = placedReference("/p/a.png", {0.0f, 0.0f}, 5.0f);
+    ASSERT_TRUE(session.setReferences(references).ok());
+    ASSERT_TRUE(session.removeComponent(*id).ok());
+    ASSERT_TRUE(session.undo());
+    ASSERT_NE(session.document().find(*id), nullptr);
+    EXPECT_EQ(session.document().references(), references);
+}
+
+}  // namespace
+}  // namespace sf::editor
