@@ -54,6 +54,7 @@ constexpr std::array<ActionInfo, kActionCount> kActions{{
     {Action::PreviousLayer, "previous-layer", "Previous canvas layer", {Key::Tab, kShift}},
     {Action::CopyCurve, "copy-curve", "Copy the layer's curve", {Key::C, kCtrl}},
     {Action::PasteCurve, "paste-curve", "Paste the curve into the layer", {Key::V, kCtrl}},
+    {Action::ReferenceImage, "reference-image", "Reference image...", {Key::R, kCtrl}},
     {Action::ToggleReference, "toggle-reference", "Show / hide the reference image", {Key::R, kShift}},
 }};
 

@@ -129,6 +129,19 @@ Result<ReferenceSize> referenceSize(const std::filesystem::path& path) {
     return size;
 }
 
+std::uint8_t srgbToLinearByte(std::uint8_t srgb) {
+    static const std::array<std::uint8_t, 256> table = [] {
+        std::array<std::uint8_t, 256> t{};
+        for (int i = 0; i < 256; ++i) {
+            const double c = i / 255.0;
+            const double linear = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+            t[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(std::lround(linear * 255.0));
+        }
+        return t;
+    }();
+    return table[srgb];
+}
+
 std::array<glm::vec2, 4> referenceCorners(const ReferenceImage& image, float aspect) {
     const float halfH = 0.5f * image.height;
     const float halfW = halfH * usableAspect(aspect);

@@ -64,6 +64,11 @@ struct ReferenceSize {
 };
 [[nodiscard]] Result<ReferenceSize> referenceSize(const std::filesystem::path& path);
 
+// The interface draws into sRGB targets, which encode what they are given as linear light: a picture's
+// sRGB bytes go into the interface texture decoded (this, per colour byte; alpha stays), so they show
+// as they are in the file and blend over the canvas in linear light.
+[[nodiscard]] std::uint8_t srgbToLinearByte(std::uint8_t srgb);
+
 // The picture's corners on the canvas (canvas units, +y up), in the picture's own order: top left, top
 // right, bottom right, bottom left. `aspect` is its width over its height (non-finite or <= 0: 1).
 [[nodiscard]] std::array<glm::vec2, 4> referenceCorners(const ReferenceImage& image, float aspect);

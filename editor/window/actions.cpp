@@ -49,6 +49,13 @@ void App::runAction(Action action) {
         session.commit();
     };
     switch (action) {
+        case Action::ReferenceImage: {
+            // The canvas view's picture: its window, and the file dialog when it has none yet.
+            state_.showReferenceWindow = true;
+            const ReferenceView view = referenceViewFor(state_.selectedComponent());
+            if (state_.session.document().references()[view].empty()) state_.referenceRequested = true;
+            break;
+        }
         case Action::ToggleReference:
             toggleReference();
             break;

@@ -275,8 +275,11 @@ Result<void> App::rebuildInterfaceTexture(std::span<const ReferencePixels* const
         const ReferencePixels& p = *pictures[i];
         const std::size_t row = static_cast<std::size_t>(p.width) * 4;
         for (int y = 0; y < p.height; ++y) {
-            std::memcpy(pixels + (static_cast<std::size_t>(rect->Y + y) * atlasWidth + rect->X) * 4,
-                        p.rgba.data() + static_cast<std::size_t>(y) * row, row);
+            unsigned char* to = pixels + (static_cast<std::size_t>(rect->Y + y) * atlasWidth + rect->X) * 4;
+            const std::uint8_t* from = p.rgba.data() + static_cast<std::size_t>(y) * row;
+            for (std::size_t k = 0; k < row; ++k) {
+                to[k] = k % 4 == 3 ? from[k] : srgbToLinearByte(from[k]);  // see srgbToLinearByte
+            }
         }
         ImVec2 uv0, uv1;
         io.Fonts->CalcCustomRectUV(rect, &uv0, &uv1);

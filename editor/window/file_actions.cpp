@@ -51,12 +51,7 @@ void App::fileMenu() {
         menuItem(Action::ExportGltf, true, "Export glTF...");
         menuItem(Action::RenderPng, true, "Render PNG...");
         ImGui::Separator();
-        // The canvas view's picture to trace: its window, and the file dialog when it has none yet.
-        if (ImGui::MenuItem("Reference image...")) {
-            state_.showReferenceWindow = true;
-            const ReferenceView view = referenceViewFor(state_.selectedComponent());
-            if (state_.session.document().references()[view].empty()) state_.referenceRequested = true;
-        }
+        menuItem(Action::ReferenceImage, true, "Reference image...");
         menuItem(Action::ToggleReference, true, "Show / hide reference image");
         ImGui::Separator();
         if (ImGui::MenuItem("Preferences...")) showPreferences_ = true;

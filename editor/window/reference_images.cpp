@@ -129,8 +129,11 @@ void App::referenceWindow() {
         state_.adjustReference = false;
         return;
     }
-    ImGui::SetNextWindowSize({440.0f * state_.preferences.uiScale, 0.0f}, ImGuiCond_FirstUseEver);
-    if (!ImGui::Begin("Reference image", &state_.showReferenceWindow)) {
+    // Over the top right of the window (the viewport's corner), clear of the canvas being traced on.
+    const ImGuiViewport* main = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos({main->WorkPos.x + main->WorkSize.x - 16.0f, main->WorkPos.y + 40.0f},
+                            ImGuiCond_FirstUseEver, {1.0f, 0.0f});
+    if (!ImGui::Begin("Reference image", &state_.showReferenceWindow, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::End();
         return;
     }

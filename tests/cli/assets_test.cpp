@@ -24,11 +24,11 @@ namespace fs = std::filesystem;
 const fs::path kAssets = fs::path(SKETCHFORM_SOURCE_DIR) / "assets";
 // Every project make_assets writes: the single-feature examples, the default scene, and the paper's gallery
 // (assets/gallery/; tests/gallery checks those in depth, at several frames).
-const char* const kRequired[] = {"vase.sketchform",     "lean_bottle.sketchform", "fish.sketchform",
-                                 "default.sketchform",  "snail.sketchform",       "pumpkin.sketchform",
-                                 "gourd.sketchform",    "pot.sketchform",         "leg.sketchform",
-                                 "biped.sketchform",    "crab.sketchform",        "porpoise.sketchform",
-                                 "run_cycle.sketchform"};
+const char* const kRequired[] = {
+    "vase.sketchform",      "lean_bottle.sketchform",    "fish.sketchform",       "default.sketchform",
+    "snail.sketchform",     "pumpkin.sketchform",        "gourd.sketchform",      "pot.sketchform",
+    "leg.sketchform",       "biped.sketchform",          "crab.sketchform",       "porpoise.sketchform",
+    "run_cycle.sketchform", "drill_and_horn.sketchform", "traced_vase.sketchform"};
 
 std::vector<fs::path> assetFiles(const fs::path& dir) {
     std::vector<fs::path> files;
@@ -177,7 +177,31 @@ TEST(Assets, AreExactlyWhatMakeAssetsWrites) {
             EXPECT_TRUE(a == b) << "component " << a.name
                                 << " differs: re-run sketchform_make_assets (assets/README.md)";
         }
+        // Reference images: the same placements, the pictures at the same place beside each project.
+        for (std::size_t v = 0; v < kReferenceViewCount; ++v) {
+            ReferenceImage a = fresh.references().views[v];
+            ReferenceImage b = committed.references().views[v];
+            EXPECT_EQ(a.empty(), b.empty());
+            if (a.empty() || b.empty()) continue;
+            EXPECT_EQ(a.path.lexically_relative(scratch.path()), b.path.lexically_relative(kAssets));
+            EXPECT_TRUE(fs::exists(b.path)) << b.path << " is not committed";
+            EXPECT_EQ(test::readText(a.path), test::readText(b.path))
+                << b.path << " differs: re-run sketchform_make_assets (assets/README.md)";
+            a.path = b.path = fs::path();
+            EXPECT_TRUE(a == b) << "the reference image's placement differs";
+        }
     }
+}
+
+TEST(Assets, TheTracedVaseTracesItsDrawingTurnedAQuarterOntoTheAxis) {
+    const Document doc = load(kAssets / "traced_vase.sketchform");
+    const ReferenceImage& image = doc.references()[ReferenceView::Lathe];
+    ASSERT_FALSE(image.empty());
+    EXPECT_EQ(image.path, kAssets / "references" / "traced_vase.png");
+    EXPECT_FLOAT_EQ(image.rotation, -90.0f);
+    EXPECT_FLOAT_EQ(image.centre.y, 0.0f) << "the drawing's axis on the canvas's axis of revolution";
+    ASSERT_EQ(doc.size(), 1u);
+    EXPECT_EQ(doc.components().front().track.keys.size(), 3u) << "keyed, so its onion skins show";
 }
 
 }  // namespace

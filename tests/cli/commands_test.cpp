@@ -205,6 +205,27 @@ TEST(Cli, InfoListsEveryComponentOfEveryAssetWithItsCounts) {
     }
 }
 
+TEST(Cli, InfoListsTheReferenceImagesAndAMissingOneIsNoFailure) {
+    const fs::path asset = fs::path(SKETCHFORM_SOURCE_DIR) / "assets" / "traced_vase.sketchform";
+    const ProcessResult result = sketchform({"info", asset.string()});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_TRUE(contains(result.out,
+                         "\nreference lathe view: references/traced_vase.png (480 x 800), centre (1.5, "
+                         "0), height 4, rotation -90, opacity 0.6, shown\n"))
+        << result.out;
+
+    // Moved without its picture: said, and the model is still listed in full.
+    const ScratchDir scratch;
+    const fs::path file = scratch.path() / "alone.sketchform";
+    fs::copy_file(asset, file);
+    const ProcessResult alone = sketchform({"info", file.string()});
+    EXPECT_EQ(alone.exitCode, 0) << alone.err;
+    EXPECT_TRUE(contains(alone.out, "\ntotal: 1 component")) << alone.out;
+    EXPECT_TRUE(
+        contains(alone.out, "reference lathe view: references/traced_vase.png (cannot be read: cannot open "))
+        << alone.out;
+}
+
 TEST(Cli, InfoCountsAtTheSubdivisionLevelsUsed) {
     const ScratchDir scratch;
     Result<Document> doc = loadProject(fs::path(SKETCHFORM_SOURCE_DIR) / "assets" / "pumpkin.sketchform");

@@ -305,3 +305,19 @@ TEST(ReferenceSession, UndoingADeleteKeepsThePictures) {
 
 }  // namespace
 }  // namespace sf::editor
+
+namespace sf::editor {
+namespace {
+
+TEST(ReferencePixels, SrgbBytesAreDecodedForTheLinearInterfaceTexture) {
+    EXPECT_EQ(srgbToLinearByte(0), 0);
+    EXPECT_EQ(srgbToLinearByte(255), 255);
+    EXPECT_EQ(srgbToLinearByte(188), 128);  // sRGB 188 is half the light
+    for (int i = 1; i < 256; ++i) {
+        EXPECT_LE(srgbToLinearByte(static_cast<std::uint8_t>(i - 1)),
+                  srgbToLinearByte(static_cast<std::uint8_t>(i)));
+    }
+}
+
+}  // namespace
+}  // namespace sf::editor

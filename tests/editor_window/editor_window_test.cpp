@@ -11,6 +11,7 @@
 
 #include <sketchform/io/project.hpp>
 #include <sketchform/render/png.hpp>
+#include <sketchform/scene/reference.hpp>
 
 #include <gtest/gtest.h>
 #include <xcb/xcb.h>
@@ -1015,6 +1016,171 @@ TEST_F(EditorWindowTest, ShiftMMirrorsTheSelection) {
     EXPECT_EQ(mirror.mirrorOf, source.id);
     EXPECT_EQ(mirror.mirrorAxis, 0);
     EXPECT_EQ(mirror.lathe.profile, source.lathe.profile) << "the refused stroke changed nothing";
+}
+
+// The share of magenta pixels (red and blue well above green): the test picture's colour, which nothing
+// else on the canvas has.
+double magentaFraction(const std::vector<std::uint32_t>& pixels) {
+    if (pixels.empty()) return -1.0;
+    std::size_t magenta = 0;
+    for (std::uint32_t p : pixels) {
+        const int r = static_cast<int>((p >> 16) & 0xFF), g = static_cast<int>((p >> 8) & 0xFF),
+                  b = static_cast<int>(p & 0xFF);
+        magenta += r > g + 70 && b > g + 50 ? 1 : 0;
+    }
+    return static_cast<double>(magenta) / static_cast<double>(pixels.size());
+}
+
+// A w x h picture of one colour.
+void writeSolidPng(const fs::path& path, std::uint32_t w, std::uint32_t h, std::array<std::uint8_t, 3> rgb) {
+    RgbaImage image;
+    image.width = w;
+    image.height = h;
+    image.pixels.resize(static_cast<std::size_t>(w) * h * 4);
+    for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
+        image.pixels[i] = rgb[0], image.pixels[i + 1] = rgb[1], image.pixels[i + 2] = rgb[2];
+        image.pixels[i + 3] = 255;
+    }
+    ASSERT_TRUE(writePng(path, image).ok());
+}
+
+// Issue 17, reference images: Ctrl+R (File > Reference image) opens the file dialog, the typed picture
+// shows under the canvas at half opacity (magenta over the canvas's dark grey), Shift+R hides it, and the
+// project saves it relative to itself, hidden.
+TEST_F(EditorWindowTest, AReferenceImageChosenInTheFileDialogShowsUnderTheCanvas) {
+    const ScratchDir scratch;
+    const fs::path file = scratch.path() / "traced.sketchform";
+    const fs::path picture = scratch.path() / "pictures" / "magenta.png";
+    fs::create_directories(picture.parent_path());
+    ASSERT_NO_FATAL_FAILURE(writeSolidPng(picture, 300, 200, {250, 20, 200}));
+    Editor editor(display(), scratch.path(), {file.string()});
+    ASSERT_NO_FATAL_FAILURE(start(editor));
+    const Rect inner{canvas_.x + 4, canvas_.y + 40, canvas_.w - 8, canvas_.h - 80};
+    EXPECT_LT(magentaFraction(screenshot(display(), window_, inner)), 0.001);
+
+    ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
+    ASSERT_TRUE(key("ctrl+r"));
+    std::this_thread::sleep_for(800ms);  // the dialog opens and gives its name field the focus
+    keep("reference-dialog");
+    ASSERT_TRUE(xdotool(display(), {"key", "ctrl+a"}));
+    ASSERT_TRUE(xdotool(display(), {"type", "--delay", "30", picture.string()}));
+    std::this_thread::sleep_for(300ms);
+    ASSERT_TRUE(key("Return"));
+    const std::optional<std::string> loaded = editor.waitForLine("reference lathe ", 30s);
+    ASSERT_TRUE(loaded.has_value()) << editor.stderrText();
+    EXPECT_EQ(fs::path(loaded->substr(16)), picture);
+    std::this_thread::sleep_for(800ms);
+    keep("reference-shown");
+    // 80% of the canvas's height, 1.5 times as wide: a large part of the canvas shows the picture.
+    const double shown = magentaFraction(screenshot(display(), window_, inner));
+    EXPECT_GT(shown, 0.15) << "the picture should cover much of the canvas";
+
+    ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
+    ASSERT_TRUE(key("shift+r"));
+    ASSERT_TRUE(editor.waitForLine("status Hide reference image", 30s).has_value()) << editor.stderrText();
+    std::this_thread::sleep_for(500ms);
+    EXPECT_LT(magentaFraction(screenshot(display(), window_, inner)), 0.001) << "hidden";
+
+    ASSERT_TRUE(key("ctrl+s"));
+    ASSERT_TRUE(editor.waitForLine("saved ", 30s).has_value()) << editor.stderrText();
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
+    EXPECT_NE(test::readText(file).find(R"("path": "pictures/magenta.png")"), std::string::npos);
+    Result<Document> doc = loadProject(file);
+    ASSERT_TRUE(doc.ok()) << doc.error().message;
+    const ReferenceImage& image = doc->references()[ReferenceView::Lathe];
+    EXPECT_EQ(image.path, picture);
+    EXPECT_FALSE(image.visible);
+    EXPECT_FLOAT_EQ(image.opacity, 0.5f);
+    EXPECT_GT(image.height, 0.0f);
+}
+
+// A project whose picture has gone: the editor says so and opens the project all the same; saving keeps
+// the reference (nothing is lost when the picture comes back). A file that is not a picture, chosen in
+// the dialog, is refused with a message and changes nothing.
+TEST_F(EditorWindowTest, AMissingOrBrokenReferenceImageIsReportedAndLosesNothing) {
+    const ScratchDir scratch;
+    const fs::path file = scratch.path() / "vase.sketchform";
+    fs::copy_file(fs::path(SKETCHFORM_SOURCE_DIR) / "assets" / "traced_vase.sketchform", file);
+    const fs::path notPicture = scratch.path() / "notes.png";
+    {
+        std::ofstream out(notPicture);
+        out << "not a picture";
+    }
+    Editor editor(display(), scratch.path(), {file.string()});
+    ASSERT_NO_FATAL_FAILURE(start(editor));
+    const std::optional<std::string> missing =
+        editor.waitForLine("status Reference image (lathe view) not shown", 30s);
+    ASSERT_TRUE(missing.has_value()) << editor.stderrText();
+    EXPECT_NE(missing->find("traced_vase.png"), std::string::npos) << *missing;
+
+    ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
+    ASSERT_TRUE(key("ctrl+r"));  // the view has one (missing): the window opens, no dialog
+    std::this_thread::sleep_for(500ms);
+    keep("reference-missing");
+    ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
+    ASSERT_TRUE(key("ctrl+s"));
+    ASSERT_TRUE(editor.waitForLine("saved ", 30s).has_value()) << editor.stderrText();
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
+    Result<Document> doc = loadProject(file);
+    ASSERT_TRUE(doc.ok()) << doc.error().message;
+    EXPECT_EQ(doc->references()[ReferenceView::Lathe].path,
+              scratch.path() / "references" / "traced_vase.png");
+
+    // A new project: the dialog's choice is not a picture.
+    const fs::path fresh = scratch.path() / "fresh.sketchform";
+    Editor second(display(), scratch.path(), {fresh.string()});
+    ASSERT_NO_FATAL_FAILURE(start(second));
+    ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
+    ASSERT_TRUE(key("ctrl+r"));
+    std::this_thread::sleep_for(800ms);
+    ASSERT_TRUE(xdotool(display(), {"key", "ctrl+a"}));
+    ASSERT_TRUE(xdotool(display(), {"type", "--delay", "30", notPicture.string()}));
+    std::this_thread::sleep_for(300ms);
+    ASSERT_TRUE(key("Return"));
+    const std::optional<std::string> refused = second.waitForLine("status Could not use the picture", 30s);
+    ASSERT_TRUE(refused.has_value()) << second.stderrText();
+    EXPECT_NE(refused->find("is not a picture"), std::string::npos) << *refused;
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(second.waitForExit(30s), 0) << "nothing changed, so nothing to ask: " << second.stderrText();
+}
+
+// The example that traces a picture (assets/traced_vase.sketchform): its pencil drawing shows under the
+// canvas (Shift+R takes it away and brings it back), framed with the vase's profile, which lies on the
+// drawing's outline, with the onion skins of its keys between them.
+TEST_F(EditorWindowTest, TheTracedVaseExampleShowsItsDrawingUnderTheProfile) {
+    const ScratchDir scratch;
+    const fs::path assets = fs::path(SKETCHFORM_SOURCE_DIR) / "assets";
+    const fs::path file = scratch.path() / "traced_vase.sketchform";
+    fs::copy_file(assets / "traced_vase.sketchform", file);
+    fs::create_directories(scratch.path() / "references");
+    fs::copy_file(assets / "references" / "traced_vase.png",
+                  scratch.path() / "references" / "traced_vase.png");
+    Editor editor(display(), scratch.path(), {file.string()});
+    ASSERT_NO_FATAL_FAILURE(start(editor));  // the picture is read before the first frame
+    std::this_thread::sleep_for(500ms);
+    const Rect inner{canvas_.x + 4, canvas_.y + 40, canvas_.w - 8, canvas_.h - 80};
+    const std::vector<std::uint32_t> shown = screenshot(display(), window_, inner);
+    ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
+    ASSERT_TRUE(key("shift+r"));
+    ASSERT_TRUE(editor.waitForLine("status Hide reference image", 30s).has_value()) << editor.stderrText();
+    std::this_thread::sleep_for(500ms);
+    const std::vector<std::uint32_t> hidden = screenshot(display(), window_, inner);
+    // Framed with the picture: much of the canvas is the drawing's paper.
+    EXPECT_GT(changedFraction(shown, hidden), 0.25);
+    ASSERT_TRUE(key("shift+r"));
+    ASSERT_TRUE(editor.waitForLine("status Show reference image", 30s).has_value()) << editor.stderrText();
+
+    // The one component is selected on opening: its profile lies on the drawing's outline.
+    ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
+    ASSERT_TRUE(key("Right"));  // frame 2: between keys, so the onion skins of frames 1 and 12 show
+    std::this_thread::sleep_for(800ms);
+    keep("traced-vase");
+    ASSERT_TRUE(key("ctrl+s"));  // hidden and shown again: two steps to save
+    ASSERT_TRUE(editor.waitForLine("saved ", 30s).has_value()) << editor.stderrText();
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
 }
 
 }  // namespace
