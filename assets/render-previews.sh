@@ -15,7 +15,7 @@ stills=(
   "default||640x360" "vase||320x320" "lean_bottle||320x320" "fish|--camera front|320x200"
   "snail||320x240" "pumpkin||320x240" "gourd||320x240" "pot||320x240" "leg||320x240" "biped||320x240"
   "crab|--frame 1|320x240" "porpoise|--frame 20|320x240" "run_cycle|--frame 7|320x240"
-  "drill_and_horn|--frame 12|320x240"
+  "drill_and_horn|--frame 12|320x240" "traced_vase|--frame 12|320x320"
 )
 for entry in "${stills[@]}"; do
   IFS='|' read -r name extra size <<<"$entry"
