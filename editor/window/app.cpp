@@ -250,13 +250,13 @@ Result<void> App::rebuildInterfaceTexture(std::span<const ReferencePixels* const
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
     addInterfaceFonts(state_.preferences.uiScale);
-    // Wide enough for the pictures side by side (each at most kReferenceDisplaySide), so packing never
-    // fails for want of width; the height is what the packing needs (no power of two).
+    // Wide enough for the widest picture; the others pack beside or below it, and the height is what the
+    // packing needs (no power of two). referenceDisplaySide keeps the whole within the device's limit.
     int width = 0;
     std::vector<int> ids(pictures.size(), -1);
     for (std::size_t i = 0; i < pictures.size(); ++i) {
         if (!pictures[i]) continue;
-        width += pictures[i]->width + 2;
+        width = std::max(width, pictures[i]->width + 2);
         ids[i] = io.Fonts->AddCustomRectRegular(pictures[i]->width, pictures[i]->height);
     }
     io.Fonts->TexDesiredWidth = width > 0 ? std::max(1024, width) : 0;

@@ -136,6 +136,7 @@ private:
     void startFuse();
     // reference_images.cpp: the pictures under the canvas (issue 17).
     void syncReferences();
+    [[nodiscard]] int referenceDisplaySide() const;
     void referenceWindow();
     void chooseReference(const std::filesystem::path& path);
     void toggleReference();
@@ -214,7 +215,8 @@ private:
     std::uint64_t framesPresented_ = 0;
     // The decoded reference pictures per view (what the interface texture was last built with).
     std::array<std::optional<ReferencePixels>, kReferenceViewCount> referencePixels_;
-    UiFont uiFont_;  // the interface font initImGui loaded (app/appearance.hpp)
+    bool referenceTextureStale_ = false;  // a chosen picture is decoded but not yet in the texture
+    UiFont uiFont_;                       // the interface font initImGui loaded (app/appearance.hpp)
     ComponentId printedSelection_ = kNoComponent;
     Layer printedLayer_ = Layer::Profile;
     SceneScale printedScene_;

@@ -17,9 +17,18 @@ namespace fs = std::filesystem;
 // a project, chosen, removed, undone) is read again, and the interface texture rebuilt once for all.
 // A picture that cannot be read is reported once and left out; the Document keeps its placement, so
 // saving loses nothing and the picture shows again once it is back (File > Reference image > Reload).
+// The longer side a picture is kept at: kReferenceDisplaySide, or less where the device's textures are
+// smaller (the two views' pictures may stack in the interface texture, with the font above them).
+int App::referenceDisplaySide() const {
+    const int limit =
+        static_cast<int>(std::min<std::uint32_t>(context_->device().maxImageDimension2D, 1u << 15));
+    return std::clamp((limit - 512) / 2, 64, kReferenceDisplaySide);
+}
+
 void App::syncReferences() {
     const References& references = state_.session.document().references();
-    bool changed = false;
+    bool changed = referenceTextureStale_;
+    referenceTextureStale_ = false;
     for (std::size_t v = 0; v < kReferenceViewCount; ++v) {
         const fs::path& wanted = references.views[v].path;
         ReferenceShown& shown = state_.referenceShown[v];
@@ -29,7 +38,7 @@ void App::syncReferences() {
         shown.path = wanted;
         referencePixels_[v].reset();
         if (wanted.empty()) continue;
-        Result<ReferencePixels> pixels = loadReferencePixels(wanted);
+        Result<ReferencePixels> pixels = loadReferencePixels(wanted, referenceDisplaySide());
         if (!pixels) {
             shown.problem = pixels.error().message;
             state_.report("Reference image (" + std::string(toString(static_cast<ReferenceView>(v))) +
@@ -65,8 +74,7 @@ void App::syncReferences() {
 // A picture chosen in the file dialog: read at once (a file that is not a picture is refused here, and
 // the view keeps what it had), then placed in the middle of what the canvas shows, at most of its height.
 void App::chooseReference(const fs::path& path) {
-    Result<ReferenceSize> size = referenceSize(path);
-    Result<ReferencePixels> pixels = size ? loadReferencePixels(path) : Result<ReferencePixels>(size.error());
+    Result<ReferencePixels> pixels = loadReferencePixels(path, referenceDisplaySide());
     if (!pixels) {
         state_.report("Could not use the picture: " + pixels.error().message, true);
         return;
@@ -88,10 +96,20 @@ void App::chooseReference(const fs::path& path) {
         state_.report("Could not use the picture: " + set.error().message, true);
         return;
     }
+    // Decoded once: the next frame's syncReferences finds these and only rebuilds the texture.
+    const std::size_t v = static_cast<std::size_t>(view);
+    ReferenceShown& shown = state_.referenceShown[v];
+    shown = ReferenceShown{};
+    shown.path = placed.path;
+    shown.aspect = pixels->aspect();
+    shown.sourceWidth = pixels->sourceWidth;
+    shown.sourceHeight = pixels->sourceHeight;
+    referencePixels_[v] = std::move(*pixels);
+    referenceTextureStale_ = true;
     state_.showReferenceWindow = true;
     state_.report("Reference image for the " + std::string(toString(view)) +
-                  " view: " + path.filename().string() + " (" + std::to_string(pixels->sourceWidth) + " x " +
-                  std::to_string(pixels->sourceHeight) + ")");
+                  " view: " + path.filename().string() + " (" + std::to_string(shown.sourceWidth) + " x " +
+                  std::to_string(shown.sourceHeight) + ")");
 }
 
 void App::toggleReference() {

@@ -1,6 +1,7 @@
 // Reference images without a window (app/reference.hpp): reading pictures, refusing what is not one,
 // where a picture lies on the canvas, and moving, scaling and turning it; and the session's undo of them.
 #include "app/reference.hpp"
+#include "app/canvas_view.hpp"
 #include "app/history.hpp"
 
 #include "temp_dir.hpp"
@@ -317,6 +318,45 @@ TEST(ReferencePixels, SrgbBytesAreDecodedForTheLinearInterfaceTexture) {
         EXPECT_LE(srgbToLinearByte(static_cast<std::uint8_t>(i - 1)),
                   srgbToLinearByte(static_cast<std::uint8_t>(i)));
     }
+}
+
+}  // namespace
+}  // namespace sf::editor
+
+namespace sf::editor {
+namespace {
+
+TEST(ReferencePlacement, HomeFramesThePictureWithTheCurves) {
+    // What the canvas's Home does: the picture's outline framed with the curves, every corner on screen.
+    CanvasView view;
+    view.setViewport({800.0f, 600.0f});
+    Polyline profile;
+    profile.points = {{0.0f, 0.0f}, {1.0f, 0.5f}, {2.0f, 0.2f}};
+    ReferenceImage image;
+    image.centre = {6.0f, 3.0f};
+    image.height = 4.0f;
+    image.rotation = -90.0f;
+    const Polyline outline = referenceOutline(image, 0.6f);
+    const std::vector<const Polyline*> curves{&profile, &outline};
+    ASSERT_TRUE(view.frame(curves));
+    for (const Polyline* curve : curves) {
+        const std::vector<glm::vec2>* points = &curve->points;
+        for (glm::vec2 p : *points) {
+            const glm::vec2 s = view.toScreen(p);
+            EXPECT_GE(s.x, 0.0f);
+            EXPECT_LE(s.x, 800.0f);
+            EXPECT_GE(s.y, 0.0f);
+            EXPECT_LE(s.y, 600.0f);
+        }
+    }
+    // The picture alone (no curves yet) is framed too.
+    CanvasView alone;
+    alone.setViewport({800.0f, 600.0f});
+    const std::vector<const Polyline*> only{&outline};
+    ASSERT_TRUE(alone.frame(only));
+    const glm::vec2 centre = alone.toScreen(image.centre);
+    EXPECT_NEAR(centre.x, 400.0f, 1.0f);
+    EXPECT_NEAR(centre.y, 300.0f, 1.0f);
 }
 
 }  // namespace
