@@ -48,4 +48,15 @@ const char* toString(Theme theme) {
     return theme == Theme::Light ? "light" : "dark";
 }
 
+std::string fitText(std::string_view text, float room, const std::function<float(std::string_view)>& width) {
+    if (width(text) <= room) return std::string(text);
+    std::string shown(text);
+    while (!shown.empty() && width(shown + "...") > room) {
+        // One whole UTF-8 character off the end: its continuation bytes, then its first byte.
+        while (!shown.empty() && (static_cast<unsigned char>(shown.back()) & 0xC0) == 0x80) shown.pop_back();
+        if (!shown.empty()) shown.pop_back();
+    }
+    return shown + "...";
+}
+
 }  // namespace sf::editor

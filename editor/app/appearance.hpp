@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -28,5 +29,11 @@ struct UiFont {
 enum class Theme { Dark, Light };
 [[nodiscard]] bool parseTheme(std::string_view text, Theme& out);
 [[nodiscard]] const char* toString(Theme theme);
+
+// `text` cut to fit `room` (in whatever unit `width` measures: pixels of the interface font) with "..."
+// at the end, whole UTF-8 characters only; as it is when it fits. Room for not even "..." gives "...".
+// The status bar's message, which must stop short of the frame figures beside it.
+[[nodiscard]] std::string fitText(std::string_view text, float room,
+                                  const std::function<float(std::string_view)>& width);
 
 }  // namespace sf::editor

@@ -20,7 +20,6 @@ namespace {
 
 // Colours: the active layer bright, other layers the same hue faint, onion skins in two tints that
 // read as "before" (warm) and "after" (cool), as in 2D animation packages.
-constexpr ImU32 kBackground = IM_COL32(28, 30, 34, 255);
 constexpr ImU32 kGridMinor = IM_COL32(255, 255, 255, 16);
 constexpr ImU32 kGridMajor = IM_COL32(255, 255, 255, 38);
 constexpr ImU32 kAxisY = IM_COL32(120, 130, 150, 110);     // x = 0
@@ -485,7 +484,7 @@ void Canvas::draw(EditorState& state) {
     ImDrawList* list = ImGui::GetWindowDrawList();
     const ImVec2 end{cursor.x + regionSize.x, cursor.y + regionSize.y};
     list->PushClipRect(cursor, end, true);
-    list->AddRectFilled(cursor, end, kBackground);
+    // No background quad: the app clears the canvas's rectangle to kCanvasBackground (canvas.hpp).
     const ToPixels map{view_, origin};
     drawReference(list, map, state);  // under the grid, so the grid reads over the picture
 

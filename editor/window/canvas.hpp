@@ -24,7 +24,14 @@
 #include "app/canvas_view.hpp"
 #include "window/state.hpp"
 
+#include <array>
+
 namespace sf::editor {
+
+// The canvas's background, (28, 30, 34) as ImGui colours are written (linear values into the sRGB
+// frame). The app clears the canvas's rectangle to it under the UI (frame_loop.cpp); the canvas draws
+// no background quad of its own.
+inline constexpr std::array<float, 4> kCanvasBackground{28.0f / 255.0f, 30.0f / 255.0f, 34.0f / 255.0f, 1.0f};
 
 class Canvas {
 public:

@@ -204,17 +204,25 @@ void drawComponentsPanel(EditorState& state) {
     const Document& doc = state.session.document();
     const bool hasSelection = state.selectedComponent() != nullptr;
 
-    if (ImGui::Button("New lathe")) state.request(Action::NewLathe);
-    ImGui::SameLine();
-    if (ImGui::Button("New sweep")) state.request(Action::NewSweep);
+    // The buttons flow onto a second row when the panel is too narrow for one (2x interface scale in a
+    // small window), so none is cut off.
+    bool first = true;
+    const auto button = [&](const char* label) {
+        const float width = ImGui::CalcTextSize(label).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+        if (!first) {
+            const float right = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + width;
+            if (right <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
+        }
+        first = false;
+        return ImGui::Button(label);
+    };
+    if (button("New lathe")) state.request(Action::NewLathe);
+    if (button("New sweep")) state.request(Action::NewSweep);
     ImGui::BeginDisabled(!hasSelection);
-    ImGui::SameLine();
-    if (ImGui::Button("Duplicate")) state.request(Action::Duplicate);
-    ImGui::SameLine();
-    if (ImGui::Button("Mirror")) state.request(Action::Mirror);
+    if (button("Duplicate")) state.request(Action::Duplicate);
+    if (button("Mirror")) state.request(Action::Mirror);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("A mirrored copy across x that follows its source");
-    ImGui::SameLine();
-    if (ImGui::Button("Delete")) state.request(Action::Delete);
+    if (button("Delete")) state.request(Action::Delete);
     ImGui::EndDisabled();
     ImGui::Separator();
 

@@ -210,7 +210,29 @@ void App::frame() {
         !forcePresent_ && !options_.benchmarkFrames && uiHash == presentedHash_ && !viewport_.drewLastFrame();
     Result<PresentResult> presented = PresentResult::Presented;
     if (!same) {
-        const auto recordUi = [&](VkCommandBuffer cmd) { ImGui_ImplVulkan_RenderDrawData(drawData, cmd); };
+        // The canvas's background is cleared, not drawn: on lavapipe a full-canvas quad costs as much as
+        // the picture traced over it (measured: 1.5-2 ms a frame at 1600x900), a rectangle clear next
+        // to nothing. Its colour is written as ImGui's are (as linear values), so it looks the same.
+        VkClearRect canvasRect{};
+        const float x0 = std::max(canvasMin_.x * pixelScale, 0.0f),
+                    y0 = std::max(canvasMin_.y * pixelScale, 0.0f);
+        const float x1 = std::min((canvasMin_.x + canvasSize_.x) * pixelScale, static_cast<float>(fbWidth));
+        const float y1 = std::min((canvasMin_.y + canvasSize_.y) * pixelScale, static_cast<float>(fbHeight));
+        if (x1 - x0 >= 1.0f && y1 - y0 >= 1.0f) {
+            canvasRect.rect.offset = {static_cast<std::int32_t>(x0), static_cast<std::int32_t>(y0)};
+            canvasRect.rect.extent = {static_cast<std::uint32_t>(x1) - static_cast<std::uint32_t>(x0),
+                                      static_cast<std::uint32_t>(y1) - static_cast<std::uint32_t>(y0)};
+            canvasRect.layerCount = 1;
+        }
+        const auto recordUi = [&](VkCommandBuffer cmd) {
+            if (canvasRect.layerCount == 1) {
+                VkClearAttachment attachment{};
+                attachment.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
+                for (int c = 0; c < 4; ++c) attachment.clearValue.color.float32[c] = kCanvasBackground[c];
+                vkCmdClearAttachments(cmd, 1, &attachment, 1, &canvasRect);
+            }
+            ImGui_ImplVulkan_RenderDrawData(drawData, cmd);
+        };
         const std::array<float, 4> clear{background.x, background.y, background.z, 1.0f};
         if (swapchain_) {
             presented = vulkan::presentRecorded(*swapchain_, recordUi, clear, underlays);

@@ -1,5 +1,6 @@
 // The editor window's layout: where the panels go, the menu bar and the status bar. The File menu is
 // window/file_actions.cpp's.
+#include "app/appearance.hpp"
 #include "window/editor_app.hpp"
 #include "window/panels.hpp"
 
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace sf::editor {
 
@@ -160,16 +162,24 @@ void App::statusBar() {
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
     if (ImGui::Begin("##status", nullptr, flags)) {
-        if (state_.statusIsError) {
-            ImGui::TextColored({1.0f, 0.45f, 0.4f, 1.0f}, "%s", state_.status.c_str());
-        } else {
-            ImGui::TextUnformatted(state_.status.c_str());
-        }
         char right[160];
         std::snprintf(right, sizeof right, "frame %.1f   %zu components   %zu regenerated   %.1f ms",
                       static_cast<double>(state_.frame), state_.session.document().size(),
                       state_.times.regen.regenerated, state_.times.totalMs);
-        ImGui::SameLine(std::max(ImGui::GetWindowWidth() - ImGui::CalcTextSize(right).x - 12.0f, 0.0f));
+        const float rightX = std::max(ImGui::GetWindowWidth() - ImGui::CalcTextSize(right).x - 12.0f, 0.0f);
+        // The message stops short of the figures (a long one at 2x would run under them): cut with "..."
+        // and shown whole in a tooltip.
+        const float room = rightX - ImGui::GetCursorPosX() - ImGui::CalcTextSize("   ").x;
+        const std::string shown = fitText(state_.status, room, [](std::string_view t) {
+            return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x;
+        });
+        if (state_.statusIsError) {
+            ImGui::TextColored({1.0f, 0.45f, 0.4f, 1.0f}, "%s", shown.c_str());
+        } else {
+            ImGui::TextUnformatted(shown.c_str());
+        }
+        if (shown != state_.status && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", state_.status.c_str());
+        ImGui::SameLine(rightX);
         ImGui::TextDisabled("%s", right);
     }
     ImGui::End();

@@ -47,3 +47,20 @@ TEST(Theme, DarkAndLightAndNothingElse) {
 
 }  // namespace
 }  // namespace sf::editor
+
+namespace sf::editor {
+namespace {
+
+TEST(FitText, CutsWholeCharactersAndEndsWithDots) {
+    // One unit a byte: "é" (2 bytes) is 2 wide.
+    const auto bytes = [](std::string_view t) { return static_cast<float>(t.size()); };
+    EXPECT_EQ(fitText("short", 10.0f, bytes), "short");
+    EXPECT_EQ(fitText("a longer message", 10.0f, bytes), "a longe...");
+    EXPECT_EQ(fitText("caf\xc3\xa9 au lait", 7.0f, bytes), "caf...") << "never half of the e-acute";
+    EXPECT_EQ(fitText("caf\xc3\xa9 au lait", 8.0f, bytes), "caf\xc3\xa9...");
+    EXPECT_EQ(fitText("anything", 1.0f, bytes), "...");
+    EXPECT_EQ(fitText("", 0.0f, bytes), "");
+}
+
+}  // namespace
+}  // namespace sf::editor

@@ -312,6 +312,16 @@ protected:
         return ok;
     }
     void keep(const std::string& name) { keepScreenshot(display(), window_, name); }
+    // In the file dialog just opened: waits for it to give its name field the focus, replaces the name
+    // with `path` and presses Enter. `shot` names a screenshot of the open dialog (empty: none).
+    void chooseInDialog(const fs::path& path, const std::string& shot = {}) {
+        std::this_thread::sleep_for(800ms);
+        if (!shot.empty()) keep(shot);
+        ASSERT_TRUE(xdotool(display(), {"key", "ctrl+a"}));
+        ASSERT_TRUE(xdotool(display(), {"type", "--delay", "30", path.string()}));
+        std::this_thread::sleep_for(300ms);
+        ASSERT_TRUE(key("Return"));
+    }
     void strokeShowsAndSaves(const std::vector<std::string>& env);
     std::vector<std::uint32_t> viewportShot() {
         // Inset a little: the overlay text runs along the viewport's top and bottom edges.
@@ -939,12 +949,7 @@ TEST_F(EditorWindowTest, TheFirstSaveOfTheDefaultSceneAsksWhereThroughTheFileDia
     ASSERT_TRUE(key("n"));  // a new lathe joins the default scene's components
     ASSERT_NO_FATAL_FAILURE(stroke(humpStroke()));
     ASSERT_TRUE(key("ctrl+s"));
-    std::this_thread::sleep_for(800ms);  // the dialog opens and gives its name field the focus
-    keep("first-save-dialog");
-    ASSERT_TRUE(xdotool(display(), {"key", "ctrl+a"}));
-    ASSERT_TRUE(xdotool(display(), {"type", "--delay", "30", file.string()}));
-    std::this_thread::sleep_for(300ms);
-    ASSERT_TRUE(key("Return"));
+    ASSERT_NO_FATAL_FAILURE(chooseInDialog(file, "first-save-dialog"));
     const std::optional<std::string> saved = editor.waitForLine("saved ", 30s);
     ASSERT_TRUE(saved.has_value()) << editor.stderrText();
     EXPECT_EQ(fs::path(saved->substr(6)), file);
@@ -970,11 +975,7 @@ TEST_F(EditorWindowTest, CtrlShiftEExportsTheTimelineAsGltf) {
     ASSERT_NO_FATAL_FAILURE(start(editor));
     ASSERT_TRUE(moveTo(viewport_.cx(), viewport_.cy()));
     ASSERT_TRUE(key("ctrl+shift+e"));
-    std::this_thread::sleep_for(800ms);  // the dialog opens and gives its name field the focus
-    ASSERT_TRUE(xdotool(display(), {"key", "ctrl+a"}));
-    ASSERT_TRUE(xdotool(display(), {"type", "--delay", "30", out.string()}));
-    std::this_thread::sleep_for(300ms);
-    ASSERT_TRUE(key("Return"));
+    ASSERT_NO_FATAL_FAILURE(chooseInDialog(out));
     const std::optional<std::string> exported = editor.waitForLine("exported ", 60s);
     ASSERT_TRUE(exported.has_value()) << editor.stderrText();
     EXPECT_EQ(fs::path(exported->substr(9)), out);
@@ -1060,12 +1061,7 @@ TEST_F(EditorWindowTest, AReferenceImageChosenInTheFileDialogShowsUnderTheCanvas
 
     ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
     ASSERT_TRUE(key("ctrl+r"));
-    std::this_thread::sleep_for(800ms);  // the dialog opens and gives its name field the focus
-    keep("reference-dialog");
-    ASSERT_TRUE(xdotool(display(), {"key", "ctrl+a"}));
-    ASSERT_TRUE(xdotool(display(), {"type", "--delay", "30", picture.string()}));
-    std::this_thread::sleep_for(300ms);
-    ASSERT_TRUE(key("Return"));
+    ASSERT_NO_FATAL_FAILURE(chooseInDialog(picture, "reference-dialog"));
     const std::optional<std::string> loaded = editor.waitForLine("reference lathe ", 30s);
     ASSERT_TRUE(loaded.has_value()) << editor.stderrText();
     EXPECT_EQ(fs::path(loaded->substr(16)), picture);
@@ -1134,11 +1130,7 @@ TEST_F(EditorWindowTest, AMissingOrBrokenReferenceImageIsReportedAndLosesNothing
     ASSERT_NO_FATAL_FAILURE(start(second));
     ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
     ASSERT_TRUE(key("ctrl+r"));
-    std::this_thread::sleep_for(800ms);
-    ASSERT_TRUE(xdotool(display(), {"key", "ctrl+a"}));
-    ASSERT_TRUE(xdotool(display(), {"type", "--delay", "30", notPicture.string()}));
-    std::this_thread::sleep_for(300ms);
-    ASSERT_TRUE(key("Return"));
+    ASSERT_NO_FATAL_FAILURE(chooseInDialog(notPicture));
     const std::optional<std::string> refused = second.waitForLine("status Could not use the picture", 30s);
     ASSERT_TRUE(refused.has_value()) << second.stderrText();
     EXPECT_NE(refused->find("is not a picture"), std::string::npos) << *refused;
