@@ -115,6 +115,7 @@ int run(int argc, char** argv) {
                                                                                 : "auto";
             }
             options.play = invocation->play;
+            options.frame = invocation->frame;
             options.benchmarkFrames = invocation->editorBenchmark;
             options.benchmarkDraws = invocation->editorDraws;
             options.printLayout = invocation->printLayout;

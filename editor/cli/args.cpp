@@ -501,7 +501,7 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
         if (value(ValueOption::Join)) return onlyFor("--join", "render");
         if (value(ValueOption::Tolerance)) return onlyFor("--tolerance", "export to glTF");
         if (value(ValueOption::Output)) return onlyFor("-o", "export and render");
-        if (value(ValueOption::Frame)) return onlyFor("--frame", "export and render");
+        if (value(ValueOption::Frame) && !editor) return onlyFor("--frame", "export, render and the editor");
         if (value(ValueOption::Frames) && !bench) {
             return fail(
                 "option --frames is only for export and render (--frames A-B) and bench (--frames N)");
@@ -677,6 +677,11 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
         if (draw && !invocation.editorBenchmark) {
             return fail("option --draw needs --benchmark N (sketchform FILE --benchmark N --draw)");
         }
+        if (auto text = value(ValueOption::Frame)) {  // the frame the editor opens at
+            Result<float> frame = frameOption(*text);
+            if (!frame) return frame.error();
+            invocation.frame = *frame;
+        }
         invocation.play = play;
         invocation.printLayout = printLayout;
         invocation.editorDraws = draw;
@@ -691,10 +696,10 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
 
 std::string usageText(std::string_view program) {
     std::string text = R"(Usage:
-  {p} [FILE] [--size WxH] [--device NAME] [--play] [--benchmark N [--draw]] [--print-layout]
+  {p} [FILE] [--size WxH] [--device NAME] [--frame N] [--play] [--benchmark N [--draw]] [--print-layout]
       Open the editor on FILE (.sketchform; a file that does not exist yet is a new project
       that Save writes there). Without FILE: an untitled copy of the default scene. Needs a
-      display. --play starts playing the timeline; --benchmark N draws N frames as fast as
+      display. --frame N opens it at frame N; --play starts playing the timeline; --benchmark N draws N frames as fast as
       possible and prints the frame time split (UI, regeneration, drawing, presenting), with
       --draw while strokes are drawn on the canvas;
       --print-layout prints where the canvas and viewport are, for scripts driving the window.

@@ -329,6 +329,7 @@ void App::startSession() {
     if (!state_.session.document().components().empty()) {
         state_.selected = state_.session.document().components().front().id;
     }
+    if (options_.frame) state_.frame = *options_.frame;
     state_.playing = options_.play;
 
     if (options_.benchmarkFrames) return;  // a measurement leaves no traces and asks nothing

@@ -24,7 +24,8 @@ struct EditorOptions {
     // preference. "gpu" on a device that cannot run the GPU vertex pass stops the editor saying why;
     // the preference asking for it falls back to the CPU path with a message instead.
     std::string regen;
-    bool play = false;  // --play: start playing the timeline
+    bool play = false;           // --play: start playing the timeline
+    std::optional<float> frame;  // --frame N: the frame shown at the start (default: the timeline's start)
     // --benchmark N: draw N frames as fast as they come (no waiting for events, no autosave, no
     // dialogs; every frame presented, even one identical to the last, which the editor otherwise skips),
     // then print the frame time split (median and 95th percentile of UI, regeneration,

@@ -369,6 +369,9 @@ TEST(Args, TheEditorTakesItsWindowSizeDevicePlaybackAndBenchmarkOptions) {
     EXPECT_EQ(editor.editorBenchmark, 300);
     EXPECT_TRUE(editor.editorDraws);
     EXPECT_TRUE(editor.printLayout);
+    EXPECT_FALSE(editor.frame.has_value());
+    EXPECT_EQ(parseOk({"crab.sketchform", "--frame", "7"}).frame, 7.0f) << "the frame it opens at";
+    EXPECT_NE(parseError({"crab.sketchform", "--frame", "x"}).find("--frame"), std::string::npos);
     const Invocation plain = parseOk({});
     EXPECT_FALSE(plain.play);
     EXPECT_FALSE(plain.editorBenchmark.has_value());
