@@ -42,7 +42,9 @@ add_library(sf_editor_core STATIC app/history.cpp app/stroke.cpp app/layers.cpp 
                                   app/clipboard.cpp app/appearance.cpp app/selection.cpp
                                   app/fuse_selection.cpp app/reference.cpp)
 target_include_directories(sf_editor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sf_editor_core PRIVATE PkgConfig::STB)
+# oneTBB (as the Evaluator's pool): the reference picture layer is composed a band of rows per worker.
+find_package(TBB REQUIRED)
+target_link_libraries(sf_editor_core PRIVATE PkgConfig::STB TBB::tbb)
 target_link_libraries(sf_editor_core PUBLIC sf_io sf_anim sf_scene sf_geometry sf_core)
 sketchform_warnings(sf_editor_core)
 

@@ -1,6 +1,7 @@
 // app/reference.hpp: reference images under the canvas (issue 17) without a window: reading a picture,
 // where it lies on the canvas, moving, scaling and rotating it, and the lines that describe it. The
-// placement itself is the Document's (scene/reference.hpp); window/canvas.cpp draws the pixels.
+// placement itself is the Document's (scene/reference.hpp); composeReferenceLayer makes what the canvas
+// shows, which the window copies in under its grid and curves (window/reference_images.cpp).
 //
 // Who may include: editor/ only. No ImGui, GLFW or Vulkan.
 //
@@ -8,9 +9,11 @@
 // frame). Refused, with a sentence naming the file: one that cannot be read, one over
 // kMaxReferenceFileBytes, one that is not a picture stb_image reads, and one wider or taller than
 // kMaxReferenceSide pixels (checked from its header, before any pixel is decoded). A picture larger
-// than the canvas needs is kept downscaled to kReferenceDisplaySide on its longer side (what the canvas
-// shows: the interface's texture is shared with the font and stays within every GPU's limits).
+// than the canvas needs is kept downscaled to kReferenceDisplaySide on its longer side (16 MiB at most
+// in memory, and finer than any canvas shows it).
 #pragma once
+
+#include "app/canvas_view.hpp"
 
 #include <sketchform/core/result.hpp>
 #include <sketchform/geometry/polyline.hpp>
@@ -64,10 +67,18 @@ struct ReferenceSize {
 };
 [[nodiscard]] Result<ReferenceSize> referenceSize(const std::filesystem::path& path);
 
-// The interface draws into sRGB targets, which encode what they are given as linear light: a picture's
-// sRGB bytes go into the interface texture decoded (this, per colour byte; alpha stays), so they show
-// as they are in the file and blend over the canvas in linear light.
-[[nodiscard]] std::uint8_t srgbToLinearByte(std::uint8_t srgb);
+// The canvas's picture layer: the canvas's background with the picture over it, as the window shows it
+// under the grid and the curves, composed on the CPU for a canvas of width x height framebuffer pixels
+// (`pixelScale` of them to a window pixel, the unit of `view`). Bilinear in linear light, blended at the
+// picture's opacity (times its own alpha) over `background` (linear RGB, 0..1); 8-bit sRGB-encoded RGBA
+// rows, top first, in the result's rgba (its sourceWidth and sourceHeight are left 0). The window
+// uploads it and copies it in each frame: drawing the picture as a texture instead costs lavapipe about
+// 2.5 ms every frame, this costs only when the view or the picture changes. An empty canvas size gives
+// an empty layer; a hidden or empty picture, or one with no pixels, gives the background alone.
+[[nodiscard]] ReferencePixels composeReferenceLayer(const ReferencePixels& picture,
+                                                    const ReferenceImage& image, const CanvasView& view,
+                                                    int width, int height, float pixelScale,
+                                                    const std::array<float, 3>& background);
 
 // The picture's corners on the canvas (canvas units, +y up), in the picture's own order: top left, top
 // right, bottom right, bottom left. `aspect` is its width over its height (non-finite or <= 0: 1).

@@ -14,8 +14,6 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <cstring>
-#include <span>
 #include <string>
 #include <string_view>
 
@@ -207,7 +205,7 @@ void App::addInterfaceFonts(float scale) {
     io.FontGlobalScale = uiFont_.globalScale;
 }
 
-// Dear ImGui's Vulkan backend and its one texture (the font atlas, with the reference images in it).
+// Dear ImGui's Vulkan backend and its one texture (the font atlas).
 Result<void> App::startImGuiVulkan() {
     ImGui_ImplVulkan_InitInfo init{};
     init.Instance = vulkan::instance(*context_);
@@ -233,60 +231,6 @@ Result<void> App::startImGuiVulkan() {
     if (!fonts) return fonts.error();
     ImGui_ImplVulkan_DestroyFontUploadObjects();
     return {};
-}
-
-// Dear ImGui 1.86's Vulkan backend draws from one texture, the font atlas (DESIGN.md), so a reference
-// image is a custom rectangle of the atlas: the atlas is rebuilt with the fonts and the pictures, and
-// the backend restarted to upload it (its font texture cannot be replaced otherwise). Between frames
-// only: the atlas is locked inside one.
-Result<void> App::rebuildInterfaceTexture(std::span<const ReferencePixels* const> pictures,
-                                          std::span<ReferenceShown> shown) {
-    context_->waitIdle();
-    ImGui_ImplVulkan_Shutdown();
-    imguiVulkan_ = false;
-    // The backend allocates its descriptor set from our pool and never frees it: start the pool afresh.
-    vkResetDescriptorPool(vulkan::device(*context_), imguiPool_, 0);
-
-    ImGuiIO& io = ImGui::GetIO();
-    io.Fonts->Clear();
-    addInterfaceFonts(state_.preferences.uiScale);
-    // Wide enough for the widest picture; the others pack beside or below it, and the height is what the
-    // packing needs (no power of two). referenceDisplaySide keeps the whole within the device's limit.
-    int width = 0;
-    std::vector<int> ids(pictures.size(), -1);
-    for (std::size_t i = 0; i < pictures.size(); ++i) {
-        if (!pictures[i]) continue;
-        width = std::max(width, pictures[i]->width + 2);
-        ids[i] = io.Fonts->AddCustomRectRegular(pictures[i]->width, pictures[i]->height);
-    }
-    io.Fonts->TexDesiredWidth = width > 0 ? std::max(1024, width) : 0;
-    io.Fonts->Flags |= ImFontAtlasFlags_NoPowerOfTwoHeight;
-    unsigned char* pixels = nullptr;
-    int atlasWidth = 0, atlasHeight = 0;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &atlasWidth, &atlasHeight);
-    for (std::size_t i = 0; i < pictures.size(); ++i) {
-        if (ids[i] < 0 || !pixels) continue;
-        const ImFontAtlasCustomRect* rect = io.Fonts->GetCustomRectByIndex(ids[i]);
-        if (!rect || !rect->IsPacked()) {
-            shown[i].ready = false;
-            shown[i].problem = "it does not fit in the interface texture";
-            continue;
-        }
-        const ReferencePixels& p = *pictures[i];
-        const std::size_t row = static_cast<std::size_t>(p.width) * 4;
-        for (int y = 0; y < p.height; ++y) {
-            unsigned char* to = pixels + (static_cast<std::size_t>(rect->Y + y) * atlasWidth + rect->X) * 4;
-            const std::uint8_t* from = p.rgba.data() + static_cast<std::size_t>(y) * row;
-            for (std::size_t k = 0; k < row; ++k) {
-                to[k] = k % 4 == 3 ? from[k] : srgbToLinearByte(from[k]);  // see srgbToLinearByte
-            }
-        }
-        ImVec2 uv0, uv1;
-        io.Fonts->CalcCustomRectUV(rect, &uv0, &uv1);
-        shown[i].ready = true;
-        shown[i].u0 = uv0.x, shown[i].v0 = uv0.y, shown[i].u1 = uv1.x, shown[i].v1 = uv1.y;
-    }
-    return startImGuiVulkan();
 }
 
 void App::loadSettings() {
@@ -364,6 +308,7 @@ void App::shutdown() {
     if (imguiPool_) vkDestroyDescriptorPool(vulkan::device(*context_), imguiPool_, nullptr);
     imguiPool_ = VK_NULL_HANDLE;
     viewport_.release();
+    referenceTarget_.reset();
     renderer_.reset();
     swapchain_.reset();
     hostFrame_.reset();

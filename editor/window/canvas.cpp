@@ -253,23 +253,17 @@ const ReferenceImage* shownReference(const EditorState& state) {
     return &image;
 }
 
-void drawReference(ImDrawList* list, const ToPixels& map, const EditorState& state) {
+// The picture itself is the app's layer under the canvas (App::referenceLayer, composed on the CPU);
+// the canvas marks its outline while it is being adjusted.
+void drawReferenceOutline(ImDrawList* list, const ToPixels& map, const EditorState& state) {
     const ReferenceImage* image = shownReference(state);
-    if (!image || image->opacity <= 0.0f) return;
+    if (!image || !state.adjustReference) return;
     const ReferenceShown& shown =
         state.referenceShown[static_cast<std::size_t>(referenceViewFor(state.selectedComponent()))];
     const std::array<glm::vec2, 4> corners = referenceCorners(*image, shown.aspect);
-    const int alpha = static_cast<int>(std::lround(255.0f * std::clamp(image->opacity, 0.0f, 1.0f)));
-    // Dear ImGui 1.86's Vulkan backend binds its one texture, which holds the picture (see
-    // App::rebuildInterfaceTexture): the font atlas's id is that texture.
-    list->AddImageQuad(ImGui::GetIO().Fonts->TexID, map(corners[0]), map(corners[1]), map(corners[2]),
-                       map(corners[3]), {shown.u0, shown.v0}, {shown.u1, shown.v0}, {shown.u1, shown.v1},
-                       {shown.u0, shown.v1}, IM_COL32(255, 255, 255, alpha));
-    if (state.adjustReference) {
-        std::array<ImVec2, 4> outline{};
-        for (std::size_t i = 0; i < 4; ++i) outline[i] = map(corners[i]);
-        list->AddPolyline(outline.data(), 4, kAnchor, ImDrawFlags_Closed, 1.5f);
-    }
+    std::array<ImVec2, 4> outline{};
+    for (std::size_t i = 0; i < 4; ++i) outline[i] = map(corners[i]);
+    list->AddPolyline(outline.data(), 4, kAnchor, ImDrawFlags_Closed, 1.5f);
 }
 
 }  // namespace
@@ -484,9 +478,10 @@ void Canvas::draw(EditorState& state) {
     ImDrawList* list = ImGui::GetWindowDrawList();
     const ImVec2 end{cursor.x + regionSize.x, cursor.y + regionSize.y};
     list->PushClipRect(cursor, end, true);
-    // No background quad: the app clears the canvas's rectangle to kCanvasBackground (canvas.hpp).
+    // No background quad and no picture: the app clears the canvas's rectangle to kCanvasBackground, or
+    // copies the picture layer (with that background) into it (canvas.hpp).
     const ToPixels map{view_, origin};
-    drawReference(list, map, state);  // under the grid, so the grid reads over the picture
+    drawReferenceOutline(list, map, state);
 
     drawGrid(list, view_, map, origin, size);
 

@@ -8,8 +8,9 @@
 // they were drawn with a mark where each is keyed on the generating curve, onion skins of the previous
 // and next keys while the component has keys (Preferences::onionSkins), the stroke being drawn, and a
 // legend with a hint; under all of them the view's reference image (scene/reference.hpp) when it has a
-// shown one. With EditorState::adjustReference, a left drag moves the picture instead of drawing, the
-// wheel scales it about the pointer and Shift + wheel turns it (each one undo step).
+// shown one (the app's picture layer: App::referenceLayer). With EditorState::adjustReference, a left drag
+// moves the picture instead of drawing, the wheel scales it about the pointer and Shift + wheel turns it
+// (each one undo step).
 //
 // Input (through ImGui's io, while the mouse is over the canvas): left drag draws into the active
 // layer (one undo step on release; a refused stroke is reported and changes nothing; with nothing
@@ -29,8 +30,8 @@
 namespace sf::editor {
 
 // The canvas's background, (28, 30, 34) as ImGui colours are written (linear values into the sRGB
-// frame). The app clears the canvas's rectangle to it under the UI (frame_loop.cpp); the canvas draws
-// no background quad of its own.
+// frame). The app clears the canvas's rectangle to it under the UI, or copies in the picture layer
+// composed over it (frame_loop.cpp); the canvas draws no background quad of its own.
 inline constexpr std::array<float, 4> kCanvasBackground{28.0f / 255.0f, 30.0f / 255.0f, 34.0f / 255.0f, 1.0f};
 
 class Canvas {

@@ -5,7 +5,7 @@
 //   layout.cpp        where the panels go, the menu bar, the status bar
 //   actions.cpp       the action table: what each Action (app/keymap.hpp) does, and the shortcuts
 //   file_actions.cpp  the File menu and its files: new, open, save, export, render, the file dialog's use
-//   reference_images.cpp  the reference images: loading them into the interface texture, their window
+//   reference_images.cpp  the reference images: reading them, the canvas's picture layer, their window
 //   dialogs.cpp       the dialogs of "Never lose work" (unsaved changes, a file that failed to open, crash
 //                     recovery) and the Preferences window
 //
@@ -83,8 +83,6 @@ private:
     Result<void> initImGui();
     void addInterfaceFonts(float scale);
     Result<void> startImGuiVulkan();
-    Result<void> rebuildInterfaceTexture(std::span<const ReferencePixels* const> pictures,
-                                         std::span<ReferenceShown> shown);
     void loadSettings();
     void startSession();
     void shutdown();
@@ -136,7 +134,7 @@ private:
     void startFuse();
     // reference_images.cpp: the pictures under the canvas (issue 17).
     void syncReferences();
-    [[nodiscard]] int referenceDisplaySide() const;
+    RenderTarget* referenceLayer(float pixelScale);
     void referenceWindow();
     void chooseReference(const std::filesystem::path& path);
     void toggleReference();
@@ -213,10 +211,22 @@ private:
     bool forcePresent_ = true;
     std::uint64_t presentedHash_ = 0;
     std::uint64_t framesPresented_ = 0;
-    // The decoded reference pictures per view (what the interface texture was last built with).
+    // The decoded reference pictures per view.
     std::array<std::optional<ReferencePixels>, kReferenceViewCount> referencePixels_;
-    bool referenceTextureStale_ = false;  // a chosen picture is decoded but not yet in the texture
-    UiFont uiFont_;                       // the interface font initImGui loaded (app/appearance.hpp)
+    // The canvas's picture layer on the GPU and what it was composed from (referenceLayer).
+    struct LayerKey {
+        ReferenceView view = ReferenceView::Lathe;
+        ReferenceImage image;
+        glm::vec2 centre{0.0f};
+        float zoom = 0.0f;
+        int width = 0, height = 0;
+        float pixelScale = 1.0f;
+        bool operator==(const LayerKey&) const = default;
+    };
+    std::optional<RenderTarget> referenceTarget_;
+    std::optional<LayerKey> layerKey_;
+    bool layerShown_ = false;  // the last frame had the layer under its canvas
+    UiFont uiFont_;            // the interface font initImGui loaded (app/appearance.hpp)
     ComponentId printedSelection_ = kNoComponent;
     Layer printedLayer_ = Layer::Profile;
     SceneScale printedScene_;

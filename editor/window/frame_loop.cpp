@@ -194,6 +194,15 @@ void App::frame() {
     ImGui::Render();
     ImDrawData* drawData = ImGui::GetDrawData();
     std::vector<vulkan::Underlay> underlays;
+    // The canvas's picture layer (with the canvas's background in it), under the grid and the curves.
+    RenderTarget* layer = referenceLayer(pixelScale);
+    if ((layer != nullptr) != layerShown_) forcePresent_ = true;  // shown or hidden: the canvas changed
+    layerShown_ = layer != nullptr;
+    if (layer) {
+        underlays.push_back({layer, static_cast<std::int32_t>(std::lround(canvasMin_.x * pixelScale)),
+                             static_cast<std::int32_t>(std::lround(canvasMin_.y * pixelScale)),
+                             layer->width(), layer->height()});
+    }
     if (RenderTarget* target = viewport_.target()) {
         underlays.push_back({target, viewport_.pixelOrigin().x, viewport_.pixelOrigin().y,
                              viewport_.pixelSize().x, viewport_.pixelSize().y});
@@ -213,12 +222,12 @@ void App::frame() {
         // The canvas's background is cleared, not drawn: on lavapipe a full-canvas quad costs as much as
         // the picture traced over it (measured: 1.5-2 ms a frame at 1600x900), a rectangle clear next
         // to nothing. Its colour is written as ImGui's are (as linear values), so it looks the same.
-        VkClearRect canvasRect{};
+        VkClearRect canvasRect{};  // none where the picture layer (which has the background) lies
         const float x0 = std::max(canvasMin_.x * pixelScale, 0.0f),
                     y0 = std::max(canvasMin_.y * pixelScale, 0.0f);
         const float x1 = std::min((canvasMin_.x + canvasSize_.x) * pixelScale, static_cast<float>(fbWidth));
         const float y1 = std::min((canvasMin_.y + canvasSize_.y) * pixelScale, static_cast<float>(fbHeight));
-        if (x1 - x0 >= 1.0f && y1 - y0 >= 1.0f) {
+        if (!layer && x1 - x0 >= 1.0f && y1 - y0 >= 1.0f) {
             canvasRect.rect.offset = {static_cast<std::int32_t>(x0), static_cast<std::int32_t>(y0)};
             canvasRect.rect.extent = {static_cast<std::uint32_t>(x1) - static_cast<std::uint32_t>(x0),
                                       static_cast<std::uint32_t>(y1) - static_cast<std::uint32_t>(y0)};
@@ -403,7 +412,7 @@ void App::regenerate() {
 }
 
 void App::buildUi() {
-    syncReferences();  // may rebuild the interface texture: before the frame begins
+    syncReferences();  // pictures read before the canvas frames and draws
     ImGui_ImplVulkan_NewFrame();
     platform_.newFrame();
     if (options_.benchmarkFrames && options_.benchmarkDraws) scriptStroke();

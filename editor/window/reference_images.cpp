@@ -1,6 +1,7 @@
-// The reference images under the canvas (issue 17): keeping the pictures the interface texture holds in
-// step with the Document's, File > Reference image and its window, and the key that shows or hides one.
-// The placement logic is app/reference.hpp's; window/canvas.cpp draws the picture and drags it.
+// The reference images under the canvas (issue 17): keeping the decoded pictures in step with the
+// Document's, the canvas's picture layer (composed on the CPU, copied into the window under the UI),
+// File > Reference image and its window, and the key that shows or hides one. The placement logic is
+// app/reference.hpp's; window/canvas.cpp frames and drags the picture.
 #include "window/editor_app.hpp"
 #include "window/panels.hpp"
 
@@ -13,32 +14,31 @@ namespace sf::editor {
 
 namespace fs = std::filesystem;
 
-// Before the frame (the atlas cannot change inside one): every view whose picture changed (opened with
-// a project, chosen, removed, undone) is read again, and the interface texture rebuilt once for all.
-// A picture that cannot be read is reported once and left out; the Document keeps its placement, so
-// saving loses nothing and the picture shows again once it is back (File > Reference image > Reload).
-// The longer side a picture is kept at: kReferenceDisplaySide, or less where the device's textures are
-// smaller (the two views' pictures may stack in the interface texture, with the font above them).
-int App::referenceDisplaySide() const {
-    const int limit =
-        static_cast<int>(std::min<std::uint32_t>(context_->device().maxImageDimension2D, 1u << 15));
-    return std::clamp((limit - 512) / 2, 64, kReferenceDisplaySide);
+namespace {
+
+// For the end-to-end tests and scripts (--print-layout's stream): a view's picture is read and shown.
+void announce(std::ostream& out, std::size_t view, const ReferenceShown& shown) {
+    out << "reference " << toString(static_cast<ReferenceView>(view)) << ' ' << shown.path.string()
+        << std::endl;
 }
 
+}  // namespace
+
+// Every view whose picture changed (opened with a project, chosen, removed, undone) is read again. A
+// picture that cannot be read is reported once and left out; the Document keeps its placement, so saving
+// loses nothing and the picture shows again once it is back (the Reference image window's Reload).
 void App::syncReferences() {
     const References& references = state_.session.document().references();
-    bool changed = referenceTextureStale_;
-    referenceTextureStale_ = false;
     for (std::size_t v = 0; v < kReferenceViewCount; ++v) {
         const fs::path& wanted = references.views[v].path;
         ReferenceShown& shown = state_.referenceShown[v];
         if (shown.path == wanted) continue;
-        changed = true;
         shown = ReferenceShown{};
         shown.path = wanted;
         referencePixels_[v].reset();
+        layerKey_.reset();  // new pixels (a Reload keeps the path): compose the layer again
         if (wanted.empty()) continue;
-        Result<ReferencePixels> pixels = loadReferencePixels(wanted, referenceDisplaySide());
+        Result<ReferencePixels> pixels = loadReferencePixels(wanted);
         if (!pixels) {
             shown.problem = pixels.error().message;
             state_.report("Reference image (" + std::string(toString(static_cast<ReferenceView>(v))) +
@@ -46,35 +46,63 @@ void App::syncReferences() {
                           true);
             continue;
         }
+        shown.ready = true;
         shown.aspect = pixels->aspect();
         shown.sourceWidth = pixels->sourceWidth;
         shown.sourceHeight = pixels->sourceHeight;
         referencePixels_[v] = std::move(*pixels);
+        announce(out_, v, shown);
     }
-    if (!changed) return;
-    std::array<const ReferencePixels*, kReferenceViewCount> pictures{};
-    for (std::size_t v = 0; v < kReferenceViewCount; ++v) {
-        pictures[v] = referencePixels_[v] ? &*referencePixels_[v] : nullptr;
+}
+
+// After the panels (the canvas has its view for this frame): the layer under the canvas, composed again
+// only when something it shows changed (the picture, its placement, the canvas's view or size), else
+// the one already on the GPU. Null when the canvas shows no picture: it is then cleared to its colour.
+RenderTarget* App::referenceLayer(float pixelScale) {
+    const ReferenceView view = referenceViewFor(state_.selectedComponent());
+    const std::size_t v = static_cast<std::size_t>(view);
+    const ReferenceImage& image = state_.session.document().references()[view];
+    const CanvasView& canvas = canvas_.view();
+    const int width = static_cast<int>(std::lround(canvasSize_.x * pixelScale));
+    const int height = static_cast<int>(std::lround(canvasSize_.y * pixelScale));
+    if (!referencePixels_[v] || image.empty() || !image.visible || image.opacity <= 0.0f || width < 1 ||
+        height < 1) {
+        return nullptr;
     }
-    if (Result<void> rebuilt = rebuildInterfaceTexture(pictures, state_.referenceShown); !rebuilt) {
-        err_ << "sketchform: " << rebuilt.error().message << '\n';
-        running_ = false;
-        return;
+    LayerKey key{view, image, canvas.centre(), canvas.zoom(), width, height, pixelScale};
+    if (referenceTarget_ && layerKey_ && *layerKey_ == key) return &*referenceTarget_;
+    layerKey_.reset();
+    if (!referenceTarget_ || referenceTarget_->width() != static_cast<std::uint32_t>(width) ||
+        referenceTarget_->height() != static_cast<std::uint32_t>(height)) {
+        referenceTarget_.reset();
+        Result<RenderTarget> target = RenderTarget::create(
+            *context_, {static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height), 1});
+        if (!target) {
+            state_.report("Reference image: " + target.error().message, true);
+            return nullptr;
+        }
+        referenceTarget_.emplace(std::move(*target));
     }
-    forcePresent_ = true;
-    for (std::size_t v = 0; v < kReferenceViewCount; ++v) {
-        const ReferenceShown& shown = state_.referenceShown[v];
-        if (!shown.ready) continue;
-        // For the end-to-end tests and scripts: the picture is in the texture and the canvas draws it.
-        out_ << "reference " << toString(static_cast<ReferenceView>(v)) << ' ' << shown.path.string()
-             << std::endl;
+    const std::array<float, 3> background{kCanvasBackground[0], kCanvasBackground[1], kCanvasBackground[2]};
+    ReferencePixels layer =
+        composeReferenceLayer(*referencePixels_[v], image, canvas, width, height, pixelScale, background);
+    RgbaImage upload;
+    upload.width = static_cast<std::uint32_t>(layer.width);
+    upload.height = static_cast<std::uint32_t>(layer.height);
+    upload.pixels = std::move(layer.rgba);
+    if (Result<void> done = referenceTarget_->upload(upload); !done) {
+        state_.report("Reference image: " + done.error().message, true);
+        return nullptr;
     }
+    layerKey_ = key;
+    forcePresent_ = true;  // a new picture under an interface that may look the same (an undo)
+    return &*referenceTarget_;
 }
 
 // A picture chosen in the file dialog: read at once (a file that is not a picture is refused here, and
 // the view keeps what it had), then placed in the middle of what the canvas shows, at most of its height.
 void App::chooseReference(const fs::path& path) {
-    Result<ReferencePixels> pixels = loadReferencePixels(path, referenceDisplaySide());
+    Result<ReferencePixels> pixels = loadReferencePixels(path);
     if (!pixels) {
         state_.report("Could not use the picture: " + pixels.error().message, true);
         return;
@@ -96,16 +124,18 @@ void App::chooseReference(const fs::path& path) {
         state_.report("Could not use the picture: " + set.error().message, true);
         return;
     }
-    // Decoded once: the next frame's syncReferences finds these and only rebuilds the texture.
+    // Decoded once: syncReferences finds these already read.
     const std::size_t v = static_cast<std::size_t>(view);
     ReferenceShown& shown = state_.referenceShown[v];
     shown = ReferenceShown{};
     shown.path = placed.path;
+    shown.ready = true;
     shown.aspect = pixels->aspect();
     shown.sourceWidth = pixels->sourceWidth;
     shown.sourceHeight = pixels->sourceHeight;
     referencePixels_[v] = std::move(*pixels);
-    referenceTextureStale_ = true;
+    layerKey_.reset();
+    announce(out_, v, shown);
     state_.showReferenceWindow = true;
     state_.report("Reference image for the " + std::string(toString(view)) +
                   " view: " + path.filename().string() + " (" + std::to_string(shown.sourceWidth) + " x " +

@@ -50,13 +50,12 @@ struct FrameTimes {
     int detailPressure = 0;  // render/detail.hpp's pressure level (0: full detail)
 };
 
-// A view's reference image as the canvas can draw it (window/reference_images.cpp keeps it in step with
-// the Document): its pixels' rectangle in the interface texture, or why there are none.
+// A view's reference image as the window has it (window/reference_images.cpp keeps it in step with the
+// Document): read and decoded, or why not.
 struct ReferenceShown {
     std::filesystem::path path;  // the picture these describe; empty: none
-    bool ready = false;          // in the interface texture: the canvas draws it
-    float u0 = 0.0f, v0 = 0.0f, u1 = 0.0f, v1 = 0.0f;
-    float aspect = 1.0f;  // width over height
+    bool ready = false;          // decoded: the canvas shows it (App::referenceLayer)
+    float aspect = 1.0f;         // width over height
     int sourceWidth = 0, sourceHeight = 0;
     std::string problem;  // why it is not ready (a missing file, not a picture)
 };

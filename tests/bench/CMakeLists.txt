@@ -57,3 +57,9 @@ sketchform_warnings(fuse_bench)
 add_test(NAME fuse_bench_runs
          COMMAND fuse_bench --benchmark_min_time=0.001 --benchmark_filter=snail)
 set_tests_properties(fuse_bench_runs PROPERTIES FAIL_REGULAR_EXPRESSION "Failed to match")
+
+add_executable(reference_bench reference_bench.cpp)
+target_link_libraries(reference_bench PRIVATE sf_editor_core benchmark::benchmark)
+sketchform_warnings(reference_bench)
+add_test(NAME reference_bench_runs COMMAND reference_bench --benchmark_min_time=0.001 --benchmark_filter=Layer/1)
+set_tests_properties(reference_bench_runs PROPERTIES FAIL_REGULAR_EXPRESSION "Failed to match")

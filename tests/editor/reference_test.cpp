@@ -310,14 +310,106 @@ TEST(ReferenceSession, UndoingADeleteKeepsThePictures) {
 namespace sf::editor {
 namespace {
 
-TEST(ReferencePixels, SrgbBytesAreDecodedForTheLinearInterfaceTexture) {
-    EXPECT_EQ(srgbToLinearByte(0), 0);
-    EXPECT_EQ(srgbToLinearByte(255), 255);
-    EXPECT_EQ(srgbToLinearByte(188), 128);  // sRGB 188 is half the light
-    for (int i = 1; i < 256; ++i) {
-        EXPECT_LE(srgbToLinearByte(static_cast<std::uint8_t>(i - 1)),
-                  srgbToLinearByte(static_cast<std::uint8_t>(i)));
+// The canvas's picture layer (composeReferenceLayer), checked against sRGB's own formulas.
+double toLinear(int srgb) {
+    const double c = srgb / 255.0;
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+int toSrgb(double linear) {
+    const double c = linear <= 0.0031308 ? linear * 12.92 : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+    return static_cast<int>(std::lround(c * 255.0));
+}
+
+// A picture whose left half is one colour and right half another, opaque.
+ReferencePixels halves(int w, int h, std::array<std::uint8_t, 3> left, std::array<std::uint8_t, 3> right) {
+    ReferencePixels p;
+    p.width = w;
+    p.height = h;
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            const auto& c = x < w / 2 ? left : right;
+            p.rgba.insert(p.rgba.end(), {c[0], c[1], c[2], 255});
+        }
     }
+    return p;
+}
+
+const std::array<float, 3> kBackground{28.0f / 255.0f, 30.0f / 255.0f, 34.0f / 255.0f};
+
+std::array<int, 3> at(const ReferencePixels& layer, int x, int y) {
+    const std::uint8_t* p = &layer.rgba[(static_cast<std::size_t>(y) * layer.width + x) * 4];
+    return {p[0], p[1], p[2]};
+}
+
+void expectColour(std::array<int, 3> got, std::array<int, 3> want, int tolerance = 1) {
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], tolerance) << "channel " << c;
+}
+
+TEST(ReferenceLayer, IsTheBackgroundWhereThereIsNoPicture) {
+    CanvasView view;
+    view.setViewport({40.0f, 30.0f});
+    const ReferencePixels picture = halves(8, 8, {250, 20, 200}, {250, 20, 200});
+    ReferenceImage hidden = placedReference("/p.png", {0.0f, 0.0f}, 1.0f);
+    hidden.visible = false;
+    const std::array<int, 3> background{toSrgb(kBackground[0]), toSrgb(kBackground[1]),
+                                        toSrgb(kBackground[2])};
+    for (const ReferenceImage& image : {hidden, ReferenceImage{}}) {
+        const ReferencePixels layer = composeReferenceLayer(picture, image, view, 40, 30, 1.0f, kBackground);
+        ASSERT_EQ(layer.width, 40);
+        ASSERT_EQ(layer.rgba.size(), 40u * 30u * 4u);
+        expectColour(at(layer, 0, 0), background);
+        expectColour(at(layer, 39, 29), background);
+        EXPECT_EQ(layer.rgba[3], 255);
+    }
+    EXPECT_TRUE(composeReferenceLayer(picture, hidden, view, 0, 30, 1.0f, kBackground).rgba.empty());
+    EXPECT_TRUE(composeReferenceLayer(picture, hidden, view, 10, -1, 1.0f, kBackground).rgba.empty());
+}
+
+TEST(ReferenceLayer, BlendsThePictureAtItsOpacityInLinearLight) {
+    // The view shows canvas -2..2 across 40 pixels (10 a unit); the picture, 2 units tall and square,
+    // covers the middle 20 x 20 pixels.
+    CanvasView view;
+    view.setViewport({40.0f, 40.0f});
+    ASSERT_TRUE(view.setView({0.0f, 0.0f}, 10.0f));
+    const ReferencePixels picture = halves(16, 16, {250, 20, 200}, {250, 20, 200});
+    ReferenceImage image = placedReference("/p.png", {0.0f, 0.0f}, 2.5f);
+    image.opacity = 1.0f;
+    ASSERT_FLOAT_EQ(image.height, 2.0f);
+    ReferencePixels layer = composeReferenceLayer(picture, image, view, 40, 40, 1.0f, kBackground);
+    expectColour(at(layer, 20, 20), {250, 20, 200});
+    expectColour(at(layer, 12, 12), {250, 20, 200});
+    expectColour(at(layer, 5, 20), {toSrgb(kBackground[0]), toSrgb(kBackground[1]), toSrgb(kBackground[2])});
+
+    image.opacity = 0.5f;
+    layer = composeReferenceLayer(picture, image, view, 40, 40, 1.0f, kBackground);
+    std::array<int, 3> half{};
+    const std::array<int, 3> magenta{250, 20, 200};
+    for (int c = 0; c < 3; ++c) half[c] = toSrgb(0.5 * toLinear(magenta[c]) + 0.5 * kBackground[c]);
+    expectColour(at(layer, 20, 20), half);
+}
+
+TEST(ReferenceLayer, FollowsRotationAndThePixelScale) {
+    CanvasView view;
+    view.setViewport({40.0f, 40.0f});
+    ASSERT_TRUE(view.setView({0.0f, 0.0f}, 10.0f));
+    const ReferencePixels picture = halves(16, 16, {255, 0, 0}, {0, 0, 255});
+    ReferenceImage image = placedReference("/p.png", {0.0f, 0.0f}, 2.5f);
+    image.opacity = 1.0f;
+    ReferencePixels upright = composeReferenceLayer(picture, image, view, 40, 40, 1.0f, kBackground);
+    expectColour(at(upright, 14, 20), {255, 0, 0});  // left half red
+    expectColour(at(upright, 26, 20), {0, 0, 255});
+    // A quarter turn clockwise: the picture's left now points up (the screen's top).
+    image.rotation = -90.0f;
+    ReferencePixels turned = composeReferenceLayer(picture, image, view, 40, 40, 1.0f, kBackground);
+    expectColour(at(turned, 20, 14), {255, 0, 0});
+    expectColour(at(turned, 20, 26), {0, 0, 255});
+    // Twice the framebuffer pixels a window pixel: the same picture over twice the pixels.
+    ReferencePixels doubled = composeReferenceLayer(picture, image, view, 80, 80, 2.0f, kBackground);
+    ASSERT_EQ(doubled.width, 80);
+    expectColour(at(doubled, 40, 28), {255, 0, 0});
+    expectColour(at(doubled, 40, 52), {0, 0, 255});
+    expectColour(at(doubled, 10, 40),
+                 {toSrgb(kBackground[0]), toSrgb(kBackground[1]), toSrgb(kBackground[2])});
 }
 
 }  // namespace

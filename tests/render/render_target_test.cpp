@@ -53,5 +53,38 @@ TEST_F(RenderTargetTest, AcceptsOddAndExtremeAspectSizes) {
     }
 }
 
+TEST_F(RenderTargetTest, AnUploadedPictureReadsBackByteForByteAndCanBeReplaced) {
+    Result<RenderTarget> t = RenderTarget::create(context(), {5, 3, 4});
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    RgbaImage picture;
+    picture.width = 5;
+    picture.height = 3;
+    for (std::uint32_t i = 0; i < 5 * 3 * 4; ++i)
+        picture.pixels.push_back(static_cast<std::uint8_t>(i * 13 + 1));
+    ASSERT_TRUE(t->upload(picture).ok());
+    Result<RgbaImage> back = t->readback();
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    EXPECT_EQ(back->pixels, picture.pixels) << "sRGB bytes in, the same bytes out";
+    // Again over what is there (a rendered target's resting layout).
+    for (std::uint8_t& b : picture.pixels) b = static_cast<std::uint8_t>(255 - b);
+    ASSERT_TRUE(t->upload(picture).ok());
+    back = t->readback();
+    ASSERT_TRUE(back.ok());
+    EXPECT_EQ(back->pixels, picture.pixels);
+
+    RgbaImage wrong = picture;
+    wrong.width = 4;
+    const Result<void> refused = t->upload(wrong);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.error().message.find("5 x 3 render target"), std::string::npos)
+        << refused.error().message;
+    wrong = picture;
+    wrong.pixels.pop_back();
+    EXPECT_FALSE(t->upload(wrong).ok());
+    back = t->readback();
+    ASSERT_TRUE(back.ok());
+    EXPECT_EQ(back->pixels, picture.pixels) << "a refused upload changes nothing";
+}
+
 }  // namespace
 }  // namespace sf

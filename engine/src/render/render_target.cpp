@@ -61,8 +61,8 @@ Result<RenderTarget> RenderTarget::create(Context& context, const RenderTargetIn
     colour.width = info.width;
     colour.height = info.height;
     colour.format = VK_FORMAT_R8G8B8A8_SRGB;
-    colour.usage =
-        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+    colour.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                   VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
     Result<render::Image> image = ctx.createImage(colour);
     if (!image) return image.error();
     impl->colour = std::move(*image);
@@ -100,6 +100,43 @@ std::uint32_t RenderTarget::height() const {
 }
 std::uint32_t RenderTarget::samples() const {
     return static_cast<std::uint32_t>(impl_->samples);
+}
+
+Result<void> RenderTarget::upload(const RgbaImage& image) {
+    Impl& t = *impl_;
+    if (image.width != t.width || image.height != t.height ||
+        image.pixels.size() != std::size_t{t.width} * t.height * 4) {
+        return fail("an upload of ", image.width, " x ", image.height, " pixels (", image.pixels.size(),
+                    " bytes) into a ", t.width, " x ", t.height, " render target");
+    }
+    Context::Impl& ctx = *t.context;
+    Result<render::Buffer> staging =
+        ctx.createBuffer(image.pixels.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, render::MemoryUse::Upload);
+    if (!staging) return staging.error();
+    if (!staging->writable()) return fail("no host-coherent memory to upload a picture through");
+    std::memcpy(staging->mapped(), image.pixels.data(), image.pixels.size());
+    const VkImage colour = t.colour.get();
+    const VkBuffer buffer = staging->get();
+    const bool rendered = t.rendered;
+    Result<void> done = ctx.submitAndWait([&](VkCommandBuffer cmd) {
+        // Whatever was there is replaced whole: its old contents (and layout) are discarded.
+        render::recordBarrier(
+            cmd,
+            render::imageBarrier(
+                colour, rendered ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED,
+                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, render::use::kRenderedColour, render::use::kCopyWrite));
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {t.width, t.height, 1};
+        vkCmdCopyBufferToImage(cmd, buffer, colour, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+        // The resting layout of a rendered target, for the next frame's copy or sampling.
+        render::recordBarrier(cmd, render::imageBarrier(colour, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                                        render::use::kCopyWrite, render::use::kBlitRead));
+    });
+    if (!done) return done.error();
+    t.rendered = true;
+    return {};
 }
 
 Result<RgbaImage> RenderTarget::readback() {

@@ -45,6 +45,11 @@ public:
     [[nodiscard]] std::uint32_t height() const;
     [[nodiscard]] std::uint32_t samples() const;  // the count in use, after clamping
 
+    // Replaces the target's colour with `image` (8-bit RGBA, sRGB-encoded, rows top first, exactly the
+    // target's size), as if it had been rendered: a picture made on the CPU, then drawn as a window
+    // underlay (render/vulkan_interop.hpp) or read back. Waits for the GPU. Fails, changing nothing, for
+    // an image of another size.
+    [[nodiscard]] Result<void> upload(const RgbaImage& image);
     // Copies the last frame rendered into this target to the CPU. Waits for the GPU (every frame
     // submitted so far finishes). Fails if nothing has been rendered into the target yet.
     [[nodiscard]] Result<RgbaImage> readback();
