@@ -323,6 +323,7 @@ protected:
         ASSERT_TRUE(key("Return"));
     }
     void strokeShowsAndSaves(const std::vector<std::string>& env);
+    void referenceShowsAndSaves(const std::vector<std::string>& env);
     std::vector<std::uint32_t> viewportShot() {
         // Inset a little: the overlay text runs along the viewport's top and bottom edges.
         const Rect inner{viewport_.x + 4, viewport_.y + 30, viewport_.w - 8, viewport_.h - 60};
@@ -1049,12 +1050,22 @@ void writeSolidPng(const fs::path& path, std::uint32_t w, std::uint32_t h, std::
 // shows under the canvas at half opacity (magenta over the canvas's dark grey), Shift+R hides it, and the
 // project saves it relative to itself, hidden.
 TEST_F(EditorWindowTest, AReferenceImageChosenInTheFileDialogShowsUnderTheCanvas) {
+    referenceShowsAndSaves({});
+}
+
+// The same through Vulkan's own presentation (as on a GPU): the picture layer is a window underlay there
+// too.
+TEST_F(EditorWindowTest, TheSwapchainPathShowsTheReferenceImageToo) {
+    referenceShowsAndSaves({"SKETCHFORM_PRESENT=swapchain"});
+}
+
+void EditorWindowTest::referenceShowsAndSaves(const std::vector<std::string>& env) {
     const ScratchDir scratch;
     const fs::path file = scratch.path() / "traced.sketchform";
     const fs::path picture = scratch.path() / "pictures" / "magenta.png";
     fs::create_directories(picture.parent_path());
     ASSERT_NO_FATAL_FAILURE(writeSolidPng(picture, 300, 200, {250, 20, 200}));
-    Editor editor(display(), scratch.path(), {file.string()});
+    Editor editor(display(), scratch.path(), {file.string()}, env);
     ASSERT_NO_FATAL_FAILURE(start(editor));
     const Rect inner{canvas_.x + 4, canvas_.y + 40, canvas_.w - 8, canvas_.h - 80};
     EXPECT_LT(magentaFraction(screenshot(display(), window_, inner)), 0.001);

@@ -119,12 +119,16 @@ Result<void> RenderTarget::upload(const RgbaImage& image) {
     const VkBuffer buffer = staging->get();
     const bool rendered = t.rendered;
     Result<void> done = ctx.submitAndWait([&](VkCommandBuffer cmd) {
-        // Whatever was there is replaced whole: its old contents (and layout) are discarded.
+        // Whatever was there is replaced whole: its old contents (and layout) are discarded. The source
+        // scope is every way a frame still in flight may use it (drawn into, sampled, blitted into a
+        // window, copied out), so the copy waits for those (write after read).
+        constexpr render::Use kAnyUse{
+            render::use::kRenderedColour.stages | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+            render::use::kRenderedColour.access};
         render::recordBarrier(
-            cmd,
-            render::imageBarrier(
-                colour, rendered ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED,
-                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, render::use::kRenderedColour, render::use::kCopyWrite));
+            cmd, render::imageBarrier(
+                     colour, rendered ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kAnyUse, render::use::kCopyWrite));
         VkBufferImageCopy region{};
         region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         region.imageExtent = {t.width, t.height, 1};
