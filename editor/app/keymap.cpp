@@ -56,6 +56,10 @@ constexpr std::array<ActionInfo, kActionCount> kActions{{
     {Action::PasteCurve, "paste-curve", "Paste the curve into the layer", {Key::V, kCtrl}},
     {Action::ReferenceImage, "reference-image", "Reference image...", {Key::R, kCtrl}},
     {Action::ToggleReference, "toggle-reference", "Show / hide the reference image", {Key::R, kShift}},
+    {Action::AdjustReference,
+     "adjust-reference",
+     "Adjust the reference image on the canvas",
+     {Key::R, kCtrlShift}},
 }};
 
 constexpr bool tableInEnumOrder() {

@@ -74,7 +74,7 @@ enum class Action : std::uint8_t {
     FrameSelected, ViewFront, ViewSide, ViewTop,
     Delete, Duplicate, Hide, Mirror,
     NextLayer, PreviousLayer, CopyCurve, PasteCurve,
-    ReferenceImage, ToggleReference,
+    ReferenceImage, ToggleReference, AdjustReference,
     Count_,  // not an action: the number of actions
 };
 // clang-format on

@@ -59,6 +59,16 @@ void App::runAction(Action action) {
         case Action::ToggleReference:
             toggleReference();
             break;
+        case Action::AdjustReference:
+            // The mouse moves, scales and turns the picture until pressed again (or the window closes).
+            state_.adjustReference = !state_.adjustReference;
+            if (state_.adjustReference) state_.showReferenceWindow = true;
+            state_.report(
+                state_.adjustReference
+                    ? "Adjusting the reference image: drag moves it, the wheel scales it, Shift + wheel "
+                      "turns it (Ctrl+Shift+R again to draw)"
+                    : "Drawing again");
+            break;
         case Action::NewLathe:
         case Action::NewSweep: {
             const bool lathe = action == Action::NewLathe;

@@ -251,7 +251,7 @@ void App::referenceWindow() {
     }
     if (centreDone || heightDone || rotationDone || opacityDone) g_referenceEdit.end(state_);
 
-    ImGui::Checkbox("Adjust on the canvas", &state_.adjustReference);
+    ImGui::Checkbox("Adjust on the canvas (Ctrl+Shift+R)", &state_.adjustReference);
     if (ImGui::IsItemHovered()) {
         ImGui::SetTooltip(
             "Drag moves the picture, the wheel scales it about the pointer, Shift + wheel turns it");

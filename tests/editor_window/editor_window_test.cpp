@@ -1186,5 +1186,50 @@ TEST_F(EditorWindowTest, TheTracedVaseExampleShowsItsDrawingUnderTheProfile) {
     EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
 }
 
+// Adjusting the picture with the mouse (Ctrl+Shift+R): a drag on the canvas moves the traced vase's
+// drawing instead of drawing a stroke, as one undo step; Ctrl+Z puts it back.
+TEST_F(EditorWindowTest, CtrlShiftRAndADragMoveTheReferenceImage) {
+    const ScratchDir scratch;
+    const fs::path assets = fs::path(SKETCHFORM_SOURCE_DIR) / "assets";
+    const fs::path file = scratch.path() / "traced_vase.sketchform";
+    fs::copy_file(assets / "traced_vase.sketchform", file);
+    Result<Document> before = loadProject(file);
+    ASSERT_TRUE(before.ok());
+    fs::create_directories(scratch.path() / "references");
+    fs::copy_file(assets / "references" / "traced_vase.png",
+                  scratch.path() / "references" / "traced_vase.png");
+    Editor editor(display(), scratch.path(), {file.string()});
+    ASSERT_NO_FATAL_FAILURE(start(editor));
+    ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
+    ASSERT_TRUE(key("ctrl+shift+r"));
+    ASSERT_TRUE(editor.waitForLine("status Adjusting the reference image", 30s).has_value())
+        << editor.stderrText();
+    // Right by a fifth of the canvas, in steps (a drag, not a jump).
+    std::vector<std::array<int, 2>> drag;
+    for (int i = 0; i <= 10; ++i) drag.push_back({canvas_.cx() + i * canvas_.w / 50, canvas_.cy()});
+    ASSERT_NO_FATAL_FAILURE(stroke(drag));
+    keep("reference-dragged");
+    ASSERT_TRUE(key("ctrl+s"));
+    ASSERT_TRUE(editor.waitForLine("saved ", 30s).has_value()) << editor.stderrText();
+    Result<Document> moved = loadProject(file);
+    ASSERT_TRUE(moved.ok()) << moved.error().message;
+    const ReferenceImage& was = before->references()[ReferenceView::Lathe];
+    const ReferenceImage& now = moved->references()[ReferenceView::Lathe];
+    EXPECT_GT(now.centre.x, was.centre.x + 0.2f) << "moved right";
+    EXPECT_NEAR(now.centre.y, was.centre.y, 0.05f);
+    EXPECT_EQ(now.height, was.height);
+    EXPECT_EQ(moved->components().front().lathe.profile, before->components().front().lathe.profile)
+        << "the drag drew nothing";
+
+    ASSERT_TRUE(key("ctrl+z"));
+    ASSERT_TRUE(key("ctrl+s"));
+    ASSERT_TRUE(editor.waitForLine("saved ", 30s).has_value()) << editor.stderrText();
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
+    Result<Document> undone = loadProject(file);
+    ASSERT_TRUE(undone.ok());
+    EXPECT_EQ(undone->references()[ReferenceView::Lathe].centre, was.centre) << "one undo step";
+}
+
 }  // namespace
 }  // namespace sf
