@@ -546,10 +546,8 @@ void Canvas::draw(EditorState& state) {
                               StrokeSnap{ImGui::GetIO().KeyCtrl, gridLines(view_).spacing.spacing});
     }
     if (state.adjustReference && hint.empty()) {
-        hint = shownReference(state)
-                   ? "Adjusting the reference image: drag moves it, the wheel scales it, Shift + "
-                     "wheel turns it"
-                   : "Adjusting the reference image: this view has none shown (Shift+R shows it)";
+        hint = shownReference(state) ? "Adjusting the picture: drag moves, wheel scales, Shift+wheel turns"
+                                     : "Adjusting the picture: this view has none shown (Shift+R shows it)";
     }
     const ImVec2 legendAt{cursor.x + 8.0f, cursor.y + 6.0f};
     list->AddText(legendAt, kText, legend.c_str());
