@@ -4,7 +4,7 @@
 
 # The command-line parser and the progress bar on their own, so tests/cli links and unit-tests them
 # without the executable.
-add_library(sf_cli_args STATIC cli/args.cpp cli/progress.cpp cli/plot.cpp)
+add_library(sf_cli_args STATIC cli/args.cpp cli/progress.cpp cli/plot.cpp cli/sequence.cpp)
 target_include_directories(sf_cli_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_cli_args PUBLIC sf_core)
 sketchform_warnings(sf_cli_args)

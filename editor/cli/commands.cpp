@@ -7,6 +7,7 @@
 #include "cli/args.hpp"
 #include "cli/fuse_export.hpp"
 #include "cli/progress.hpp"
+#include "cli/sequence.hpp"
 
 #include <sketchform/anim/evaluate.hpp>
 
@@ -273,21 +274,6 @@ int runInfo(const fs::path& file, std::ostream& out, std::ostream& err) {
     return reportFailedComponents(failed, document->size(), err);
 }
 
-fs::path sequenceFramePath(const fs::path& output, const fs::path& project, int frame, int widest,
-                           const std::string& extension) {
-    const int digits = std::max<int>(4, static_cast<int>(std::to_string(widest).size()));
-    char number[32];
-    std::snprintf(number, sizeof number, "%0*d", digits + (frame < 0 ? 1 : 0), frame);
-    const std::string text = output.string();
-    std::error_code ec;
-    if (text.ends_with('/') || fs::is_directory(output, ec)) {
-        return output / (project.stem().string() + "_" + number + extension);
-    }
-    fs::path base = output;
-    base.replace_extension();
-    return base.string() + "_" + number + extension;
-}
-
 namespace {
 
 std::string lowerExtension(const fs::path& path) {
@@ -397,10 +383,6 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
         return std::max(code, exportDocument(options.file, *posed, options.output, out, err));
     }
 
-    // File names (and their zero padding) come from the whole range, so a chunk writes the same files.
-    const FrameRange whole = *options.frames;
-    const FrameRange range = options.chunk ? chunkOf(whole, *options.chunk) : whole;
-    const int widest = std::max(std::abs(whole.first), std::abs(whole.last));
     if (options.output.string().ends_with('/') && !fs::is_directory(options.output, ec)) {
         fs::create_directories(options.output, ec);
         if (ec) {
@@ -411,17 +393,12 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
     }
     // --skip-existing: an .obj is complete once it exists (its .mtl is written first, and each file is
     // renamed into place whole), so a resumed run only makes the missing ones.
-    std::vector<int> todo;
-    std::size_t skipped = 0;
-    for (long long f = range.first; f <= range.last; ++f) {
-        const int frame = static_cast<int>(f);
-        if (options.skipExisting &&
-            fs::is_regular_file(sequenceFramePath(options.output, options.file, frame, widest), ec)) {
-            ++skipped;
-            continue;
-        }
-        todo.push_back(frame);
-    }
+    const SequencePlan plan = planSequence(options.output, options.file, *options.frames, options.chunk,
+                                           options.skipExisting, ".obj");
+    const FrameRange range = plan.part;
+    const int widest = plan.widest;
+    const std::vector<int>& todo = plan.todo;
+    const std::size_t skipped = plan.skipped;
     int code = kExitOk;
     std::size_t written = 0;
     ObjExportReport last;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "cli/args.hpp"
+#include "cli/sequence.hpp"
 
 #include <filesystem>
 #include <iosfwd>
@@ -57,12 +58,6 @@ struct ExportOptions {
 //
 // With --fuse, runFusedExport (cli/fuse_export.hpp) writes the one fused mesh instead.
 int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err);
-
-// The file --frames writes frame `frame` to (see runExport), for a range whose largest |frame| is
-// `widest`, with `extension` (".obj", ".png").
-[[nodiscard]] std::filesystem::path sequenceFramePath(const std::filesystem::path& output,
-                                                      const std::filesystem::path& project, int frame,
-                                                      int widest, const std::string& extension = ".obj");
 
 // The default scene: <source dir>/assets/default.sketchform when that exists (the source dir is baked in
 // at build time), else ./assets/default.sketchform (a copied build run from a checkout). Returns the

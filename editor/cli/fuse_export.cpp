@@ -3,6 +3,7 @@
 #include "cli/fuse_export.hpp"
 
 #include "cli/progress.hpp"
+#include "cli/sequence.hpp"
 
 #include <sketchform/anim/evaluate.hpp>
 #include <sketchform/io/atomic_file.hpp>
@@ -131,9 +132,6 @@ int runFusedExport(const ExportOptions& options, const Document& document, std::
         return std::max(code, fuseOne(options, posed->document, options.output, true, out, err, wrote));
     }
 
-    const FrameRange whole = *options.frames;
-    const FrameRange range = options.chunk ? chunkOf(whole, *options.chunk) : whole;
-    const int widest = std::max(std::abs(whole.first), std::abs(whole.last));
     if (options.output.string().ends_with('/') && !fs::is_directory(options.output, ec)) {
         fs::create_directories(options.output, ec);
         if (ec) {
@@ -142,18 +140,12 @@ int runFusedExport(const ExportOptions& options, const Document& document, std::
             return kExitFailure;
         }
     }
-    std::vector<int> todo;
-    std::size_t skipped = 0;
-    for (long long f = range.first; f <= range.last; ++f) {
-        const int frame = static_cast<int>(f);
-        if (options.skipExisting &&
-            fs::is_regular_file(sequenceFramePath(options.output, options.file, frame, widest, extension),
-                                ec)) {
-            ++skipped;
-            continue;
-        }
-        todo.push_back(frame);
-    }
+    const SequencePlan plan = planSequence(options.output, options.file, *options.frames, options.chunk,
+                                           options.skipExisting, extension);
+    const FrameRange range = plan.part;
+    const int widest = plan.widest;
+    const std::vector<int>& todo = plan.todo;
+    const std::size_t skipped = plan.skipped;
     int code = kExitOk;
     std::size_t written = 0;
     const auto start = std::chrono::steady_clock::now();

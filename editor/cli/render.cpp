@@ -2,6 +2,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
+#include "cli/sequence.hpp"
 #include "view/scene_view.hpp"
 
 #include <sketchform/anim/timeline.hpp>
@@ -433,23 +434,15 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
     std::vector<int> todo;
     std::size_t skipped = 0;
     if (range) {
-        const FrameRange part = options.chunk ? chunkOf(*range, *options.chunk) : *range;
-        std::error_code exists;
-        for (long long f = part.first; f <= part.last; ++f) {
-            const int frame = static_cast<int>(f);
-            if (options.skipExisting && !video &&
-                fs::is_regular_file(sequenceFramePath(options.output, options.file, frame, widest, ".png"),
-                                    exists)) {
-                ++skipped;
-                continue;
-            }
-            todo.push_back(frame);
-        }
-        if (todo.empty()) {
-            out << "wrote no frames: all " << skipped << (skipped == 1 ? " frame" : " frames") << " of "
-                << part.first << "-" << part.last << " already exist\n";
+        SequencePlan plan = planSequence(options.output, options.file, *range, options.chunk,
+                                         options.skipExisting && !video, ".png");
+        skipped = plan.skipped;
+        if (plan.todo.empty()) {
+            out << "wrote no frames: all " << plan.skipped << (plan.skipped == 1 ? " frame" : " frames")
+                << " of " << plan.part.first << "-" << plan.part.last << " already exist\n";
             return kExitOk;
         }
+        todo = std::move(plan.todo);
     }
 
     Result<Context> context = Context::create(contextInfo(options.device));

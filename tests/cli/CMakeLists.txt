@@ -2,7 +2,7 @@
 # (commands_test), and the example projects in assets/ (assets_test).
 sketchform_test(cli_tests
   SOURCES args_test.cpp commands_test.cpp animation_commands_test.cpp render_commands_test.cpp
-    chunk_commands_test.cpp plot_test.cpp
+    chunk_commands_test.cpp plot_test.cpp sequence_test.cpp
     screen_detail_test.cpp assets_test.cpp
   LIBS sf_cli_args sf_io sf_render sf_scene_view sf_eval)
 add_dependencies(cli_tests sketchform sketchform_make_assets)
