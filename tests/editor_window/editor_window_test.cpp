@@ -1149,17 +1149,21 @@ TEST_F(EditorWindowTest, AMissingOrBrokenReferenceImageIsReportedAndLosesNothing
     EXPECT_EQ(second.waitForExit(30s), 0) << "nothing changed, so nothing to ask: " << second.stderrText();
 }
 
+// The traced vase example with its picture beside it (references/traced_vase.png), in `folder`.
+fs::path copyTracedVase(const fs::path& folder) {
+    const fs::path assets = fs::path(SKETCHFORM_SOURCE_DIR) / "assets";
+    fs::copy_file(assets / "traced_vase.sketchform", folder / "traced_vase.sketchform");
+    fs::create_directories(folder / "references");
+    fs::copy_file(assets / "references" / "traced_vase.png", folder / "references" / "traced_vase.png");
+    return folder / "traced_vase.sketchform";
+}
+
 // The example that traces a picture (assets/traced_vase.sketchform): its pencil drawing shows under the
 // canvas (Shift+R takes it away and brings it back), framed with the vase's profile, which lies on the
 // drawing's outline, with the onion skins of its keys between them.
 TEST_F(EditorWindowTest, TheTracedVaseExampleShowsItsDrawingUnderTheProfile) {
     const ScratchDir scratch;
-    const fs::path assets = fs::path(SKETCHFORM_SOURCE_DIR) / "assets";
-    const fs::path file = scratch.path() / "traced_vase.sketchform";
-    fs::copy_file(assets / "traced_vase.sketchform", file);
-    fs::create_directories(scratch.path() / "references");
-    fs::copy_file(assets / "references" / "traced_vase.png",
-                  scratch.path() / "references" / "traced_vase.png");
+    const fs::path file = copyTracedVase(scratch.path());
     Editor editor(display(), scratch.path(), {file.string()});
     ASSERT_NO_FATAL_FAILURE(start(editor));  // the picture is read before the first frame
     std::this_thread::sleep_for(500ms);
@@ -1190,14 +1194,9 @@ TEST_F(EditorWindowTest, TheTracedVaseExampleShowsItsDrawingUnderTheProfile) {
 // drawing instead of drawing a stroke, as one undo step; Ctrl+Z puts it back.
 TEST_F(EditorWindowTest, CtrlShiftRAndADragMoveTheReferenceImage) {
     const ScratchDir scratch;
-    const fs::path assets = fs::path(SKETCHFORM_SOURCE_DIR) / "assets";
-    const fs::path file = scratch.path() / "traced_vase.sketchform";
-    fs::copy_file(assets / "traced_vase.sketchform", file);
+    const fs::path file = copyTracedVase(scratch.path());
     Result<Document> before = loadProject(file);
     ASSERT_TRUE(before.ok());
-    fs::create_directories(scratch.path() / "references");
-    fs::copy_file(assets / "references" / "traced_vase.png",
-                  scratch.path() / "references" / "traced_vase.png");
     Editor editor(display(), scratch.path(), {file.string()});
     ASSERT_NO_FATAL_FAILURE(start(editor));
     ASSERT_TRUE(moveTo(canvas_.cx(), canvas_.cy()));
