@@ -369,11 +369,13 @@ void Canvas::handleInput(EditorState& state, glm::vec2 mouse, bool mouseValid, b
     };
     if (adjusting_) {
         const ReferenceImage* image = shownReference(state);
-        if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) || !image) {
+        if (!state.session.editing()) {
+            adjusting_ = false;  // an undo during the drag cancelled its edit: the drag is over
+        } else if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
             state.session.cancel();
             adjusting_ = false;
-        } else if (!io.MouseDown[0]) {
-            state.session.commit();
+        } else if (!io.MouseDown[0] || !image) {
+            state.session.commit();  // released, or the picture hidden or removed meanwhile (kept so)
             adjusting_ = false;
         } else if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
             const glm::vec2 delta{io.MouseDelta.x * view_.unitsPerPixel(),
@@ -415,10 +417,11 @@ void Canvas::handleInput(EditorState& state, glm::vec2 mouse, bool mouseValid, b
     }
 
     if (hovered && mouseValid && io.MouseWheel != 0.0f) {
-        if (adjustable && !adjusting_) {
+        const ReferenceImage* wheeled = adjustable && !adjusting_ ? shownReference(state) : nullptr;
+        if (wheeled) {
             // The wheel scales the picture about the pointer (Shift: turns it) instead of zooming.
             const glm::vec2 about = view_.toCanvas(mouse);
-            const ReferenceImage& image = *shownReference(state);
+            const ReferenceImage image = *wheeled;
             if (io.KeyShift) {
                 setReference(rotatedReference(image, about, kReferenceWheelDegrees * io.MouseWheel),
                              "Rotate reference image");

@@ -225,8 +225,9 @@ private:
     };
     std::optional<RenderTarget> referenceTarget_;
     std::optional<LayerKey> layerKey_;
-    bool layerShown_ = false;  // the last frame had the layer under its canvas
-    UiFont uiFont_;            // the interface font initImGui loaded (app/appearance.hpp)
+    std::optional<LayerKey> failedKey_;  // the layer that could not be made (reported once)
+    bool layerShown_ = false;            // the last frame had the layer under its canvas
+    UiFont uiFont_;                      // the interface font initImGui loaded (app/appearance.hpp)
     ComponentId printedSelection_ = kNoComponent;
     Layer printedLayer_ = Layer::Profile;
     SceneScale printedScene_;

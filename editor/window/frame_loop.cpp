@@ -234,11 +234,22 @@ void App::frame() {
             canvasRect.layerCount = 1;
         }
         const auto recordUi = [&](VkCommandBuffer cmd) {
-            if (canvasRect.layerCount == 1) {
+            // Inside the pass's own area: a swapchain rebuilt while presenting (the window shrank since
+            // its size was read) may be smaller than the frame's size, and a clear may not pass its edge.
+            VkClearRect inside = canvasRect;
+            if (swapchain_) {
+                const auto clip = [](std::int32_t at, std::uint32_t& length, std::uint32_t limit) {
+                    const std::uint32_t from = std::min(static_cast<std::uint32_t>(at), limit);
+                    length = std::min(length, limit - from);
+                };
+                clip(inside.rect.offset.x, inside.rect.extent.width, swapchain_->width());
+                clip(inside.rect.offset.y, inside.rect.extent.height, swapchain_->height());
+            }
+            if (inside.layerCount == 1 && inside.rect.extent.width > 0 && inside.rect.extent.height > 0) {
                 VkClearAttachment attachment{};
                 attachment.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
                 for (int c = 0; c < 4; ++c) attachment.clearValue.color.float32[c] = kCanvasBackground[c];
-                vkCmdClearAttachments(cmd, 1, &attachment, 1, &canvasRect);
+                vkCmdClearAttachments(cmd, 1, &attachment, 1, &inside);
             }
             ImGui_ImplVulkan_RenderDrawData(drawData, cmd);
         };

@@ -71,6 +71,7 @@ RenderTarget* App::referenceLayer(float pixelScale) {
     }
     LayerKey key{view, image, canvas.centre(), canvas.zoom(), width, height, pixelScale};
     if (referenceTarget_ && layerKey_ && *layerKey_ == key) return &*referenceTarget_;
+    if (failedKey_ && *failedKey_ == key) return nullptr;  // said once; tried again when something changes
     layerKey_.reset();
     if (!referenceTarget_ || referenceTarget_->width() != static_cast<std::uint32_t>(width) ||
         referenceTarget_->height() != static_cast<std::uint32_t>(height)) {
@@ -79,6 +80,7 @@ RenderTarget* App::referenceLayer(float pixelScale) {
             *context_, {static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height), 1});
         if (!target) {
             state_.report("Reference image: " + target.error().message, true);
+            failedKey_ = key;
             return nullptr;
         }
         referenceTarget_.emplace(std::move(*target));
@@ -92,6 +94,7 @@ RenderTarget* App::referenceLayer(float pixelScale) {
     upload.pixels = std::move(layer.rgba);
     if (Result<void> done = referenceTarget_->upload(upload); !done) {
         state_.report("Reference image: " + done.error().message, true);
+        failedKey_ = key;
         return nullptr;
     }
     layerKey_ = key;
@@ -111,7 +114,9 @@ void App::chooseReference(const fs::path& path) {
     References references = state_.session.document().references();
     const CanvasView& canvas = canvas_.view();
     std::error_code ec;
-    ReferenceImage placed = placedReference(fs::absolute(path, ec).lexically_normal(), canvas.centre(),
+    fs::path chosen = fs::absolute(path, ec);
+    if (ec) chosen = path;  // no working folder to resolve it against: keep it as typed
+    ReferenceImage placed = placedReference(chosen.lexically_normal(), canvas.centre(),
                                             canvas.viewport().y * canvas.unitsPerPixel());
     if (!references[view].empty()) {  // a new picture where the old one was, at its height
         placed.centre = references[view].centre;
@@ -199,7 +204,8 @@ void App::referenceWindow() {
         state_.adjustReference = false;
         return;
     }
-    const fs::path folder = state_.path.empty() ? fs::path() : state_.path.parent_path();
+    std::error_code ec;
+    const fs::path folder = state_.path.empty() ? fs::path() : fs::absolute(state_.path, ec).parent_path();
     const fs::path relative =
         folder.empty() ? image.path : image.path.lexically_normal().lexically_proximate(folder);
     ImGui::TextWrapped("%s", relative.generic_string().c_str());

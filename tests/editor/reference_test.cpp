@@ -453,3 +453,31 @@ TEST(ReferencePlacement, HomeFramesThePictureWithTheCurves) {
 
 }  // namespace
 }  // namespace sf::editor
+
+namespace sf::editor {
+namespace {
+
+TEST(ReferenceSession, APathAProjectCouldNotKeepIsRefusedWhenChosen) {
+    // Refused at once rather than accepted and then failing every save (project files are UTF-8).
+    EditorSession session;
+    References latin1;
+    latin1[ReferenceView::Lathe] = placedReference("/pictures/caf\xe9.png", {0.0f, 0.0f}, 2.0f);
+    const Result<void> refused = session.setReferences(latin1);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_EQ(refused.error().message, "lathe view: the reference image's path is not valid UTF-8");
+    References tooLong;
+    tooLong[ReferenceView::Sweep] =
+        placedReference("/" + std::string(kMaxReferencePathBytes, 'a'), {0.0f, 0.0f}, 2.0f);
+    EXPECT_FALSE(session.setReferences(tooLong).ok());
+    EXPECT_TRUE(session.document().references().empty());
+    References fine;
+    fine[ReferenceView::Lathe] = placedReference("/pictures/caf\xc3\xa9.png", {0.0f, 0.0f}, 2.0f);
+    EXPECT_TRUE(session.setReferences(fine).ok()) << "UTF-8 names are fine";
+    EXPECT_FALSE(validateReference(ReferenceImage{"/p/\xed\xa0\x80.png"}).ok()) << "a surrogate";
+    EXPECT_FALSE(validateReference(ReferenceImage{"/p/\xc0\xaf.png"}).ok()) << "an overlong '/'";
+    EXPECT_FALSE(validateReference(ReferenceImage{"/p/\xe2\x82"}).ok()) << "cut short";
+    EXPECT_TRUE(validateReference(ReferenceImage{"/p/\xf0\x9f\x8e\xa8.png"}).ok()) << "four bytes";
+}
+
+}  // namespace
+}  // namespace sf::editor

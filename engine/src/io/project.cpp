@@ -1026,7 +1026,9 @@ References readReferences(Reader& r, const std::filesystem::path& base) {
         r.field("opacity", image.opacity);
         r.field("visible", image.visible);
         r.leave();
-        if (Result<void> valid = validateReference(image); !valid) r.error(valid.error().message);
+        // The placement only: the stored path's length was checked above, and a picture whose full path
+        // the system cannot open is the editor's to report, not a reason to refuse the model.
+        if (Result<void> valid = validateReferencePlacement(image); !valid) r.error(valid.error().message);
     }
     r.leave();
     return references;
@@ -1228,15 +1230,6 @@ Result<void> saveProject(const Document& document, const std::filesystem::path& 
     }
     if (auto valid = validateReferences(document.references()); !valid) {
         return fail("cannot save ", path.string(), ": ", valid.error().message);
-    }
-    for (const ReferenceImage& image : document.references().views) {
-        if (!isValidUtf8(image.path.native())) {
-            return fail("cannot save ", path.string(), ": the reference image's path is not valid UTF-8");
-        }
-        if (image.path.native().size() > kMaxReferencePathBytes) {
-            return fail("cannot save ", path.string(), ": the reference image's path is longer than ",
-                        kMaxReferencePathBytes, " bytes");
-        }
     }
     std::error_code ec;
     const std::filesystem::path base = std::filesystem::absolute(path, ec).parent_path();

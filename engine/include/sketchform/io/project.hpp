@@ -51,8 +51,6 @@ inline constexpr int kProjectVersion = 2;
 inline constexpr std::size_t kMaxProjectBytes = std::size_t{64} << 20;  // 64 MiB
 inline constexpr std::size_t kMaxComponents = 100000;
 
-inline constexpr std::size_t kMaxReferencePathBytes = 4096;
-
 // Serialises to the JSON text of a project file. Returns an empty string only if memory runs out.
 // Reference image paths are written relative to `baseDirectory` (the project file's folder) when it is
 // given, else as they are.

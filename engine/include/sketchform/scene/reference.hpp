@@ -31,9 +31,10 @@ inline constexpr std::size_t kReferenceViewCount = 2;
 [[nodiscard]] std::optional<ReferenceView> referenceViewFromName(std::string_view name);
 
 // Limits a placement must keep (validateReference).
-inline constexpr float kMaxReferenceExtent = 1.0e5f;      // |centre| and height, canvas units
-inline constexpr float kMinReferenceHeight = 1.0e-4f;     // canvas units
-inline constexpr float kMaxReferenceRotation = 36000.0f;  // |degrees|
+inline constexpr float kMaxReferenceExtent = 1.0e5f;         // |centre| and height, canvas units
+inline constexpr float kMinReferenceHeight = 1.0e-4f;        // canvas units
+inline constexpr float kMaxReferenceRotation = 36000.0f;     // |degrees|
+inline constexpr std::size_t kMaxReferencePathBytes = 4096;  // Linux's PATH_MAX
 
 struct ReferenceImage {
     // Empty: this view has none. In memory an absolute path (io/project.hpp resolves a saved one
@@ -61,7 +62,10 @@ struct References {
 
 // Checks a placement: finite numbers, |centre| <= kMaxReferenceExtent, height in kMinReferenceHeight ..
 // kMaxReferenceExtent, |rotation| <= kMaxReferenceRotation, opacity in 0..1. Fails with a sentence naming
-// the field ("the reference image's height must be ..."). An empty path is valid (none).
+// the field ("the reference image's height must be ...").
+[[nodiscard]] Result<void> validateReferencePlacement(const ReferenceImage& image);
+// The placement, and a path a project file can keep: valid UTF-8 (project files are), at most
+// kMaxReferencePathBytes bytes. An empty path is valid (none).
 [[nodiscard]] Result<void> validateReference(const ReferenceImage& image);
 [[nodiscard]] Result<void> validateReferences(const References& references);
 
