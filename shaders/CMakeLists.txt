@@ -22,16 +22,21 @@ foreach(source mesh.vert mesh.frag line.vert line.frag expand_rings.comp)
     VERBATIM)
   list(APPEND spv_headers ${out})
 endforeach()
-# mesh.vert again with a per-vertex colour stream (a component's colour gradient, Mesh::colours).
-set(out ${spv_dir}/mesh_coloured.vert.h)
-add_custom_command(
-  OUTPUT ${out}
-  COMMAND ${SKETCHFORM_GLSLANG} -V --target-env vulkan1.3 --quiet -DVERTEX_COLOUR --vn sf_spv_mesh_coloured_vert
-          -o ${out} ${CMAKE_CURRENT_SOURCE_DIR}/mesh.vert
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh.vert ${CMAKE_CURRENT_SOURCE_DIR}/common.glsl
-  COMMENT "glslangValidator mesh.vert -DVERTEX_COLOUR"
-  VERBATIM)
-list(APPEND spv_headers ${out})
+# mesh.vert and mesh.frag again with a per-vertex colour stream (a component's colour gradient,
+# Mesh::colours) and its varying.
+foreach(source mesh.vert mesh.frag)
+  string(REPLACE "mesh." "mesh_coloured." coloured ${source})
+  string(REPLACE "." "_" symbol "sf_spv_${coloured}")
+  set(out ${spv_dir}/${coloured}.h)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${SKETCHFORM_GLSLANG} -V --target-env vulkan1.3 --quiet -DVERTEX_COLOUR --vn ${symbol} -o ${out}
+            ${CMAKE_CURRENT_SOURCE_DIR}/${source}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${source} ${CMAKE_CURRENT_SOURCE_DIR}/common.glsl
+    COMMENT "glslangValidator ${source} -DVERTEX_COLOUR"
+    VERBATIM)
+  list(APPEND spv_headers ${out})
+endforeach()
 
 add_library(sf_shaders STATIC embedded.cpp ${spv_headers})
 target_include_directories(sf_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${spv_dir})

@@ -13,11 +13,22 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     vec4 selectionColour; // rgb: tint of the selected component (linear); w: tint amount 0..1
 } frame;
 
-// C++: sf::render::DrawConstants (128 bytes, the minimum maxPushConstantsSize).
-layout(push_constant, std430) uniform Draw {
+// std140. C++: sf::render::DrawRecord (128 bytes). One record per mesh drawn in a frame, written by the
+// CPU before the frame is submitted. The frame's records are bound kDrawWindow at a time (a dynamic
+// offset into one buffer); mesh.vert reads record gl_InstanceIndex of the window (each draw is one
+// instance whose firstInstance is its place in the window).
+// Why not push constants: lavapipe re-uploads and re-binds its constants for every vkCmdPushConstants,
+// about 9 us a draw, so 10,000 small meshes cost 90 ms a frame in that alone. Why not a storage buffer:
+// llvmpipe reads one per vertex lane, which doubled the vertex shader's cost; a uniform block is read
+// as constants.
+const int kDrawWindow = 128;  // records; 16 KiB, the smallest maxUniformBufferRange a device may have
+struct DrawRecord {
     mat4 model;          // local -> world
     vec4 normalColumn0;  // columns of the normal matrix (inverse transpose of model's 3x3)
     vec4 normalColumn1;
     vec4 normalColumn2;
     vec4 colour;         // rgb: base colour (linear); a: 1 when selected, else 0
-} draw;
+};
+layout(set = 0, binding = 1, std140) uniform Draws {
+    DrawRecord records[kDrawWindow];
+} draws;

@@ -9,6 +9,7 @@ namespace {
 #include "line.vert.h"
 #include "mesh.frag.h"
 #include "mesh.vert.h"
+#include "mesh_coloured.frag.h"
 #include "mesh_coloured.vert.h"
 }  // namespace
 
@@ -22,6 +23,9 @@ std::span<const std::uint32_t> meshColouredVert() {
 }
 std::span<const std::uint32_t> meshFrag() {
     return sf_spv_mesh_frag;
+}
+std::span<const std::uint32_t> meshColouredFrag() {
+    return sf_spv_mesh_coloured_frag;
 }
 std::span<const std::uint32_t> lineVert() {
     return sf_spv_line_vert;

@@ -14,6 +14,8 @@ namespace sf::shaders {
 // mesh.vert built with VERTEX_COLOUR: a third stream, one linear RGB colour a vertex (binding 2).
 [[nodiscard]] std::span<const std::uint32_t> meshColouredVert();
 [[nodiscard]] std::span<const std::uint32_t> meshFrag();
+// mesh.frag built with VERTEX_COLOUR: reads meshColouredVert's colour varying.
+[[nodiscard]] std::span<const std::uint32_t> meshColouredFrag();
 [[nodiscard]] std::span<const std::uint32_t> lineVert();
 [[nodiscard]] std::span<const std::uint32_t> lineFrag();
 // The per-vertex pass of generate/rings as a compute shader (render/ring_expander.hpp).

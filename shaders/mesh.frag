@@ -4,7 +4,13 @@
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
-layout(location = 2) in vec3 vertexColour;  // white unless the mesh has a colour gradient
+#ifdef VERTEX_COLOUR
+// Built a second time with -DVERTEX_COLOUR (shaders/CMakeLists.txt), beside mesh.vert's coloured build.
+// A mesh without a gradient has no colour varying at all: lavapipe sets up and interpolates every
+// varying for every triangle and pixel, so a constant white one is not free there.
+layout(location = 2) in vec3 vertexColour;
+#endif
+layout(location = 3) flat in vec4 drawColour;  // the draw record's colour (rgb) and selection (a)
 layout(location = 0) out vec4 outColour;
 
 // Phong (Blinn's half vector) with a rig that reads well on smooth, organic shapes: a hemisphere ambient
@@ -16,7 +22,11 @@ void main() {
     // Open meshes (a vase's mouth) show their inside: light it as the surface facing the viewer.
     if (!gl_FrontFacing) n = -n;
     vec3 v = normalize(frame.eye.xyz - worldPosition);
-    vec3 base = draw.colour.rgb * vertexColour;
+#ifdef VERTEX_COLOUR
+    vec3 base = drawColour.rgb * vertexColour;
+#else
+    vec3 base = drawColour.rgb;
+#endif
 
     vec3 ambient = mix(frame.groundColour.rgb, frame.skyColour.rgb, 0.5 + 0.5 * n.y);
     vec3 l = frame.keyDirection.xyz;
@@ -27,7 +37,7 @@ void main() {
     float rim = pow(1.0 - max(dot(n, v), 0.0), frame.rimColour.w);
 
     vec3 colour = base * (ambient + key + fill) + vec3(specular) + rim * frame.rimColour.rgb;
-    if (draw.colour.a > 0.5) {
+    if (drawColour.a > 0.5) {
         // Selection: tint towards the highlight colour and outline the silhouette strongly.
         colour = mix(colour, frame.selectionColour.rgb, frame.selectionColour.w) +
                  2.0 * rim * frame.selectionColour.rgb;

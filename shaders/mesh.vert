@@ -14,16 +14,19 @@ layout(location = 2) in vec3 inColour;
 
 layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec3 worldNormal;
+layout(location = 3) flat out vec4 drawColour;  // the record's colour, for mesh.frag
+#ifdef VERTEX_COLOUR
 layout(location = 2) out vec3 vertexColour;
+#endif
 
 void main() {
+    DrawRecord draw = draws.records[gl_InstanceIndex];
     vec4 world = draw.model * vec4(inPosition, 1.0);
     worldPosition = world.xyz;
     worldNormal = mat3(draw.normalColumn0.xyz, draw.normalColumn1.xyz, draw.normalColumn2.xyz) * inNormal;
     gl_Position = frame.viewProj * world;
+    drawColour = draw.colour;
 #ifdef VERTEX_COLOUR
     vertexColour = inColour;
-#else
-    vertexColour = vec3(1.0);
 #endif
 }

@@ -547,6 +547,63 @@ TEST_F(SceneRendererTest, ComponentsOutsideTheViewAreCulledAndThoseOnTheEdgeDraw
     EXPECT_EQ(compare(*image, *reference, 12).differing, 0u);
 }
 
+// Per-draw data (placement, colour) comes from the frame's draw records, bound kDrawWindow (128) at a
+// time: a grid of 20 x 15 balls spans three windows, and each ball must be drawn where the camera puts
+// it, in its own colour. A wrong window would draw balls 128 on with records of the first window: on
+// top of others, leaving their own places empty; a wrong record would give a ball its neighbour's colour.
+TEST_F(SceneRendererTest, EveryDrawOfManyIsPlacedAndColouredByItsOwnRecord) {
+    const Mesh ball = ballMesh(12);
+    constexpr int kColumns = 20, kRows = 15;
+    constexpr std::uint32_t kWidth = 400, kHeight = 300;
+    Result<RenderTarget> target = RenderTarget::create(context(), {kWidth, kHeight, 1});
+    Result<SceneRenderer> renderer = SceneRenderer::create(context());
+    ASSERT_TRUE(target.ok() && renderer.ok());
+    Camera camera;
+    camera.target = {0, 0, 0};
+    camera.distance = 24.0f;
+    camera.yawDegrees = 0.0f;
+    camera.pitchDegrees = 0.0f;
+    std::vector<DrawItem> items;
+    std::vector<glm::vec3> centres;
+    for (int row = 0; row < kRows; ++row) {
+        for (int column = 0; column < kColumns; ++column) {
+            const glm::vec3 centre{(static_cast<float>(column) - 9.5f) * 1.1f,
+                                   (static_cast<float>(row) - 7.0f) * 1.1f, 0.0f};
+            const glm::mat4 world = glm::scale(glm::translate(glm::mat4(1.0f), centre), glm::vec3(0.4f));
+            // Alternate red and blue, by both row and column, so no two neighbours share a colour.
+            const bool red = (row + column) % 2 == 0;
+            items.push_back({static_cast<ComponentId>(items.size() + 1), &ball, 1, world,
+                             red ? glm::vec3(0.9f, 0.05f, 0.05f) : glm::vec3(0.05f, 0.05f, 0.9f)});
+            centres.push_back(centre);
+        }
+    }
+    ViewOptions bare;
+    bare.grid = bare.axes = false;
+    Result<RenderStats> stats = renderer->render(*target, camera, items, bare);
+    ASSERT_TRUE(stats.ok()) << stats.error().message;
+    ASSERT_EQ(stats->draws, items.size());
+    ASSERT_GT(items.size(), 2 * std::size_t{128});
+    Result<RgbaImage> image = target->readback();
+    ASSERT_TRUE(image.ok());
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        const glm::vec3 p =
+            camera.project(centres[i], {static_cast<float>(kWidth), static_cast<float>(kHeight)});
+        const auto x = static_cast<std::uint32_t>(p.x), y = static_cast<std::uint32_t>(p.y);
+        ASSERT_LT(x, kWidth);
+        ASSERT_LT(y, kHeight);
+        const std::uint8_t* pixel = image->at(x, y);
+        const bool red = items[i].colour.r > 0.5f;
+        SCOPED_TRACE(::testing::Message() << "ball " << i << " at (" << x << ", " << y << "): rgb "
+                                          << int(pixel[0]) << " " << int(pixel[1]) << " " << int(pixel[2]));
+        EXPECT_FALSE(isBackground(pixel, *image));
+        if (red) {
+            EXPECT_GT(pixel[0], pixel[2] + 40);
+        } else {
+            EXPECT_GT(pixel[2], pixel[0] + 40);
+        }
+    }
+}
+
 // Streaming readback: each frame's picture comes back in order, read from its own copy, while later
 // frames are drawn; the queue is bounded and an empty queue is an error, not a wait.
 TEST_F(SceneRendererTest, StreamedReadbacksReturnEachFrameInOrderWithoutWaitingForTheDevice) {

@@ -2,6 +2,8 @@
 // vertex format. Change both together; the static_asserts catch a size drift.
 #pragma once
 
+#include <cstddef>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -24,17 +26,17 @@ struct FrameUniforms {
 };
 static_assert(sizeof(FrameUniforms) == 176);
 
-// layout(push_constant, std430) uniform Draw {
-//     mat4 model; vec4 normalColumn0; vec4 normalColumn1; vec4 normalColumn2; vec4 colour;
-// } draw;
-struct DrawConstants {
+// struct DrawRecord (std140), one per mesh drawn, in the frame's `Draws` uniform block (binding 1), bound
+// kDrawWindow records at a time.
+inline constexpr std::size_t kDrawWindow = 128;  // const int kDrawWindow
+struct DrawRecord {
     glm::mat4 model;
     glm::vec4 normalColumn0;
     glm::vec4 normalColumn1;
     glm::vec4 normalColumn2;
     glm::vec4 colour;
 };
-static_assert(sizeof(DrawConstants) == 128);  // the smallest maxPushConstantsSize a device may have
+static_assert(sizeof(DrawRecord) == 128);
 
 // line.vert: layout(location = 0) in vec3 inPosition; layout(location = 1) in vec3 inColour;
 struct LineVertex {

@@ -86,13 +86,23 @@ struct GpuMesh {
     bool hasBounds = false;
 };
 
+constexpr std::size_t kInitialDraws = 2 * render::kDrawWindow;  // draw records a frame slot starts with
+// The most meshes one frame draws: 2 GiB of records, so every window's dynamic offset fits in 32 bits.
+constexpr std::size_t kMaxDraws = std::size_t{1} << 24;
+// One window of records (shaders/common.glsl, Draws): a multiple of every minUniformBufferOffsetAlignment
+// (at most 256) and within every maxUniformBufferRange (at least 16384).
+constexpr VkDeviceSize kDrawWindowBytes = render::kDrawWindow * sizeof(render::DrawRecord);
+static_assert(kDrawWindowBytes == 16384);
+
 constexpr VkBufferUsageFlags kMeshUsage =
     VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT |
     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
 struct PerFrame {
     render::Buffer uniforms;  // FrameUniforms, host-visible, mapped
-    render::Buffer staging;   // grows to the largest upload of a frame
+    render::Buffer draws;     // DrawRecord[drawCapacity], host-visible, mapped: binding 1, a window at a time
+    std::size_t drawCapacity = 0;
+    render::Buffer staging;  // grows to the largest upload of a frame
     VkDescriptorSet set = VK_NULL_HANDLE;
 };
 
@@ -189,7 +199,7 @@ struct SceneRenderer::Impl {
     render::UniqueDescriptorSetLayout setLayout;
     render::UniquePipelineLayout pipelineLayout;
     render::UniqueDescriptorPool descriptorPool;
-    render::UniqueShaderModule meshVert, meshColouredVert, meshFrag, lineVert, lineFrag;
+    render::UniqueShaderModule meshVert, meshColouredVert, meshFrag, meshColouredFrag, lineVert, lineFrag;
     std::map<VkSampleCountFlagBits, Pipelines> pipelines;  // built on first use of each sample count
     std::array<PerFrame, render::kFramesInFlight> frames;
     render::Buffer lines;
@@ -202,46 +212,50 @@ struct SceneRenderer::Impl {
     std::optional<RingExpander> expander;  // SceneRendererInfo::gpuVertexPass
 
     Result<void> init();
+    // Makes frame.draws hold at least `count` records (binding 1 of frame.set). Only while no submitted
+    // frame reads frame.set: at init, or after beginFrame waited for the slot.
+    Result<void> reserveDraws(PerFrame& frame, std::size_t count);
     Result<Pipelines*> pipelinesFor(VkSampleCountFlagBits samples);
     Result<render::UniquePipeline> buildPipeline(VkSampleCountFlagBits samples, bool lines, bool colours);
 };
 
 Result<void> SceneRenderer::Impl::init() {
     VkDevice device = context->device;
-    VkDescriptorSetLayoutBinding binding{};
-    binding.binding = 0;
-    binding.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    binding.descriptorCount = 1;
-    binding.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    VkDescriptorSetLayoutBinding bindings[2]{};
+    bindings[0].binding = 0;
+    bindings[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    bindings[0].descriptorCount = 1;
+    bindings[0].stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    bindings[1].binding = 1;
+    bindings[1].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+    bindings[1].descriptorCount = 1;
+    bindings[1].stageFlags = VK_SHADER_STAGE_VERTEX_BIT;
     VkDescriptorSetLayoutCreateInfo setInfo{};
     setInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-    setInfo.bindingCount = 1;
-    setInfo.pBindings = &binding;
+    setInfo.bindingCount = 2;
+    setInfo.pBindings = bindings;
     VkDescriptorSetLayout set = VK_NULL_HANDLE;
     VkResult r = vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &set);
     if (r != VK_SUCCESS) return vkFail("vkCreateDescriptorSetLayout", r);
     setLayout = render::UniqueDescriptorSetLayout(*context, set);
 
-    VkPushConstantRange push{};
-    push.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    push.size = sizeof(render::DrawConstants);
     VkPipelineLayoutCreateInfo layoutInfo{};
     layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
     layoutInfo.setLayoutCount = 1;
     layoutInfo.pSetLayouts = &set;
-    layoutInfo.pushConstantRangeCount = 1;
-    layoutInfo.pPushConstantRanges = &push;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     r = vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout);
     if (r != VK_SUCCESS) return vkFail("vkCreatePipelineLayout", r);
     pipelineLayout = render::UniquePipelineLayout(*context, layout);
 
-    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, render::kFramesInFlight};
+    const VkDescriptorPoolSize sizes[2] = {
+        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, render::kFramesInFlight},
+        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, render::kFramesInFlight}};
     VkDescriptorPoolCreateInfo poolInfo{};
     poolInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
     poolInfo.maxSets = render::kFramesInFlight;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &size;
+    poolInfo.poolSizeCount = 2;
+    poolInfo.pPoolSizes = sizes;
     VkDescriptorPool pool = VK_NULL_HANDLE;
     r = vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool);
     if (r != VK_SUCCESS) return vkFail("vkCreateDescriptorPool", r);
@@ -267,13 +281,15 @@ Result<void> SceneRenderer::Impl::init() {
         write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
         write.pBufferInfo = &bufferInfo;
         vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+        if (Result<void> draws = reserveDraws(frame, kInitialDraws); !draws) return draws.error();
     }
 
     for (auto [module, code] :
          {std::pair{&meshVert, shaders::meshVert()},
           std::pair{&meshColouredVert, shaders::meshColouredVert()},
-          std::pair{&meshFrag, shaders::meshFrag()}, std::pair{&lineVert, shaders::lineVert()},
-          std::pair{&lineFrag, shaders::lineFrag()}}) {
+          std::pair{&meshFrag, shaders::meshFrag()},
+          std::pair{&meshColouredFrag, shaders::meshColouredFrag()},
+          std::pair{&lineVert, shaders::lineVert()}, std::pair{&lineFrag, shaders::lineFrag()}}) {
         Result<render::UniqueShaderModule> m = render::createShaderModule(*context, code);
         if (!m) return m.error();
         *module = std::move(*m);
@@ -290,6 +306,34 @@ Result<void> SceneRenderer::Impl::init() {
     return {};
 }
 
+Result<void> SceneRenderer::Impl::reserveDraws(PerFrame& frame, std::size_t count) {
+    if (count <= frame.drawCapacity) return {};
+    if (count > kMaxDraws) {
+        return fail(count, " meshes in view are more than one frame can draw (", kMaxDraws, ")");
+    }
+    // Whole windows, so the last window's range lies inside the buffer.
+    const std::size_t wanted = std::min(kMaxDraws, std::max(count, frame.drawCapacity * 2));
+    const std::size_t capacity =
+        (wanted + render::kDrawWindow - 1) / render::kDrawWindow * render::kDrawWindow;
+    Result<render::Buffer> draws =
+        context->createBuffer(VkDeviceSize{capacity} * sizeof(render::DrawRecord),
+                              VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, render::MemoryUse::Upload);
+    if (!draws) return draws.error();
+    if (!draws->writable()) return fail("no host-coherent memory for the frame's draw records");
+    VkDescriptorBufferInfo bufferInfo{draws->get(), 0, kDrawWindowBytes};
+    VkWriteDescriptorSet write{};
+    write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    write.dstSet = frame.set;
+    write.dstBinding = 1;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+    write.pBufferInfo = &bufferInfo;
+    vkUpdateDescriptorSets(context->device, 1, &write, 0, nullptr);
+    frame.draws = std::move(*draws);  // the old one is freed after the frames that used it
+    frame.drawCapacity = capacity;
+    return {};
+}
+
 Result<render::UniquePipeline> SceneRenderer::Impl::buildPipeline(VkSampleCountFlagBits samples,
                                                                   bool linePipeline, bool colours) {
     VkPipelineShaderStageCreateInfo stages[2]{};
@@ -299,7 +343,7 @@ Result<render::UniquePipeline> SceneRenderer::Impl::buildPipeline(VkSampleCountF
     stages[0].pName = "main";
     stages[1] = stages[0];
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-    stages[1].module = linePipeline ? lineFrag.get() : meshFrag.get();
+    stages[1].module = linePipeline ? lineFrag.get() : colours ? meshColouredFrag.get() : meshFrag.get();
 
     // Meshes: positions (binding 0) and normals (binding 1) as separate tightly packed vec3 streams.
     // Lines: one interleaved LineVertex stream.
@@ -669,6 +713,7 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
         if (!staging) return abandon(staging.error());
         frame.staging = std::move(*staging);  // the old one is freed after the frames that used it
     }
+    if (Result<void> draws = s.reserveDraws(frame, drawn.size()); !draws) return abandon(draws.error());
     // The GPU path's ring data and descriptor sets, the last step that can fail: nothing is marked as
     // written before it.
     if (s.expander) {
@@ -826,8 +871,13 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     const VkViewport viewport{0.0f, 0.0f, static_cast<float>(t.width), static_cast<float>(t.height),
                               0.0f, 1.0f};
     const VkRect2D scissor{{0, 0}, {t.width, t.height}};
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipelineLayout.get(), 0, 1, &frame.set, 0,
-                            nullptr);
+    // Binds the frame's set with the records window that starts at record `first`.
+    auto bindWindow = [&](std::size_t first) {
+        const auto offset = static_cast<std::uint32_t>(first * sizeof(render::DrawRecord));
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipelineLayout.get(), 0, 1,
+                                &frame.set, 1, &offset);
+    };
+    bindWindow(0);
 
     if (!drawn.empty()) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines->mesh.get());
@@ -840,15 +890,16 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
             const glm::mat3 linear(item->world);
             const float det = glm::determinant(linear);
             const glm::mat3 normal = std::abs(det) > 1e-30f ? glm::transpose(glm::inverse(linear)) : linear;
-            render::DrawConstants constants{};
+            const std::size_t record = stats.draws;
+            const auto inWindow = static_cast<std::uint32_t>(record % render::kDrawWindow);
+            if (inWindow == 0 && record > 0) bindWindow(record);
+            render::DrawRecord constants{};
             constants.model = item->world;
             constants.normalColumn0 = glm::vec4(normal[0], 0.0f);
             constants.normalColumn1 = glm::vec4(normal[1], 0.0f);
             constants.normalColumn2 = glm::vec4(normal[2], 0.0f);
             constants.colour = glm::vec4(item->colour, item->selected ? 1.0f : 0.0f);
-            vkCmdPushConstants(cmd, s.pipelineLayout.get(),
-                               VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof constants,
-                               &constants);
+            std::memcpy(frame.draws.mapped() + record * sizeof constants, &constants, sizeof constants);
             const bool closed = item->mesh->topology->closed;
             const bool cull = item->culling == Culling::Back || (item->culling == Culling::Auto && closed);
             vkCmdSetCullMode(cmd, cull ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE);
@@ -863,7 +914,7 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
             const VkDeviceSize offsets[3] = {0, gpu.layout.normalsOffset, gpu.layout.coloursOffset};
             vkCmdBindVertexBuffers(cmd, 0, withColours ? 3 : 2, buffers, offsets);
             vkCmdBindIndexBuffer(cmd, gpu.buffer.get(), gpu.layout.indicesOffset, VK_INDEX_TYPE_UINT32);
-            vkCmdDrawIndexed(cmd, gpu.layout.indices, 1, 0, 0, 0);
+            vkCmdDrawIndexed(cmd, gpu.layout.indices, 1, 0, 0, inWindow);  // gl_InstanceIndex = inWindow
             ++stats.draws;
             stats.triangles += gpu.layout.indices / 3;
         }
