@@ -77,10 +77,19 @@ float largestScale(const glm::mat4& world) {
                      glm::length(glm::vec3(world[2]))});
 }
 
+bool ScreenDetail::same(const ViewKey& a, const ViewKey& b) {
+    const Camera &p = a.camera, &q = b.camera;
+    return p.target == q.target && p.distance == q.distance && p.yawDegrees == q.yawDegrees &&
+           p.pitchDegrees == q.pitchDegrees && p.fovYDegrees == q.fovYDegrees &&
+           p.projection == q.projection && a.viewport == b.viewport && a.document == b.document &&
+           a.pressure == b.pressure && a.still == b.still && a.settings == b.settings;
+}
+
 std::span<const DetailLevel> ScreenDetail::choose(const Document& doc, const Evaluator& eval,
                                                   const Camera& camera, glm::vec2 viewport,
                                                   const DetailFrame& frame) {
     levels_.assign(doc.size(), DetailLevel{});
+    measured_ = 0;
     if (frame.finalQuality || viewport.x <= 0.0f || viewport.y <= 0.0f) return levels_;
     // Components that left the document are forgotten now and then (their hysteresis with them).
     ++frame_;
@@ -88,11 +97,33 @@ std::span<const DetailLevel> ScreenDetail::choose(const Document& doc, const Eva
         std::erase_if(seen_, [&](const auto& item) { return item.second.frame + 1 < frame_; });
     }
     const bool pressed = frame.pressure.level > 0 && !frame.viewStill;
+    const ViewKey view{camera,          viewport,      doc.revision(), frame.pressure.level,
+                       frame.viewStill, settingsStamp_};
+    const bool sameView = lastView_ && same(*lastView_, view);
+    lastView_ = view;
     const Frustum frustum = Frustum::fromViewProjection(camera.viewProjection(viewport.x / viewport.y));
     for (std::size_t k = 0; k < doc.size(); ++k) {
         const Component& c = doc.components()[k];
         Seen& seen = seen_[c.id];
         seen.frame = frame_;
+        const std::uint64_t revision = eval.meshRevision(c.id);
+        if (sameView && revision != 0 && seen.chosenRevision == revision) {
+            const Placement* placed = eval.placement(c.id);
+            if (placed && placed->world == seen.chosenWorld && !eval.error(c.id)) {
+                levels_[k] = seen.chosen;
+                continue;
+            }
+        }
+        seen.chosenRevision = 0;
+        ++measured_;
+        const Seen before = seen;
+        // Keeps this choice for the next frames if it left the hysteresis as it found it.
+        auto keep = [&](const DetailLevel& level, const glm::mat4& world) {
+            if (revision == 0 || seen.screen != before.screen || seen.sizeLevel != before.sizeLevel) return;
+            seen.chosenRevision = revision;
+            seen.chosenWorld = world;
+            seen.chosen = level;
+        };
         // A coarse level that failed to generate (a sweep whose rays miss at few rings, say) is not asked
         // for again: the ceiling comes down below it, and this frame is full detail.
         if (eval.error(c.id) && !seen.screen.full()) {
@@ -108,6 +139,7 @@ std::span<const DetailLevel> ScreenDetail::choose(const Document& doc, const Eva
         const Bounds world = transformBounds(eval.localBounds(c.id), placed->world);
         if (!frustum.intersects(world)) {
             levels_[k] = kDeferDetail;
+            keep(kDeferDetail, placed->world);
             continue;
         }
         // Detail lowers subdivision before the curves (eval/evaluator.hpp), and the tables measure the
@@ -130,6 +162,7 @@ std::span<const DetailLevel> ScreenDetail::choose(const Document& doc, const Eva
             level.minPointsPerRing = static_cast<std::uint8_t>(kMinPreviewPointsPerRing);
         }
         levels_[k] = level;
+        keep(level, placed->world);
     }
     return levels_;
 }

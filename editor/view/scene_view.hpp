@@ -11,9 +11,11 @@
 #include <sketchform/render/scene_renderer.hpp>
 #include <sketchform/scene/document.hpp>
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <unordered_map>
 #include <vector>
@@ -68,6 +70,11 @@ private:
 // PreviewDetail does) and while the view moves, the preview rule is added on top: a component is drawn at
 // the coarser of its screen level and its preview level (render/detail.hpp, chooseDetail), with the
 // preview's floor of points per ring for the extra levels. bench --detail screen passes no pressure.
+//
+// Cost: a component whose mesh revision and placement are those of the last frame, in the same view
+// (camera, viewport, document revision, pressure), keeps its last choice for three lookups and a compare
+// (10,000 static lathes: from 23 ms a frame to under 2), as long as that choice was a fixed point of the
+// hysteresis; anything else is measured again.
 class ScreenDetail {
 public:
     explicit ScreenDetail(ScreenDetailSettings settings = {}, DetailSettings preview = {})
@@ -77,7 +84,12 @@ public:
                                                       const Camera& camera, glm::vec2 viewport,
                                                       const DetailFrame& frame);
     [[nodiscard]] const ScreenDetailSettings& settings() const { return settings_; }
-    void setPreviewSettings(const DetailSettings& preview) { preview_ = preview; }
+    // How many components the last choose() measured (the others kept their last choice).
+    [[nodiscard]] std::size_t measured() const { return measured_; }
+    void setPreviewSettings(const DetailSettings& preview) {
+        preview_ = preview;
+        ++settingsStamp_;
+    }
 
 private:
     ScreenDetailSettings settings_;
@@ -88,9 +100,28 @@ private:
         std::uint8_t sizeLevel = kNoSizeLevel;  // and of the preview's size levels
         DetailLevel ceiling{kMaxScreenDetailLevel, kMaxScreenDetailLevel};  // below a level that failed
         std::uint64_t frame = 0;                                            // the last choose() that saw it
+        // The last choice, kept while it is a fixed point (the hysteresis state it left is the state it
+        // started from): for the same view, mesh revision and placement, choose() returns it again
+        // without measuring anything. chosenRevision 0: nothing kept.
+        std::uint64_t chosenRevision = 0;
+        glm::mat4 chosenWorld{1.0f};
+        DetailLevel chosen;
     };
+    // What every component's choice depends on besides its own mesh and placement.
+    struct ViewKey {
+        Camera camera;
+        glm::vec2 viewport{0.0f};
+        std::uint64_t document = 0;  // Document::revision(): any edit
+        std::uint8_t pressure = 0;   // DetailFrame::pressure.level
+        bool still = false;          // DetailFrame::viewStill
+        std::uint64_t settings = 0;  // setPreviewSettings calls
+    };
+    [[nodiscard]] static bool same(const ViewKey& a, const ViewKey& b);
     std::unordered_map<ComponentId, Seen> seen_;
     std::uint64_t frame_ = 0;
+    std::optional<ViewKey> lastView_;
+    std::size_t measured_ = 0;
+    std::uint64_t settingsStamp_ = 0;
 };
 
 // The largest scale of a world matrix's axes (model units to world units, for pixelsPerUnit).

@@ -122,5 +122,51 @@ TEST(ScreenDetail, FarAwayIsCoarseButNotWhenSubdividedOrFinal) {
     EXPECT_LT(close[0].along + close[0].around, levels[0].along + levels[0].around);
 }
 
+// A component whose mesh, placement and view are unchanged keeps its last choice without being measured
+// again, and that never changes what is chosen: over frames of playback, a still view, an orbit and an
+// edit, the levels equal those of a ScreenDetail that measures everything every frame (its settings
+// are set again before each frame, which forgets every kept choice).
+TEST(ScreenDetail, KeptChoicesEqualMeasuringEveryComponentEveryFrame) {
+    SyntheticSceneInfo info;
+    info.components = 30;
+    info.animated = 4;
+    info.profilePoints = 40;
+    info.pointsPerRing = 32;
+    Document doc = syntheticScene(info);
+    Evaluator eval;
+    eval.evaluate(doc, 1.0f);
+    Camera camera;
+    camera.target = {6.0f, 0.0f, 6.0f};
+    camera.distance = 40.0f;
+    ScreenDetail kept, measuring;
+    const glm::vec2 viewport{1280.0f, 720.0f};
+    std::size_t leastMeasured = doc.size(), orbitMeasured = 0, coarse = 0;
+    for (int frame = 2; frame <= 40; ++frame) {
+        if (frame >= 20 && frame < 24) camera.orbit(7.0f, 2.0f);  // the view moves for four frames
+        if (frame == 30) {                                        // an edit: a static component is recoloured
+            Component c = doc.components()[10];
+            c.colour = {0.2f, 0.6f, 0.9f};
+            ASSERT_TRUE(doc.update(c.id, c).ok());
+        }
+        measuring.setPreviewSettings(DetailSettings{});
+        const std::span<const DetailLevel> a = kept.choose(doc, eval, camera, viewport, DetailFrame{});
+        const std::vector<DetailLevel> levels(a.begin(), a.end());
+        const std::span<const DetailLevel> b = measuring.choose(doc, eval, camera, viewport, DetailFrame{});
+        ASSERT_EQ(levels.size(), b.size());
+        for (std::size_t k = 0; k < levels.size(); ++k) {
+            ASSERT_EQ(levels[k], b[k]) << "component " << k << " at frame " << frame;
+        }
+        EXPECT_EQ(measuring.measured(), doc.size());
+        for (const DetailLevel& level : levels) coarse += level.full() ? 0 : 1;
+        if (frame < 20) leastMeasured = std::min(leastMeasured, kept.measured());
+        if (frame == 21) orbitMeasured = kept.measured();
+        eval.evaluate(doc, static_cast<float>(frame), 1, levels);
+    }
+    // Settled and still, only the animated components (whose meshes change every frame) are measured.
+    EXPECT_LE(leastMeasured, std::size_t{4});
+    EXPECT_EQ(orbitMeasured, doc.size());
+    EXPECT_GT(coarse, 20u * doc.size()) << "most choices are coarser than full detail";
+}
+
 }  // namespace
 }  // namespace sf
