@@ -365,7 +365,8 @@ TEST(CliBench, RegenGpuRunsCleanSaysSoAndUploadsATwentiethOfTheCpuPath) {
     EXPECT_TRUE(contains(reports["auto"], "CPU rasteriser")) << reports["auto"];
     const double gpuBytes = jsonNumber(reports["gpu"], "uploaded_bytes_median");
     const double cpuBytes = jsonNumber(reports["cpu"], "uploaded_bytes_median");
-    EXPECT_GT(cpuBytes, 12e6) << reports["cpu"];
+    // The CPU path rewrites each animated lathe's vertex streams (24 bytes a vertex), not its faces.
+    EXPECT_EQ(cpuBytes, 21.0 * 200 * 64 * 24) << reports["cpu"];
     EXPECT_GT(gpuBytes, 0.0) << reports["gpu"];
     EXPECT_LE(gpuBytes * 20.0, cpuBytes) << "GPU path " << gpuBytes << " bytes, CPU path " << cpuBytes;
     EXPECT_EQ(jsonNumber(reports["gpu"], "ring_bytes_median"), gpuBytes) << "only rings cross to the GPU";

@@ -249,7 +249,9 @@ TEST_F(GpuVertexPassTest, UploadsATwentiethOfTheCpuPathsBytesOnTheSyntheticScene
     ASSERT_TRUE(a.ok() && b.ok());
     EXPECT_EQ(a->meshesUploaded, 21u);
     EXPECT_EQ(b->meshesExpanded, 21u);
-    EXPECT_GT(a->bytesUploaded, 12'000'000u);
+    // The CPU path rewrites the vertex streams (positions and normals, 24 bytes a vertex); the faces,
+    // unchanged, are not written again.
+    EXPECT_EQ(a->bytesUploaded, 21u * 200u * 64u * 24u);
     EXPECT_LE(b->bytesUploaded * 20, a->bytesUploaded)
         << b->bytesUploaded << " bytes against the CPU path's " << a->bytesUploaded;
     EXPECT_EQ(b->bytesUploaded, b->ringBytesUploaded);

@@ -219,8 +219,9 @@ TEST_P(SceneRendererUploads, AStaticSecondFrameUploadsNothing) {
     std::vector<DrawItem> items{{1, &ball, 1, glm::mat4(1.0f)}, {2, &ball, 1, glm::mat4(1.0f)}};
     Result<RenderStats> first = renderer->render(*target, frontCamera(), items);
     ASSERT_TRUE(first.ok()) << first.error().message;
+    // Positions and normals, and 16-bit indices (the ball has far fewer than 65,536 vertices).
     const std::uint64_t meshBytes =
-        2 * (ball.positions.size() * 24 + (ball.topology->triangles.size() + ball.capTriangles.size()) * 4);
+        2 * (ball.positions.size() * 24 + (ball.topology->triangles.size() + ball.capTriangles.size()) * 2);
     EXPECT_EQ(first->meshBytesUploaded, meshBytes);
     EXPECT_GT(first->bytesUploaded, meshBytes);  // the grid, once
     EXPECT_EQ(first->buffersCreated, 2u);
@@ -291,6 +292,88 @@ TEST_P(SceneRendererUploads, ANewRevisionRewritesTheBufferAndNewCountsReplaceIt)
     Result<RenderStats> sameRevision = renderer->render(*target, frontCamera(), {&item, 1});
     ASSERT_TRUE(sameRevision.ok());
     EXPECT_EQ(sameRevision->meshesUploaded, 1u);
+}
+
+// An animated mesh keeps its faces: a new revision rewrites its vertex streams only, in whichever of its
+// two buffers it lands (a buffer's faces are written once, the first time it holds them), and what is
+// drawn is the new shape with the right faces.
+TEST_P(SceneRendererUploads, ANewRevisionOfTheSameFacesRewritesOnlyTheVertices) {
+    Mesh ball = ballMesh();
+    const std::uint64_t vertexBytes = ball.positions.size() * 24;
+    const std::uint64_t indexBytes = (ball.topology->triangles.size() + ball.capTriangles.size()) * 2;
+    Result<RenderTarget> target = RenderTarget::create(context(), {48, 48, 1});
+    Result<SceneRenderer> renderer = makeRenderer();
+    ASSERT_TRUE(target.ok() && renderer.ok());
+    DrawItem item{1, &ball, 1, glm::mat4(1.0f)};
+    Result<RenderStats> first = renderer->render(*target, frontCamera(), {&item, 1});
+    ASSERT_TRUE(first.ok());
+    EXPECT_EQ(first->meshBytesUploaded, vertexBytes + indexBytes);
+    const bool spares = GetParam() == UploadPath::Auto;  // direct writes alternate two buffers
+    for (std::uint64_t revision = 2; revision <= 5; ++revision) {
+        for (glm::vec3& p : ball.positions) p *= 1.05f;
+        item.meshRevision = revision;
+        Result<RenderStats> next = renderer->render(*target, frontCamera(), {&item, 1});
+        ASSERT_TRUE(next.ok());
+        // Direct: revision 2 lands in the new spare, which gets the faces once; then only vertices.
+        const bool newSpare = spares && revision == 2;
+        EXPECT_EQ(next->meshBytesUploaded, vertexBytes + (newSpare ? indexBytes : 0))
+            << "revision " << revision;
+    }
+    Result<RgbaImage> drawn = target->readback();
+    ASSERT_TRUE(drawn.ok());
+    // The same mesh drawn by a renderer that uploads it whole.
+    Result<SceneRenderer> fresh = makeRenderer();
+    ASSERT_TRUE(fresh.ok());
+    ASSERT_TRUE(fresh->render(*target, frontCamera(), {&item, 1}).ok());
+    Result<RgbaImage> reference = target->readback();
+    ASSERT_TRUE(reference.ok());
+    EXPECT_EQ(compare(*drawn, *reference, 0).differing, 0u);
+}
+
+// A mesh of more than 65,536 vertices has 32-bit indices (smaller ones 16-bit): it draws the same
+// silhouette as a coarser mesh of the same shape.
+TEST_F(SceneRendererTest, AMeshOverSixtyFiveThousandVerticesDrawsWithLongIndices) {
+    Component c;
+    c.kind = ComponentKind::Lathe;
+    for (int i = 0; i <= 16; ++i) {
+        const float a = std::numbers::pi_v<float> * (0.92f - 0.84f * static_cast<float>(i) / 16.0f);
+        c.lathe.profile.points.push_back({std::cos(a), std::sin(a)});
+    }
+    c.lathe.pointsPerRing = 64;
+    c.lathe.capStart = c.lathe.capEnd = true;
+    c.lathe.sampleLength = 0.002f;  // about 1,400 rings
+    Mesh big;
+    ASSERT_TRUE(generateComponent(c, big).ok());
+    ASSERT_GT(big.positions.size(), 65536u);
+    c.lathe.sampleLength = 0.05f;
+    Mesh small;
+    ASSERT_TRUE(generateComponent(c, small).ok());
+    ASSERT_LT(small.positions.size(), 65536u);
+    Result<RenderTarget> target = RenderTarget::create(context(), {96, 96, 1});
+    Result<SceneRenderer> renderer = SceneRenderer::create(context());
+    ASSERT_TRUE(target.ok() && renderer.ok());
+    ViewOptions bare;
+    bare.grid = bare.axes = false;
+    const DrawItem bigItem{1, &big, 1, glm::mat4(1.0f)};
+    ASSERT_TRUE(renderer->render(*target, frontCamera(), {&bigItem, 1}, bare).ok());
+    Result<RgbaImage> bigImage = target->readback();
+    const DrawItem smallItem{2, &small, 1, glm::mat4(1.0f)};
+    ASSERT_TRUE(renderer->render(*target, frontCamera(), {&smallItem, 1}, bare).ok());
+    Result<RgbaImage> smallImage = target->readback();
+    ASSERT_TRUE(bigImage.ok() && smallImage.ok());
+    std::size_t covered = 0, silhouetteApart = 0;
+    for (std::uint32_t y = 0; y < 96; ++y) {
+        for (std::uint32_t x = 0; x < 96; ++x) {
+            const bool a = !isBackground(bigImage->at(x, y), *bigImage);
+            const bool b = !isBackground(smallImage->at(x, y), *smallImage);
+            covered += a ? 1 : 0;
+            silhouetteApart += a != b ? 1 : 0;
+        }
+    }
+    EXPECT_GT(covered, 1000u);
+    // Measured: none apart (a 16-bit bind of these indices wraps them: 79 pixels apart).
+    EXPECT_LE(silhouetteApart, 4u) << "of " << covered << " covered pixels";
+    EXPECT_LE(compare(*bigImage, *smallImage, 24).differing, 10u);
 }
 
 TEST_F(SceneRendererTest, AComponentDeletedBetweenFramesIsReleasedAndTheFrameRenders) {

@@ -5,7 +5,8 @@
 // Layout: positions | normals | [colours] | indices. Positions and normals are tightly packed vec3 streams
 // (12 bytes a vertex, mesh.vert's two bindings); colours, only for a mesh with a colour gradient
 // (Mesh::colours, or a ring set's ringColours on the GPU path), a third such stream (linear RGB, the
-// coloured mesh.vert's binding 2); indices are uint32 triangles, the topology's then the caps'.
+// coloured mesh.vert's binding 2); indices are triangles, the topology's then the caps', 16-bit for a mesh
+// of at most 65,536 vertices (a 200 x 64 lathe has 12,800) and 32-bit above.
 // Each section starts on a multiple of kSectionAlignment, so each can also be bound as a storage buffer.
 #pragma once
 
@@ -21,18 +22,27 @@ inline constexpr VkDeviceSize kSectionAlignment = 256;  // >= every device's min
     return (v + a - 1) / a * a;
 }
 
+// The largest vertex count whose indices fit 16 bits.
+inline constexpr std::uint32_t kMaxShortIndexVertices = 65536;
+
 struct MeshLayout {
     std::uint32_t vertices = 0;
     std::uint32_t indices = 0;
     bool coloured = false;
+    bool shortIndices = false;  // uint16 indices (vertices <= kMaxShortIndexVertices), else uint32
     VkDeviceSize normalsOffset = 0;
     VkDeviceSize coloursOffset = 0;  // == normals' end when not coloured
     VkDeviceSize indicesOffset = 0;
     VkDeviceSize size = 0;
     [[nodiscard]] VkDeviceSize streamBytes() const { return VkDeviceSize{vertices} * 12; }  // one stream
-    [[nodiscard]] VkDeviceSize uploadBytes() const {
-        return VkDeviceSize{vertices} * (coloured ? 36 : 24) + VkDeviceSize{indices} * 4;
+    [[nodiscard]] constexpr VkDeviceSize indexSize() const { return shortIndices ? 2 : 4; }
+    [[nodiscard]] constexpr VkDeviceSize indexBytes() const { return VkDeviceSize{indices} * indexSize(); }
+    [[nodiscard]] VkIndexType indexType() const {
+        return shortIndices ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32;
     }
+    // The vertex streams a CPU mesh uploads (positions, normals, colours when coloured).
+    [[nodiscard]] VkDeviceSize vertexBytes() const { return VkDeviceSize{vertices} * (coloured ? 36 : 24); }
+    [[nodiscard]] VkDeviceSize uploadBytes() const { return vertexBytes() + indexBytes(); }
     // Whether a buffer of this layout holds a mesh of `other`'s.
     [[nodiscard]] bool sameShape(const MeshLayout& other) const {
         return vertices == other.vertices && indices == other.indices && coloured == other.coloured;
@@ -45,11 +55,12 @@ struct MeshLayout {
     l.vertices = vertices;
     l.indices = indices;
     l.coloured = coloured;
+    l.shortIndices = vertices <= kMaxShortIndexVertices;
     l.normalsOffset = alignUp(VkDeviceSize{vertices} * 12, kSectionAlignment);
     l.coloursOffset = alignUp(l.normalsOffset + VkDeviceSize{vertices} * 12, kSectionAlignment);
     l.indicesOffset =
         alignUp(l.coloursOffset + (coloured ? VkDeviceSize{vertices} * 12 : 0), kSectionAlignment);
-    l.size = l.indicesOffset + VkDeviceSize{indices} * 4;
+    l.size = l.indicesOffset + l.indexBytes();
     return l;
 }
 

@@ -696,11 +696,13 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
             ++stats.buffersCreated;
         }
         const bool direct = s.direct && gpu.buffer.writable() && gpu.bufferUse <= ctx.completed;
-        const bool indices = !expand || !gpu.indices.holds(*item->mesh);
+        // Indices are written only when the faces changed: an animated mesh keeps its topology (and a
+        // static one is not rewritten at all), so a new revision rewrites the vertex streams alone.
+        const bool indices = !gpu.indices.holds(*item->mesh);
         if (!direct) {
             const VkDeviceSize colourBytes = layout.coloured ? layout.streamBytes() : 0;
-            stagingBytes += expand ? (indices ? VkDeviceSize{layout.indices} * 4 : 0) + colourBytes
-                                   : layout.uploadBytes();
+            stagingBytes +=
+                (indices ? layout.indexBytes() : 0) + (expand ? colourBytes : layout.vertexBytes());
         }
         uploads.push_back({item, &gpu, direct, indices});
         if (expand) jobs.push_back({item->rings, gpu.buffer.get(), gpu.layout});
@@ -774,10 +776,20 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
             write(dst, u.direct, layout.coloursOffset, ringFill.data(), vertexBytes);
         }
         if (u.indices) {
-            write(dst, u.direct, layout.indicesOffset, m.topology->triangles.data(),
-                  m.topology->triangles.size() * 4);
-            write(dst, u.direct, layout.indicesOffset + m.topology->triangles.size() * 4,
-                  m.capTriangles.data(), m.capTriangles.size() * 4);
+            const std::span<const std::uint32_t> faces = m.topology->triangles, caps = m.capTriangles;
+            if (layout.shortIndices) {
+                // Narrowed once per change of the faces (checkMesh bounds every index by the vertices).
+                thread_local std::vector<std::uint16_t> narrow;
+                narrow.resize(faces.size() + caps.size());
+                std::copy(faces.begin(), faces.end(), narrow.begin());
+                std::copy(caps.begin(), caps.end(),
+                          narrow.begin() + static_cast<std::ptrdiff_t>(faces.size()));
+                write(dst, u.direct, layout.indicesOffset, narrow.data(), layout.indexBytes());
+            } else {
+                write(dst, u.direct, layout.indicesOffset, faces.data(), faces.size_bytes());
+                write(dst, u.direct, layout.indicesOffset + faces.size_bytes(), caps.data(),
+                      caps.size_bytes());
+            }
             u.gpu->indices.assign(m);
         }
         stats.meshBytesUploaded += stats.bytesUploaded - before;
@@ -913,7 +925,7 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
             const VkBuffer buffers[3] = {gpu.buffer.get(), gpu.buffer.get(), gpu.buffer.get()};
             const VkDeviceSize offsets[3] = {0, gpu.layout.normalsOffset, gpu.layout.coloursOffset};
             vkCmdBindVertexBuffers(cmd, 0, withColours ? 3 : 2, buffers, offsets);
-            vkCmdBindIndexBuffer(cmd, gpu.buffer.get(), gpu.layout.indicesOffset, VK_INDEX_TYPE_UINT32);
+            vkCmdBindIndexBuffer(cmd, gpu.buffer.get(), gpu.layout.indicesOffset, gpu.layout.indexType());
             vkCmdDrawIndexed(cmd, gpu.layout.indices, 1, 0, 0, inWindow);  // gl_InstanceIndex = inWindow
             ++stats.draws;
             stats.triangles += gpu.layout.indices / 3;
