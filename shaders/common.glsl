@@ -1,6 +1,21 @@
 // shaders/common.glsl: the blocks every shader shares. Their C++ twins, with static_asserts on the
 // sizes, are in engine/src/render/gpu_types.hpp; change both together.
 
+// Whether the fragment shaders write sRGB-encoded colour (multisampled frames, whose samples are UNORM:
+// engine/src/render/vk_target.hpp, kMultisampleFormat) rather than linear colour for an sRGB attachment.
+layout(constant_id = 0) const bool kEncodeSrgb = false;
+
+// The sRGB transfer function (IEC 61966-2-1) of a linear colour, clamped to 0..1.
+vec3 encodeSrgb(vec3 linear) {
+    vec3 c = clamp(linear, 0.0, 1.0);
+    return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, greaterThan(c, vec3(0.0031308)));
+}
+
+// The colour a fragment shader writes: linear, or encoded for a multisampled frame.
+vec4 attachmentColour(vec3 linear) {
+    return vec4(kEncodeSrgb ? encodeSrgb(linear) : linear, 1.0);
+}
+
 // std140. C++: sf::render::FrameUniforms (176 bytes).
 layout(set = 0, binding = 0, std140) uniform Frame {
     mat4 viewProj;        // world -> Vulkan clip space (y down, depth 0..1)

@@ -42,5 +42,5 @@ void main() {
         colour = mix(colour, frame.selectionColour.rgb, frame.selectionColour.w) +
                  2.0 * rim * frame.selectionColour.rgb;
     }
-    outColour = vec4(colour, 1.0);  // linear; the sRGB target encodes it
+    outColour = attachmentColour(colour);
 }

@@ -630,6 +630,60 @@ TEST_F(SceneRendererTest, ComponentsOutsideTheViewAreCulledAndThoseOnTheEdgeDraw
     EXPECT_EQ(compare(*image, *reference, 12).differing, 0u);
 }
 
+// A multisampled frame is drawn sRGB-encoded into UNORM samples and resolved through a UNORM view of
+// the sRGB target (engine/src/render/vk_target.hpp, kMultisampleFormat). Where every sample of a pixel
+// is the same surface (the background, a ball's interior) it must read back as the single-sample frame
+// does, byte for byte but for rounding; only silhouettes may differ, and there the 4 samples must blend
+// (pixels between the ball and the background, which one sample cannot give).
+TEST_F(SceneRendererTest, FourSamplesMatchOneInsideSurfacesAndBlendTheirEdges) {
+    const Mesh ball = ballMesh(48);
+    Result<RenderTarget> one = RenderTarget::create(context(), {96, 96, 1});
+    Result<RenderTarget> four = RenderTarget::create(context(), {96, 96, 4});
+    Result<SceneRenderer> renderer = SceneRenderer::create(context());
+    ASSERT_TRUE(one.ok() && four.ok() && renderer.ok());
+    ASSERT_EQ(four->samples(), 4u);
+    ViewOptions bare;
+    bare.grid = bare.axes = false;
+    const DrawItem item{1, &ball, 1, glm::mat4(1.0f), {0.9f, 0.4f, 0.1f}};
+    ASSERT_TRUE(renderer->render(*one, frontCamera(), {&item, 1}, bare).ok());
+    ASSERT_TRUE(renderer->render(*four, frontCamera(), {&item, 1}, bare).ok());
+    Result<RgbaImage> a = one->readback();
+    Result<RgbaImage> b = four->readback();
+    ASSERT_TRUE(a.ok() && b.ok());
+    std::size_t inside = 0, outside = 0, blended = 0;
+    for (std::uint32_t y = 1; y + 1 < 96; ++y) {
+        for (std::uint32_t x = 1; x + 1 < 96; ++x) {
+            // A pixel whose 3 x 3 neighbourhood is all background or all ball at one sample.
+            bool allBall = true, allBackground = true;
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const bool background = isBackground(a->at(x + dx, y + dy), *a);
+                    allBall = allBall && !background;
+                    allBackground = allBackground && background;
+                }
+            }
+            const std::uint8_t* p = a->at(x, y);
+            const std::uint8_t* q = b->at(x, y);
+            if (allBall || allBackground) {
+                (allBall ? inside : outside) += 1;
+                for (int c = 0; c < 3; ++c) {
+                    ASSERT_LE(std::abs(int(p[c]) - int(q[c])), allBall ? 3 : 1)
+                        << "pixel (" << x << ", " << y << ") channel " << c;
+                }
+            } else if (!isBackground(q, *b)) {
+                // An edge: is the 4-sample pixel strictly between the background and the ball's colour?
+                const std::uint8_t* bg = b->at(0, 0);
+                const int red = q[0], blue = q[2];
+                if ((red - bg[0]) * (red - p[0]) < 0 || (blue - bg[2]) * (blue - p[2]) < 0) ++blended;
+            }
+        }
+    }
+    EXPECT_GT(inside, 500u);
+    EXPECT_GT(outside, 2000u);
+    EXPECT_GT(blended, 40u) << "the silhouette is antialiased";
+    EXPECT_EQ(a->at(0, 0)[0], b->at(0, 0)[0]);  // the clear: the same background either way
+}
+
 // Per-draw data (placement, colour) comes from the frame's draw records, bound kDrawWindow (128) at a
 // time: a grid of 20 x 15 balls spans three windows, and each ball must be drawn where the camera puts
 // it, in its own colour. A wrong window would draw balls 128 on with records of the first window: on

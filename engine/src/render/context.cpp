@@ -96,13 +96,16 @@ Image& Image::operator=(Image&& other) noexcept {
         image_ = std::exchange(other.image_, VK_NULL_HANDLE);
         memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
         view_ = std::exchange(other.view_, VK_NULL_HANDLE);
+        alternateView_ = std::exchange(other.alternateView_, VK_NULL_HANDLE);
     }
     return *this;
 }
 
 void Image::reset() {
     if (image_ == VK_NULL_HANDLE) return;
-    context_->defer([device = context_->device, image = image_, memory = memory_, view = view_] {
+    context_->defer([device = context_->device, image = image_, memory = memory_, view = view_,
+                     alternate = alternateView_] {
+        vkDestroyImageView(device, alternate, nullptr);
         vkDestroyImageView(device, view, nullptr);
         vkDestroyImage(device, image, nullptr);
         vkFreeMemory(device, memory, nullptr);
@@ -110,6 +113,7 @@ void Image::reset() {
     image_ = VK_NULL_HANDLE;
     memory_ = VK_NULL_HANDLE;
     view_ = VK_NULL_HANDLE;
+    alternateView_ = VK_NULL_HANDLE;
 }
 
 }  // namespace render
@@ -777,6 +781,7 @@ Result<render::Image> Context::Impl::createImage(const render::ImageInfo& spec) 
     create.usage = spec.usage;
     create.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     create.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    if (spec.alternateFormat != VK_FORMAT_UNDEFINED) create.flags = VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT;
     render::Image out;
     VkResult r = vkCreateImage(device, &create, nullptr, &out.image_);
     if (r != VK_SUCCESS) return vkFail("vkCreateImage", r);
@@ -804,6 +809,11 @@ Result<render::Image> Context::Impl::createImage(const render::ImageInfo& spec) 
     view.subresourceRange = {spec.aspect, 0, 1, 0, 1};
     r = vkCreateImageView(device, &view, nullptr, &out.view_);
     if (r != VK_SUCCESS) return vkFail("vkCreateImageView", r);
+    if (spec.alternateFormat != VK_FORMAT_UNDEFINED) {
+        view.format = spec.alternateFormat;
+        r = vkCreateImageView(device, &view, nullptr, &out.alternateView_);
+        if (r != VK_SUCCESS) return vkFail("vkCreateImageView", r);
+    }
     return out;
 }
 

@@ -63,12 +63,17 @@ Result<RenderTarget> RenderTarget::create(Context& context, const RenderTargetIn
     colour.format = VK_FORMAT_R8G8B8A8_SRGB;
     colour.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                    VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+    // Multisampled frames are drawn sRGB-encoded into UNORM samples and resolved through a UNORM view
+    // of this sRGB image, so its bytes are sRGB either way (render::kMultisampleFormat).
+    if (samples > 1) colour.alternateFormat = render::kMultisampleFormat;
     Result<render::Image> image = ctx.createImage(colour);
     if (!image) return image.error();
     impl->colour = std::move(*image);
 
     if (samples > 1) {
         render::ImageInfo multisample = colour;
+        multisample.format = render::kMultisampleFormat;
+        multisample.alternateFormat = VK_FORMAT_UNDEFINED;
         multisample.samples = impl->samples;
         multisample.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
         image = ctx.createImage(multisample);
@@ -78,6 +83,7 @@ Result<RenderTarget> RenderTarget::create(Context& context, const RenderTargetIn
 
     render::ImageInfo depth = colour;
     depth.format = ctx.depthFormat;
+    depth.alternateFormat = VK_FORMAT_UNDEFINED;
     depth.samples = impl->samples;
     depth.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
     depth.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;

@@ -18,6 +18,7 @@
 #include <glm/matrix.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <map>
 #include <optional>
@@ -29,8 +30,6 @@ namespace sf {
 namespace {
 
 using render::vkFail;
-
-constexpr VkFormat kColourFormat = VK_FORMAT_R8G8B8A8_SRGB;
 
 using render::MeshLayout;
 
@@ -148,6 +147,13 @@ std::vector<render::LineVertex> buildLines(LineRanges& ranges) {
     v.push_back({{0, 0, extent}, {0.10f, 0.20f, 0.85f}});
     ranges.axesCount = 6;
     return v;
+}
+
+// The sRGB transfer function (shaders/common.glsl, encodeSrgb) of a linear value, clamped to 0..1: the
+// clear colour of a multisampled frame, whose UNORM samples hold encoded colour.
+float encodeSrgb(float linear) {
+    const float c = std::clamp(linear, 0.0f, 1.0f);
+    return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
 }
 
 Result<void> checkMesh(const DrawItem& item, const RingExpander::Impl* expander) {
@@ -344,6 +350,15 @@ Result<render::UniquePipeline> SceneRenderer::Impl::buildPipeline(VkSampleCountF
     stages[1] = stages[0];
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
     stages[1].module = linePipeline ? lineFrag.get() : colours ? meshColouredFrag.get() : meshFrag.get();
+    // kEncodeSrgb (shaders/common.glsl): multisampled frames draw encoded colour into UNORM samples.
+    const VkBool32 encode = samples > 1 ? VK_TRUE : VK_FALSE;
+    const VkSpecializationMapEntry entry{0, 0, sizeof encode};
+    VkSpecializationInfo specialization{};
+    specialization.mapEntryCount = 1;
+    specialization.pMapEntries = &entry;
+    specialization.dataSize = sizeof encode;
+    specialization.pData = &encode;
+    stages[1].pSpecializationInfo = &specialization;
 
     // Meshes: positions (binding 0) and normals (binding 1) as separate tightly packed vec3 streams.
     // Lines: one interleaved LineVertex stream.
@@ -421,7 +436,8 @@ Result<render::UniquePipeline> SceneRenderer::Impl::buildPipeline(VkSampleCountF
     VkPipelineRenderingCreateInfo rendering{};
     rendering.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO;
     rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachmentFormats = &kColourFormat;
+    const VkFormat colourFormat = samples > 1 ? render::kMultisampleFormat : render::kColourFormat;
+    rendering.pColorAttachmentFormats = &colourFormat;
     rendering.depthAttachmentFormat = context->depthFormat;
 
     VkGraphicsPipelineCreateInfo create{};
@@ -855,10 +871,12 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     colour.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     colour.clearValue.color = {{view.background.r, view.background.g, view.background.b, 1.0f}};
     if (t.multisample) {
+        colour.clearValue.color = {{encodeSrgb(view.background.r), encodeSrgb(view.background.g),
+                                    encodeSrgb(view.background.b), 1.0f}};
         colour.imageView = t.multisample.view();
         colour.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
         colour.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
-        colour.resolveImageView = t.colour.view();
+        colour.resolveImageView = t.colour.alternateView();  // UNORM: the encoded bytes, unconverted
         colour.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     } else {
         colour.imageView = t.colour.view();

@@ -122,6 +122,8 @@ public:
 
     [[nodiscard]] VkImage get() const { return image_; }
     [[nodiscard]] VkImageView view() const { return view_; }
+    // The view in ImageInfo::alternateFormat; null when none was asked for.
+    [[nodiscard]] VkImageView alternateView() const { return alternateView_; }
     explicit operator bool() const { return image_ != VK_NULL_HANDLE; }
 
 private:
@@ -130,6 +132,7 @@ private:
     VkImage image_ = VK_NULL_HANDLE;
     VkDeviceMemory memory_ = VK_NULL_HANDLE;
     VkImageView view_ = VK_NULL_HANDLE;
+    VkImageView alternateView_ = VK_NULL_HANDLE;
 };
 
 struct ImageInfo {
@@ -139,6 +142,9 @@ struct ImageInfo {
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     VkImageUsageFlags usage = 0;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+    // A second view in another format of the same size class (the image is made mutable-format): the
+    // sRGB colour image's UNORM view, which a multisampled frame resolves into (render_target.cpp).
+    VkFormat alternateFormat = VK_FORMAT_UNDEFINED;
 };
 
 // Semaphores a frame's submission waits for and signals (a swapchain frame: the acquired image, and the

@@ -10,6 +10,18 @@
 
 namespace sf {
 
+namespace render {
+// A target's colour: sRGB, read back and sampled as such. Single-sample frames draw into it directly
+// (linear shader output, encoded by the attachment).
+inline constexpr VkFormat kColourFormat = VK_FORMAT_R8G8B8A8_SRGB;
+// A multisampled frame's samples: UNORM holding sRGB-encoded values (the shaders encode once per pixel,
+// shaders/common.glsl encodeSrgb), resolved through a UNORM view of the sRGB colour image. The average
+// is then taken of encoded values, not of linear light. Why: lavapipe converts every sample to and from
+// sRGB when drawing into and resolving an sRGB multisampled image, which cost about a quarter of a 4x
+// frame (README, "Rendering on lavapipe").
+inline constexpr VkFormat kMultisampleFormat = VK_FORMAT_R8G8B8A8_UNORM;
+}  // namespace render
+
 struct RenderTarget::Impl {
     explicit Impl(Context::Impl& c) : context(&c) { ++context->liveChildren; }
     ~Impl() { --context->liveChildren; }
