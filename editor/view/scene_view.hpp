@@ -86,7 +86,9 @@ public:
     [[nodiscard]] const ScreenDetailSettings& settings() const { return settings_; }
     // How many components the last choose() measured (the others kept their last choice).
     [[nodiscard]] std::size_t measured() const { return measured_; }
+    // The editor sets them before every frame: only a change forgets the kept choices.
     void setPreviewSettings(const DetailSettings& preview) {
+        if (preview == preview_) return;
         preview_ = preview;
         ++settingsStamp_;
     }

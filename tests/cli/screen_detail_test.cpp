@@ -125,7 +125,8 @@ TEST(ScreenDetail, FarAwayIsCoarseButNotWhenSubdividedOrFinal) {
 // A component whose mesh, placement and view are unchanged keeps its last choice without being measured
 // again, and that never changes what is chosen: over frames of playback, a still view, an orbit and an
 // edit, the levels equal those of a ScreenDetail that measures everything every frame (its settings
-// are set again before each frame, which forgets every kept choice).
+// change before each frame, which forgets every kept choice: relaxFrames, which only the pressure reads).
+// Setting the same settings again, as the editor does every frame, forgets nothing.
 TEST(ScreenDetail, KeptChoicesEqualMeasuringEveryComponentEveryFrame) {
     SyntheticSceneInfo info;
     info.components = 30;
@@ -148,7 +149,10 @@ TEST(ScreenDetail, KeptChoicesEqualMeasuringEveryComponentEveryFrame) {
             c.colour = {0.2f, 0.6f, 0.9f};
             ASSERT_TRUE(doc.update(c.id, c).ok());
         }
-        measuring.setPreviewSettings(DetailSettings{});
+        DetailSettings alternating;
+        alternating.relaxFrames = 30 + static_cast<std::uint32_t>(frame % 2);
+        measuring.setPreviewSettings(alternating);
+        kept.setPreviewSettings(DetailSettings{});
         const std::span<const DetailLevel> a = kept.choose(doc, eval, camera, viewport, DetailFrame{});
         const std::vector<DetailLevel> levels(a.begin(), a.end());
         const std::span<const DetailLevel> b = measuring.choose(doc, eval, camera, viewport, DetailFrame{});

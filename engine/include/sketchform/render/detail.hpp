@@ -55,6 +55,7 @@ struct DetailSettings {
     std::uint32_t relaxFrames = 30;   // >= 1; calm frames in a row before the pressure falls a level
     float hysteresis = 1.25f;         // >= 1; how far past a size threshold a component must move
     float fullDetailPixels = 360.0f;  // > 0; projected size at and above which size level 0 holds
+    bool operator==(const DetailSettings&) const = default;
 };
 
 // The per-view state, kept by the caller from frame to frame. Default: no pressure.
