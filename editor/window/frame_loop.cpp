@@ -18,6 +18,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string_view>
@@ -49,6 +50,35 @@ Percentiles percentiles(std::vector<double> values) {
 
 // A hash of everything ImGui will draw: vertices, indices, and each command's clip rectangle, texture and
 // range. Two frames with the same hash draw the same picture (the font atlas does not change).
+// The sRGB encoding (IEC 61966-2-1) of an 8-bit value read as linear, for every value.
+const std::array<std::uint8_t, 256>& encodeTable() {
+    static const std::array<std::uint8_t, 256> table = [] {
+        std::array<std::uint8_t, 256> t{};
+        for (int i = 0; i < 256; ++i) {
+            const double l = i / 255.0;
+            const double c = l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
+            t[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(std::lround(c * 255.0));
+        }
+        return t;
+    }();
+    return table;
+}
+
+// Dear ImGui's colours are drawn as linear values into an sRGB frame, which encodes them. The MIT-SHM
+// frame's pass stores what it is given (render/vulkan_interop.hpp, HostFrame), so its vertex colours
+// are encoded here instead: the same bytes for every opaque colour. Alpha stays linear coverage.
+void encodeVertexColours(ImDrawData* data) {
+    const std::array<std::uint8_t, 256>& table = encodeTable();
+    for (int l = 0; l < data->CmdListsCount; ++l) {
+        for (ImDrawVert& v : data->CmdLists[l]->VtxBuffer) {
+            const ImU32 c = v.col;
+            v.col = (c & IM_COL32_A_MASK) | ImU32{table[(c >> IM_COL32_R_SHIFT) & 0xFF]} << IM_COL32_R_SHIFT |
+                    ImU32{table[(c >> IM_COL32_G_SHIFT) & 0xFF]} << IM_COL32_G_SHIFT |
+                    ImU32{table[(c >> IM_COL32_B_SHIFT) & 0xFF]} << IM_COL32_B_SHIFT;
+        }
+    }
+}
+
 std::uint64_t hashDrawData(const ImDrawData* data) {
     std::uint64_t h = 1469598103934665603ull;
     const auto mix = [&h](const void* bytes, std::size_t size) {
@@ -249,6 +279,13 @@ void App::frame() {
                 VkClearAttachment attachment{};
                 attachment.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
                 for (int c = 0; c < 4; ++c) attachment.clearValue.color.float32[c] = kCanvasBackground[c];
+                if (!swapchain_) {  // the MIT-SHM frame's pass takes encoded colour, as its vertices
+                    for (int c = 0; c < 3; ++c) {
+                        const float l = kCanvasBackground[c];
+                        attachment.clearValue.color.float32[c] =
+                            l <= 0.0031308f ? 12.92f * l : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f;
+                    }
+                }
                 vkCmdClearAttachments(cmd, 1, &attachment, 1, &inside);
             }
             ImGui_ImplVulkan_RenderDrawData(drawData, cmd);
@@ -257,6 +294,7 @@ void App::frame() {
         if (swapchain_) {
             presented = vulkan::presentRecorded(*swapchain_, recordUi, clear, underlays);
         } else {
+            encodeVertexColours(drawData);
             presented = presentThroughShm(recordUi, clear, underlays, fbWidth, fbHeight);
         }
         presentedHash_ = presented && *presented == PresentResult::Presented ? uiHash : 0;

@@ -366,7 +366,8 @@ TEST_F(SwapchainTest, PresentRecordedDrawsWhatTheCallerRecordsOverTheClearColour
 
 // The editor's frame for MIT-SHM: the same UI pass into an offscreen B8G8R8A8_SRGB image, read back. The
 // pixels come back as B, G, R, A bytes, rows top first: the clear colour, the underlay in its rectangle,
-// and the recorder's drawing on top. No window needed.
+// and the recorder's drawing on top. No window needed. The clear colour is linear (encoded by the sRGB
+// image); what the recorder draws is stored as given, through the pass's UNORM view (already encoded).
 using HostFrameTest = testing::RenderTest;
 
 TEST_F(HostFrameTest, DrawsTheUiPassIntoHostMemoryAsBgra) {
@@ -387,9 +388,13 @@ TEST_F(HostFrameTest, DrawsTheUiPassIntoHostMemoryAsBgra) {
         rect.rect.extent = {30, 80};  // the left quarter, green
         rect.layerCount = 1;
         vkCmdClearAttachments(cmd, 1, &attachment, 1, &rect);
+        attachment.clearValue.color = {{0.5f, 0.5f, 0.5f, 1.0f}};
+        rect.rect.offset = {30, 60};
+        rect.rect.extent = {20, 20};  // a grey square, bottom left of the middle
+        vkCmdClearAttachments(cmd, 1, &attachment, 1, &rect);
     };
     const vulkan::Underlay underlay{&*target, 60, 10, 40, 40};
-    Result<const std::uint8_t*> pixels = frame->draw(record, {1.0f, 0.0f, 0.0f, 1.0f}, {&underlay, 1});
+    Result<const std::uint8_t*> pixels = frame->draw(record, {0.2f, 0.0f, 0.0f, 1.0f}, {&underlay, 1});
     ASSERT_TRUE(pixels.ok()) << pixels.error().message;
     EXPECT_EQ(calls, 1);
     const auto at = [&](int x, int y) {
@@ -398,7 +403,8 @@ TEST_F(HostFrameTest, DrawsTheUiPassIntoHostMemoryAsBgra) {
         return std::array<int, 3>{p[2], p[1], p[0]};  // as R, G, B
     };
     EXPECT_EQ(at(10, 40), (std::array<int, 3>{0, 255, 0})) << "the recorder's green";
-    EXPECT_EQ(at(110, 5), (std::array<int, 3>{255, 0, 0})) << "the clear colour";
+    EXPECT_EQ(at(110, 5), (std::array<int, 3>{124, 0, 0})) << "the clear colour, linear 0.2 encoded";
+    EXPECT_EQ(at(40, 70), (std::array<int, 3>{128, 128, 128})) << "the recorder's 0.5, stored unencoded";
     EXPECT_EQ(at(62, 12), (std::array<int, 3>{0, 0, 255})) << "the underlay's background";
     const std::array<int, 3> ball = at(80, 30);
     EXPECT_GT(ball[0], ball[2]) << "the underlay's red ball";

@@ -40,6 +40,7 @@ Result<HostFrame> HostFrame::create(Context& context, std::uint32_t width, std::
         return fail("a window frame of ", width, "x", height, " is outside 1..", limit, " pixels a side");
     }
     constexpr VkFormat kFormat = VK_FORMAT_B8G8R8A8_SRGB;
+    constexpr VkFormat kPassFormat = VK_FORMAT_B8G8R8A8_UNORM;  // the pass's view (see the header)
     VkFormatProperties props;
     vkGetPhysicalDeviceFormatProperties(ctx.physical, kFormat, &props);
     constexpr VkFormatFeatureFlags needed = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT |
@@ -52,19 +53,20 @@ Result<HostFrame> HostFrame::create(Context& context, std::uint32_t width, std::
     impl->width = width;
     impl->height = height;
     Result<VkRenderPass> pass =
-        render::makeUiRenderPass(ctx.device, kFormat, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+        render::makeUiRenderPass(ctx.device, kPassFormat, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
     if (!pass) return pass.error();
     impl->renderPass = *pass;
     render::ImageInfo info;
     info.width = width;
     info.height = height;
     info.format = kFormat;
+    info.alternateFormat = kPassFormat;
     info.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
                  VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     Result<render::Image> image = ctx.createImage(info);
     if (!image) return image.error();
     impl->image = std::move(*image);
-    const VkImageView view = impl->image.view();
+    const VkImageView view = impl->image.alternateView();
     VkFramebufferCreateInfo fb{};
     fb.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
     fb.renderPass = impl->renderPass;

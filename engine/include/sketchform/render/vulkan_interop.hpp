@@ -88,6 +88,12 @@ struct Underlay {
 // The image is VK_FORMAT_B8G8R8A8_SRGB: in memory each pixel is B, G, R, A, the byte order of a 24- or
 // 32-bit X TrueColor ZPixmap on a little-endian machine, sRGB-encoded as the screen expects. Rows are
 // width * 4 bytes, top row first.
+//
+// The pass draws through a B8G8R8A8_UNORM view of that image: what `record` writes is stored as it is,
+// not encoded, so its colours must be sRGB-encoded already (the editor encodes Dear ImGui's vertex
+// colours before drawing them, editor/window/frame_loop.cpp), and blending happens on encoded values.
+// The clear and the underlays still go through the sRGB image, as for presentRecorded. Why: lavapipe
+// converts every blended pixel from sRGB and back, which cost 3 ms of a 1600 x 900 editor frame.
 class HostFrame {
 public:
     // Fails for a size outside 1..maxImageDimension2D, a device that cannot render to or copy from the
