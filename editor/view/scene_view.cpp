@@ -78,10 +78,7 @@ float largestScale(const glm::mat4& world) {
 }
 
 bool ScreenDetail::same(const ViewKey& a, const ViewKey& b) {
-    const Camera &p = a.camera, &q = b.camera;
-    return p.target == q.target && p.distance == q.distance && p.yawDegrees == q.yawDegrees &&
-           p.pitchDegrees == q.pitchDegrees && p.fovYDegrees == q.fovYDegrees &&
-           p.projection == q.projection && a.viewport == b.viewport && a.document == b.document &&
+    return a.camera == b.camera && a.viewport == b.viewport && a.document == b.document &&
            a.pressure == b.pressure && a.still == b.still && a.settings == b.settings;
 }
 

@@ -48,8 +48,6 @@ Percentiles percentiles(std::vector<double> values) {
     return {at(0.5), at(0.95)};
 }
 
-// A hash of everything ImGui will draw: vertices, indices, and each command's clip rectangle, texture and
-// range. Two frames with the same hash draw the same picture (the font atlas does not change).
 // The sRGB encoding (IEC 61966-2-1) of an 8-bit value read as linear, for every value.
 const std::array<std::uint8_t, 256>& encodeTable() {
     static const std::array<std::uint8_t, 256> table = [] {
@@ -79,6 +77,8 @@ void encodeVertexColours(ImDrawData* data) {
     }
 }
 
+// A hash of everything ImGui will draw: vertices, indices, and each command's clip rectangle, texture and
+// range. Two frames with the same hash draw the same picture (the font atlas does not change).
 std::uint64_t hashDrawData(const ImDrawData* data) {
     std::uint64_t h = 1469598103934665603ull;
     const auto mix = [&h](const void* bytes, std::size_t size) {

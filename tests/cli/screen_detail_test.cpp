@@ -141,10 +141,14 @@ TEST(ScreenDetail, KeptChoicesEqualMeasuringEveryComponentEveryFrame) {
     camera.distance = 40.0f;
     ScreenDetail kept, measuring;
     const glm::vec2 viewport{1280.0f, 720.0f};
-    std::size_t leastMeasured = doc.size(), orbitMeasured = 0, coarse = 0;
-    for (int frame = 2; frame <= 40; ++frame) {
+    std::size_t leastMeasured = doc.size(), orbitMeasured = 0, coarse = 0, pressed = 0;
+    for (int frame = 2; frame <= 48; ++frame) {
         if (frame >= 20 && frame < 24) camera.orbit(7.0f, 2.0f);  // the view moves for four frames
-        if (frame == 30) {                                        // an edit: a static component is recoloured
+        // Frames 36-43 under frame-time pressure while moving (the preview rule on top), then still.
+        DetailFrame detailFrame;
+        if (frame >= 36 && frame < 44) detailFrame.pressure.level = frame < 40 ? 2 : 1;
+        detailFrame.viewStill = frame >= 44;
+        if (frame == 30) {  // an edit: a static component is recoloured
             Component c = doc.components()[10];
             c.colour = {0.2f, 0.6f, 0.9f};
             ASSERT_TRUE(doc.update(c.id, c).ok());
@@ -153,15 +157,19 @@ TEST(ScreenDetail, KeptChoicesEqualMeasuringEveryComponentEveryFrame) {
         alternating.relaxFrames = 30 + static_cast<std::uint32_t>(frame % 2);
         measuring.setPreviewSettings(alternating);
         kept.setPreviewSettings(DetailSettings{});
-        const std::span<const DetailLevel> a = kept.choose(doc, eval, camera, viewport, DetailFrame{});
+        const std::span<const DetailLevel> a = kept.choose(doc, eval, camera, viewport, detailFrame);
         const std::vector<DetailLevel> levels(a.begin(), a.end());
-        const std::span<const DetailLevel> b = measuring.choose(doc, eval, camera, viewport, DetailFrame{});
+        const std::span<const DetailLevel> b = measuring.choose(doc, eval, camera, viewport, detailFrame);
         ASSERT_EQ(levels.size(), b.size());
         for (std::size_t k = 0; k < levels.size(); ++k) {
             ASSERT_EQ(levels[k], b[k]) << "component " << k << " at frame " << frame;
         }
         EXPECT_EQ(measuring.measured(), doc.size());
-        for (const DetailLevel& level : levels) coarse += level.full() ? 0 : 1;
+        for (const DetailLevel& level : levels) {
+            coarse += level.full() ? 0 : 1;
+            pressed +=
+                frame >= 36 && frame < 40 && level.minPointsPerRing == kMinPreviewPointsPerRing ? 1 : 0;
+        }
         if (frame < 20) leastMeasured = std::min(leastMeasured, kept.measured());
         if (frame == 21) orbitMeasured = kept.measured();
         eval.evaluate(doc, static_cast<float>(frame), 1, levels);
@@ -170,6 +178,7 @@ TEST(ScreenDetail, KeptChoicesEqualMeasuringEveryComponentEveryFrame) {
     EXPECT_LE(leastMeasured, std::size_t{4});
     EXPECT_EQ(orbitMeasured, doc.size());
     EXPECT_GT(coarse, 20u * doc.size()) << "most choices are coarser than full detail";
+    EXPECT_GT(pressed, 0u) << "under pressure the preview rule coarsens some components further";
 }
 
 }  // namespace

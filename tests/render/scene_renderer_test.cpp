@@ -681,7 +681,9 @@ TEST_F(SceneRendererTest, FourSamplesMatchOneInsideSurfacesAndBlendTheirEdges) {
     EXPECT_GT(inside, 500u);
     EXPECT_GT(outside, 2000u);
     EXPECT_GT(blended, 40u) << "the silhouette is antialiased";
-    EXPECT_EQ(a->at(0, 0)[0], b->at(0, 0)[0]);  // the clear: the same background either way
+    for (int c = 0; c < 3; ++c) {  // the clear: the same background either way (within rounding)
+        EXPECT_LE(std::abs(int(a->at(0, 0)[c]) - int(b->at(0, 0)[c])), 1) << "channel " << c;
+    }
 }
 
 // Per-draw data (placement, colour) comes from the frame's draw records, bound kDrawWindow (128) at a

@@ -781,7 +781,16 @@ Result<render::Image> Context::Impl::createImage(const render::ImageInfo& spec) 
     create.usage = spec.usage;
     create.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     create.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    if (spec.alternateFormat != VK_FORMAT_UNDEFINED) create.flags = VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT;
+    // A mutable image names its two formats, so a GPU may keep its compression for them.
+    const VkFormat formats[2] = {spec.format, spec.alternateFormat};
+    VkImageFormatListCreateInfo formatList{};
+    formatList.sType = VK_STRUCTURE_TYPE_IMAGE_FORMAT_LIST_CREATE_INFO;
+    formatList.viewFormatCount = 2;
+    formatList.pViewFormats = formats;
+    if (spec.alternateFormat != VK_FORMAT_UNDEFINED) {
+        create.flags = VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT;
+        create.pNext = &formatList;
+    }
     render::Image out;
     VkResult r = vkCreateImage(device, &create, nullptr, &out.image_);
     if (r != VK_SUCCESS) return vkFail("vkCreateImage", r);

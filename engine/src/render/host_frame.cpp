@@ -46,7 +46,12 @@ Result<HostFrame> HostFrame::create(Context& context, std::uint32_t width, std::
     constexpr VkFormatFeatureFlags needed = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT |
                                             VK_FORMAT_FEATURE_BLIT_DST_BIT |
                                             VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
-    if ((props.optimalTilingFeatures & needed) != needed) {
+    VkFormatProperties passProps;
+    vkGetPhysicalDeviceFormatProperties(ctx.physical, kPassFormat, &passProps);
+    constexpr VkFormatFeatureFlags passNeeded =
+        VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT;
+    if ((props.optimalTilingFeatures & needed) != needed ||
+        (passProps.optimalTilingFeatures & passNeeded) != passNeeded) {
         return fail("device \"", ctx.info.name, "\" cannot draw B8G8R8A8_SRGB frames and copy them out");
     }
     auto impl = std::make_unique<Impl>(ctx);

@@ -57,8 +57,9 @@ MeshLayout layoutOf(const DrawItem& item) {
                               static_cast<std::uint32_t>(indexCount(*item.mesh)), coloured(item));
 }
 
-// The faces a mesh buffer's indices were written from, so the GPU path rewrites them only when they
-// change: the shared topology (compared by pointer: topologies are shared and immutable) and the caps.
+// The faces a mesh buffer's indices were written from, so they are rewritten only when they change (on
+// both vertex paths: an animated mesh keeps its faces): the shared topology (compared by pointer: topologies
+// are shared and immutable) and the caps.
 struct IndexState {
     std::shared_ptr<const MeshTopology> topology;
     std::vector<std::uint32_t> caps;
@@ -658,7 +659,7 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
         const DrawItem* item;
         GpuMesh* gpu;
         bool direct;
-        bool indices;  // GPU path: the index section must be (re)written
+        bool indices;  // the index section must be (re)written
     };
     std::vector<Upload> uploads;
     std::vector<render::ExpandJob> jobs;  // GPU path: one dispatch per component
@@ -974,6 +975,11 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     if (Result<void> submitted = ctx.submitFrame(*slot); !submitted) {
         // Its timestamps were never written: never wait for them.
         if (s.expander) s.expander->impl().frames.at(*slot).timed = false;
+        // Nor were its staged copies or dispatches: what it wrote is not to be trusted, faces included.
+        for (const Upload& u : uploads) {
+            u.gpu->revision = 0;
+            u.gpu->indices = {};
+        }
         return submitted.error();
     }
     t.rendered = true;

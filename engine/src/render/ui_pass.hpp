@@ -13,8 +13,9 @@
 namespace sf::render {
 
 // The render pass of the UI pass: one colour attachment in `format`, loaded, ending in `finalLayout`.
-// Passes made for different final layouts are compatible (Vulkan ignores layouts there), so Dear ImGui's
-// pipeline made for one works in the other.
+// Passes of one format made for different final layouts are compatible (Vulkan ignores layouts there).
+// The swapchain's (sRGB) and the HostFrame's (UNORM) are not: Dear ImGui's pipeline is made for the one
+// the editor presents with.
 [[nodiscard]] Result<VkRenderPass> makeUiRenderPass(VkDevice device, VkFormat format,
                                                     VkImageLayout finalLayout);
 

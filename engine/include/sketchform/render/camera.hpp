@@ -40,6 +40,8 @@ struct Camera {
     float fovYDegrees = 40.0f;   // perspective's vertical field of view, 1..170
     ProjectionKind projection = ProjectionKind::Perspective;
 
+    bool operator==(const Camera&) const = default;
+
     static constexpr float kMinDistance = 1e-3f;
     static constexpr float kMaxDistance = 1e6f;
 

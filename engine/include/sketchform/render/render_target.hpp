@@ -3,11 +3,14 @@
 //
 // Who may include: render, editor, cli and their tests. Vulkan-free (see context.hpp).
 //
-// Contents: a single-sample colour image, VK_FORMAT_R8G8B8A8_SRGB: shaders write linear colour and the
-// hardware stores it sRGB-encoded, so readback bytes are ready for a PNG (sRGB) and blending/resolving
-// happens in linear space. With samples > 1, frames are drawn into a multisampled colour image and
-// resolved into that one; depth (D32_SFLOAT, else D16_UNORM) has the same sample count. After a frame
-// the colour image is in SHADER_READ_ONLY_OPTIMAL, ready to be sampled or copied.
+// Contents: a single-sample colour image, VK_FORMAT_R8G8B8A8_SRGB, so readback bytes are ready for a PNG
+// (sRGB). A single-sample frame's shaders write linear colour and the hardware stores it encoded. With
+// samples > 1, frames are drawn into a multisampled R8G8B8A8_UNORM image whose samples the shaders write
+// already encoded, resolved into the colour image through a UNORM view of it: the average of a pixel's
+// samples is taken of encoded values, and lavapipe converts nothing per sample (engine/src/render/
+// vk_target.hpp, kMultisampleFormat, says what that costs and changes); depth (D32_SFLOAT, else D16_UNORM)
+// has the same sample count. After a frame the colour image is in SHADER_READ_ONLY_OPTIMAL, ready to be
+// sampled or copied.
 //
 // Size: 1..maxImageDimension2D pixels a side (16384 on lavapipe); anything else is an error that says
 // the limit. Samples: a power of two, 1..64; it is lowered to the largest count the device supports for
