@@ -26,15 +26,16 @@ using testing::compare;
 
 constexpr std::uint32_t kSize = 128;
 
-// A capped lathe around x: a squashed sphere, closed (both caps), so it is drawn with culling.
-Mesh ballMesh(int pointsPerRing = 24) {
+// A capped lathe around x: a squashed sphere, closed (both caps), so it is drawn with culling. Its rings
+// are sampleLength apart along the profile (about 30 at 0.1).
+Mesh ballMesh(int pointsPerRing = 24, float sampleLength = 0.1f) {
     Component c;
     c.kind = ComponentKind::Lathe;
     for (int i = 0; i <= 16; ++i) {
         const float a = std::numbers::pi_v<float> * (0.92f - 0.84f * static_cast<float>(i) / 16.0f);
         c.lathe.profile.points.push_back({std::cos(a), std::sin(a)});
     }
-    c.lathe.sampleLength = 0.1f;
+    c.lathe.sampleLength = sampleLength;
     c.lathe.pointsPerRing = pointsPerRing;
     c.lathe.capStart = true;
     c.lathe.capEnd = true;
@@ -333,21 +334,9 @@ TEST_P(SceneRendererUploads, ANewRevisionOfTheSameFacesRewritesOnlyTheVertices) 
 // A mesh of more than 65,536 vertices has 32-bit indices (smaller ones 16-bit): it draws the same
 // silhouette as a coarser mesh of the same shape.
 TEST_F(SceneRendererTest, AMeshOverSixtyFiveThousandVerticesDrawsWithLongIndices) {
-    Component c;
-    c.kind = ComponentKind::Lathe;
-    for (int i = 0; i <= 16; ++i) {
-        const float a = std::numbers::pi_v<float> * (0.92f - 0.84f * static_cast<float>(i) / 16.0f);
-        c.lathe.profile.points.push_back({std::cos(a), std::sin(a)});
-    }
-    c.lathe.pointsPerRing = 64;
-    c.lathe.capStart = c.lathe.capEnd = true;
-    c.lathe.sampleLength = 0.002f;  // about 1,400 rings
-    Mesh big;
-    ASSERT_TRUE(generateComponent(c, big).ok());
+    const Mesh big = ballMesh(64, 0.002f);  // about 1,300 rings
     ASSERT_GT(big.positions.size(), 65536u);
-    c.lathe.sampleLength = 0.05f;
-    Mesh small;
-    ASSERT_TRUE(generateComponent(c, small).ok());
+    const Mesh small = ballMesh(64, 0.05f);
     ASSERT_LT(small.positions.size(), 65536u);
     Result<RenderTarget> target = RenderTarget::create(context(), {96, 96, 1});
     Result<SceneRenderer> renderer = SceneRenderer::create(context());
