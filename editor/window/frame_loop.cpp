@@ -14,6 +14,8 @@
 #include "window/editor_app.hpp"
 #include "window/panels.hpp"
 
+#include <sketchform/render/image.hpp>
+
 #include <backends/imgui_impl_vulkan.h>
 #include <imgui.h>
 
@@ -53,9 +55,8 @@ const std::array<std::uint8_t, 256>& encodeTable() {
     static const std::array<std::uint8_t, 256> table = [] {
         std::array<std::uint8_t, 256> t{};
         for (int i = 0; i < 256; ++i) {
-            const double l = i / 255.0;
-            const double c = l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
-            t[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(std::lround(c * 255.0));
+            const float c = encodeSrgb(static_cast<float>(i) / 255.0f);
+            t[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(std::lround(c * 255.0f));
         }
         return t;
     }();
@@ -281,9 +282,7 @@ void App::frame() {
                 for (int c = 0; c < 4; ++c) attachment.clearValue.color.float32[c] = kCanvasBackground[c];
                 if (!swapchain_) {  // the MIT-SHM frame's pass takes encoded colour, as its vertices
                     for (int c = 0; c < 3; ++c) {
-                        const float l = kCanvasBackground[c];
-                        attachment.clearValue.color.float32[c] =
-                            l <= 0.0031308f ? 12.92f * l : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f;
+                        attachment.clearValue.color.float32[c] = encodeSrgb(kCanvasBackground[c]);
                     }
                 }
                 vkCmdClearAttachments(cmd, 1, &attachment, 1, &inside);

@@ -23,6 +23,7 @@
 #include "app/layers.hpp"
 
 #include <sketchform/generate/along.hpp>
+#include <sketchform/render/image.hpp>
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -151,12 +152,8 @@ struct GradientSelection {
 };
 GradientSelection g_stop;
 
-float toDisplay(float linear) {
-    linear = std::clamp(linear, 0.0f, 1.0f);
-    return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
-}
 ImU32 displayColour(const glm::vec3& c) {
-    return ImGui::ColorConvertFloat4ToU32(ImVec4(toDisplay(c.r), toDisplay(c.g), toDisplay(c.b), 1.0f));
+    return ImGui::ColorConvertFloat4ToU32(ImVec4(encodeSrgb(c.r), encodeSrgb(c.g), encodeSrgb(c.b), 1.0f));
 }
 
 void drawGradient(EditorState& state, const Component& shown) {

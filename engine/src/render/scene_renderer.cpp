@@ -150,13 +150,6 @@ std::vector<render::LineVertex> buildLines(LineRanges& ranges) {
     return v;
 }
 
-// The sRGB transfer function (shaders/common.glsl, encodeSrgb) of a linear value, clamped to 0..1: the
-// clear colour of a multisampled frame, whose UNORM samples hold encoded colour.
-float encodeSrgb(float linear) {
-    const float c = std::clamp(linear, 0.0f, 1.0f);
-    return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-}
-
 Result<void> checkMesh(const DrawItem& item, const RingExpander::Impl* expander) {
     const Mesh& m = *item.mesh;
     if (!m.topology) return fail("component ", item.id, ": its mesh has positions but no faces");
@@ -871,7 +864,7 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     colour.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     colour.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     colour.clearValue.color = {{view.background.r, view.background.g, view.background.b, 1.0f}};
-    if (t.multisample) {
+    if (t.multisample) {  // UNORM samples hold encoded colour (render/image.hpp, encodeSrgb)
         colour.clearValue.color = {{encodeSrgb(view.background.r), encodeSrgb(view.background.g),
                                     encodeSrgb(view.background.b), 1.0f}};
         colour.imageView = t.multisample.view();
