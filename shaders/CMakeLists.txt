@@ -10,33 +10,31 @@ endif()
 set(spv_dir ${CMAKE_CURRENT_BINARY_DIR}/spv)
 file(MAKE_DIRECTORY ${spv_dir})
 set(spv_headers)
-foreach(source mesh.vert mesh.frag line.vert line.frag expand_rings.comp)
-  string(REPLACE "." "_" symbol "sf_spv_${source}")
-  set(out ${spv_dir}/${source}.h)
+# sf_compile_shader(SOURCE NAME [DEFINES...]): SOURCE compiled into spv/NAME.h as sf_spv_<NAME, dots as
+# underscores>, with -D for each define.
+function(sf_compile_shader source name)
+  string(REPLACE "." "_" symbol "sf_spv_${name}")
+  set(out ${spv_dir}/${name}.h)
+  set(defines)
+  foreach(define ${ARGN})
+    list(APPEND defines -D${define})
+  endforeach()
   add_custom_command(
     OUTPUT ${out}
-    COMMAND ${SKETCHFORM_GLSLANG} -V --target-env vulkan1.3 --quiet --vn ${symbol} -o ${out}
+    COMMAND ${SKETCHFORM_GLSLANG} -V --target-env vulkan1.3 --quiet ${defines} --vn ${symbol} -o ${out}
             ${CMAKE_CURRENT_SOURCE_DIR}/${source}
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${source} ${CMAKE_CURRENT_SOURCE_DIR}/common.glsl
-    COMMENT "glslangValidator ${source}"
+    COMMENT "glslangValidator ${source} ${defines}"
     VERBATIM)
-  list(APPEND spv_headers ${out})
+  set(spv_headers ${spv_headers} ${out} PARENT_SCOPE)
+endfunction()
+foreach(source mesh.vert mesh.frag line.vert line.frag expand_rings.comp)
+  sf_compile_shader(${source} ${source})
 endforeach()
 # mesh.vert and mesh.frag again with a per-vertex colour stream (a component's colour gradient,
 # Mesh::colours) and its varying.
-foreach(source mesh.vert mesh.frag)
-  string(REPLACE "mesh." "mesh_coloured." coloured ${source})
-  string(REPLACE "." "_" symbol "sf_spv_${coloured}")
-  set(out ${spv_dir}/${coloured}.h)
-  add_custom_command(
-    OUTPUT ${out}
-    COMMAND ${SKETCHFORM_GLSLANG} -V --target-env vulkan1.3 --quiet -DVERTEX_COLOUR --vn ${symbol} -o ${out}
-            ${CMAKE_CURRENT_SOURCE_DIR}/${source}
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${source} ${CMAKE_CURRENT_SOURCE_DIR}/common.glsl
-    COMMENT "glslangValidator ${source} -DVERTEX_COLOUR"
-    VERBATIM)
-  list(APPEND spv_headers ${out})
-endforeach()
+sf_compile_shader(mesh.vert mesh_coloured.vert VERTEX_COLOUR)
+sf_compile_shader(mesh.frag mesh_coloured.frag VERTEX_COLOUR)
 
 add_library(sf_shaders STATIC embedded.cpp ${spv_headers})
 target_include_directories(sf_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${spv_dir})

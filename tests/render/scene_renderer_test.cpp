@@ -54,6 +54,16 @@ Camera frontCamera() {
     return camera;
 }
 
+// Straight down -z at the origin from `distance` away: world x is right on screen, y up.
+Camera headOn(float distance) {
+    Camera camera;
+    camera.target = {0, 0, 0};
+    camera.distance = distance;
+    camera.yawDegrees = 0.0f;
+    camera.pitchDegrees = 0.0f;
+    return camera;
+}
+
 bool isBackground(const std::uint8_t* p, const RgbaImage& reference) {
     const std::uint8_t* bg = reference.at(0, 0);
     return std::abs(p[0] - bg[0]) < 3 && std::abs(p[1] - bg[1]) < 3 && std::abs(p[2] - bg[2]) < 3;
@@ -569,11 +579,7 @@ TEST_F(SceneRendererTest, ComponentsOutsideTheViewAreCulledAndThoseOnTheEdgeDraw
     Result<RenderTarget> target = RenderTarget::create(context(), {64, 64, 1});
     Result<SceneRenderer> renderer = SceneRenderer::create(context());
     ASSERT_TRUE(target.ok() && renderer.ok());
-    Camera camera;
-    camera.target = {0, 0, 0};
-    camera.distance = 10.0f;
-    camera.yawDegrees = 0.0f;
-    camera.pitchDegrees = 0.0f;  // eye at (0, 0, 10) looking down -z; half width at the target 3.64
+    const Camera camera = headOn(10.0f);  // eye at (0, 0, 10); half width at the target 3.64
     const auto at = [](glm::vec3 p) { return glm::translate(glm::mat4(1.0f), p); };
     std::vector<DrawItem> items{{1, &ball, 1, at({0, 0, 0})},
                                 {2, &ball, 1, at({0, 0, 14})},      // behind the eye
@@ -686,11 +692,7 @@ TEST_F(SceneRendererTest, EveryDrawOfManyIsPlacedAndColouredByItsOwnRecord) {
     Result<RenderTarget> target = RenderTarget::create(context(), {kWidth, kHeight, 1});
     Result<SceneRenderer> renderer = SceneRenderer::create(context());
     ASSERT_TRUE(target.ok() && renderer.ok());
-    Camera camera;
-    camera.target = {0, 0, 0};
-    camera.distance = 24.0f;
-    camera.yawDegrees = 0.0f;
-    camera.pitchDegrees = 0.0f;
+    const Camera camera = headOn(24.0f);
     std::vector<DrawItem> items;
     std::vector<glm::vec3> centres;
     for (int row = 0; row < kRows; ++row) {
