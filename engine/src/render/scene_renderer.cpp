@@ -150,7 +150,9 @@ std::vector<render::LineVertex> buildLines(LineRanges& ranges) {
     return v;
 }
 
-Result<void> checkMesh(const DrawItem& item, const RingExpander::Impl* expander) {
+// facesChecked: its faces were checked against this vertex count before (they are what its buffer holds,
+// and the counts match), so the scan of every index is skipped: an animated mesh keeps its faces.
+Result<void> checkMesh(const DrawItem& item, const RingExpander::Impl* expander, bool facesChecked) {
     const Mesh& m = *item.mesh;
     if (!m.topology) return fail("component ", item.id, ": its mesh has positions but no faces");
     if (item.rings) {
@@ -174,6 +176,7 @@ Result<void> checkMesh(const DrawItem& item, const RingExpander::Impl* expander)
     if (vertexCount(item) > std::size_t{0xFFFFFFFFu} / 24) {
         return fail("component ", item.id, ": its mesh has too many vertices to draw");
     }
+    if (facesChecked) return {};
     const auto count = static_cast<std::uint32_t>(vertexCount(item));
     const auto bad = [count](std::uint32_t i) { return i >= count; };
     if (std::any_of(m.topology->triangles.begin(), m.topology->triangles.end(), bad) ||
@@ -605,7 +608,9 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
                             it->second.layout.indices == indexCount(*item->mesh) &&
                             it->second.layout.coloured == coloured(*item);
         if (counts && it->second.revision == item->meshRevision) continue;
-        if (Result<void> ok = checkMesh(*item, s.expander ? &s.expander->impl() : nullptr); !ok) {
+        const bool facesChecked = counts && it->second.indices.holds(*item->mesh);
+        if (Result<void> ok = checkMesh(*item, s.expander ? &s.expander->impl() : nullptr, facesChecked);
+            !ok) {
             return ok.error();
         }
         pending.push_back(item);
