@@ -60,6 +60,7 @@ enum class ValueOption : std::uint8_t {
     Samples,
     Voxel,
     Smooth,
+    StaticLayer,
     kCount
 };
 struct ValueOptionSpec {
@@ -91,6 +92,7 @@ constexpr std::array<ValueOptionSpec, static_cast<std::size_t>(ValueOption::kCou
     {"--samples", "a sample count: 1 or 4"},
     {"--voxel", "a voxel size in model units, such as 0.02"},
     {"--smooth", "a number of smoothing iterations"},
+    {"--static-layer", "auto or off"},
 }};
 
 // A whole decimal number, all of `text`, in [lo, hi].
@@ -643,6 +645,15 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
         }
         if (preview && !render)
             return fail("option --preview needs --render (bench FILE --render --preview)");
+        if (auto text = value(ValueOption::StaticLayer)) {
+            if (!render) {
+                return fail("option --static-layer needs --render (bench FILE --render --static-layer off)");
+            }
+            if (*text != "auto" && *text != "off") {
+                return fail("option --static-layer takes auto or off, not ", quoted(*text));
+            }
+            invocation.staticLayer = *text == "auto";
+        }
         invocation.json = json;
         invocation.render = render;
         invocation.readback = readback;
@@ -653,6 +664,7 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
         if (value(ValueOption::Points)) return onlyFor("--points", "bench --synthetic N");
         if (value(ValueOption::Plot)) return onlyFor("--plot", "bench");
         if (value(ValueOption::Csv)) return onlyFor("--csv", "bench");
+        if (value(ValueOption::StaticLayer)) return onlyFor("--static-layer", "bench --render");
         if (value(ValueOption::Save)) return onlyFor("--save", "bench");
         if (json) return onlyFor("--json", "bench");
         if (render) return onlyFor("--render", "bench");
@@ -794,6 +806,9 @@ Options:
       --json         bench: print the results as one JSON object
       --render       bench: also render each frame; --readback: and read it back;
                      --preview: --detail preview
+      --static-layer MODE
+                     bench --render: auto (default: while the camera rests, components that did
+                     not change are drawn once and copied in) or off (every frame draws all)
   -h, --help         show this help
       --version      show the version
   --                 end of options; the next argument is a FILE even if it reads like a command

@@ -169,6 +169,8 @@ struct Invocation {
     // Absent: render full, bench screen. --samples 1|4: multisampling (absent: 4).
     std::optional<DetailMode> detail;
     std::optional<int> samples;
+    // Bench --render: --static-layer auto|off (the renderer's static layer, render/scene_renderer.hpp).
+    bool staticLayer = true;
     // Open (the editor): --play starts playback, --benchmark N draws N frames and reports their times,
     // --print-layout prints the panels' positions for scripts. --size is the window and --device the
     // Vulkan device, as for render.

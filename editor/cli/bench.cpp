@@ -197,6 +197,8 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             detail = screen.choose(doc, evaluator, camera, viewport, DetailFrame{});
     };
     FrameStats first = evaluator.evaluate(doc, static_cast<float>(timeline.startFrame), threads);
+    ViewOptions view;
+    view.staticLayer = options.staticLayer ? StaticLayer::Auto : StaticLayer::Off;
     if (renderer) {
         camera.frameAll(worldBounds(drawItems(doc, evaluator)),
                         static_cast<float>(options.width) / static_cast<float>(options.height));
@@ -210,7 +212,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             first.failed = again.failed;
         }
         const std::vector<DrawItem> items = drawItems(doc, evaluator);
-        if (Result<RenderStats> warm = renderer->render(*target, camera, items); !warm) {
+        if (Result<RenderStats> warm = renderer->render(*target, camera, items, view); !warm) {
             err << "sketchform: " << warm.error().message << '\n';
             return kExitFailure;
         }
@@ -218,7 +220,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
         (void)renderer->takeDispatchTimes();  // the warm-up frame's
     }
     std::vector<double> totalMs, dispatchMs, detailMs;
-    std::vector<std::uint64_t> uploaded, ringBytes, triangles;
+    std::vector<std::uint64_t> uploaded, ringBytes, triangles, fromLayer;
 
     BenchRows rows;  // --plot, --csv: the per-frame figures (evaluate and generate ms, counts)
     std::vector<double>& milliseconds = rows.evaluateMs;
@@ -247,7 +249,8 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             detailMs.push_back(chooseSeconds * 1e3);
             if (renderer) {
                 const auto start = std::chrono::steady_clock::now();
-                Result<RenderStats> drawn = renderer->render(*target, camera, drawItems(doc, evaluator));
+                Result<RenderStats> drawn =
+                    renderer->render(*target, camera, drawItems(doc, evaluator), view);
                 if (drawn && options.readback) {
                     if (Result<RgbaImage> image = target->readback(); !image) drawn = image.error();
                 }
@@ -264,6 +267,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
                 uploaded.push_back(drawn->bytesUploaded);
                 ringBytes.push_back(drawn->ringBytesUploaded);
                 triangles.push_back(drawn->triangles);
+                fromLayer.push_back(drawn->fromLayer);
                 for (const double t : renderer->takeDispatchTimes()) dispatchMs.push_back(t);
                 if (mode == DetailMode::Preview) preview.frameFinished(static_cast<float>(totalMs.back()));
             }
@@ -363,6 +367,10 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             json.Double(upload.median);
             json.Key("triangles_median");
             json.Double(summarize(triangles).median);
+            json.Key("from_layer_median");  // components not drawn: the static layer held them
+            json.Double(summarize(fromLayer).median);
+            json.Key("static_layer");
+            json.String(options.staticLayer ? "auto" : "off");
             json.Key("detail_median_ms");  // of the frame time: choosing the levels
             json.Double(summarize(detailMs).median);
             json.Key("detail");
@@ -443,6 +451,10 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
                     : mode == DetailMode::Preview ? ", preview level of detail (16 ms budget)"
                                                   : ", full detail")
                 << ", " << options.samples << (options.samples == 1 ? " sample" : " samples") << " a pixel\n";
+            if (const double layered = summarize(fromLayer).median; layered > 0.0) {
+                out << "components from the static layer per frame: " << fixed(layered, 0)
+                    << " (median; drawn once while the camera rests, see --static-layer)\n";
+            }
             out << "frame (evaluate + render): median " << fixed(frameTime.median, 3) << " ms";
             if (frameTime.median > 0.0) out << " (" << fixed(1e3 / frameTime.median, 1) << " frames/s)";
             out << '\n';

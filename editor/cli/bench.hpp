@@ -47,6 +47,8 @@ struct BenchOptions {
     // and preview detail. --samples: 1 or 4 (multisampling).
     DetailMode detail = DetailMode::Screen;
     std::uint32_t samples = 4;
+    // --static-layer: whether the renderer keeps its static layer (StaticLayer::Auto) or not (Off).
+    bool staticLayer = true;
     std::uint32_t width = 1280;
     std::uint32_t height = 720;
     std::string device;

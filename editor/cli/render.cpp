@@ -575,7 +575,11 @@ int runRender(const RenderOptions& options, std::ostream& out, std::ostream& err
             // (--chunk, --skip-existing).
             std::vector<DrawItem> items = drawItems(scene, eval);
             std::erase_if(items, [&](const DrawItem& item) { return eval.error(item.id) != nullptr; });
-            Result<RenderStats> stats = renderer->render(*target, camera, items);
+            // Nor through the static layer: it draws its components before the others, so where two
+            // surfaces meet at exactly equal depth the winner would depend on the frames before.
+            ViewOptions view;
+            view.staticLayer = StaticLayer::Off;
+            Result<RenderStats> stats = renderer->render(*target, camera, items, view);
             if (!stats) {
                 bar.finish();
                 err << "sketchform: " << stats.error().message << '\n';

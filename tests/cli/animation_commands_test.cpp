@@ -425,6 +425,27 @@ TEST(CliAnimation, BenchRenderIsAtScreenDetailByDefault) {
     EXPECT_EQ(screen["regenerated_min"].GetDouble(), 21.0) << "every animated lathe, every frame";
 }
 
+// The static layer: with 5 of 6 lathes still and the camera at rest, bench --render draws the 5 once and
+// then only the animated one each frame (reported as from_layer); --static-layer off draws all 6.
+TEST(CliAnimation, BenchRenderDrawsStillComponentsOnceUnlessTheStaticLayerIsOff) {
+    auto bench = [](std::string layer) {
+        const ProcessResult result = sketchformValidated(
+            {"bench", "--synthetic", "6", "--animated", "1", "--render", "--detail", "full", "--size",
+             "160x90", "--frames", "6", "--threads", "2", "--json", "--static-layer", layer});
+        EXPECT_EQ(result.exitCode, 0) << result.err;
+        return parseJson(result.out);
+    };
+    const auto kept = bench("auto");
+    const auto off = bench("off");
+    ASSERT_TRUE(kept.IsObject() && off.IsObject());
+    EXPECT_STREQ(kept["static_layer"].GetString(), "auto");
+    EXPECT_STREQ(off["static_layer"].GetString(), "off");
+    EXPECT_EQ(kept["from_layer_median"].GetDouble(), 5.0);
+    EXPECT_EQ(off["from_layer_median"].GetDouble(), 0.0);
+    EXPECT_EQ(off["triangles_median"].GetDouble(), 6.0 * kept["triangles_median"].GetDouble())
+        << "six lathes of the same size drawn, against the animated one";
+}
+
 TEST(CliAnimation, BenchRenderAtThePreviewLevelOfDetailPlaysEveryFrame) {
     // Which levels it picks depends on this machine's speed (the frame budget): what is fixed is that
     // every frame is evaluated and drawn, nothing fails, and the report says it was a preview.

@@ -522,6 +522,23 @@ TEST(Args, SyntheticSceneShapeAndPlotsForBench) {
     EXPECT_NE(parseError({"bench", "--synthetic", "5", "--csv", ""}).find("needs"), std::string::npos);
 }
 
+TEST(Args, StaticLayerForBenchRenderOnly) {
+    EXPECT_TRUE(parseOk({"bench", "--synthetic", "2", "--render"}).staticLayer) << "absent: auto";
+    EXPECT_TRUE(parseOk({"bench", "--synthetic", "2", "--render", "--static-layer", "auto"}).staticLayer);
+    EXPECT_FALSE(parseOk({"bench", "--synthetic", "2", "--render", "--static-layer=off"}).staticLayer);
+    EXPECT_NE(
+        parseError({"bench", "--synthetic", "2", "--render", "--static-layer", "on"}).find("auto or off"),
+        std::string::npos);
+    EXPECT_NE(parseError({"bench", "--synthetic", "2", "--static-layer", "off"}).find("needs --render"),
+              std::string::npos);
+    EXPECT_NE(parseError({"render", "a.sketchform", "-o", "a.png", "--static-layer", "off"})
+                  .find("only for bench --render"),
+              std::string::npos);
+    EXPECT_NE(parseError({"bench", "--synthetic", "2", "--render", "--static-layer"}).find("auto or off"),
+              std::string::npos)
+        << "a missing value says what it takes";
+}
+
 TEST(Args, DetailAndSamplesForRenderAndBench) {
     EXPECT_EQ(parseOk({"render", "a.sketchform", "-o", "a.png", "--detail", "screen"}).detail,
               DetailMode::Screen);

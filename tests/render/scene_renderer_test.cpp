@@ -45,6 +45,10 @@ Mesh ballMesh(int pointsPerRing = 24, float sampleLength = 0.1f) {
     return mesh;
 }
 
+std::uint64_t indexCountOf(const Mesh& mesh) {
+    return mesh.topology->triangles.size() + mesh.capTriangles.size();
+}
+
 Camera frontCamera() {
     Camera camera;
     camera.target = {0, 0.5f, 0};
@@ -679,6 +683,181 @@ TEST_F(SceneRendererTest, FourSamplesMatchOneInsideSurfacesAndBlendTheirEdges) {
     for (int c = 0; c < 3; ++c) {  // the clear: the same background either way (within rounding)
         EXPECT_LE(std::abs(int(a->at(0, 0)[c]) - int(b->at(0, 0)[c])), 1) << "channel " << c;
     }
+}
+
+// The static layer (render/scene_renderer.hpp): a renderer that keeps it (StaticLayer::Always, so that
+// small meshes count) and one that does not (Off) draw the same frames into targets of their own, and
+// every frame must come out the same, bit for bit. One ball is animated, in front of two static ones and
+// behind a third, so the layer's depth must hold the animated ball back where the front ball covers it.
+// Along the way the layer is built, drawn from, dropped and rebuilt as components change, leave, get
+// selected, and the camera and background move. Synchronisation validation watches the copies.
+class StaticLayerTest : public testing::SyncValidatedRenderTest,
+                        public ::testing::WithParamInterface<std::uint32_t> {};
+
+INSTANTIATE_TEST_SUITE_P(Samples, StaticLayerTest, ::testing::Values(1u, 4u),
+                         [](const ::testing::TestParamInfo<std::uint32_t>& param) {
+                             return std::to_string(param.param) + "Samples";
+                         });
+
+TEST_P(StaticLayerTest, DrawsWhatDrawingEveryComponentDrawsWhileItIsBuiltUsedAndDropped) {
+    Mesh animated = ballMesh(16);
+    const Mesh original = animated;
+    const Mesh ball = ballMesh(16);
+    Result<RenderTarget> kept = RenderTarget::create(context(), {96, 96, GetParam()});
+    Result<RenderTarget> plain = RenderTarget::create(context(), {96, 96, GetParam()});
+    Result<SceneRenderer> layered = SceneRenderer::create(context());
+    Result<SceneRenderer> everything = SceneRenderer::create(context());
+    ASSERT_TRUE(kept.ok() && plain.ok() && layered.ok() && everything.ok());
+    auto at = [](float x, float z) { return glm::translate(glm::mat4(1.0f), {x, 0.0f, z}); };
+    std::vector<DrawItem> items{{10, &animated, 1, at(0.0f, 0.0f), {0.9f, 0.3f, 0.2f}},
+                                {11, &ball, 1, at(-1.2f, -1.0f), {0.2f, 0.8f, 0.3f}},
+                                {12, &ball, 1, at(1.2f, -1.0f), {0.3f, 0.4f, 0.9f}},
+                                {13, &ball, 1, at(0.8f, 1.5f), {0.8f, 0.8f, 0.2f}},
+                                {14, &ball, 1, at(-3.0f, 0.0f), {0.6f, 0.6f, 0.6f}}};
+    Camera camera = headOn(9.0f);
+    ViewOptions withLayer, without;
+    withLayer.staticLayer = StaticLayer::Always;
+    without.staticLayer = StaticLayer::Off;
+    std::uint64_t revision = 1;
+    std::vector<std::uint8_t> previous;
+    std::size_t frames = 0, changedFrames = 0;
+    // One frame: the animated ball shrinks a little (a new revision), both renderers draw. Shrinking, it
+    // lies behind where it was: a frame that kept any depth but the layer's would hide it.
+    auto frame = [&](const char* step) -> RenderStats {
+        ++revision;
+        const float scale = 1.5f - 0.02f * static_cast<float>(revision);
+        for (std::size_t i = 0; i < animated.positions.size(); ++i) {
+            animated.positions[i] = original.positions[i] * scale;
+        }
+        items[0].meshRevision = revision;
+        Result<RenderStats> a = layered->render(*kept, camera, items, withLayer);
+        Result<RenderStats> b = everything->render(*plain, camera, items, without);
+        EXPECT_TRUE(a.ok() && b.ok()) << step;
+        if (!a.ok() || !b.ok()) return {};
+        EXPECT_EQ(b->fromLayer, 0u) << step;
+        EXPECT_FALSE(b->layerBuilt) << step;
+        EXPECT_EQ(a->draws + a->fromLayer, b->draws) << step;
+        Result<RgbaImage> x = kept->readback();
+        Result<RgbaImage> y = plain->readback();
+        EXPECT_TRUE(x.ok() && y.ok()) << step;
+        if (!x.ok() || !y.ok()) return {};
+        EXPECT_TRUE(x->pixels == y->pixels) << step << ": the static layer changed the picture";
+        ++frames;
+        if (x->pixels != previous) ++changedFrames;
+        previous = x->pixels;
+        return *a;
+    };
+
+    RenderStats s = frame("the first frame");
+    EXPECT_FALSE(s.layerBuilt);  // nothing was drawn before: nothing is known to be unchanged
+    s = frame("the second frame");
+    EXPECT_TRUE(s.layerBuilt);
+    EXPECT_EQ(s.draws, 5u);
+    s = frame("the third frame");
+    EXPECT_FALSE(s.layerBuilt);
+    EXPECT_EQ(s.fromLayer, 4u);
+    EXPECT_EQ(s.draws, 1u);  // only the animated ball
+    EXPECT_EQ(s.layerTriangles, 4 * indexCountOf(ball) / 3);
+
+    items[2].colour = {0.9f, 0.2f, 0.9f};  // a static ball changes: the layer is dropped
+    s = frame("a layer component's colour changed");
+    EXPECT_EQ(s.fromLayer, 0u);
+    EXPECT_TRUE(s.layerBuilt);  // from the three that did not change
+    s = frame("the recoloured ball rests");
+    EXPECT_TRUE(s.layerBuilt);  // Always: rebuilt as soon as one outside it rests
+    s = frame("after the rebuild");
+    EXPECT_EQ(s.fromLayer, 4u);
+
+    camera.yawDegrees = 20.0f;  // the view moves: nothing from the layer
+    s = frame("the camera moved");
+    EXPECT_EQ(s.fromLayer, 0u);
+    EXPECT_FALSE(s.layerBuilt);
+    EXPECT_EQ(s.draws, 5u);
+    s = frame("the camera rests");
+    EXPECT_TRUE(s.layerBuilt);
+    s = frame("after the camera rested");
+    EXPECT_EQ(s.fromLayer, 4u);
+
+    items.erase(items.begin() + 3);  // the front ball leaves
+    s = frame("a layer component left");
+    EXPECT_EQ(s.fromLayer, 0u);
+    EXPECT_TRUE(s.layerBuilt);
+    s = frame("after it left");
+    EXPECT_EQ(s.fromLayer, 3u);
+
+    items[1].selected = true;
+    s = frame("a layer component was selected");
+    EXPECT_EQ(s.fromLayer, 0u);
+    s = frame("the selected ball rests");
+    s = frame("after the selection");
+    EXPECT_EQ(s.fromLayer, 3u);
+
+    items[3].world = at(-2.5f, 0.5f);  // a layer component moves
+    s = frame("a layer component moved");
+    EXPECT_EQ(s.fromLayer, 0u);
+
+    withLayer.background = without.background = {0.1f, 0.1f, 0.1f};
+    s = frame("the background changed");
+    EXPECT_EQ(s.fromLayer, 0u);
+    EXPECT_FALSE(s.layerBuilt);
+    s = frame("the background rests");
+    s = frame("after the background rested");
+    EXPECT_EQ(s.fromLayer, 3u);
+
+    withLayer.staticLayer = StaticLayer::Off;
+    s = frame("the layer turned off");
+    EXPECT_EQ(s.fromLayer, 0u);
+    EXPECT_FALSE(s.layerBuilt);
+    EXPECT_EQ(s.draws, 4u);
+    // Every frame differs from the one before (the animated ball shrinks): they compared pictures.
+    EXPECT_EQ(changedFrames, frames);
+}
+
+// Auto: a layer only once its components hold kLayerMinTriangles, and rebuilt only when what rests
+// outside it pays back the rebuild within kLayerPaybackFrames frames.
+TEST_F(SceneRendererTest, TheAutomaticStaticLayerWaitsForEnoughTrianglesAndPaysForItsRebuilds) {
+    const Mesh big = ballMesh(96, 0.02f);  // about 28,000 triangles
+    const Mesh small = ballMesh(12);       // about 700
+    Mesh animated = ballMesh(12);
+    ASSERT_GE(indexCountOf(big) / 3, kLayerMinTriangles);
+    ASSERT_LT(indexCountOf(small) / 3 * kLayerPaybackFrames, indexCountOf(big) / 3);
+    ASSERT_GE(indexCountOf(small) / 3 * 2 * kLayerPaybackFrames, indexCountOf(big) / 3);
+    Result<RenderTarget> target = RenderTarget::create(context(), {64, 64, 1});
+    Result<SceneRenderer> renderer = SceneRenderer::create(context());
+    ASSERT_TRUE(target.ok() && renderer.ok());
+    auto at = [](float x) { return glm::translate(glm::mat4(1.0f), {x, 0.0f, 0.0f}); };
+    std::vector<DrawItem> items{{1, &animated, 1, at(0.0f)}, {2, &small, 1, at(-2.0f)}};
+    std::uint64_t revision = 1;
+    auto frame = [&] {
+        items[0].meshRevision = ++revision;
+        Result<RenderStats> r = renderer->render(*target, headOn(9.0f), items);
+        EXPECT_TRUE(r.ok());
+        return r.ok() ? *r : RenderStats{};
+    };
+    for (int k = 0; k < 4; ++k) {
+        const RenderStats s = frame();
+        EXPECT_FALSE(s.layerBuilt);  // 700 resting triangles are not worth a copy of the attachments
+        EXPECT_EQ(s.fromLayer, 0u);
+    }
+    items.push_back({3, &big, 1, at(2.0f)});
+    EXPECT_FALSE(frame().layerBuilt);  // the big ball is new
+    EXPECT_TRUE(frame().layerBuilt);   // and now rests, with the small one
+    EXPECT_EQ(frame().fromLayer, 2u);
+    // A small ball that changes once, then rests, is not worth redrawing 28,000 triangles for.
+    items.push_back({4, &small, 1, at(-3.0f)});
+    for (int k = 0; k < 3; ++k) {
+        const RenderStats s = frame();
+        EXPECT_FALSE(s.layerBuilt);
+        EXPECT_EQ(s.fromLayer, 2u);
+        EXPECT_EQ(s.draws, 2u);
+    }
+    // Two of them are.
+    items.push_back({5, &small, 1, at(-4.0f)});
+    EXPECT_FALSE(frame().layerBuilt);  // new
+    EXPECT_TRUE(frame().layerBuilt);   // rests
+    const RenderStats after = frame();
+    EXPECT_EQ(after.fromLayer, 4u);
+    EXPECT_EQ(after.draws, 1u);
 }
 
 // Per-draw data (placement, colour) comes from the frame's draw records, bound kDrawWindow (128) at a

@@ -451,6 +451,8 @@ Result<void> createDevice(Context::Impl& impl, bool swapchain, bool maintenance4
         vkGetPhysicalDeviceFormatProperties(impl.physical, format, &props);
         if (props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) {
             impl.depthFormat = format;
+            impl.depthCopies = (props.optimalTilingFeatures & VK_FORMAT_FEATURE_TRANSFER_SRC_BIT) &&
+                               (props.optimalTilingFeatures & VK_FORMAT_FEATURE_TRANSFER_DST_BIT);
             break;
         }
     }

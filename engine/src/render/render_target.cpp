@@ -49,6 +49,7 @@ Result<RenderTarget> RenderTarget::create(Context& context, const RenderTargetIn
         return fail("render target samples must be a power of two from 1 to 64, not ", info.samples);
     }
     auto impl = std::make_unique<Impl>(ctx);
+    impl->serial = ++ctx.targetsCreated;
     impl->width = info.width;
     impl->height = info.height;
     const VkSampleCountFlags supported = ctx.properties.limits.framebufferColorSampleCounts &
@@ -75,7 +76,9 @@ Result<RenderTarget> RenderTarget::create(Context& context, const RenderTargetIn
         multisample.format = render::kMultisampleFormat;
         multisample.alternateFormat = VK_FORMAT_UNDEFINED;
         multisample.samples = impl->samples;
-        multisample.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
+        // Copied to and from a renderer's static layer (render/scene_renderer.hpp), so not transient.
+        multisample.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                            VK_IMAGE_USAGE_TRANSFER_DST_BIT;
         image = ctx.createImage(multisample);
         if (!image) return image.error();
         impl->multisample = std::move(*image);
@@ -85,7 +88,8 @@ Result<RenderTarget> RenderTarget::create(Context& context, const RenderTargetIn
     depth.format = ctx.depthFormat;
     depth.alternateFormat = VK_FORMAT_UNDEFINED;
     depth.samples = impl->samples;
-    depth.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
+    depth.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+    if (ctx.depthCopies) depth.usage |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     depth.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
     image = ctx.createImage(depth);
     if (!image) return image.error();

@@ -70,6 +70,48 @@ struct IndexState {
     }
 };
 
+// What a drawn component looks like in a frame: equal keys in consecutive frames of the same view draw
+// the same pixels (the static layer, render/scene_renderer.hpp).
+struct DrawKey {
+    std::uint64_t revision = 0;
+    std::size_t vertices = 0;
+    std::size_t indices = 0;
+    glm::mat4 world{1.0f};
+    glm::vec3 colour{0.0f};
+    bool selected = false;
+    Culling culling = Culling::Auto;
+    bool rings = false;
+    bool coloured = false;
+    bool operator==(const DrawKey&) const = default;
+};
+
+DrawKey keyOf(const DrawItem& item) {
+    return {item.meshRevision, vertexCount(item), indexCount(*item.mesh), item.world,    item.colour,
+            item.selected,     item.culling,      item.rings != nullptr,  coloured(item)};
+}
+
+// The view a frame is drawn in, as far as the static layer's pixels depend on it (the lights follow the
+// camera; the grid and axes are drawn after the layer every frame).
+struct LayerView {
+    std::uint64_t target = 0;  // RenderTarget::Impl::serial
+    Camera camera;
+    glm::vec3 background{0.0f};
+    bool frustumCulling = true;
+    bool operator==(const LayerView&) const = default;
+};
+
+// The static layer: the frame's drawn colour samples and depth after drawing only its components.
+struct LayerState {
+    render::Image colour;          // the format and samples of the target's drawnColour()
+    render::Image depth;           // the target's depth format and samples
+    std::uint64_t imagesFor = 0;   // the target serial whose size and samples the images have (0: none)
+    std::uint64_t failedFor = 0;   // a target for which the images could not be made: not tried again
+    std::uint64_t generation = 0;  // GpuMesh::layer of its components; 0: it holds nothing
+    LayerView view;
+    std::size_t components = 0;
+    std::uint64_t triangles = 0;
+};
+
 struct GpuMesh {
     render::Buffer buffer;        // what this frame draws from; null until the component is first in view
     render::Buffer spare;         // direct writes only: the other of the two buffers (same layout)
@@ -84,6 +126,9 @@ struct GpuMesh {
     std::uint64_t boundsRevision = 0;
     std::size_t boundsVertices = 0;
     bool hasBounds = false;
+    DrawKey key;                // as drawn in render() call keyCall
+    std::uint64_t keyCall = 0;  // the call that last drew it (0: never)
+    std::uint64_t layer = 0;    // the StaticLayer::generation it was drawn into (0: none)
 };
 
 constexpr std::size_t kInitialDraws = 2 * render::kDrawWindow;  // draw records a frame slot starts with
@@ -213,6 +258,14 @@ struct SceneRenderer::Impl {
     SceneRendererInfo options;
     std::unordered_map<ComponentId, GpuMesh> meshes;
     std::optional<RingExpander> expander;  // SceneRendererInfo::gpuVertexPass
+    std::uint64_t calls = 0;               // render() calls that got as far as choosing what to draw
+    std::optional<LayerView> lastView;     // the view of the last of them
+    LayerState layer;
+    std::uint64_t layerGenerations = 0;
+
+    // Makes layer's images fit target t (a no-op when they do). False, leaving no images, when they
+    // cannot be made: the frame then draws everything.
+    bool fitLayer(const RenderTarget::Impl& t);
 
     Result<void> init();
     // Makes frame.draws hold at least `count` records (binding 1 of frame.set). Only while no submitted
@@ -307,6 +360,35 @@ Result<void> SceneRenderer::Impl::init() {
     lines = std::move(*lineBuffer);
     direct = options.upload == UploadPath::Auto && lines.writable();
     return {};
+}
+
+bool SceneRenderer::Impl::fitLayer(const RenderTarget::Impl& t) {
+    if (layer.imagesFor == t.serial) return true;
+    if (layer.failedFor == t.serial) return false;
+    layer = {};  // the old images are destroyed after the frames in flight that read them
+    render::ImageInfo colour;
+    colour.width = t.width;
+    colour.height = t.height;
+    colour.format = t.multisample ? render::kMultisampleFormat : render::kColourFormat;
+    colour.samples = t.samples;
+    // An attachment usage too: the sample counts a device allows are those of its attachments.
+    colour.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                   VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    render::ImageInfo depth = colour;
+    depth.format = context->depthFormat;
+    depth.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                  VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    depth.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
+    Result<render::Image> c = context->createImage(colour);
+    Result<render::Image> d = c ? context->createImage(depth) : c.error();
+    if (!c || !d) {
+        layer.failedFor = t.serial;  // out of memory, most likely: an optimisation, so do without
+        return false;
+    }
+    layer.colour = std::move(*c);
+    layer.depth = std::move(*d);
+    layer.imagesFor = t.serial;
+    return true;
 }
 
 Result<void> SceneRenderer::Impl::reserveDraws(PerFrame& frame, std::size_t count) {
@@ -616,6 +698,64 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
         pending.push_back(item);
     }
 
+    // The static layer (render/scene_renderer.hpp): which drawn components are unchanged since the last
+    // call, whether the layer still holds what it was drawn with, and whether to draw from it, (re)build
+    // it, or do without.
+    ++s.calls;
+    const LayerView layerView{t.serial, camera, view.background, view.frustumCulling};
+    const bool still = s.lastView && *s.lastView == layerView;
+    s.lastView = layerView;
+    std::vector<char> settled(drawn.size(), 0), inLayer(drawn.size(), 0);
+    std::uint64_t settledTriangles = 0, outsideTriangles = 0;  // of settled ones; outside: not in the layer
+    std::size_t kept = 0;                                      // the layer's components still as they were
+    bool layerHolds = s.layer.generation != 0 && s.layer.view == layerView;
+    for (std::size_t i = 0; i < drawn.size(); ++i) {
+        GpuMesh& gpu = s.meshes[drawn[i]->id];
+        const DrawKey key = keyOf(*drawn[i]);
+        settled[i] = still && gpu.keyCall + 1 == s.calls && gpu.key == key;
+        gpu.key = key;
+        gpu.keyCall = s.calls;
+        inLayer[i] = gpu.layer != 0 && gpu.layer == s.layer.generation;
+        if (!settled[i]) {
+            layerHolds = layerHolds && !inLayer[i];
+            continue;
+        }
+        settledTriangles += key.indices / 3;
+        if (inLayer[i]) {
+            ++kept;
+        } else {
+            outsideTriangles += key.indices / 3;
+        }
+    }
+    layerHolds = layerHolds && kept == s.layer.components;  // none left or was culled
+    if (!layerHolds) s.layer.generation = 0;
+    enum class LayerUse : std::uint8_t { None, Draw, Build } layerUse = LayerUse::None;
+    if (view.staticLayer == StaticLayer::Off || !ctx.depthCopies) {
+        s.layer = {};
+    } else if (layerHolds) {
+        const bool pays = view.staticLayer == StaticLayer::Always
+                              ? outsideTriangles > 0
+                              : outsideTriangles * kLayerPaybackFrames >= s.layer.triangles;
+        layerUse = pays ? LayerUse::Build : LayerUse::Draw;
+    } else if (settledTriangles > 0 &&
+               (view.staticLayer == StaticLayer::Always || settledTriangles >= kLayerMinTriangles)) {
+        layerUse = LayerUse::Build;
+    }
+    if (layerUse != LayerUse::None && !s.fitLayer(t)) layerUse = LayerUse::None;
+    // The layer's components first, in the items' order (the layer's own, or the settled ones it is
+    // rebuilt from), then the rest: the same order whether they come from the layer or are drawn.
+    std::size_t layered = 0;  // drawn[0, layered) are (or become) the layer
+    if (layerUse != LayerUse::None) {
+        std::vector<const DrawItem*> first, rest;
+        for (std::size_t i = 0; i < drawn.size(); ++i) {
+            const bool in = (layerUse == LayerUse::Build ? settled[i] : inLayer[i]) != 0;
+            (in ? first : rest).push_back(drawn[i]);
+        }
+        layered = first.size();
+        first.insert(first.end(), rest.begin(), rest.end());
+        drawn = std::move(first);
+    }
+
     Pipelines* pipelines = nullptr;
     if (Result<Pipelines*> p = s.pipelinesFor(t.samples); !p) {
         return p.error();
@@ -844,58 +984,95 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     uniforms.selectionColour = glm::vec4(1.0f, 0.50f, 0.08f, 0.35f);
     std::memcpy(frame.uniforms.mapped(), &uniforms, sizeof uniforms);
 
-    // Attachments: nothing is kept from the last frame (every frame clears), so every image starts
-    // from UNDEFINED. The colour image may have been sampled or copied since.
+    // Attachments: nothing is kept from the last frame (every frame clears, or copies the static layer
+    // in), so every image starts from UNDEFINED. The colour image may have been sampled or copied since.
+    using render::Use;
+    namespace use = render::use;
+    const render::Image& drawnColour = t.drawnColour();
+    const VkImageLayout colourLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    const VkImageLayout depthLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    const VkImageAspectFlags colourAspect = VK_IMAGE_ASPECT_COLOR_BIT,
+                             depthAspect = VK_IMAGE_ASPECT_DEPTH_BIT;
     std::vector<VkImageMemoryBarrier2> barriers;
-    auto toAttachment = [&](VkImage image, VkImageAspectFlags aspectMask, VkImageLayout layout,
-                            render::Use use) {
-        const render::Use before{use.stages | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
-                                 VK_PIPELINE_STAGE_2_COPY_BIT};
+    auto discard = [&](VkImage image, VkImageAspectFlags part, VkImageLayout layout, Use after) {
+        // Whatever the frames before did to it: drawn, resolved into, sampled, copied.
+        const Use before{use::kColourAttachment.stages | use::kDepthAttachment.stages |
+                             VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
+                             VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT};
         barriers.push_back(
-            render::imageBarrier(image, VK_IMAGE_LAYOUT_UNDEFINED, layout, before, use, aspectMask));
+            render::imageBarrier(image, VK_IMAGE_LAYOUT_UNDEFINED, layout, before, after, part));
     };
-    toAttachment(t.colour.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                 render::use::kColourAttachment);
-    if (t.multisample) {
-        toAttachment(t.multisample.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                     render::use::kColourAttachment);
-    }
-    toAttachment(t.depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                 render::use::kDepthAttachment);
-    render::recordBarriers(cmd, barriers);
-
-    VkRenderingAttachmentInfo colour{};
-    colour.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
-    colour.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    colour.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    colour.clearValue.color = {{view.background.r, view.background.g, view.background.b, 1.0f}};
-    if (t.multisample) {  // UNORM samples hold encoded colour (render/image.hpp, encodeSrgb)
-        colour.clearValue.color = {{encodeSrgb(view.background.r), encodeSrgb(view.background.g),
-                                    encodeSrgb(view.background.b), 1.0f}};
-        colour.imageView = t.multisample.view();
-        colour.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-        colour.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
-        colour.resolveImageView = t.colour.alternateView();  // UNORM: the encoded bytes, unconverted
-        colour.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    auto move = [&](VkImage image, VkImageAspectFlags part, VkImageLayout from, VkImageLayout to, Use before,
+                    Use after) {
+        barriers.push_back(render::imageBarrier(image, from, to, before, after, part));
+    };
+    auto flush = [&] {
+        render::recordBarriers(cmd, barriers);
+        barriers.clear();
+    };
+    auto copy = [&](const render::Image& from, const render::Image& to, VkImageAspectFlags part) {
+        VkImageCopy region{};
+        region.srcSubresource = {part, 0, 0, 1};
+        region.dstSubresource = {part, 0, 0, 1};
+        region.extent = {t.width, t.height, 1};
+        vkCmdCopyImage(cmd, from.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, to.get(),
+                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    };
+    if (t.multisample) discard(t.colour.get(), colourAspect, colourLayout, use::kColourAttachment);
+    if (layerUse == LayerUse::Draw) {
+        // The layer (TRANSFER_SRC_OPTIMAL since it was built, its copy made visible to copies then).
+        discard(drawnColour.get(), colourAspect, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, use::kCopyWrite);
+        discard(t.depth.get(), depthAspect, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, use::kCopyWrite);
+        flush();
+        copy(s.layer.colour, drawnColour, colourAspect);
+        copy(s.layer.depth, t.depth, depthAspect);
+        move(drawnColour.get(), colourAspect, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, colourLayout,
+             use::kCopyWrite, use::kColourAttachment);
+        move(t.depth.get(), depthAspect, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, depthLayout, use::kCopyWrite,
+             use::kDepthAttachment);
     } else {
-        colour.imageView = t.colour.view();
-        colour.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        discard(drawnColour.get(), colourAspect, colourLayout, use::kColourAttachment);
+        discard(t.depth.get(), depthAspect, depthLayout, use::kDepthAttachment);
     }
-    VkRenderingAttachmentInfo depthAttachment{};
-    depthAttachment.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
-    depthAttachment.imageView = t.depth.view();
-    depthAttachment.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    depthAttachment.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depthAttachment.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    depthAttachment.clearValue.depthStencil = {1.0f, 0};
-    VkRenderingInfo rendering{};
-    rendering.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
-    rendering.renderArea = {{0, 0}, {t.width, t.height}};
-    rendering.layerCount = 1;
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachments = &colour;
-    rendering.pDepthAttachment = &depthAttachment;
-    vkCmdBeginRendering(cmd, &rendering);
+    flush();
+
+    // One pass, or (building the layer) two: the layer's components, stored and copied into the layer,
+    // then the rest over them.
+    auto beginPass = [&](bool load, bool last) {
+        VkRenderingAttachmentInfo colour{};
+        colour.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+        colour.imageView = drawnColour.view();
+        colour.imageLayout = colourLayout;
+        colour.loadOp = load ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
+        colour.clearValue.color = {{view.background.r, view.background.g, view.background.b, 1.0f}};
+        colour.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        if (t.multisample) {  // UNORM samples hold encoded colour (render/image.hpp, encodeSrgb)
+            colour.clearValue.color = {{encodeSrgb(view.background.r), encodeSrgb(view.background.g),
+                                        encodeSrgb(view.background.b), 1.0f}};
+            if (last) {
+                colour.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+                colour.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+                colour.resolveImageView = t.colour.alternateView();  // UNORM: the encoded bytes, unconverted
+                colour.resolveImageLayout = colourLayout;
+            }
+        }
+        VkRenderingAttachmentInfo depthAttachment{};
+        depthAttachment.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+        depthAttachment.imageView = t.depth.view();
+        depthAttachment.imageLayout = depthLayout;
+        depthAttachment.loadOp = load ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
+        depthAttachment.storeOp = last ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
+        depthAttachment.clearValue.depthStencil = {1.0f, 0};
+        VkRenderingInfo rendering{};
+        rendering.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
+        rendering.renderArea = {{0, 0}, {t.width, t.height}};
+        rendering.layerCount = 1;
+        rendering.colorAttachmentCount = 1;
+        rendering.pColorAttachments = &colour;
+        rendering.pDepthAttachment = &depthAttachment;
+        vkCmdBeginRendering(cmd, &rendering);
+    };
 
     const VkViewport viewport{0.0f, 0.0f, static_cast<float>(t.width), static_cast<float>(t.height),
                               0.0f, 1.0f};
@@ -906,14 +1083,16 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipelineLayout.get(), 0, 1,
                                 &frame.set, 1, &offset);
     };
-    bindWindow(0);
-
-    if (!drawn.empty()) {
+    bindWindow(0);  // bindings outlive the passes: the second pass goes on in the window the first left
+    // Draws drawn[first, last): records from stats.draws on.
+    auto drawMeshes = [&](std::size_t first, std::size_t last) {
+        if (first == last) return;
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines->mesh.get());
         bool colouredBound = false;  // the pipelines share their dynamic state and layout
         vkCmdSetViewport(cmd, 0, 1, &viewport);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
-        for (const DrawItem* item : drawn) {
+        for (std::size_t i = first; i < last; ++i) {
+            const DrawItem* item = drawn[i];
             GpuMesh& gpu = s.meshes.at(item->id);
             gpu.bufferUse = serial;
             const glm::mat3 linear(item->world);
@@ -947,6 +1126,42 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
             ++stats.draws;
             stats.triangles += gpu.layout.indices / 3;
         }
+    };
+
+    if (layerUse == LayerUse::Build) {
+        beginPass(false, false);
+        drawMeshes(0, layered);
+        vkCmdEndRendering(cmd);
+        move(drawnColour.get(), colourAspect, colourLayout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+             use::kColourWrite, use::kCopyRead);
+        move(t.depth.get(), depthAspect, depthLayout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+             use::kDepthAttachment, use::kCopyRead);
+        // The layer's images were last read by copies (or never used).
+        for (auto [image, imageAspect] :
+             {std::pair{s.layer.colour.get(), colourAspect}, std::pair{s.layer.depth.get(), depthAspect}}) {
+            barriers.push_back(
+                render::imageBarrier(image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                     use::kCopyRead.stagesOnly(), use::kCopyWrite, imageAspect));
+        }
+        flush();
+        copy(drawnColour, s.layer.colour, colourAspect);
+        copy(t.depth, s.layer.depth, depthAspect);
+        move(drawnColour.get(), colourAspect, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, colourLayout,
+             use::kCopyRead.stagesOnly(), use::kColourAttachment);
+        move(t.depth.get(), depthAspect, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, depthLayout,
+             use::kCopyRead.stagesOnly(), use::kDepthAttachment);
+        for (auto [image, imageAspect] :
+             {std::pair{s.layer.colour.get(), colourAspect}, std::pair{s.layer.depth.get(), depthAspect}}) {
+            move(image, imageAspect, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                 VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, use::kCopyWrite, use::kCopyRead);
+        }
+        flush();
+    }
+    beginPass(layerUse != LayerUse::None, true);
+    drawMeshes(layerUse == LayerUse::None ? 0 : layered, drawn.size());
+    if (layerUse == LayerUse::Draw) {
+        stats.fromLayer = static_cast<std::uint32_t>(layered);
+        stats.layerTriangles = s.layer.triangles;
     }
 
     if (view.grid || view.axes) {
@@ -970,7 +1185,20 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
                                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                                                     render::use::kColourWrite, render::use::kSampled));
 
+    if (layerUse == LayerUse::Build) {
+        s.layer.generation = ++s.layerGenerations;
+        s.layer.view = layerView;
+        s.layer.components = layered;
+        s.layer.triangles = 0;
+        for (std::size_t i = 0; i < layered; ++i) {
+            s.meshes.at(drawn[i]->id).layer = s.layer.generation;
+            s.layer.triangles += indexCount(*drawn[i]->mesh) / 3;
+        }
+        stats.layerBuilt = true;
+    }
+
     if (Result<void> submitted = ctx.submitFrame(*slot); !submitted) {
+        s.layer.generation = 0;  // what was copied into it (or out of it) never ran
         // Its timestamps were never written: never wait for them.
         if (s.expander) s.expander->impl().frames.at(*slot).timed = false;
         // Nor were its staged copies or dispatches: what it wrote is not to be trusted, faces included.

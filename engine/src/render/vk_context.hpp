@@ -187,6 +187,7 @@ struct Context::Impl {
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memory{};
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;
+    bool depthCopies = false;  // depthFormat can be copied (optimal tiling): a static layer is possible
     bool validation = false;
     bool synchronizationValidation = false;  // the layer's synchronisation validation is on
     bool swapchain = false;                  // VK_KHR_swapchain enabled on the device
@@ -198,10 +199,11 @@ struct Context::Impl {
 
     DeferredDeleter deleter;
     std::array<render::FrameSlot, render::kFramesInFlight> frames{};
-    std::uint64_t submitted = 0;     // serial of the last submitted frame
-    std::uint64_t completed = 0;     // every frame up to this serial has finished
-    bool recording = false;          // between beginFrame and submitFrame
-    std::uint32_t liveChildren = 0;  // RenderTargets, SceneRenderers, Swapchains alive (0 at destruction)
+    std::uint64_t submitted = 0;       // serial of the last submitted frame
+    std::uint64_t completed = 0;       // every frame up to this serial has finished
+    bool recording = false;            // between beginFrame and submitFrame
+    std::uint32_t liveChildren = 0;    // RenderTargets, SceneRenderers, Swapchains alive (0 at destruction)
+    std::uint64_t targetsCreated = 0;  // RenderTarget::Impl::serial of the last one made
     std::vector<std::unique_ptr<render::MemoryPool>> pools;  // by memory type index, created on first use
 
     [[nodiscard]] std::uint64_t useSerial() const { return recording ? submitted + 1 : submitted; }

@@ -29,12 +29,17 @@ struct RenderTarget::Impl {
     Impl& operator=(const Impl&) = delete;
 
     Context::Impl* context;
+    // Unique among the context's targets (never reused, unlike an address): what a renderer's static layer
+    // was drawn for.
+    std::uint64_t serial = 0;
     std::uint32_t width = 0;
     std::uint32_t height = 0;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     render::Image colour;       // single-sample, what is read back and sampled
     render::Image multisample;  // samples > 1 only: drawn into, resolved into `colour`
     render::Image depth;
+    // The image a frame's colour is drawn into: `multisample`, else `colour`.
+    [[nodiscard]] const render::Image& drawnColour() const { return multisample ? multisample : colour; }
     render::Buffer readback;  // created on the first readback
     // Streaming readbacks (queueReadback): copies in flight, oldest first, and buffers free for reuse.
     struct Queued {

@@ -27,6 +27,20 @@
 // read is never rewritten: the component takes its second buffer. Bounds for culling come from the
 // rings (ringBounds). Items without `rings` are uploaded from their mesh as above, in the same frame.
 //
+// Static layer (ViewOptions::staticLayer; README, "How it works: the renderer"): while the view stays
+// still, the components that did not change since the last frame are drawn once into a layer (a copy of
+// the frame's colour samples and depth after drawing only them) and later frames start from a copy of it
+// instead of a clear, drawing over it only what changed, then the grid and axes. A component is unchanged
+// when its mesh revision and counts, world matrix, colour, selection, culling and vertex path are those
+// of the frame before; the view when the target, camera, background and culling option are. The layer
+// is dropped as soon as one of its components changes, leaves or is culled, or the view moves; it is
+// rebuilt (the frame draws its components, copies the attachments into the layer, then draws the rest)
+// when components outside it have stayed unchanged long enough to pay for that: their triangles times
+// kLayerPaybackFrames at least the layer's. Pixels are the same as drawing every component, bit for bit:
+// every frame draws the layer's components first (in the items' order), then the others. A playing
+// scene whose camera rests (the 9,900 static lathes of 10,000) then costs one copy of the attachments
+// and the animated components; an orbit costs a compare per component and nothing else.
+//
 // Errors: an item with a null or empty mesh is skipped (a component that never generated); a mesh whose
 // normals do not match its positions, has no topology, or an index beyond its vertices, and a duplicate
 // id, make render() fail before anything is submitted, naming the component; so do an item with `rings` on a
@@ -71,11 +85,21 @@ struct DrawItem {
     const RingSet* rings = nullptr;  // set: the GPU expands these into the vertices (see above)
 };
 
+// When the renderer keeps a static layer (see above).
+enum class StaticLayer : std::uint8_t {
+    Auto,    // when its components hold at least kLayerMinTriangles triangles (a copy costs about a clear)
+    Always,  // whenever a component is unchanged (what the tests compare against Off)
+    Off,     // never: every frame draws every component (its memory, if any, is released)
+};
+inline constexpr std::uint64_t kLayerMinTriangles = 16384;
+inline constexpr std::uint64_t kLayerPaybackFrames = 30;
+
 struct ViewOptions {
     bool grid = true;                           // 20 x 20 units on the y = 0 plane, a line per unit
     bool axes = true;                           // x red, y green, z blue, through the origin
     glm::vec3 background{0.40f, 0.43f, 0.48f};  // linear RGB
     bool frustumCulling = true;                 // skip components wholly outside the view (see above)
+    StaticLayer staticLayer = StaticLayer::Auto;
 };
 
 enum class UploadPath : std::uint8_t {
@@ -107,8 +131,11 @@ struct RenderStats {
     std::uint64_t stagingBytes = 0;           // of bytesUploaded: what went through a staging buffer
     std::uint32_t skipped = 0;                // items with no mesh
     std::uint32_t culled = 0;                 // items outside the view frustum: neither drawn nor uploaded
-    std::uint32_t draws = 0;                  // mesh draw calls (components drawn)
-    std::uint64_t triangles = 0;              // mesh triangles drawn
+    std::uint32_t draws = 0;                  // mesh draw calls (components drawn this frame)
+    std::uint64_t triangles = 0;              // mesh triangles drawn this frame
+    std::uint32_t fromLayer = 0;              // components not drawn: the static layer holds their pixels
+    std::uint64_t layerTriangles = 0;         // their triangles (drawn when the layer was built)
+    bool layerBuilt = false;                  // this frame drew the static layer's components and kept them
 };
 
 // Which vertex pass to run (`--regen`, the editor's preference).
