@@ -93,6 +93,7 @@ int run(int argc, char** argv) {
             options.render = invocation->render;
             options.readback = invocation->readback;
             options.staticLayer = invocation->staticLayer;
+            options.orbitDegrees = invocation->orbitDegrees;
             options.detail = invocation->detail.value_or(sf::cli::DetailMode::Screen);
             options.samples = static_cast<std::uint32_t>(invocation->samples.value_or(4));
             options.width = invocation->width.value_or(1280);

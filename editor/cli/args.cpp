@@ -61,6 +61,7 @@ enum class ValueOption : std::uint8_t {
     Voxel,
     Smooth,
     StaticLayer,
+    Orbit,
     kCount
 };
 struct ValueOptionSpec {
@@ -93,6 +94,7 @@ constexpr std::array<ValueOptionSpec, static_cast<std::size_t>(ValueOption::kCou
     {"--voxel", "a voxel size in model units, such as 0.02"},
     {"--smooth", "a number of smoothing iterations"},
     {"--static-layer", "auto or off"},
+    {"--orbit", "degrees a frame, such as 1"},
 }};
 
 // A whole decimal number, all of `text`, in [lo, hi].
@@ -654,6 +656,17 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
             }
             invocation.staticLayer = *text == "auto";
         }
+        if (auto text = value(ValueOption::Orbit)) {
+            if (!render) return fail("option --orbit needs --render (bench FILE --render --orbit 1)");
+            double degrees = 0.0;
+            auto [ptr, ec] = std::from_chars(text->data(), text->data() + text->size(), degrees);
+            if (ec != std::errc() || ptr != text->data() + text->size() || !std::isfinite(degrees) ||
+                std::abs(degrees) > 360.0) {
+                return fail("option --orbit takes degrees a frame from -360 to 360, such as 1 (got ",
+                            quoted(*text), ")");
+            }
+            invocation.orbitDegrees = static_cast<float>(degrees);
+        }
         invocation.json = json;
         invocation.render = render;
         invocation.readback = readback;
@@ -665,6 +678,7 @@ Result<Invocation> parseArguments(std::span<const std::string_view> args) {
         if (value(ValueOption::Plot)) return onlyFor("--plot", "bench");
         if (value(ValueOption::Csv)) return onlyFor("--csv", "bench");
         if (value(ValueOption::StaticLayer)) return onlyFor("--static-layer", "bench --render");
+        if (value(ValueOption::Orbit)) return onlyFor("--orbit", "bench --render");
         if (value(ValueOption::Save)) return onlyFor("--save", "bench");
         if (json) return onlyFor("--json", "bench");
         if (render) return onlyFor("--render", "bench");
@@ -806,6 +820,8 @@ Options:
       --json         bench: print the results as one JSON object
       --render       bench: also render each frame; --readback: and read it back;
                      --preview: --detail preview
+      --orbit DEG    bench --render: turn the camera DEG degrees round the scene every frame (an
+                     orbit: every component's detail is chosen again, nothing is static on screen)
       --static-layer MODE
                      bench --render: auto (default: while the camera rests, components that did
                      not change are drawn once and copied in) or off (every frame draws all)

@@ -171,6 +171,8 @@ struct Invocation {
     std::optional<int> samples;
     // Bench --render: --static-layer auto|off (the renderer's static layer, render/scene_renderer.hpp).
     bool staticLayer = true;
+    // Bench --render: --orbit DEG, the camera's turn every frame (0: it rests).
+    float orbitDegrees = 0.0f;
     // Open (the editor): --play starts playback, --benchmark N draws N frames and reports their times,
     // --print-layout prints the panels' positions for scripts. --size is the window and --device the
     // Vulkan device, as for render.

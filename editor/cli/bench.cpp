@@ -240,6 +240,7 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             const auto frame = static_cast<float>(timeline.startFrame + static_cast<long long>(k % span));
             // Choosing the levels (screen detail measures each changed component's errors) is part of
             // the frame's evaluation time.
+            camera.yawDegrees += options.orbitDegrees;
             const auto chooseStart = std::chrono::steady_clock::now();
             chooseDetailLevels();
             const double chooseSeconds =
@@ -371,6 +372,8 @@ int runBench(const BenchOptions& options, std::ostream& out, std::ostream& err) 
             json.Double(summarize(fromLayer).median);
             json.Key("static_layer");
             json.String(options.staticLayer ? "auto" : "off");
+            json.Key("orbit_degrees");
+            json.Double(options.orbitDegrees);
             json.Key("detail_median_ms");  // of the frame time: choosing the levels
             json.Double(summarize(detailMs).median);
             json.Key("detail");

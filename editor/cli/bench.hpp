@@ -49,6 +49,8 @@ struct BenchOptions {
     std::uint32_t samples = 4;
     // --static-layer: whether the renderer keeps its static layer (StaticLayer::Auto) or not (Off).
     bool staticLayer = true;
+    // --orbit: degrees the camera turns round the scene every frame (0: it rests).
+    float orbitDegrees = 0.0f;
     std::uint32_t width = 1280;
     std::uint32_t height = 720;
     std::string device;

@@ -426,12 +426,14 @@ TEST(CliAnimation, BenchRenderIsAtScreenDetailByDefault) {
 }
 
 // The static layer: with 5 of 6 lathes still and the camera at rest, bench --render draws the 5 once and
-// then only the animated one each frame (reported as from_layer); --static-layer off draws all 6.
+// then only the animated one each frame (reported as from_layer); --static-layer off draws all 6, and so
+// does an orbit.
 TEST(CliAnimation, BenchRenderDrawsStillComponentsOnceUnlessTheStaticLayerIsOff) {
-    auto bench = [](std::string layer) {
-        const ProcessResult result = sketchformValidated(
-            {"bench", "--synthetic", "6", "--animated", "1", "--render", "--detail", "full", "--size",
-             "160x90", "--frames", "6", "--threads", "2", "--json", "--static-layer", layer});
+    auto bench = [](std::string layer, std::string orbit = "0") {
+        const ProcessResult result =
+            sketchformValidated({"bench", "--synthetic", "6", "--animated", "1", "--render", "--detail",
+                                 "full", "--size", "160x90", "--frames", "6", "--threads", "2", "--json",
+                                 "--static-layer", layer, "--orbit", orbit});
         EXPECT_EQ(result.exitCode, 0) << result.err;
         return parseJson(result.out);
     };
@@ -444,6 +446,12 @@ TEST(CliAnimation, BenchRenderDrawsStillComponentsOnceUnlessTheStaticLayerIsOff)
     EXPECT_EQ(off["from_layer_median"].GetDouble(), 0.0);
     EXPECT_EQ(off["triangles_median"].GetDouble(), 6.0 * kept["triangles_median"].GetDouble())
         << "six lathes of the same size drawn, against the animated one";
+    // --orbit: the camera never rests, so every frame draws everything.
+    const auto orbit = bench("auto", "3");
+    ASSERT_TRUE(orbit.IsObject());
+    EXPECT_EQ(orbit["orbit_degrees"].GetDouble(), 3.0);
+    EXPECT_EQ(orbit["from_layer_median"].GetDouble(), 0.0);
+    EXPECT_EQ(orbit["triangles_median"].GetDouble(), off["triangles_median"].GetDouble());
 }
 
 TEST(CliAnimation, BenchRenderAtThePreviewLevelOfDetailPlaysEveryFrame) {

@@ -539,6 +539,22 @@ TEST(Args, StaticLayerForBenchRenderOnly) {
         << "a missing value says what it takes";
 }
 
+TEST(Args, OrbitForBenchRenderOnly) {
+    EXPECT_EQ(parseOk({"bench", "--synthetic", "2", "--render"}).orbitDegrees, 0.0f) << "absent: at rest";
+    EXPECT_EQ(parseOk({"bench", "--synthetic", "2", "--render", "--orbit", "1.5"}).orbitDegrees, 1.5f);
+    EXPECT_EQ(parseOk({"bench", "--synthetic", "2", "--render", "--orbit=-2"}).orbitDegrees, -2.0f);
+    for (const char* bad : {"fast", "1deg", "400", "nan", "inf"}) {
+        EXPECT_NE(parseError({"bench", "--synthetic", "2", "--render", "--orbit", bad}).find("-360 to 360"),
+                  std::string::npos)
+            << bad;
+    }
+    EXPECT_NE(parseError({"bench", "--synthetic", "2", "--orbit", "1"}).find("needs --render"),
+              std::string::npos);
+    EXPECT_NE(
+        parseError({"render", "a.sketchform", "-o", "a.png", "--orbit", "1"}).find("only for bench --render"),
+        std::string::npos);
+}
+
 TEST(Args, DetailAndSamplesForRenderAndBench) {
     EXPECT_EQ(parseOk({"render", "a.sketchform", "-o", "a.png", "--detail", "screen"}).detail,
               DetailMode::Screen);
