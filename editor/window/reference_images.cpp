@@ -77,7 +77,8 @@ RenderTarget* App::referenceLayer(float pixelScale) {
         referenceTarget_->height() != static_cast<std::uint32_t>(height)) {
         referenceTarget_.reset();
         Result<RenderTarget> target = RenderTarget::create(
-            *context_, {static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height), 1});
+            *context_,
+            {static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height), 1, PixelOrder::Bgra});
         if (!target) {
             state_.report("Reference image: " + target.error().message, true);
             failedKey_ = key;

@@ -340,7 +340,9 @@ Result<RenderStats> Viewport::render(Context& context, SceneRenderer& renderer, 
     if (!target_ || target_->width() != targetWidth || target_->height() != targetHeight ||
         requestedSamples_ != samples) {
         target_.reset();
-        Result<RenderTarget> made = RenderTarget::create(context, {targetWidth, targetHeight, samples});
+        // In the window's byte order: copied into it as it is, not converted (render_target.hpp).
+        Result<RenderTarget> made =
+            RenderTarget::create(context, {targetWidth, targetHeight, samples, PixelOrder::Bgra});
         if (!made) return made.error();
         target_.emplace(std::move(*made));
         requestedSamples_ = samples;

@@ -53,9 +53,10 @@ TEST_F(RenderTargetTest, AcceptsOddAndExtremeAspectSizes) {
     }
 }
 
-TEST_F(RenderTargetTest, AnUploadedPictureReadsBackByteForByteAndCanBeReplaced) {
-    Result<RenderTarget> t = RenderTarget::create(context(), {5, 3, 4});
+void uploadAndReadBack(Context& context, PixelOrder order) {
+    Result<RenderTarget> t = RenderTarget::create(context, {5, 3, 4, order});
     ASSERT_TRUE(t.ok()) << t.error().message;
+    EXPECT_EQ(t->order(), order);
     RgbaImage picture;
     picture.width = 5;
     picture.height = 3;
@@ -84,6 +85,14 @@ TEST_F(RenderTargetTest, AnUploadedPictureReadsBackByteForByteAndCanBeReplaced) 
     back = t->readback();
     ASSERT_TRUE(back.ok());
     EXPECT_EQ(back->pixels, picture.pixels) << "a refused upload changes nothing";
+}
+
+// In both pixel orders: a Bgra target swaps the bytes on the way in and back out, so RGBA comes back.
+TEST_F(RenderTargetTest, AnUploadedPictureReadsBackByteForByteAndCanBeReplaced) {
+    for (const PixelOrder order : {PixelOrder::Rgba, PixelOrder::Bgra}) {
+        SCOPED_TRACE(order == PixelOrder::Rgba ? "RGBA" : "BGRA");
+        uploadAndReadBack(context(), order);
+    }
 }
 
 }  // namespace

@@ -418,5 +418,52 @@ TEST_F(HostFrameTest, DrawsTheUiPassIntoHostMemoryAsBgra) {
     EXPECT_EQ(calls, 1);
 }
 
+// A PixelOrder::Bgra target of the underlay's size is copied into the window as it is (the editor's
+// viewport); an RGBA one is blitted, converting every pixel. Both must give the same window, at 1 and 4
+// samples, and a picture uploaded into a BGRA target keeps its colours.
+TEST_F(HostFrameTest, ABgraUnderlayIsCopiedInAndLooksLikeTheRgbaOneBlitted) {
+    Result<vulkan::HostFrame> frame = vulkan::HostFrame::create(context(), 120, 80);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    const auto nothing = [](VkCommandBuffer) {};
+    auto window = [&](RenderTarget& target) {
+        const vulkan::Underlay underlay{&target, 60, 10, 40, 40};
+        Result<const std::uint8_t*> pixels = frame->draw(nothing, {0.2f, 0.0f, 0.0f, 1.0f}, {&underlay, 1});
+        EXPECT_TRUE(pixels.ok()) << (pixels.ok() ? "" : pixels.error().message);
+        return pixels.ok() ? std::vector<std::uint8_t>(*pixels, *pixels + 120 * 80 * 4)
+                           : std::vector<std::uint8_t>{};
+    };
+    for (const std::uint32_t samples : {1u, 4u}) {
+        SCOPED_TRACE(samples);
+        Result<RenderTarget> rgba = RenderTarget::create(context(), {40, 40, samples});
+        Result<RenderTarget> bgra = RenderTarget::create(context(), {40, 40, samples, PixelOrder::Bgra});
+        ASSERT_TRUE(rgba.ok() && bgra.ok());
+        renderBall(context(), *rgba, {0.0f, 0.0f, 1.0f});
+        renderBall(context(), *bgra, {0.0f, 0.0f, 1.0f});
+        const std::vector<std::uint8_t> a = window(*rgba);
+        const std::vector<std::uint8_t> b = window(*bgra);
+        ASSERT_EQ(a.size(), std::size_t{120 * 80 * 4});
+        EXPECT_TRUE(a == b) << "the copied BGRA viewport differs from the blitted RGBA one";
+        const std::uint8_t* background = b.data() + (12 * 120 + 62) * 4;
+        EXPECT_EQ((std::array<int, 3>{background[2], background[1], background[0]}),
+                  (std::array<int, 3>{0, 0, 255}));
+        Result<RgbaImage> back = bgra->readback();
+        ASSERT_TRUE(back.ok());
+        EXPECT_EQ((std::array<int, 3>{back->at(1, 1)[0], back->at(1, 1)[1], back->at(1, 1)[2]}),
+                  (std::array<int, 3>{0, 0, 255}))
+            << "readback is RGBA whatever the order";
+    }
+    Result<RenderTarget> picture = RenderTarget::create(context(), {40, 40, 1, PixelOrder::Bgra});
+    ASSERT_TRUE(picture.ok());
+    RgbaImage red;
+    red.width = red.height = 40;
+    for (int i = 0; i < 40 * 40; ++i) red.pixels.insert(red.pixels.end(), {230, 20, 10, 255});
+    ASSERT_TRUE(picture->upload(red).ok());
+    const std::vector<std::uint8_t> shown = window(*picture);
+    ASSERT_FALSE(shown.empty());
+    const std::uint8_t* p = shown.data() + (30 * 120 + 80) * 4;
+    EXPECT_EQ((std::array<int, 3>{p[2], p[1], p[0]}), (std::array<int, 3>{230, 20, 10}))
+        << "an uploaded RGBA picture keeps its colours in a BGRA target";
+}
+
 }  // namespace
 }  // namespace sf

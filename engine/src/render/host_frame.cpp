@@ -39,7 +39,7 @@ Result<HostFrame> HostFrame::create(Context& context, std::uint32_t width, std::
     if (width < 1 || height < 1 || width > limit || height > limit) {
         return fail("a window frame of ", width, "x", height, " is outside 1..", limit, " pixels a side");
     }
-    constexpr VkFormat kFormat = VK_FORMAT_B8G8R8A8_SRGB;
+    constexpr VkFormat kFormat = render::kHostFrameFormat;
     constexpr VkFormat kPassFormat = VK_FORMAT_B8G8R8A8_UNORM;  // the pass's view (see the header)
     VkFormatProperties props;
     vkGetPhysicalDeviceFormatProperties(ctx.physical, kFormat, &props);
@@ -113,8 +113,8 @@ Result<const std::uint8_t*> HostFrame::draw(const std::function<void(VkCommandBu
     if (!slot) return slot.error();
     VkCommandBuffer cmd = ctx.frames[*slot].commands;
     const VkExtent2D extent{f.width, f.height};
-    render::recordUiPass(cmd, {f.image.get(), f.framebuffer, f.renderPass, extent}, VK_IMAGE_LAYOUT_UNDEFINED,
-                         clear, underlays, record);
+    render::recordUiPass(cmd, {f.image.get(), f.framebuffer, f.renderPass, extent, render::kHostFrameFormat},
+                         VK_IMAGE_LAYOUT_UNDEFINED, clear, underlays, record);
     // The pass left the image in TRANSFER_SRC_OPTIMAL; its exit dependency made the colour writes
     // available to what follows, and this barrier orders the copy after them.
     render::recordBarrier(cmd, render::imageBarrier(f.image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,

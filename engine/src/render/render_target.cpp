@@ -58,22 +58,27 @@ Result<RenderTarget> RenderTarget::create(Context& context, const RenderTargetIn
     while (samples > 1 && !(supported & samples)) samples >>= 1;
     impl->samples = static_cast<VkSampleCountFlagBits>(samples);
 
+    impl->order = info.order;
+    if (info.order == PixelOrder::Bgra) {
+        impl->colourFormat = render::kBgraColourFormat;
+        impl->multisampleFormat = render::kBgraMultisampleFormat;
+    }
     render::ImageInfo colour;
     colour.width = info.width;
     colour.height = info.height;
-    colour.format = VK_FORMAT_R8G8B8A8_SRGB;
+    colour.format = impl->colourFormat;
     colour.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                    VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
     // Multisampled frames are drawn sRGB-encoded into UNORM samples and resolved through a UNORM view
     // of this sRGB image, so its bytes are sRGB either way (render::kMultisampleFormat).
-    if (samples > 1) colour.alternateFormat = render::kMultisampleFormat;
+    if (samples > 1) colour.alternateFormat = impl->multisampleFormat;
     Result<render::Image> image = ctx.createImage(colour);
     if (!image) return image.error();
     impl->colour = std::move(*image);
 
     if (samples > 1) {
         render::ImageInfo multisample = colour;
-        multisample.format = render::kMultisampleFormat;
+        multisample.format = impl->multisampleFormat;
         multisample.alternateFormat = VK_FORMAT_UNDEFINED;
         multisample.samples = impl->samples;
         // Copied to and from a renderer's static layer (render/scene_renderer.hpp), so not transient.
@@ -111,6 +116,30 @@ std::uint32_t RenderTarget::height() const {
 std::uint32_t RenderTarget::samples() const {
     return static_cast<std::uint32_t>(impl_->samples);
 }
+PixelOrder RenderTarget::order() const {
+    return impl_->order;
+}
+
+namespace {
+
+// Copies `bytes` of 8-bit, four-channel pixels, swapping the first and third channel of each for a Bgra
+// target (RGBA <-> BGRA: the same swap both ways).
+void copyPixels(void* to, const void* from, std::size_t bytes, PixelOrder order) {
+    if (order == PixelOrder::Rgba) {
+        std::memcpy(to, from, bytes);
+        return;
+    }
+    auto* dst = static_cast<std::uint8_t*>(to);
+    const auto* src = static_cast<const std::uint8_t*>(from);
+    for (std::size_t i = 0; i + 3 < bytes; i += 4) {
+        dst[i] = src[i + 2];
+        dst[i + 1] = src[i + 1];
+        dst[i + 2] = src[i];
+        dst[i + 3] = src[i + 3];
+    }
+}
+
+}  // namespace
 
 Result<void> RenderTarget::upload(const RgbaImage& image) {
     Impl& t = *impl_;
@@ -124,7 +153,7 @@ Result<void> RenderTarget::upload(const RgbaImage& image) {
         ctx.createBuffer(image.pixels.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, render::MemoryUse::Upload);
     if (!staging) return staging.error();
     if (!staging->writable()) return fail("no host-coherent memory to upload a picture through");
-    std::memcpy(staging->mapped(), image.pixels.data(), image.pixels.size());
+    copyPixels(staging->mapped(), image.pixels.data(), image.pixels.size(), t.order);
     const VkImage colour = t.colour.get();
     const VkBuffer buffer = staging->get();
     const bool rendered = t.rendered;
@@ -146,7 +175,7 @@ Result<void> RenderTarget::upload(const RgbaImage& image) {
         // The resting layout of a rendered target, for the next frame's copy or sampling.
         render::recordBarrier(cmd, render::imageBarrier(colour, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                                                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                                                        render::use::kCopyWrite, render::use::kBlitRead));
+                                                        render::use::kCopyWrite, render::use::kUnderlayRead));
     });
     if (!done) return done.error();
     t.rendered = true;
@@ -171,7 +200,7 @@ Result<RgbaImage> RenderTarget::readback() {
     out.width = t.width;
     out.height = t.height;
     out.pixels.resize(static_cast<std::size_t>(bytes));
-    std::memcpy(out.pixels.data(), t.readback.mapped(), out.pixels.size());
+    copyPixels(out.pixels.data(), t.readback.mapped(), out.pixels.size(), t.order);
     return out;
 }
 
@@ -219,7 +248,7 @@ Result<RgbaImage> RenderTarget::takeReadback() {
     out.width = t.width;
     out.height = t.height;
     out.pixels.resize(std::size_t{t.width} * t.height * 4);
-    std::memcpy(out.pixels.data(), q.buffer.mapped(), out.pixels.size());
+    copyPixels(out.pixels.data(), q.buffer.mapped(), out.pixels.size(), t.order);
     t.spareReadbacks.push_back(std::move(q.buffer));
     return out;
 }

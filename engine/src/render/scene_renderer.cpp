@@ -248,7 +248,8 @@ struct SceneRenderer::Impl {
     render::UniquePipelineLayout pipelineLayout;
     render::UniqueDescriptorPool descriptorPool;
     render::UniqueShaderModule meshVert, meshColouredVert, meshFrag, meshColouredFrag, lineVert, lineFrag;
-    std::map<VkSampleCountFlagBits, Pipelines> pipelines;  // built on first use of each sample count
+    // Built on first use of each sample count and drawn colour format (RenderTarget's pixel order).
+    std::map<std::pair<VkSampleCountFlagBits, VkFormat>, Pipelines> pipelines;
     std::array<PerFrame, render::kFramesInFlight> frames;
     render::Buffer lines;
     std::vector<render::LineVertex> lineVertices;
@@ -271,8 +272,9 @@ struct SceneRenderer::Impl {
     // Makes frame.draws hold at least `count` records (binding 1 of frame.set). Only while no submitted
     // frame reads frame.set: at init, or after beginFrame waited for the slot.
     Result<void> reserveDraws(PerFrame& frame, std::size_t count);
-    Result<Pipelines*> pipelinesFor(VkSampleCountFlagBits samples);
-    Result<render::UniquePipeline> buildPipeline(VkSampleCountFlagBits samples, bool lines, bool colours);
+    Result<Pipelines*> pipelinesFor(VkSampleCountFlagBits samples, VkFormat colourFormat);
+    Result<render::UniquePipeline> buildPipeline(VkSampleCountFlagBits samples, VkFormat colourFormat,
+                                                 bool lines, bool colours);
 };
 
 Result<void> SceneRenderer::Impl::init() {
@@ -369,7 +371,7 @@ bool SceneRenderer::Impl::fitLayer(const RenderTarget::Impl& t) {
     render::ImageInfo colour;
     colour.width = t.width;
     colour.height = t.height;
-    colour.format = t.multisample ? render::kMultisampleFormat : render::kColourFormat;
+    colour.format = t.drawnFormat();
     colour.samples = t.samples;
     // An attachment usage too: the sample counts a device allows are those of its attachments.
     colour.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
@@ -420,7 +422,8 @@ Result<void> SceneRenderer::Impl::reserveDraws(PerFrame& frame, std::size_t coun
 }
 
 Result<render::UniquePipeline> SceneRenderer::Impl::buildPipeline(VkSampleCountFlagBits samples,
-                                                                  bool linePipeline, bool colours) {
+                                                                  VkFormat colourFormat, bool linePipeline,
+                                                                  bool colours) {
     VkPipelineShaderStageCreateInfo stages[2]{};
     stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
     stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
@@ -515,7 +518,6 @@ Result<render::UniquePipeline> SceneRenderer::Impl::buildPipeline(VkSampleCountF
     VkPipelineRenderingCreateInfo rendering{};
     rendering.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO;
     rendering.colorAttachmentCount = 1;
-    const VkFormat colourFormat = samples > 1 ? render::kMultisampleFormat : render::kColourFormat;
     rendering.pColorAttachmentFormats = &colourFormat;
     rendering.depthAttachmentFormat = context->depthFormat;
 
@@ -540,20 +542,21 @@ Result<render::UniquePipeline> SceneRenderer::Impl::buildPipeline(VkSampleCountF
     return render::UniquePipeline(*context, pipeline);
 }
 
-Result<Pipelines*> SceneRenderer::Impl::pipelinesFor(VkSampleCountFlagBits samples) {
-    auto it = pipelines.find(samples);
+Result<Pipelines*> SceneRenderer::Impl::pipelinesFor(VkSampleCountFlagBits samples, VkFormat colourFormat) {
+    const std::pair key{samples, colourFormat};
+    auto it = pipelines.find(key);
     if (it != pipelines.end()) return &it->second;
     Pipelines p;
-    Result<render::UniquePipeline> mesh = buildPipeline(samples, false, false);
+    Result<render::UniquePipeline> mesh = buildPipeline(samples, colourFormat, false, false);
     if (!mesh) return mesh.error();
-    Result<render::UniquePipeline> meshColoured = buildPipeline(samples, false, true);
+    Result<render::UniquePipeline> meshColoured = buildPipeline(samples, colourFormat, false, true);
     if (!meshColoured) return meshColoured.error();
-    Result<render::UniquePipeline> line = buildPipeline(samples, true, false);
+    Result<render::UniquePipeline> line = buildPipeline(samples, colourFormat, true, false);
     if (!line) return line.error();
     p.mesh = std::move(*mesh);
     p.meshColoured = std::move(*meshColoured);
     p.lines = std::move(*line);
-    return &pipelines.emplace(samples, std::move(p)).first->second;
+    return &pipelines.emplace(key, std::move(p)).first->second;
 }
 
 const char* toString(VertexPassChoice choice) {
@@ -757,7 +760,7 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     }
 
     Pipelines* pipelines = nullptr;
-    if (Result<Pipelines*> p = s.pipelinesFor(t.samples); !p) {
+    if (Result<Pipelines*> p = s.pipelinesFor(t.samples, t.drawnFormat()); !p) {
         return p.error();
     } else {
         pipelines = *p;

@@ -367,9 +367,9 @@ Result<PresentResult> Swapchain::present(RenderTarget& source) {
     if (!t.rendered) return fail("nothing has been rendered into this render target yet");
     return s.frame(VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, [&](VkCommandBuffer cmd, std::uint32_t index) {
         const vulkan::Underlay whole{&source, 0, 0, s.extent.width, s.extent.height};  // the size as built
-        render::recordUiPass(cmd, {s.images[index], s.framebuffers[index], s.renderPass, s.extent},
-                             VK_IMAGE_LAYOUT_UNDEFINED, {0.0f, 0.0f, 0.0f, 1.0f}, {&whole, 1},
-                             [](VkCommandBuffer) {});
+        render::recordUiPass(
+            cmd, {s.images[index], s.framebuffers[index], s.renderPass, s.extent, s.format.format},
+            VK_IMAGE_LAYOUT_UNDEFINED, {0.0f, 0.0f, 0.0f, 1.0f}, {&whole, 1}, [](VkCommandBuffer) {});
     });
 }
 
@@ -399,8 +399,9 @@ Result<PresentResult> presentRecorded(Swapchain& swapchain,
     Swapchain::Impl& s = swapchain.impl();
     if (Result<void> ok = render::checkUnderlays(*s.context, underlays); !ok) return ok.error();
     return s.frame(VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, [&](VkCommandBuffer cmd, std::uint32_t index) {
-        render::recordUiPass(cmd, {s.images[index], s.framebuffers[index], s.renderPass, s.extent},
-                             VK_IMAGE_LAYOUT_UNDEFINED, clear, underlays, record);
+        render::recordUiPass(
+            cmd, {s.images[index], s.framebuffers[index], s.renderPass, s.extent, s.format.format},
+            VK_IMAGE_LAYOUT_UNDEFINED, clear, underlays, record);
     });
 }
 Result<void> submitAndWait(Context& context, const std::function<void(VkCommandBuffer)>& record) {

@@ -80,7 +80,7 @@ void recordUiPass(VkCommandBuffer cmd, const UiPassTarget& target, VkImageLayout
     for (const vulkan::Underlay& u : underlays) {
         before.push_back(imageBarrier(u.target->impl().colour.get(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, use::kRenderedColour,
-                                      use::kBlitRead));
+                                      use::kUnderlayRead));
     }
     recordBarriers(cmd, before);
 
@@ -113,6 +113,18 @@ void recordUiPass(VkCommandBuffer cmd, const UiPassTarget& target, VkImageLayout
         region.dstOffsets[0] = {static_cast<std::int32_t>(x0), static_cast<std::int32_t>(y0), 0};
         region.dstOffsets[1] = {static_cast<std::int32_t>(x1), static_cast<std::int32_t>(y1), 1};
         const bool sameSize = t.width == u.width && t.height == u.height;
+        if (sameSize && t.colourFormat == target.format) {
+            // A plain copy: no scaling, no conversion (a PixelOrder::Bgra target into a BGRA window).
+            VkImageCopy copy{};
+            copy.srcSubresource = region.srcSubresource;
+            copy.dstSubresource = region.dstSubresource;
+            copy.srcOffset = region.srcOffsets[0];
+            copy.dstOffset = region.dstOffsets[0];
+            copy.extent = {static_cast<std::uint32_t>(x1 - x0), static_cast<std::uint32_t>(y1 - y0), 1};
+            vkCmdCopyImage(cmd, t.colour.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target.image,
+                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+            continue;
+        }
         vkCmdBlitImage(cmd, t.colour.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target.image,
                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region,
                        sameSize ? VK_FILTER_NEAREST : VK_FILTER_LINEAR);
@@ -124,8 +136,8 @@ void recordUiPass(VkCommandBuffer cmd, const UiPassTarget& target, VkImageLayout
                                  use::kColourAttachment));
     for (const vulkan::Underlay& u : underlays) {
         after.push_back(imageBarrier(u.target->impl().colour.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, use::kBlitRead.stagesOnly(),
-                                     use::kSampled));
+                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                     use::kUnderlayRead.stagesOnly(), use::kSampled));
     }
     recordBarriers(cmd, after);
 

@@ -24,6 +24,7 @@ struct UiPassTarget {
     VkFramebuffer framebuffer = VK_NULL_HANDLE;
     VkRenderPass renderPass = VK_NULL_HANDLE;
     VkExtent2D extent{0, 0};
+    VkFormat format = VK_FORMAT_UNDEFINED;  // of `image`: an underlay of this format and size is copied
 };
 
 // Fails, with the sentence the caller returns, for an underlay without a target, with one of another
@@ -32,9 +33,10 @@ struct UiPassTarget {
                                           std::span<const vulkan::Underlay> underlays);
 
 // Records: `target.image` from `oldLayout` (its contents discarded) cleared to `clear`, each underlay
-// blitted into its rectangle (clipped; the targets go TRANSFER_SRC and back to SHADER_READ_ONLY), then
-// the render pass begun with `record` inside. The image ends in the render pass's final layout.
-// Preconditions: every underlay has a target of this Context that has been rendered into.
+// copied (same size and format) or else blitted into its rectangle (clipped; the targets go TRANSFER_SRC and
+// back to SHADER_READ_ONLY), then the render pass begun with `record` inside. The image ends in the render
+// pass's final layout. Preconditions: every underlay has a target of this Context that has been rendered
+// into.
 void recordUiPass(VkCommandBuffer cmd, const UiPassTarget& target, VkImageLayout oldLayout,
                   std::array<float, 4> clear, std::span<const vulkan::Underlay> underlays,
                   const std::function<void(VkCommandBuffer)>& record);

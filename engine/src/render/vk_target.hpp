@@ -20,6 +20,12 @@ inline constexpr VkFormat kColourFormat = VK_FORMAT_R8G8B8A8_SRGB;
 // sRGB when drawing into and resolving an sRGB multisampled image, which cost about a quarter of a 4x
 // frame (README, "Rendering on lavapipe").
 inline constexpr VkFormat kMultisampleFormat = VK_FORMAT_R8G8B8A8_UNORM;
+// The same two for PixelOrder::Bgra: a window's own format, so a viewport is copied into its window
+// instead of converted pixel by pixel (render/ui_pass.cpp).
+inline constexpr VkFormat kBgraColourFormat = VK_FORMAT_B8G8R8A8_SRGB;
+inline constexpr VkFormat kBgraMultisampleFormat = VK_FORMAT_B8G8R8A8_UNORM;
+// The editor's MIT-SHM frame (render/host_frame.cpp): X's byte order, sRGB.
+inline constexpr VkFormat kHostFrameFormat = kBgraColourFormat;
 }  // namespace render
 
 struct RenderTarget::Impl {
@@ -35,11 +41,15 @@ struct RenderTarget::Impl {
     std::uint32_t width = 0;
     std::uint32_t height = 0;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
-    render::Image colour;       // single-sample, what is read back and sampled
+    PixelOrder order = PixelOrder::Rgba;
+    VkFormat colourFormat = render::kColourFormat;            // of `colour`
+    VkFormat multisampleFormat = render::kMultisampleFormat;  // of `multisample`, and `colour`'s UNORM view
+    render::Image colour;                                     // single-sample, what is read back and sampled
     render::Image multisample;  // samples > 1 only: drawn into, resolved into `colour`
     render::Image depth;
     // The image a frame's colour is drawn into: `multisample`, else `colour`.
     [[nodiscard]] const render::Image& drawnColour() const { return multisample ? multisample : colour; }
+    [[nodiscard]] VkFormat drawnFormat() const { return multisample ? multisampleFormat : colourFormat; }
     render::Buffer readback;  // created on the first readback
     // Streaming readbacks (queueReadback): copies in flight, oldest first, and buffers free for reuse.
     struct Queued {

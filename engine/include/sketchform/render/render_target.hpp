@@ -30,10 +30,18 @@
 
 namespace sf {
 
+// The byte order of the colour image. Bgra (B8G8R8A8_SRGB, samples B8G8R8A8_UNORM) is the order of the
+// editor's window images: a target drawn as a window underlay (render/vulkan_interop.hpp) of the same
+// size is then copied into the window as it is, where an RGBA one is converted pixel by pixel (on
+// lavapipe a shader draw: 1.7-2.6 ms for the viewport at 1600 x 900). upload() and readback() speak RGBA
+// either way: a Bgra target swaps the bytes on the CPU.
+enum class PixelOrder : std::uint8_t { Rgba, Bgra };
+
 struct RenderTargetInfo {
     std::uint32_t width = 1280;
     std::uint32_t height = 720;
     std::uint32_t samples = 4;  // requested MSAA samples; 1 turns multisampling off
+    PixelOrder order = PixelOrder::Rgba;
 };
 
 class RenderTarget {
@@ -47,6 +55,7 @@ public:
     [[nodiscard]] std::uint32_t width() const;
     [[nodiscard]] std::uint32_t height() const;
     [[nodiscard]] std::uint32_t samples() const;  // the count in use, after clamping
+    [[nodiscard]] PixelOrder order() const;
 
     // Replaces the target's colour with `image` (8-bit RGBA, sRGB-encoded, rows top first, exactly the
     // target's size), as if it had been rendered: a picture made on the CPU, then drawn as a window
