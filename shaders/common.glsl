@@ -22,7 +22,7 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     vec4 eye;             // xyz: camera position in world space
     vec4 keyDirection;    // xyz: unit vector towards the key light, world space; w: intensity
     vec4 fillDirection;   // xyz: towards the fill light; w: intensity
-    vec4 rimColour;       // rgb: rim light colour (linear); w: rim exponent
+    vec4 rimColour;       // rgb: rim light colour (linear); w: unused (mesh.frag's rim exponent is 3)
     vec4 skyColour;       // rgb: hemisphere ambient from above (linear)
     vec4 groundColour;    // rgb: hemisphere ambient from below (linear)
     vec4 selectionColour; // rgb: tint of the selected component (linear); w: tint amount 0..1

@@ -33,8 +33,17 @@ void main() {
     float key = max(dot(n, l), 0.0) * frame.keyDirection.w;
     float fill = max(dot(n, frame.fillDirection.xyz), 0.0) * frame.fillDirection.w;
     vec3 h = normalize(l + v);
-    float specular = key > 0.0 ? pow(max(dot(n, h), 0.0), 48.0) * 0.3 * frame.keyDirection.w : 0.0;
-    float rim = pow(1.0 - max(dot(n, v), 0.0), frame.rimColour.w);
+    // Whole powers by multiplying: llvmpipe makes pow() a log2 and an exp2 (two polynomials) per lane,
+    // where x^48 is six multiplies and x^3 two.
+    float s1 = max(dot(n, h), 0.0);
+    float s2 = s1 * s1;
+    float s4 = s2 * s2;
+    float s8 = s4 * s4;
+    float s16 = s8 * s8;
+    float s48 = s16 * s16 * s16;
+    float specular = key > 0.0 ? s48 * 0.3 * frame.keyDirection.w : 0.0;
+    float r1 = 1.0 - max(dot(n, v), 0.0);
+    float rim = r1 * r1 * r1;  // exponent 3
 
     vec3 colour = base * (ambient + key + fill) + vec3(specular) + rim * frame.rimColour.rgb;
     if (drawColour.a > 0.5) {

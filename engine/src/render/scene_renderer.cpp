@@ -981,7 +981,7 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     uniforms.eye = glm::vec4(camera.eye(), 1.0f);
     uniforms.keyDirection = glm::vec4(glm::normalize(-0.45f * right + 0.75f * up + 0.5f * back), 0.85f);
     uniforms.fillDirection = glm::vec4(glm::normalize(0.8f * right + 0.1f * up + 0.4f * back), 0.30f);
-    uniforms.rimColour = glm::vec4(0.22f, 0.24f, 0.28f, 3.0f);
+    uniforms.rimColour = glm::vec4(0.22f, 0.24f, 0.28f, 0.0f);  // w unused: the exponent is mesh.frag's
     uniforms.skyColour = glm::vec4(0.30f, 0.32f, 0.36f, 0.0f);
     uniforms.groundColour = glm::vec4(0.14f, 0.12f, 0.10f, 0.0f);
     uniforms.selectionColour = glm::vec4(1.0f, 0.50f, 0.08f, 0.35f);
