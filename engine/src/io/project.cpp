@@ -40,6 +40,7 @@
 #include <sketchform/anim/easing.hpp>
 #include <sketchform/anim/keyframes.hpp>
 #include <sketchform/anim/timeline.hpp>
+#include <sketchform/core/utf8.hpp>
 #include <sketchform/io/atomic_file.hpp>
 #include <sketchform/io/project.hpp>
 
@@ -861,8 +862,6 @@ void readTrack(Reader& r, Track& track) {
     r.leave();
 }
 
-bool isValidUtf8(std::string_view text);
-
 Component readComponent(Reader& r) {
     Component c;
     r.enter(nullptr, false, true);
@@ -1168,15 +1167,6 @@ std::string describe(std::string_view source, const LoadError& e) {
     message += e.where.empty() ? " " : ": " + e.where + ": ";
     message += e.what;
     return message;
-}
-
-bool isValidUtf8(std::string_view text) {
-    rapidjson::MemoryStream stream(text.data(), text.size());
-    while (stream.Tell() < text.size()) {
-        unsigned codepoint = 0;
-        if (!rapidjson::UTF8<>::Decode(stream, &codepoint)) return false;
-    }
-    return true;
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include <sketchform/scene/reference.hpp>
 
+#include <sketchform/core/utf8.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -9,31 +11,6 @@
 
 namespace sf {
 namespace {
-
-// Well-formed UTF-8: no stray continuation bytes, no truncated or overlong sequences, no surrogates,
-// nothing past U+10FFFF (what a JSON project file can hold).
-bool isUtf8(std::string_view s) {
-    std::size_t i = 0;
-    while (i < s.size()) {
-        const auto c = static_cast<unsigned char>(s[i]);
-        std::size_t length = c < 0x80           ? 1
-                             : (c >> 5) == 0x6  ? 2
-                             : (c >> 4) == 0xE  ? 3
-                             : (c >> 3) == 0x1E ? 4
-                                                : 0;
-        if (length == 0 || i + length > s.size()) return false;
-        std::uint32_t code = length == 1 ? c : c & (0x7Fu >> length);
-        for (std::size_t k = 1; k < length; ++k) {
-            const auto next = static_cast<unsigned char>(s[i + k]);
-            if ((next & 0xC0) != 0x80) return false;
-            code = (code << 6) | (next & 0x3Fu);
-        }
-        const std::uint32_t least[] = {0, 0, 0x80, 0x800, 0x10000};
-        if (code < least[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
-        i += length;
-    }
-    return true;
-}
 
 std::string text(float value) {  // "0.0001", "100000": as a person writes them
     char out[32];
@@ -90,7 +67,7 @@ Result<void> validateReference(const ReferenceImage& image) {
     if (path.size() > kMaxReferencePathBytes) {
         return fail("the reference image's path is longer than ", kMaxReferencePathBytes, " bytes");
     }
-    if (!isUtf8(path)) return fail("the reference image's path is not valid UTF-8");
+    if (!isValidUtf8(path)) return fail("the reference image's path is not valid UTF-8");
     return {};
 }
 
