@@ -151,14 +151,21 @@ void App::runAction(Action action) {
             viewport_.startTool(state_, TransformMode::Rotate);
             break;
         case Action::Undo:
+            // Mid-gesture, Undo takes back the gesture, not the edit before it.
             if (viewport_.toolRunning()) {
                 viewport_.toolKey(state_, Key::Escape);
+            } else if (canvas_.drawing()) {
+                canvas_.cancelStroke(state_);
             } else if (session.undo()) {
                 state_.report("Undone");
             }
             break;
         case Action::Redo:
-            if (session.redo()) state_.report("Redone");
+            if (canvas_.drawing() || viewport_.toolRunning()) {
+                state_.report("Redo waits for the stroke or tool to finish");
+            } else if (session.redo()) {
+                state_.report("Redone");
+            }
             break;
         case Action::NewFile:
         case Action::Open:

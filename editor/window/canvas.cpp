@@ -340,6 +340,13 @@ void Canvas::finishStroke(EditorState& state, glm::vec2 mouse) {
     }
 }
 
+void Canvas::cancelStroke(EditorState& state) {
+    if (!recorder_.active()) return;
+    recorder_.cancel();
+    drawing_ = false;
+    state.report("Stroke cancelled");
+}
+
 void Canvas::handleInput(EditorState& state, glm::vec2 mouse, bool mouseValid, bool hovered) {
     ImGuiIO& io = ImGui::GetIO();
     const double now = ImGui::GetTime();

@@ -39,8 +39,14 @@ public:
     // Draws the canvas into the current ImGui window's content region and handles its mouse input:
     // strokes into the active layer of the selected component, pan and zoom.
     void draw(EditorState& state);
-    // True while a stroke is being drawn (the app keeps drawing frames continuously then).
+    // True while a stroke is being drawn or the reference image dragged (the app keeps drawing frames
+    // continuously then).
     [[nodiscard]] bool busy() const { return drawing_ || adjusting_; }
+    // True while a stroke is being drawn (its button still held).
+    [[nodiscard]] bool drawing() const { return recorder_.active(); }
+    // Undo pressed while drawing: the stroke is dropped, nothing is changed and nothing else undone (as
+    // Undo while a transform tool runs cancels the tool). The rest of the drag draws nothing.
+    void cancelStroke(EditorState& state);
     // The view as last drawn (a new reference image is placed in the middle of it).
     [[nodiscard]] const CanvasView& view() const { return view_; }
 

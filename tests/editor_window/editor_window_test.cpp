@@ -462,6 +462,53 @@ TEST_F(EditorWindowTest, DrawAddKeyPlaySaveQuitAndReopen) {
     EXPECT_EQ(unchanged->components()[1].track.keys.size(), 2u);
 }
 
+// Undo in the middle of a stroke takes back the stroke, not the edit before it. Lathe 1 is drawn and
+// saved; a second, higher stroke is begun over it, Ctrl+Z is pressed with the button held, and the drag
+// goes on and is released. The file keeps the first stroke's profile (an undo of the edit before would
+// have left no lathe; the second stroke, a higher one). A Ctrl+Z after the stroke undoes Lathe 1.
+TEST_F(EditorWindowTest, UndoInTheMiddleOfAStrokeDropsTheStrokeAndNothingElse) {
+    const ScratchDir scratch;
+    const fs::path file = scratch.path() / "undo.sketchform";
+    Editor editor(display(), scratch.path(), {file.string()});
+    ASSERT_NO_FATAL_FAILURE(start(editor));
+    ASSERT_NO_FATAL_FAILURE(stroke(humpStroke(0.15f)));  // Lathe 1, from nothing
+    ASSERT_TRUE(key("ctrl+s"));
+    ASSERT_TRUE(editor.waitForLine("saved ", 30s).has_value()) << editor.stderrText();
+    Result<Document> drawn = loadProject(file);
+    ASSERT_TRUE(drawn.ok()) << drawn.error().message;
+    ASSERT_EQ(drawn->size(), 1u);
+
+    const std::vector<std::array<int, 2>> points = humpStroke(0.4f);
+    ASSERT_TRUE(moveTo(points.front()[0], points.front()[1]));
+    std::this_thread::sleep_for(100ms);
+    ASSERT_TRUE(xdotool(display(), {"mousedown", "1"}));
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        ASSERT_TRUE(moveTo(points[i][0], points[i][1]));
+        std::this_thread::sleep_for(30ms);
+        if (i == points.size() / 2) {
+            ASSERT_TRUE(key("ctrl+z"));  // halfway, the button still held
+        }
+    }
+    ASSERT_TRUE(xdotool(display(), {"mouseup", "1"}));
+    std::this_thread::sleep_for(300ms);
+    ASSERT_TRUE(key("ctrl+s"));
+    ASSERT_TRUE(editor.waitForLine("saved ", 30s).has_value()) << editor.stderrText();
+    Result<Document> kept = loadProject(file);
+    ASSERT_TRUE(kept.ok()) << kept.error().message;
+    ASSERT_EQ(kept->size(), 1u) << "the undo took back the stroke, not Lathe 1";
+    EXPECT_EQ(kept->components()[0].lathe.profile.points, drawn->components()[0].lathe.profile.points)
+        << "the cancelled stroke changed nothing";
+
+    ASSERT_TRUE(key("ctrl+z"));  // no stroke now: the edit before is undone
+    ASSERT_TRUE(key("ctrl+s"));
+    ASSERT_TRUE(editor.waitForLine("saved ", 30s).has_value()) << editor.stderrText();
+    Result<Document> undone = loadProject(file);
+    ASSERT_TRUE(undone.ok()) << undone.error().message;
+    EXPECT_EQ(undone->size(), 0u);
+    ASSERT_TRUE(key("ctrl+q"));
+    EXPECT_EQ(editor.waitForExit(30s), 0) << editor.stderrText();
+}
+
 // SIGTERM with unsaved work writes a recovery autosave and exits cleanly; the next start offers it.
 TEST_F(EditorWindowTest, SigtermKeepsUnsavedWorkForTheNextStart) {
     const ScratchDir scratch;
