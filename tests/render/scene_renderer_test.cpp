@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
+#include <ostream>
 
 // Golden images live in tests/render/golden/. To regenerate them after an intended change of the
 // picture, run the render tests with SKETCHFORM_UPDATE_GOLDEN=1 (they then write the golden files and
@@ -687,33 +688,73 @@ TEST_F(SceneRendererTest, FourSamplesMatchOneInsideSurfacesAndBlendTheirEdges) {
 
 // The static layer (render/scene_renderer.hpp): a renderer that keeps it (StaticLayer::Always, so that
 // small meshes count) and one that does not (Off) draw the same frames into targets of their own, and
-// every frame must come out the same, bit for bit. One ball is animated, in front of two static ones and
-// behind a third, so the layer's depth must hold the animated ball back where the front ball covers it.
-// Along the way the layer is built, drawn from, dropped and rebuilt as components change, leave, get
-// selected, and the camera and background move. Synchronisation validation watches the copies.
-class StaticLayerTest : public testing::SyncValidatedRenderTest,
-                        public ::testing::WithParamInterface<std::uint32_t> {};
+// every frame must come out the same, bit for bit (no two surfaces here coincide). One ball is animated,
+// in front of two static ones and behind a third, so the layer's depth must hold the animated ball back
+// where the front ball covers it. Along the way the layer is built, drawn from, dropped and rebuilt as
+// components change, leave, get selected, and the camera and background move. Both pixel orders (the
+// editor's viewport is BGRA), 1 and 4 samples, under synchronisation validation.
+struct StaticLayerCase {
+    std::uint32_t samples;
+    PixelOrder order;
+};
+void PrintTo(const StaticLayerCase& c, std::ostream* os) {
+    *os << c.samples << (c.samples == 1 ? " sample, " : " samples, ")
+        << (c.order == PixelOrder::Bgra ? "BGRA" : "RGBA");
+}
 
-INSTANTIATE_TEST_SUITE_P(Samples, StaticLayerTest, ::testing::Values(1u, 4u),
-                         [](const ::testing::TestParamInfo<std::uint32_t>& param) {
-                             return std::to_string(param.param) + "Samples";
+class StaticLayerTest : public testing::SyncValidatedRenderTest,
+                        public ::testing::WithParamInterface<StaticLayerCase> {
+protected:
+    void SetUp() override {
+        testing::SyncValidatedRenderTest::SetUp();
+        resetScene();
+    }
+    // Five balls, the first animated (see above).
+    void resetScene() {
+        animated_ = ballMesh(16);
+        original_ = animated_;
+        ball_ = ballMesh(16);
+        items_ = {{10, &animated_, 1, at(0.0f, 0.0f), {0.9f, 0.3f, 0.2f}},
+                  {11, &ball_, 1, at(-1.2f, -1.0f), {0.2f, 0.8f, 0.3f}},
+                  {12, &ball_, 1, at(1.2f, -1.0f), {0.3f, 0.4f, 0.9f}},
+                  {13, &ball_, 1, at(0.8f, 1.5f), {0.8f, 0.8f, 0.2f}},
+                  {14, &ball_, 1, at(-3.0f, 0.0f), {0.6f, 0.6f, 0.6f}}};
+    }
+    static glm::mat4 at(float x, float z) { return glm::translate(glm::mat4(1.0f), {x, 0.0f, z}); }
+    // The animated ball at `revision`: it shrinks a little each time, so it lies behind where it was,
+    // and a frame that kept any depth but the layer's would hide it.
+    void animate(std::uint64_t revision) {
+        const float scale = 1.5f - 0.02f * static_cast<float>(revision % 40);
+        for (std::size_t i = 0; i < animated_.positions.size(); ++i) {
+            animated_.positions[i] = original_.positions[i] * scale;
+        }
+        items_[0].meshRevision = revision;
+    }
+    Result<RenderTarget> target() {
+        return RenderTarget::create(context(), {96, 96, GetParam().samples, GetParam().order});
+    }
+
+    Mesh animated_, original_, ball_;
+    std::vector<DrawItem> items_;
+};
+
+INSTANTIATE_TEST_SUITE_P(Targets, StaticLayerTest,
+                         ::testing::Values(StaticLayerCase{1, PixelOrder::Rgba},
+                                           StaticLayerCase{4, PixelOrder::Rgba},
+                                           StaticLayerCase{1, PixelOrder::Bgra},
+                                           StaticLayerCase{4, PixelOrder::Bgra}),
+                         [](const ::testing::TestParamInfo<StaticLayerCase>& param) {
+                             return std::to_string(param.param.samples) + "Samples" +
+                                    (param.param.order == PixelOrder::Bgra ? "Bgra" : "Rgba");
                          });
 
 TEST_P(StaticLayerTest, DrawsWhatDrawingEveryComponentDrawsWhileItIsBuiltUsedAndDropped) {
-    Mesh animated = ballMesh(16);
-    const Mesh original = animated;
-    const Mesh ball = ballMesh(16);
-    Result<RenderTarget> kept = RenderTarget::create(context(), {96, 96, GetParam()});
-    Result<RenderTarget> plain = RenderTarget::create(context(), {96, 96, GetParam()});
+    Result<RenderTarget> kept = target();
+    Result<RenderTarget> plain = target();
     Result<SceneRenderer> layered = SceneRenderer::create(context());
     Result<SceneRenderer> everything = SceneRenderer::create(context());
     ASSERT_TRUE(kept.ok() && plain.ok() && layered.ok() && everything.ok());
-    auto at = [](float x, float z) { return glm::translate(glm::mat4(1.0f), {x, 0.0f, z}); };
-    std::vector<DrawItem> items{{10, &animated, 1, at(0.0f, 0.0f), {0.9f, 0.3f, 0.2f}},
-                                {11, &ball, 1, at(-1.2f, -1.0f), {0.2f, 0.8f, 0.3f}},
-                                {12, &ball, 1, at(1.2f, -1.0f), {0.3f, 0.4f, 0.9f}},
-                                {13, &ball, 1, at(0.8f, 1.5f), {0.8f, 0.8f, 0.2f}},
-                                {14, &ball, 1, at(-3.0f, 0.0f), {0.6f, 0.6f, 0.6f}}};
+    std::vector<DrawItem>& items = items_;
     Camera camera = headOn(9.0f);
     ViewOptions withLayer, without;
     withLayer.staticLayer = StaticLayer::Always;
@@ -721,15 +762,9 @@ TEST_P(StaticLayerTest, DrawsWhatDrawingEveryComponentDrawsWhileItIsBuiltUsedAnd
     std::uint64_t revision = 1;
     std::vector<std::uint8_t> previous;
     std::size_t frames = 0, changedFrames = 0;
-    // One frame: the animated ball shrinks a little (a new revision), both renderers draw. Shrinking, it
-    // lies behind where it was: a frame that kept any depth but the layer's would hide it.
+    // One frame: the animated ball moves on (a new revision), both renderers draw.
     auto frame = [&](const char* step) -> RenderStats {
-        ++revision;
-        const float scale = 1.5f - 0.02f * static_cast<float>(revision);
-        for (std::size_t i = 0; i < animated.positions.size(); ++i) {
-            animated.positions[i] = original.positions[i] * scale;
-        }
-        items[0].meshRevision = revision;
+        animate(++revision);
         Result<RenderStats> a = layered->render(*kept, camera, items, withLayer);
         Result<RenderStats> b = everything->render(*plain, camera, items, without);
         EXPECT_TRUE(a.ok() && b.ok()) << step;
@@ -751,20 +786,26 @@ TEST_P(StaticLayerTest, DrawsWhatDrawingEveryComponentDrawsWhileItIsBuiltUsedAnd
     RenderStats s = frame("the first frame");
     EXPECT_FALSE(s.layerBuilt);  // nothing was drawn before: nothing is known to be unchanged
     s = frame("the second frame");
+    EXPECT_FALSE(s.layerBuilt);  // unchanged once: not settled yet (kLayerSettleFrames)
+    s = frame("the third frame");
     EXPECT_TRUE(s.layerBuilt);
     EXPECT_EQ(s.draws, 5u);
-    s = frame("the third frame");
+    s = frame("the fourth frame");
     EXPECT_FALSE(s.layerBuilt);
     EXPECT_EQ(s.fromLayer, 4u);
     EXPECT_EQ(s.draws, 1u);  // only the animated ball
-    EXPECT_EQ(s.layerTriangles, 4 * indexCountOf(ball) / 3);
+    EXPECT_EQ(s.layerTriangles, 4 * indexCountOf(ball_) / 3);
 
     items[2].colour = {0.9f, 0.2f, 0.9f};  // a static ball changes: the layer is dropped
     s = frame("a layer component's colour changed");
     EXPECT_EQ(s.fromLayer, 0u);
-    EXPECT_TRUE(s.layerBuilt);  // from the three that did not change
+    EXPECT_TRUE(s.layerBuilt);  // again, from the three that are still settled
     s = frame("the recoloured ball rests");
-    EXPECT_TRUE(s.layerBuilt);  // Always: rebuilt as soon as one outside it rests
+    EXPECT_FALSE(s.layerBuilt);  // unchanged once: drawn over the layer
+    EXPECT_EQ(s.fromLayer, 3u);
+    EXPECT_EQ(s.draws, 2u);
+    s = frame("the recoloured ball has settled");
+    EXPECT_TRUE(s.layerBuilt);  // Always: rebuilt as soon as one outside it settles
     s = frame("after the rebuild");
     EXPECT_EQ(s.fromLayer, 4u);
 
@@ -774,7 +815,7 @@ TEST_P(StaticLayerTest, DrawsWhatDrawingEveryComponentDrawsWhileItIsBuiltUsedAnd
     EXPECT_FALSE(s.layerBuilt);
     EXPECT_EQ(s.draws, 5u);
     s = frame("the camera rests");
-    EXPECT_TRUE(s.layerBuilt);
+    EXPECT_TRUE(s.layerBuilt);  // the components did not change: they are settled
     s = frame("after the camera rested");
     EXPECT_EQ(s.fromLayer, 4u);
 
@@ -789,6 +830,9 @@ TEST_P(StaticLayerTest, DrawsWhatDrawingEveryComponentDrawsWhileItIsBuiltUsedAnd
     s = frame("a layer component was selected");
     EXPECT_EQ(s.fromLayer, 0u);
     s = frame("the selected ball rests");
+    EXPECT_EQ(s.fromLayer, 2u);
+    s = frame("the selected ball has settled");
+    EXPECT_TRUE(s.layerBuilt);
     s = frame("after the selection");
     EXPECT_EQ(s.fromLayer, 3u);
 
@@ -801,6 +845,7 @@ TEST_P(StaticLayerTest, DrawsWhatDrawingEveryComponentDrawsWhileItIsBuiltUsedAnd
     EXPECT_EQ(s.fromLayer, 0u);
     EXPECT_FALSE(s.layerBuilt);
     s = frame("the background rests");
+    EXPECT_TRUE(s.layerBuilt);
     s = frame("after the background rested");
     EXPECT_EQ(s.fromLayer, 3u);
 
@@ -811,6 +856,63 @@ TEST_P(StaticLayerTest, DrawsWhatDrawingEveryComponentDrawsWhileItIsBuiltUsedAnd
     EXPECT_EQ(s.draws, 4u);
     // Every frame differs from the one before (the animated ball shrinks): they compared pictures.
     EXPECT_EQ(changedFrames, frames);
+}
+
+// The same kind of script with frames back to back, as the editor and bench draw them: nothing waits for
+// a frame before the next is recorded (readbacks are streamed, two frames in flight), so a frame that
+// copies the layer in runs while the next may rebuild it, under synchronisation validation. Each frame of
+// the layered renderer must equal the one drawn without the layer.
+TEST_P(StaticLayerTest, FramesInFlightBackToBackDrawWhatDrawingEveryComponentDraws) {
+    Result<SceneRenderer> layered = SceneRenderer::create(context());
+    Result<SceneRenderer> everything = SceneRenderer::create(context());
+    ASSERT_TRUE(layered.ok() && everything.ok());
+    constexpr std::uint64_t kFrames = 16;
+    // Frame k: the animated ball at revision k; a recolour at 6 (drops the layer), the camera turns at 10
+    // and rests after.
+    auto play = [&](SceneRenderer& renderer, StaticLayer mode, std::uint64_t& built,
+                    std::uint64_t& fromLayer) {
+        Result<RenderTarget> t = target();
+        EXPECT_TRUE(t.ok());
+        std::vector<std::vector<std::uint8_t>> pictures;
+        resetScene();  // the same items and meshes for both runs
+        ViewOptions view;
+        view.staticLayer = mode;
+        Camera camera = headOn(9.0f);
+        auto take = [&] {
+            Result<RgbaImage> image = t->takeReadback();
+            EXPECT_TRUE(image.ok());
+            if (image.ok()) pictures.push_back(std::move(image->pixels));
+        };
+        for (std::uint64_t k = 1; k <= kFrames; ++k) {
+            animate(k);
+            if (k == 6) items_[2].colour = {0.9f, 0.2f, 0.9f};
+            if (k == 10) camera.yawDegrees = 15.0f;
+            Result<RenderStats> stats = renderer.render(*t, camera, items_, view);
+            EXPECT_TRUE(stats.ok()) << "frame " << k;
+            if (!stats.ok()) return pictures;
+            built += stats->layerBuilt ? 1 : 0;
+            fromLayer += stats->fromLayer;
+            EXPECT_TRUE(t->queueReadback().ok());
+            if (t->queuedReadbacks() == 2) take();
+        }
+        while (t->queuedReadbacks() > 0) take();
+        return pictures;
+    };
+    std::uint64_t built = 0, fromLayer = 0, builtOff = 0, fromLayerOff = 0;
+    const auto withLayer = play(*layered, StaticLayer::Always, built, fromLayer);
+    const auto without = play(*everything, StaticLayer::Off, builtOff, fromLayerOff);
+    ASSERT_EQ(withLayer.size(), kFrames);
+    ASSERT_EQ(without.size(), kFrames);
+    for (std::size_t k = 0; k < kFrames; ++k) {
+        EXPECT_TRUE(withLayer[k] == without[k])
+            << "frame " << k + 1 << ": the static layer changed the picture";
+        if (k > 0) {
+            EXPECT_TRUE(withLayer[k] != withLayer[k - 1]) << "frame " << k + 1 << " repeats the one before";
+        }
+    }
+    EXPECT_GE(built, 3u) << "built at the start, after the recolour and after the camera rested";
+    EXPECT_GE(fromLayer, 4u * 8u) << "most frames came from the layer";
+    EXPECT_EQ(builtOff + fromLayerOff, 0u);
 }
 
 // Auto: a layer only once its components hold kLayerMinTriangles, and rebuilt only when what rests
@@ -841,7 +943,8 @@ TEST_F(SceneRendererTest, TheAutomaticStaticLayerWaitsForEnoughTrianglesAndPaysF
     }
     items.push_back({3, &big, 1, at(2.0f)});
     EXPECT_FALSE(frame().layerBuilt);  // the big ball is new
-    EXPECT_TRUE(frame().layerBuilt);   // and now rests, with the small one
+    EXPECT_FALSE(frame().layerBuilt);  // unchanged once
+    EXPECT_TRUE(frame().layerBuilt);   // and now settled, with the small one
     EXPECT_EQ(frame().fromLayer, 2u);
     // A small ball that changes once, then rests, is not worth redrawing 28,000 triangles for.
     items.push_back({4, &small, 1, at(-3.0f)});
@@ -854,7 +957,8 @@ TEST_F(SceneRendererTest, TheAutomaticStaticLayerWaitsForEnoughTrianglesAndPaysF
     // Two of them are.
     items.push_back({5, &small, 1, at(-4.0f)});
     EXPECT_FALSE(frame().layerBuilt);  // new
-    EXPECT_TRUE(frame().layerBuilt);   // rests
+    EXPECT_FALSE(frame().layerBuilt);  // unchanged once
+    EXPECT_TRUE(frame().layerBuilt);   // settled: with the other, it pays for the rebuild
     const RenderStats after = frame();
     EXPECT_EQ(after.fromLayer, 4u);
     EXPECT_EQ(after.draws, 1u);

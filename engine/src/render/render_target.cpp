@@ -81,9 +81,12 @@ Result<RenderTarget> RenderTarget::create(Context& context, const RenderTargetIn
         multisample.format = impl->multisampleFormat;
         multisample.alternateFormat = VK_FORMAT_UNDEFINED;
         multisample.samples = impl->samples;
-        // Copied to and from a renderer's static layer (render/scene_renderer.hpp), so not transient.
-        multisample.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
-                            VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+        // Copied to and from a renderer's static layer (render/scene_renderer.hpp), so not transient,
+        // where a layer can be made (its depth too).
+        multisample.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+        multisample.usage |= ctx.depthCopies
+                                 ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT
+                                 : VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
         image = ctx.createImage(multisample);
         if (!image) return image.error();
         impl->multisample = std::move(*image);
@@ -94,7 +97,8 @@ Result<RenderTarget> RenderTarget::create(Context& context, const RenderTargetIn
     depth.alternateFormat = VK_FORMAT_UNDEFINED;
     depth.samples = impl->samples;
     depth.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
-    if (ctx.depthCopies) depth.usage |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    depth.usage |= ctx.depthCopies ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT
+                                   : VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
     depth.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
     image = ctx.createImage(depth);
     if (!image) return image.error();

@@ -126,9 +126,10 @@ struct GpuMesh {
     std::uint64_t boundsRevision = 0;
     std::size_t boundsVertices = 0;
     bool hasBounds = false;
-    DrawKey key;                // as drawn in render() call keyCall
-    std::uint64_t keyCall = 0;  // the call that last drew it (0: never)
-    std::uint64_t layer = 0;    // the StaticLayer::generation it was drawn into (0: none)
+    DrawKey key;                       // as drawn in render() call keyCall
+    std::uint64_t keyCall = 0;         // the call that last drew it (0: never)
+    std::uint64_t unchangedCalls = 0;  // consecutive calls up to keyCall that drew it with that key
+    std::uint64_t layer = 0;           // the StaticLayer::generation it was drawn into (0: none)
 };
 
 constexpr std::size_t kInitialDraws = 2 * render::kDrawWindow;  // draw records a frame slot starts with
@@ -715,20 +716,23 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     for (std::size_t i = 0; i < drawn.size(); ++i) {
         GpuMesh& gpu = s.meshes[drawn[i]->id];
         const DrawKey key = keyOf(*drawn[i]);
-        settled[i] = still && gpu.keyCall + 1 == s.calls && gpu.key == key;
+        const bool unchanged = gpu.keyCall + 1 == s.calls && gpu.key == key;
+        gpu.unchangedCalls = unchanged ? gpu.unchangedCalls + 1 : 0;
         gpu.key = key;
         gpu.keyCall = s.calls;
         inLayer[i] = gpu.layer != 0 && gpu.layer == s.layer.generation;
-        if (!settled[i]) {
-            layerHolds = layerHolds && !inLayer[i];
-            continue;
+        if (inLayer[i]) {  // a member must be as it was drawn into the layer
+            if (still && unchanged) {
+                ++kept;
+            } else {
+                layerHolds = false;
+            }
         }
+        // Joins a layer (re)built now: one that changes every other frame never does.
+        settled[i] = still && gpu.unchangedCalls >= kLayerSettleFrames;
+        if (!settled[i]) continue;
         settledTriangles += key.indices / 3;
-        if (inLayer[i]) {
-            ++kept;
-        } else {
-            outsideTriangles += key.indices / 3;
-        }
+        if (!inLayer[i]) outsideTriangles += key.indices / 3;
     }
     layerHolds = layerHolds && kept == s.layer.components;  // none left or was culled
     if (!layerHolds) s.layer.generation = 0;

@@ -28,18 +28,22 @@
 // rings (ringBounds). Items without `rings` are uploaded from their mesh as above, in the same frame.
 //
 // Static layer (ViewOptions::staticLayer; README, "How it works: the renderer"): while the view stays
-// still, the components that did not change since the last frame are drawn once into a layer (a copy of
-// the frame's colour samples and depth after drawing only them) and later frames start from a copy of it
-// instead of a clear, drawing over it only what changed, then the grid and axes. A component is unchanged
-// when its mesh revision and counts, world matrix, colour, selection, culling and vertex path are those
-// of the frame before; the view when the target, camera, background and culling option are. The layer
-// is dropped as soon as one of its components changes, leaves or is culled, or the view moves; it is
-// rebuilt (the frame draws its components, copies the attachments into the layer, then draws the rest)
-// when components outside it have stayed unchanged long enough to pay for that: their triangles times
-// kLayerPaybackFrames at least the layer's. Pixels are the same as drawing every component, bit for bit:
-// every frame draws the layer's components first (in the items' order), then the others. A playing
-// scene whose camera rests (the 9,900 static lathes of 10,000) then costs one copy of the attachments
-// and the animated components; an orbit costs a compare per component and nothing else.
+// still, the components that have not changed for kLayerSettleFrames frames in a row are drawn once into
+// a layer (a copy of the frame's colour samples and depth after drawing only them), and later frames
+// start from a copy of it instead of a clear, drawing over it only the other components, then the grid
+// and axes. A component is unchanged when its mesh revision and counts, world matrix, colour, selection,
+// culling and vertex path are those of the frame before; the view when the target, camera, background
+// and culling option are. The layer is dropped as soon as one of its components changes, leaves or is
+// culled, or the view moves, and built again from the components that are still settled. It is rebuilt
+// (the frame draws its components, copies the attachments into the layer, then draws the rest) when
+// settled components outside it would pay for that: their triangles times kLayerPaybackFrames at least
+// the layer's. Every frame that has a layer draws its components first (in the items' order), then the
+// others, so the picture is the one drawing every component gives, except where two components'
+// surfaces coincide exactly in depth (a duplicate not yet moved): there the one drawn later wins, so the
+// one shown may change when the layer is built or dropped. A playing scene whose camera rests (the 9,900
+// static lathes of 10,000) then costs one copy of the attachments and the animated components; an orbit
+// costs a compare per component and nothing else. The layer's memory is a second copy of the target's
+// colour samples and depth (about 30 MB for 1280 x 720 at 4 samples).
 //
 // Errors: an item with a null or empty mesh is skipped (a component that never generated); a mesh whose
 // normals do not match its positions, has no topology, or an index beyond its vertices, and a duplicate
@@ -88,11 +92,12 @@ struct DrawItem {
 // When the renderer keeps a static layer (see above).
 enum class StaticLayer : std::uint8_t {
     Auto,    // when its components hold at least kLayerMinTriangles triangles (a copy costs about a clear)
-    Always,  // whenever a component is unchanged (what the tests compare against Off)
+    Always,  // whenever a component has settled (what the tests compare against Off)
     Off,     // never: every frame draws every component (its memory, if any, is released)
 };
 inline constexpr std::uint64_t kLayerMinTriangles = 16384;
 inline constexpr std::uint64_t kLayerPaybackFrames = 30;
+inline constexpr std::uint64_t kLayerSettleFrames = 2;  // unchanged frames in a row before a component joins
 
 struct ViewOptions {
     bool grid = true;                           // 20 x 20 units on the y = 0 plane, a line per unit
