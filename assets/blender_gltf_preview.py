@@ -5,21 +5,18 @@
 #       FILE.glb OUT_PREFIX WIDTH HEIGHT
 # writes OUT_PREFIX0000.png, OUT_PREFIX0001.png, ... (frame 0 is the file's time 0).
 import math
+import os
 import sys
-import warnings
 
-import numpy
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools", "blender"))
+import sketchform_blender as sf  # noqa: E402
 
-# Debian's numpy no longer has numpy.bool, which Blender 3.4's glTF add-on still uses.
-with warnings.catch_warnings():
-    warnings.simplefilter("ignore")
-    if not hasattr(numpy, "bool"):
-        numpy.bool = numpy.bool_
+sf.allow_gltf_addon()
 
-import bpy
-from mathutils import Vector
+import bpy  # noqa: E402
+from mathutils import Vector  # noqa: E402
 
-path, prefix, width, height = sys.argv[sys.argv.index("--") + 1:][:4]
+path, prefix, width, height = sf.script_args()[:4]
 
 for ob in list(bpy.data.objects):
     bpy.data.objects.remove(ob, do_unlink=True)

@@ -8,13 +8,17 @@
 #   sketchform export syn21.sketchform -o b.obj --frame 24
 #   blender -b --factory-startup --python tests/bench/blender_subdivision_anchor.py -- a.obj b.obj [THREADS]
 # Prints the first evaluated frame and the median of the 48 frames after, in milliseconds.
+import os
 import statistics
 import sys
 import time
 
-import bpy
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "blender"))
+import sketchform_blender as sf  # noqa: E402
 
-args = sys.argv[sys.argv.index("--") + 1:]
+import bpy  # noqa: E402
+
+args = sf.script_args()
 first_pose, second_pose = args[0], args[1]
 threads = int(args[2]) if len(args) > 2 else 2
 scene = bpy.context.scene
@@ -22,10 +26,7 @@ scene.render.threads_mode = "FIXED"
 scene.render.threads = threads
 
 
-def imported(path):
-    before = set(bpy.data.objects)
-    bpy.ops.wm.obj_import(filepath=path)
-    return [o for o in bpy.data.objects if o not in before and o.type == "MESH"]
+imported = sf.import_obj
 
 
 meshes = imported(first_pose)

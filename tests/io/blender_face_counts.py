@@ -2,19 +2,15 @@
 # Imports the OBJ with Blender's own importer and prints how many faces of each vertex count it made,
 # counting only the objects the import added (the factory scene has a cube), and the diffuse colour
 # of each material the import gave them (from the .mtl beside the OBJ).
+import os
 import sys
 
-import bpy
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "blender"))
+import sketchform_blender as sf  # noqa: E402
 
-path = sys.argv[sys.argv.index("--") + 1]
-before = set(bpy.data.objects)
-result = bpy.ops.wm.obj_import(filepath=path)
-if result != {"FINISHED"}:
-    print("SKETCHFORM_IMPORT_FAILED", result)
-    sys.exit(1)
-
+path = sf.script_args()[0]
+imported = sf.import_obj(path)
 counts = {}
-imported = [ob for ob in bpy.data.objects if ob not in before and ob.type == "MESH"]
 for ob in imported:
     for polygon in ob.data.polygons:
         counts[len(polygon.vertices)] = counts.get(len(polygon.vertices), 0) + 1

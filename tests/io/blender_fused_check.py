@@ -3,19 +3,16 @@
 # issue's "done when" asks: every edge manifold (bmesh e.is_manifold: exactly two faces), plus the
 # counts a test can compare with the file. One line per object:
 #   SKETCHFORM_FUSED file object vertices=N faces=N quads=N edges=N manifold_edges=N nonmanifold_edges=N colour_attributes=N
+import os
 import sys
 
-import bmesh
-import bpy
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "blender"))
+import sketchform_blender as sf  # noqa: E402
 
-paths = sys.argv[sys.argv.index("--") + 1:]
-for path in paths:
-    before = set(bpy.data.objects)
-    result = bpy.ops.wm.obj_import(filepath=path)
-    if result != {"FINISHED"}:
-        print("SKETCHFORM_IMPORT_FAILED", path, result)
-        sys.exit(1)
-    for ob in [o for o in bpy.data.objects if o not in before and o.type == "MESH"]:
+import bmesh  # noqa: E402
+
+for path in sf.script_args():
+    for ob in sf.import_obj(path):
         bm = bmesh.new()
         bm.from_mesh(ob.data)
         manifold = sum(1 for e in bm.edges if e.is_manifold)

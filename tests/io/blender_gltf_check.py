@@ -9,21 +9,18 @@
 #   SKETCHFORM_NODE <name>|<parent name or empty>|<component extra or empty>
 # and one line per frame, SKETCHFORM_FRAME <frame> objects=<n> worst=<fraction of the tolerance>;
 # exits 1 with SKETCHFORM_MISMATCH lines when anything differs.
+import os
 import sys
-import warnings
 
-import numpy
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "blender"))
+import sketchform_blender as sf  # noqa: E402
 
-# Debian's numpy no longer has numpy.bool, which Blender 3.4's glTF add-on still uses.
-with warnings.catch_warnings():
-    warnings.simplefilter("ignore")
-    if not hasattr(numpy, "bool"):
-        numpy.bool = numpy.bool_
+sf.allow_gltf_addon()
 
-import bpy
-from mathutils import kdtree
+import bpy  # noqa: E402
+from mathutils import kdtree  # noqa: E402
 
-args = sys.argv[sys.argv.index("--") + 1:]
+args = sf.script_args()
 path, fps, fraction = args[0], float(args[1]), float(args[2])
 pairs = [a.split("=", 1) for a in args[3:]]
 

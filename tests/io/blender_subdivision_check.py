@@ -7,20 +7,17 @@
 # per object:
 #   SKETCHFORM_SUBDIV object size=S reach=R blender_vertices=N ours_vertices=N blender_faces=N ours_faces=N
 #     ours_non_quads=N to_ours=D to_blender=D uv=D
+import os
 import sys
 
-import bpy
-from mathutils import kdtree
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "blender"))
+import sketchform_blender as sf  # noqa: E402
 
-plain, ours = sys.argv[sys.argv.index("--") + 1:]
+import bpy  # noqa: E402
+from mathutils import kdtree  # noqa: E402
 
-
-def imported(path):
-    before = set(bpy.data.objects)
-    if bpy.ops.wm.obj_import(filepath=path) != {"FINISHED"}:
-        print("SKETCHFORM_IMPORT_FAILED", path)
-        sys.exit(1)
-    return [o for o in bpy.data.objects if o not in before and o.type == "MESH"]
+plain, ours = sf.script_args()
+imported = sf.import_obj
 
 
 def tree(points):

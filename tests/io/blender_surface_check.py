@@ -4,19 +4,16 @@
 # more faces, vertices within 1e-6 of the object's size of another (bmesh find_doubles, what Merge by
 # Distance would remove), and faces of (near) zero area. One line per object:
 #   SKETCHFORM_SURFACE file object boundary_loops=N boundary_edges=N nonmanifold_edges=N doubles=N zero_area=N
+import os
 import sys
 
-import bmesh
-import bpy
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "blender"))
+import sketchform_blender as sf  # noqa: E402
 
-paths = sys.argv[sys.argv.index("--") + 1:]
-for path in paths:
-    before = set(bpy.data.objects)
-    result = bpy.ops.wm.obj_import(filepath=path)
-    if result != {"FINISHED"}:
-        print("SKETCHFORM_IMPORT_FAILED", path, result)
-        sys.exit(1)
-    for ob in [o for o in bpy.data.objects if o not in before and o.type == "MESH"]:
+import bmesh  # noqa: E402
+
+for path in sf.script_args():
+    for ob in sf.import_obj(path):
         bm = bmesh.new()
         bm.from_mesh(ob.data)
         size = max(ob.dimensions) if max(ob.dimensions) > 0 else 1.0
