@@ -33,5 +33,19 @@ TEST(Utf8, RefusesEveryKindOfMalformedSequence) {
     EXPECT_FALSE(isValidUtf8("ok\xC3\x28"));  // a lead byte followed by a non-continuation
 }
 
+TEST(Utf8, SanitizingReplacesEachBadByteAndKeepsEveryGoodCharacter) {
+    EXPECT_EQ(sanitizedUtf8(""), "");
+    EXPECT_EQ(sanitizedUtf8("caf\xC3\xA9 \xF0\x9F\xA6\x80"), "caf\xC3\xA9 \xF0\x9F\xA6\x80");
+    EXPECT_EQ(sanitizedUtf8("a\x80"
+                            "b"),
+              "a?b");
+    EXPECT_EQ(sanitizedUtf8("\xC0\xAF"), "??");         // an overlong '/': both bytes
+    EXPECT_EQ(sanitizedUtf8("\xED\xA0\x80z"), "???z");  // a surrogate
+    EXPECT_EQ(sanitizedUtf8("end\xE2\x82"), "end??");   // truncated
+    EXPECT_TRUE(isValidUtf8(sanitizedUtf8("\xFF\xFEx\xC3")));
+    EXPECT_EQ(utf8SequenceAt("\xE2\x82\xAC", 0), 3u);
+    EXPECT_EQ(utf8SequenceAt("\xE2\x82\xAC", 1), 0u);  // a continuation byte starts nothing
+}
+
 }  // namespace
 }  // namespace sf

@@ -18,6 +18,7 @@
 // last key, which are the only ones held in memory.
 #include "export_common.hpp"
 
+#include <sketchform/core/utf8.hpp>
 #include <sketchform/eval/evaluator.hpp>
 #include <sketchform/io/atomic_file.hpp>
 #include <sketchform/io/gltf.hpp>
@@ -551,40 +552,10 @@ void number(JsonWriter& w, float v) {
 void key(JsonWriter& w, const char* name) {
     w.Key(name);
 }
-// JSON strings must be UTF-8; names made in code or a file name may not be. Each byte that does not
-// start a well-formed sequence (overlong forms and surrogates included) becomes '?'.
-std::string validUtf8(const std::string& text) {
-    std::string out;
-    out.reserve(text.size());
-    for (std::size_t i = 0; i < text.size();) {
-        const auto b = static_cast<unsigned char>(text[i]);
-        const std::size_t n = b < 0x80           ? 1
-                              : (b >> 5) == 0x6  ? 2
-                              : (b >> 4) == 0xE  ? 3
-                              : (b >> 3) == 0x1E ? 4
-                                                 : 0;
-        bool ok = n > 0 && i + n <= text.size();
-        std::uint32_t code = n == 1 ? b : n == 2 ? b & 0x1Fu : n == 3 ? b & 0x0Fu : b & 0x07u;
-        for (std::size_t k = 1; ok && k < n; ++k) {
-            const auto c = static_cast<unsigned char>(text[i + k]);
-            ok = (c >> 6) == 0x2;
-            code = (code << 6) | (c & 0x3Fu);
-        }
-        constexpr std::uint32_t kLeast[5] = {0, 0, 0x80, 0x800, 0x10000};
-        ok = ok && code >= kLeast[n] && code <= 0x10FFFF && (code < 0xD800 || code > 0xDFFF);
-        if (ok) {
-            out.append(text, i, n);
-            i += n;
-        } else {
-            out += '?';
-            ++i;
-        }
-    }
-    return out;
-}
-
+// JSON strings must be UTF-8; names made in code or a file name may not be: each byte that does not
+// start a well-formed sequence becomes '?' (core/utf8.hpp).
 void string(JsonWriter& w, const std::string& s) {
-    const std::string text = validUtf8(s);
+    const std::string text = sanitizedUtf8(s);
     w.String(text.c_str(), static_cast<json::SizeType>(text.size()));
 }
 void floats(JsonWriter& w, const float* v, int n) {
