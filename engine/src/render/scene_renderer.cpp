@@ -687,14 +687,17 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
         drawn.push_back(&item);
     }
     std::vector<const DrawItem*> pending;  // drawn items whose buffer must be (re)filled
+    // drawn[i]'s entry, looked up once (the map's nodes stay put while entries are added).
+    std::vector<GpuMesh*> gpuOf;
+    gpuOf.reserve(drawn.size());
     for (const DrawItem* item : drawn) {
-        auto it = s.meshes.find(item->id);
-        const bool counts = it != s.meshes.end() && it->second.buffer && item->mesh->topology &&
-                            it->second.layout.vertices == vertexCount(*item) &&
-                            it->second.layout.indices == indexCount(*item->mesh) &&
-                            it->second.layout.coloured == coloured(*item);
-        if (counts && it->second.revision == item->meshRevision) continue;
-        const bool facesChecked = counts && it->second.indices.holds(*item->mesh);
+        GpuMesh& gpu = s.meshes[item->id];
+        gpuOf.push_back(&gpu);
+        const bool counts = gpu.buffer && item->mesh->topology && gpu.layout.vertices == vertexCount(*item) &&
+                            gpu.layout.indices == indexCount(*item->mesh) &&
+                            gpu.layout.coloured == coloured(*item);
+        if (counts && gpu.revision == item->meshRevision) continue;
+        const bool facesChecked = counts && gpu.indices.holds(*item->mesh);
         if (Result<void> ok = checkMesh(*item, s.expander ? &s.expander->impl() : nullptr, facesChecked);
             !ok) {
             return ok.error();
@@ -714,7 +717,7 @@ Result<RenderStats> SceneRenderer::render(RenderTarget& target, const Camera& ca
     std::size_t kept = 0;                                      // the layer's components still as they were
     bool layerHolds = s.layer.generation != 0 && s.layer.view == layerView;
     for (std::size_t i = 0; i < drawn.size(); ++i) {
-        GpuMesh& gpu = s.meshes[drawn[i]->id];
+        GpuMesh& gpu = *gpuOf[i];
         const DrawKey key = keyOf(*drawn[i]);
         const bool unchanged = gpu.keyCall + 1 == s.calls && gpu.key == key;
         gpu.unchangedCalls = unchanged ? gpu.unchangedCalls + 1 : 0;
