@@ -5,10 +5,18 @@
 // engine/src/render/vk_target.hpp, kMultisampleFormat) rather than linear colour for an sRGB attachment.
 layout(constant_id = 0) const bool kEncodeSrgb = false;
 
-// The sRGB transfer function (IEC 61966-2-1) of a linear colour, clamped to 0..1.
+// The sRGB transfer function (IEC 61966-2-1) of a linear colour, clamped to 0..1. Its power segment,
+// 1.055 c^(1/2.4) - 0.055, is a combination of c, its square, fourth and eighth roots fitted to it
+// (minimax over 0.0031308..1): within 0.008 of one 8-bit level everywhere, where pow() is a log2 and an
+// exp2 per channel and per pixel on llvmpipe (two polynomials each) and three square roots are three
+// instructions. tests/render/srgb_encode_test.cpp checks every 8-bit level against the exact curve.
 vec3 encodeSrgb(vec3 linear) {
     vec3 c = clamp(linear, 0.0, 1.0);
-    return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, greaterThan(c, vec3(0.0031308)));
+    vec3 r2 = sqrt(c);
+    vec3 r4 = sqrt(r2);
+    vec3 r8 = sqrt(r4);
+    vec3 curve = -0.0040678577 + 0.65398699 * r2 + 0.68870942 * r4 - 0.31847144 * r8 - 0.020188455 * c;
+    return mix(12.92 * c, curve, greaterThan(c, vec3(0.0031308)));
 }
 
 // The colour a fragment shader writes: linear, or encoded for a multisampled frame.
