@@ -376,13 +376,22 @@ std::filesystem::path recentFilesFile(const std::filesystem::path& configDir) {
     return configDir / "recent.txt";
 }
 
-ViewportPixels viewportPixels(const Preferences& preferences, std::uint8_t pressure, bool moving) {
+ViewportPixels ViewportShedding::next(const Preferences& preferences, std::uint8_t pressure, bool moving) {
     ViewportPixels pixels;
     pixels.samples = static_cast<std::uint32_t>(std::max(preferences.msaaSamples, 1));
-    if (!preferences.previewDetail || !moving || pressure < 1) return pixels;
-    pixels.samples = 1;
+    if (!preferences.previewDetail || !moving) {
+        shed_ = false;
+        return pixels;
+    }
+    if (pressure >= 1) shed_ = true;
+    if (shed_) pixels.samples = 1;
     if (pressure >= 3) pixels.resolution = 0.5f;
     return pixels;
+}
+
+std::uint8_t geometryPressure(const Preferences& preferences, std::uint8_t pressure) {
+    const bool samplesToShed = preferences.previewDetail && preferences.msaaSamples > 1;
+    return samplesToShed && pressure > 0 ? static_cast<std::uint8_t>(pressure - 1) : pressure;
 }
 
 }  // namespace sf::editor

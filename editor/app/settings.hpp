@@ -24,16 +24,18 @@
 namespace sf::editor {
 
 struct Preferences {
-    int autosaveMinutes = 2;      // 1..60: how often unsaved work is written to the recovery folder
-    bool showGrid = true;         // the viewport's grid and axes
-    bool vsync = true;            // present in step with the display (off: as fast as it can)
-    int msaaSamples = 4;          // 1, 2, 4 or 8: the viewport's multisampling (clamped to the device)
-    bool screenDetail = true;     // each component as coarse as the screen cannot tell (render/detail.hpp)
-    bool previewDetail = true;    // coarser meshes while the frame time is over budget (render/detail.hpp)
-    float frameBudgetMs = 33.0f;  // 4..1000: the frame time the preview detail aims for
-    float uiScale = 1.0f;         // 0.5..3: the size of text and widgets
-    std::string theme = "dark";   // "dark" or "light" (app/appearance.hpp)
-    bool onionSkins = true;       // the canvas shows the previous and next keys' curves while animating
+    int autosaveMinutes = 2;    // 1..60: how often unsaved work is written to the recovery folder
+    bool showGrid = true;       // the viewport's grid and axes
+    bool vsync = true;          // present in step with the display (off: as fast as it can)
+    int msaaSamples = 4;        // 1, 2, 4 or 8: the viewport's multisampling (clamped to the device)
+    bool screenDetail = true;   // each component as coarse as the screen cannot tell (render/detail.hpp)
+    bool previewDetail = true;  // coarser meshes while the frame time is over budget (render/detail.hpp)
+    // 4..1000: the frame time the viewport's shedding (samples first, then preview detail) aims for; 16
+    // for 60 frames a second, issue 13's aim for playing in the editor.
+    float frameBudgetMs = 16.0f;
+    float uiScale = 1.0f;             // 0.5..3: the size of text and widgets
+    std::string theme = "dark";       // "dark" or "light" (app/appearance.hpp)
+    bool onionSkins = true;           // the canvas shows the previous and next keys' curves while animating
     bool onionSkinsAllLayers = true;  // of every layer of the selected component (false: the active one)
     int threads = 0;                  // 0..256 regeneration threads; 0: the machine's cores
     // Where vertices are made each frame: "auto", "cpu" or "gpu" (render/scene_renderer.hpp,
@@ -75,17 +77,33 @@ private:
     std::vector<std::filesystem::path> items_;
 };
 
-// What the viewport draws its pixels with this frame (issue 13, multisampling that adapts): the chosen
-// samples and full resolution, except while the view moves under frame-time pressure with the preview
-// preference on: one sample from pressure 1, and half the resolution too from pressure 3. A still view
-// is always at the chosen samples, so its picture returns to full quality as soon as it stops.
+// What the viewport draws its pixels with this frame (issue 13, multisampling that adapts). On a CPU
+// device a pixel's samples cost more than its geometry, so pixels are what frame-time pressure sheds
+// first: while the view moves with the preview preference on, one sample from pressure 1, and half the
+// resolution too from pressure 3; the geometry's preview rule starts a level later (geometryPressure).
+// Once shed, one sample holds until the view is still, whatever the pressure does meanwhile: going back
+// to the chosen count while the view still moves would switch between smooth and stepped edges every
+// time the pressure fell and rose again. A still view is always at the chosen samples and full
+// resolution, so its picture returns to full quality as soon as it stops.
 struct ViewportPixels {
     std::uint32_t samples = 4;
     float resolution = 1.0f;
     bool operator==(const ViewportPixels&) const = default;
 };
-[[nodiscard]] ViewportPixels viewportPixels(const Preferences& preferences, std::uint8_t pressure,
-                                            bool moving);
+class ViewportShedding {
+public:
+    // The pixels of this frame, from the pressure of the frames before and whether the view moves.
+    [[nodiscard]] ViewportPixels next(const Preferences& preferences, std::uint8_t pressure, bool moving);
+    [[nodiscard]] bool shed() const { return shed_; }
+
+private:
+    bool shed_ = false;  // one sample until the view is still
+};
+// The pressure level the geometry's preview rule sees (render/detail.hpp, DetailFrame::pressure) with
+// screen detail: one less than the frame's while the viewport has samples to shed (more than one chosen,
+// the preview preference on), so the first level costs the edges their smoothness and not the shapes
+// their detail: no component changes its mesh (pops) until one sample a pixel is not fast enough.
+[[nodiscard]] std::uint8_t geometryPressure(const Preferences& preferences, std::uint8_t pressure);
 
 [[nodiscard]] std::string serializeRecentFiles(const RecentFiles& recent);
 // Fails for a missing or unknown header or a line that is not an absolute path; extra entries beyond

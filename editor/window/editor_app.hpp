@@ -173,8 +173,9 @@ private:
 
     EditorState state_;
     Evaluator evaluator_;
-    PreviewDetail preview_;  // the frame-time pressure, and the preview rule without screen detail
-    ScreenDetail screen_;    // the viewport's level of detail (Preferences::screenDetail)
+    PreviewDetail preview_;      // the frame-time pressure, and the preview rule without screen detail
+    ViewportShedding shedding_;  // the viewport's samples and resolution under that pressure
+    ScreenDetail screen_;        // the viewport's level of detail (Preferences::screenDetail)
     Canvas canvas_;
     Viewport viewport_;
     ComponentId fuseRoot_ = kNoComponent;  // startFuse's selection (none: every visible component)
@@ -236,6 +237,8 @@ private:
     glm::vec2 canvasSize_{0.0f};
     int framesDrawn_ = 0;
     std::vector<double> uiMs_, regenMs_, drawMs_, presentMs_, totalMs_;
+    std::size_t shedFrames_ = 0, halfResolutionFrames_ = 0;  // of those: one sample, half resolution
+    ViewportPixels lastPixels_;                              // the frame's, for those counts
 };
 
 }  // namespace sf::editor

@@ -165,6 +165,10 @@ void App::printBenchmark() {
     std::snprintf(fps, sizeof fps, "  %.1f frames per second (median)\n",
                   total.median > 0.0 ? 1000.0 / total.median : 0.0);
     out_ << fps;
+    out_ << "  viewport: " << shedFrames_ << " of " << totalMs_.size()
+         << " frames at one sample a pixel under frame-time pressure, " << halfResolutionFrames_
+         << " at half resolution (budget " << state_.preferences.frameBudgetMs << " ms, "
+         << std::max(state_.preferences.msaaSamples, 1) << " samples chosen)\n";
     out_ << "  vertex pass: " << vertexPassReason_ << '\n';
 }
 
@@ -206,11 +210,12 @@ void App::frame() {
     const float pixelScale = platform_.windowWidth() > 0
                                  ? static_cast<float>(fbWidth) / static_cast<float>(platform_.windowWidth())
                                  : 1.0f;
-    // Under frame-time pressure and while the view moves, the viewport sheds pixels too (on a CPU device
-    // pixels cost more than geometry): no multisampling from the first level, half resolution at the top
-    // two. Once the view is still, the next frame is drawn at the chosen samples and full resolution
-    // again (a new target, so it is redrawn), whatever the pressure.
-    const ViewportPixels pixels = viewportPixels(state_.preferences, preview_.pressure().level, viewMoving());
+    // Under frame-time pressure and while the view moves, the viewport sheds pixels before geometry (on a
+    // CPU device pixels cost more): one sample from the first level until the view is still, half
+    // resolution at the top two (app/settings.hpp, ViewportShedding). Once the view is still, the next
+    // frame is drawn at the chosen samples and full resolution again (a new target, so it is redrawn).
+    const ViewportPixels pixels = shedding_.next(state_.preferences, preview_.pressure().level, viewMoving());
+    lastPixels_ = pixels;
     const std::uint32_t samples = pixels.samples;
     const float resolution = pixels.resolution;
 
@@ -332,6 +337,10 @@ void App::frame() {
         drawMs_.push_back(drawMs);
         presentMs_.push_back(presentMs);
         totalMs_.push_back(sinceLast * 1e3);
+        if (lastPixels_.samples < static_cast<std::uint32_t>(std::max(state_.preferences.msaaSamples, 1))) {
+            ++shedFrames_;
+        }
+        if (lastPixels_.resolution < 1.0f) ++halfResolutionFrames_;
     }
     if (options_.printLayout) printLayout();
 }
@@ -439,12 +448,14 @@ void App::regenerate() {
     const bool moving = viewMoving();
     // Screen detail (the default): every component as coarse as the screen cannot tell, still or
     // moving; with the preview preference, the preview's coarser levels on top while the view moves
-    // under frame-time pressure. Without screen detail, the preview rule alone while moving.
+    // under frame-time pressure, from one level above where the viewport starts shedding samples
+    // (geometryPressure). Without screen detail, the preview rule alone while moving.
     std::span<const DetailLevel> detail;
     if (state_.preferences.screenDetail) {
         DetailFrame frame;
         frame.viewStill = !moving || !state_.preferences.previewDetail;
         frame.pressure = preview_.pressure();
+        frame.pressure.level = geometryPressure(state_.preferences, frame.pressure.level);
         screen_.setPreviewSettings(preview_.settings());
         // In device pixels (a 2x display has twice the pixels of the region's logical size); the size
         // of the last frame drawn, the region's before the first.

@@ -1,6 +1,7 @@
 #include "app/settings.hpp"
 
 #include <sketchform/io/atomic_file.hpp>
+#include <sketchform/render/detail.hpp>
 
 #include "editor/temp_dir.hpp"
 
@@ -34,18 +35,51 @@ Preferences changedPreferences() {
 }
 
 // Issue 13: the viewport drops to one sample (and at pressure 3 to half resolution) only while the view
-// moves under pressure, and is back at the chosen samples once it is still.
-TEST(ViewportPixels, SheddingOnlyWhileMovingUnderPressure) {
+// moves under pressure, stays at one sample until the view is still, and is back at the chosen samples
+// once it is.
+TEST(ViewportShedding, OneSampleFromTheFirstLevelUntilTheViewIsStill) {
     Preferences p;
     p.msaaSamples = 4;
-    EXPECT_EQ(viewportPixels(p, 0, true), (ViewportPixels{4, 1.0f})) << "no pressure";
-    EXPECT_EQ(viewportPixels(p, 1, true), (ViewportPixels{1, 1.0f}));
-    EXPECT_EQ(viewportPixels(p, 3, true), (ViewportPixels{1, 0.5f}));
-    EXPECT_EQ(viewportPixels(p, 4, false), (ViewportPixels{4, 1.0f})) << "still: the chosen count again";
+    ViewportShedding shedding;
+    EXPECT_EQ(shedding.next(p, 0, true), (ViewportPixels{4, 1.0f})) << "no pressure";
+    EXPECT_FALSE(shedding.shed());
+    EXPECT_EQ(shedding.next(p, 1, true), (ViewportPixels{1, 1.0f}));
+    EXPECT_TRUE(shedding.shed());
+    EXPECT_EQ(shedding.next(p, 0, true), (ViewportPixels{1, 1.0f}))
+        << "the pressure fell while the view moves: still one sample, no switching edges";
+    EXPECT_EQ(shedding.next(p, 3, true), (ViewportPixels{1, 0.5f}));
+    EXPECT_EQ(shedding.next(p, 2, true), (ViewportPixels{1, 1.0f})) << "full resolution below pressure 3";
+    EXPECT_EQ(shedding.next(p, 4, false), (ViewportPixels{4, 1.0f})) << "still: the chosen count again";
+    EXPECT_FALSE(shedding.shed());
+    EXPECT_EQ(shedding.next(p, 0, true), (ViewportPixels{4, 1.0f})) << "moving again, no pressure: kept";
     p.previewDetail = false;
-    EXPECT_EQ(viewportPixels(p, 4, true), (ViewportPixels{4, 1.0f})) << "the preference off: never shed";
+    EXPECT_EQ(shedding.next(p, 4, true), (ViewportPixels{4, 1.0f})) << "the preference off: never shed";
+    EXPECT_FALSE(shedding.shed());
+    p.previewDetail = true;
     p.msaaSamples = 1;
-    EXPECT_EQ(viewportPixels(p, 0, false).samples, 1u);
+    EXPECT_EQ(shedding.next(p, 0, false).samples, 1u);
+    EXPECT_EQ(shedding.next(p, 2, true), (ViewportPixels{1, 1.0f}));
+}
+
+// The geometry's preview rule starts one pressure level after the samples, when there are samples to shed.
+TEST(ViewportShedding, GeometryComesCoarseOneLevelAfterTheSamples) {
+    Preferences p;
+    p.msaaSamples = 4;
+    EXPECT_EQ(geometryPressure(p, 0), 0);
+    EXPECT_EQ(geometryPressure(p, 1), 0) << "the first level is the samples' alone";
+    EXPECT_EQ(geometryPressure(p, 2), 1);
+    EXPECT_EQ(geometryPressure(p, kMaxPressure), kMaxPressure - 1);
+    p.msaaSamples = 1;
+    EXPECT_EQ(geometryPressure(p, 1), 1) << "no samples to shed: the geometry takes the first level";
+    p.msaaSamples = 4;
+    p.previewDetail = false;
+    EXPECT_EQ(geometryPressure(p, 2), 2) << "the preference off: nothing is shed, the level is passed on";
+}
+
+// The default budget is 60 frames a second's (issue 13's aim for playing in the editor).
+TEST(Preferences, TheDefaultFrameBudgetAimsAtSixtyFramesASecond) {
+    EXPECT_LE(Preferences{}.frameBudgetMs, 1000.0f / 60.0f);
+    EXPECT_GE(Preferences{}.frameBudgetMs, 4.0f);
 }
 
 TEST(Preferences, DefaultsAndChangedValuesRoundTrip) {

@@ -634,6 +634,51 @@ TEST_F(EditorWindowTest, TheGpuVertexPassPlaysFromTheFlagOrThePreference) {
     }
 }
 
+// Issue 13, multisampling that adapts: playing over budget (4 ms, which no lavapipe frame meets), the
+// viewport draws at one sample a pixel from the first slow frames to the end, and at half resolution
+// once the pressure reaches 3; with the preview preference off it keeps its 4 samples throughout.
+TEST_F(EditorWindowTest, PlayingOverBudgetShedsSamplesUnlessThePreferenceIsOff) {
+    const ScratchDir scratch;
+    const fs::path crab = fs::path(SKETCHFORM_SOURCE_DIR) / "assets" / "crab.sketchform";
+    const fs::path config = scratch.path() / "config" / "sketchform";
+    fs::create_directories(config);
+    // "viewport: S of N frames at one sample a pixel ..., H at half resolution (...)"
+    const auto counts = [](const std::string& line) {
+        std::size_t shed = 0, frames = 0, half = 0;
+        EXPECT_EQ(std::sscanf(line.c_str(),
+                              "  viewport: %zu of %zu frames at one sample a pixel under "
+                              "frame-time pressure, %zu at half resolution",
+                              &shed, &frames, &half),
+                  3)
+            << line;
+        return std::array<std::size_t, 3>{shed, frames, half};
+    };
+    for (const bool preview : {true, false}) {
+        SCOPED_TRACE(preview ? "preview detail on" : "preview detail off");
+        std::ofstream(config / "preferences.txt")
+            << "sketchform-preferences 1\nframe-budget-ms = 4\nmsaa-samples = 4\npreview-detail = "
+            << (preview ? "on" : "off") << "\n";
+        Editor editor(display(), scratch.path(), {crab.string(), "--play", "--benchmark", "40"});
+        ASSERT_TRUE(editor.started());
+        ASSERT_TRUE(editor.waitForLine("editor benchmark: ", 120s).has_value()) << editor.stderrText();
+        const std::optional<std::string> line = editor.waitForLine("  viewport: ", 10s);
+        ASSERT_TRUE(line.has_value()) << editor.stderrText();
+        const auto [shed, frames, half] = counts(*line);
+        EXPECT_EQ(frames, 39u) << *line;  // the first frame is left out, as from the times
+        if (preview) {
+            // The pressure counts from the fourth frame drawn, then rises a level a frame.
+            EXPECT_GE(shed, frames - 5) << *line;
+            EXPECT_GE(half, frames - 8) << *line;
+            EXPECT_LE(half, shed) << *line;
+        } else {
+            EXPECT_EQ(shed, 0u) << *line;
+            EXPECT_EQ(half, 0u) << *line;
+        }
+        EXPECT_NE(line->find("(budget 4 ms, 4 samples chosen)"), std::string::npos) << *line;
+        EXPECT_EQ(editor.waitForExit(60s), 0) << editor.stderrText();
+    }
+}
+
 // Picking and G through the window: a click on the crab in the viewport selects the component under
 // the cursor, G and a mouse move and a click move it, and the saved file has it moved by that much.
 TEST_F(EditorWindowTest, ClickSelectsInTheViewportAndGMovesTheSelection) {
