@@ -15,8 +15,10 @@
 
 #include <sketchform/core/result.hpp>
 
+#include <array>
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -99,6 +101,33 @@ public:
 private:
     bool shed_ = false;  // one sample until the view is still
 };
+// What the frame-time pressure is told of a frame (render/detail.hpp, updatePressure, which rises a level
+// on every frame over budget and falls only after 30 calm frames, which a view fast enough at its level
+// but not twice as fast never has: each rise holds until the view is still). Told every frame as it
+// came, a view whose frames jitter about the budget (a shared machine's frames come in bursts) would
+// ratchet itself up to half resolution and coarse meshes within seconds. So a slow frame raises the
+// pressure only when the median of the frames since the last rise or new viewport target is over the
+// budget too, taken over the last kPressureWindow of them once there are kPressureMinFrames (about 0.15
+// s at 60 frames a second), or over the last three when that is over twice the budget (a view far too
+// slow sheds at once); otherwise it is told as exactly the budget (within it, without room: the level
+// holds). A frame that drew into a new viewport target, because the samples or resolution changed
+// (images allocated, perhaps pipelines compiled), says nothing of the new level's cost and is not told
+// at all. Frames within budget are told as they are, so the calm count that lowers the pressure is
+// unchanged. (Replayed over 1,200 frames of the 21-lathe scene playing at one sample, 12-13 ms with
+// bursts to 21, a window of 9 rose twice for nothing; this one never.)
+inline constexpr std::size_t kPressureWindow = 15;
+inline constexpr std::size_t kPressureMinFrames = 9;
+inline constexpr std::size_t kPressureFastFrames = 3;
+class PressureInput {
+public:
+    [[nodiscard]] std::optional<float> told(float frameMs, float budgetMs, bool newTarget);
+
+private:
+    std::array<float, kPressureWindow> window_{};  // the last frames' times, a ring
+    std::size_t count_ = 0;                        // of them since the last rise or new target
+    std::size_t next_ = 0;                         // where the next one goes
+};
+
 // The pressure level the geometry's preview rule sees (render/detail.hpp, DetailFrame::pressure) with
 // screen detail: one less than the frame's while the viewport has samples to shed (more than one chosen,
 // the preview preference on), so the first level costs the edges their smoothness and not the shapes

@@ -173,9 +173,11 @@ private:
 
     EditorState state_;
     Evaluator evaluator_;
-    PreviewDetail preview_;      // the frame-time pressure, and the preview rule without screen detail
-    ViewportShedding shedding_;  // the viewport's samples and resolution under that pressure
-    ScreenDetail screen_;        // the viewport's level of detail (Preferences::screenDetail)
+    PreviewDetail preview_;        // the frame-time pressure, and the preview rule without screen detail
+    ViewportShedding shedding_;    // the viewport's samples and resolution under that pressure
+    PressureInput pressureInput_;  // what the pressure is told of each frame
+    ViewportPixels toldPixels_;    // the last frame's pixels, told or not: a change is a new target
+    ScreenDetail screen_;          // the viewport's level of detail (Preferences::screenDetail)
     Canvas canvas_;
     Viewport viewport_;
     ComponentId fuseRoot_ = kNoComponent;  // startFuse's selection (none: every visible component)

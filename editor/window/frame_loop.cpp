@@ -328,8 +328,15 @@ void App::frame() {
     DetailSettings settings = preview_.settings();
     settings.frameBudgetMs = std::clamp(state_.preferences.frameBudgetMs, 4.0f, 1000.0f);
     preview_.setSettings(settings);
-    // The first frames compile pipelines and build every mesh: they say nothing about the steady state.
-    if (framesDrawn_ >= 3) preview_.frameFinished(static_cast<float>(frameMs));
+    // The first frames compile pipelines and build every mesh: they say nothing about the steady state;
+    // nor does a frame that made the viewport a new target, or a lone slow one (app/settings.hpp).
+    const bool newTarget = framesDrawn_ > 0 && lastPixels_ != toldPixels_;
+    toldPixels_ = lastPixels_;
+    if (const std::optional<float> told =
+            pressureInput_.told(static_cast<float>(frameMs), settings.frameBudgetMs, newTarget);
+        told && framesDrawn_ >= 3) {
+        preview_.frameFinished(*told);
+    }
     ++framesDrawn_;
     if (options_.benchmarkFrames && framesDrawn_ > 1) {  // the first frame builds everything: left out
         uiMs_.push_back(uiMs);

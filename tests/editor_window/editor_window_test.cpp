@@ -636,7 +636,7 @@ TEST_F(EditorWindowTest, TheGpuVertexPassPlaysFromTheFlagOrThePreference) {
 
 // Issue 13, multisampling that adapts: playing over budget (4 ms, which no lavapipe frame meets), the
 // viewport draws at one sample a pixel from the first slow frames to the end, and at half resolution
-// once the pressure reaches 3; with the preview preference off it keeps its 4 samples throughout.
+// once the pressure has risen to 3; with the preview preference off it keeps its 4 samples throughout.
 TEST_F(EditorWindowTest, PlayingOverBudgetShedsSamplesUnlessThePreferenceIsOff) {
     const ScratchDir scratch;
     const fs::path crab = fs::path(SKETCHFORM_SOURCE_DIR) / "assets" / "crab.sketchform";
@@ -666,10 +666,14 @@ TEST_F(EditorWindowTest, PlayingOverBudgetShedsSamplesUnlessThePreferenceIsOff) 
         const auto [shed, frames, half] = counts(*line);
         EXPECT_EQ(frames, 39u) << *line;  // the first frame is left out, as from the times
         if (preview) {
-            // The pressure counts from the fourth frame drawn, then rises a level a frame.
-            EXPECT_GE(shed, frames - 5) << *line;
-            EXPECT_GE(half, frames - 8) << *line;
-            EXPECT_LE(half, shed) << *line;
+            // The pressure rises a level once most of the frames since the last rise are slow
+            // (app/settings.hpp, PressureInput; here at least 2 of 3 over twice the budget, or 5 of 9
+            // over it): one sample from about the fifth frame, the geometry a few frames later, half
+            // resolution a few after that.
+            EXPECT_GE(shed, frames - 6) << *line;
+            EXPECT_GE(half, frames - 20) << *line;
+            EXPECT_GT(half, 0u) << *line;
+            EXPECT_LT(half, shed) << *line;
         } else {
             EXPECT_EQ(shed, 0u) << *line;
             EXPECT_EQ(half, 0u) << *line;
