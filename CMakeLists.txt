@@ -13,6 +13,7 @@ option(SKETCHFORM_BUILD_TESTS "Build the GoogleTest suites and benchmarks" ON)
 option(SKETCHFORM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 include(cmake/Warnings.cmake)
+include(cmake/Shaders.cmake)
 
 find_package(glm REQUIRED)
 

@@ -10,8 +10,8 @@ target_link_libraries(sf_cli_args PUBLIC sf_core)
 sketchform_warnings(sf_cli_args)
 
 # Between the Evaluator and the renderer, for the headless commands and the editor's viewport alike: draw
-# items, bounds, the preview level of detail.
-add_library(sf_scene_view STATIC view/scene_view.cpp)
+# items, bounds, the preview level of detail, and what the viewport sheds under frame-time pressure.
+add_library(sf_scene_view STATIC view/scene_view.cpp view/shedding.cpp)
 target_include_directories(sf_scene_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_scene_view PUBLIC sf_eval sf_render)
 sketchform_warnings(sf_scene_view)

@@ -16,6 +16,7 @@
 #include "app/autosave.hpp"
 #include "app/reference.hpp"
 #include "view/scene_view.hpp"
+#include "view/shedding.hpp"
 #include "window/app.hpp"
 #include "window/canvas.hpp"
 #include "window/file_dialog.hpp"
@@ -94,6 +95,7 @@ private:
     void regenerate();
     // Playing, drawing, orbiting, a tool or an edit under way: what the preview detail and shedding are for.
     [[nodiscard]] bool viewMoving() const;
+    [[nodiscard]] std::uint32_t chosenSamples() const;  // the multisampling preference, at least 1
     void scriptStroke();
     Result<PresentResult> presentThroughShm(const std::function<void(VkCommandBuffer)>& record,
                                             std::array<float, 4> clear,
@@ -175,8 +177,7 @@ private:
     Evaluator evaluator_;
     PreviewDetail preview_;        // the frame-time pressure, and the preview rule without screen detail
     ViewportShedding shedding_;    // the viewport's samples and resolution under that pressure
-    PressureInput pressureInput_;  // what the pressure is told of each frame
-    ViewportPixels toldPixels_;    // the last frame's pixels, told or not: a change is a new target
+    PressureInput pressureInput_;  // what the pressure is told of each moving frame
     ScreenDetail screen_;          // the viewport's level of detail (Preferences::screenDetail)
     Canvas canvas_;
     Viewport viewport_;

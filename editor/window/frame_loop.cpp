@@ -167,8 +167,8 @@ void App::printBenchmark() {
     out_ << fps;
     out_ << "  viewport: " << shedFrames_ << " of " << totalMs_.size()
          << " frames at one sample a pixel under frame-time pressure, " << halfResolutionFrames_
-         << " at half resolution (budget " << state_.preferences.frameBudgetMs << " ms, "
-         << std::max(state_.preferences.msaaSamples, 1) << " samples chosen)\n";
+         << " at half resolution (budget " << preview_.settings().frameBudgetMs << " ms, " << chosenSamples()
+         << " samples chosen)\n";
     out_ << "  vertex pass: " << vertexPassReason_ << '\n';
 }
 
@@ -214,7 +214,9 @@ void App::frame() {
     // CPU device pixels cost more): one sample from the first level until the view is still, half
     // resolution at the top two (app/settings.hpp, ViewportShedding). Once the view is still, the next
     // frame is drawn at the chosen samples and full resolution again (a new target, so it is redrawn).
-    const ViewportPixels pixels = shedding_.next(state_.preferences, preview_.pressure().level, viewMoving());
+    const bool moving = viewMoving();
+    const ViewportPixels pixels =
+        shedding_.next(chosenSamples(), state_.preferences.previewDetail, preview_.pressure().level, moving);
     lastPixels_ = pixels;
     const std::uint32_t samples = pixels.samples;
     const float resolution = pixels.resolution;
@@ -328,14 +330,15 @@ void App::frame() {
     DetailSettings settings = preview_.settings();
     settings.frameBudgetMs = std::clamp(state_.preferences.frameBudgetMs, 4.0f, 1000.0f);
     preview_.setSettings(settings);
-    // The first frames compile pipelines and build every mesh: they say nothing about the steady state;
-    // nor does a frame that made the viewport a new target, or a lone slow one (app/settings.hpp).
-    const bool newTarget = framesDrawn_ > 0 && lastPixels_ != toldPixels_;
-    toldPixels_ = lastPixels_;
-    if (const std::optional<float> told =
-            pressureInput_.told(static_cast<float>(frameMs), settings.frameBudgetMs, newTarget);
-        told && framesDrawn_ >= 3) {
-        preview_.frameFinished(*told);
+    // Told only of moving frames (render/detail.hpp: a still view keeps its pressure), from the fourth
+    // on: the first frames compile pipelines and build every mesh, and say nothing of the steady state;
+    // nor does a frame with a new viewport target, nor a lone slow one (view/shedding.hpp).
+    if (moving) {
+        const bool ignored = framesDrawn_ < 3 || viewport_.madeTarget();
+        if (const std::optional<float> told =
+                pressureInput_.told(static_cast<float>(frameMs), settings.frameBudgetMs, ignored)) {
+            preview_.frameFinished(*told);
+        }
     }
     ++framesDrawn_;
     if (options_.benchmarkFrames && framesDrawn_ > 1) {  // the first frame builds everything: left out
@@ -344,9 +347,7 @@ void App::frame() {
         drawMs_.push_back(drawMs);
         presentMs_.push_back(presentMs);
         totalMs_.push_back(sinceLast * 1e3);
-        if (lastPixels_.samples < static_cast<std::uint32_t>(std::max(state_.preferences.msaaSamples, 1))) {
-            ++shedFrames_;
-        }
+        if (lastPixels_.samples < chosenSamples()) ++shedFrames_;
         if (lastPixels_.resolution < 1.0f) ++halfResolutionFrames_;
     }
     if (options_.printLayout) printLayout();
@@ -442,6 +443,10 @@ void App::scriptStroke() {
     io.MouseDown[0] = phase < kHeld;
 }
 
+std::uint32_t App::chosenSamples() const {
+    return static_cast<std::uint32_t>(std::max(state_.preferences.msaaSamples, 1));
+}
+
 bool App::viewMoving() const {
     return state_.playing || canvas_.busy() || viewport_.moving() || viewport_.toolRunning() ||
            state_.session.editing();
@@ -462,7 +467,8 @@ void App::regenerate() {
         DetailFrame frame;
         frame.viewStill = !moving || !state_.preferences.previewDetail;
         frame.pressure = preview_.pressure();
-        frame.pressure.level = geometryPressure(state_.preferences, frame.pressure.level);
+        frame.pressure.level =
+            geometryPressure(chosenSamples(), state_.preferences.previewDetail, frame.pressure.level);
         screen_.setPreviewSettings(preview_.settings());
         // In device pixels (a 2x display has twice the pixels of the region's logical size); the size
         // of the last frame drawn, the region's before the first.

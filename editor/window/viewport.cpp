@@ -325,6 +325,7 @@ Result<RenderStats> Viewport::render(Context& context, SceneRenderer& renderer, 
     pixelOrigin_ = {static_cast<int>(std::lround(regionMin_.x * pixelScale)),
                     static_cast<int>(std::lround(regionMin_.y * pixelScale))};
     pixelSize_ = {width, height};
+    madeTarget_ = false;
     if (width < 1 || height < 1 || !state.evaluator) {
         drew_ = target_.has_value();  // the picture goes away: the window must show that
         target_.reset();
@@ -347,6 +348,7 @@ Result<RenderStats> Viewport::render(Context& context, SceneRenderer& renderer, 
         target_.emplace(std::move(*made));
         requestedSamples_ = samples;
         fresh = true;
+        madeTarget_ = true;
     }
     std::vector<DrawItem> items = drawItems(state.session.document(), *state.evaluator);
     if (!framed_ && !items.empty()) {

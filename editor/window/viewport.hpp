@@ -58,6 +58,8 @@ public:
     [[nodiscard]] std::uint64_t framesReused() const { return framesReused_; }
     // Whether the last render() changed the picture (drew it, or dropped the target).
     [[nodiscard]] bool drewLastFrame() const { return drew_; }
+    // Whether the last render() made a new target (the first, or a new size or sample count).
+    [[nodiscard]] bool madeTarget() const { return madeTarget_; }
     // The last rendered target and where it goes in the window (framebuffer pixels); null target when
     // nothing was rendered (a zero-size region).
     [[nodiscard]] RenderTarget* target() { return target_ ? &*target_ : nullptr; }
@@ -87,6 +89,7 @@ private:
     std::uint64_t lastSignature_ = 0;
     std::uint64_t framesReused_ = 0;
     bool drew_ = true;
+    bool madeTarget_ = false;
 };
 
 }  // namespace sf::editor

@@ -4,7 +4,12 @@ sketchform_test(editor_tests
           canvas_view_test.cpp timeline_view_test.cpp
           keymap_editing_test.cpp gradient_test.cpp clipboard_test.cpp appearance_test.cpp selection_test.cpp
           reference_test.cpp
-  LIBS sf_editor_core sf_render PkgConfig::STB)  # sf_render: the pressure (render/detail.hpp)
+  LIBS sf_editor_core PkgConfig::STB)
+
+# The viewport's shedding under frame-time pressure (issue 13), with the pressure it feeds.
+sketchform_test(shedding_tests
+  SOURCES shedding_test.cpp
+  LIBS sf_scene_view)
 
 # The components panel's Fuse (issue 15): which components it takes.
 sketchform_test(fuse_selection_tests

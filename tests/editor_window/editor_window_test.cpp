@@ -658,20 +658,18 @@ TEST_F(EditorWindowTest, PlayingOverBudgetShedsSamplesUnlessThePreferenceIsOff) 
         std::ofstream(config / "preferences.txt")
             << "sketchform-preferences 1\nframe-budget-ms = 4\nmsaa-samples = 4\npreview-detail = "
             << (preview ? "on" : "off") << "\n";
-        Editor editor(display(), scratch.path(), {crab.string(), "--play", "--benchmark", "40"});
+        Editor editor(display(), scratch.path(), {crab.string(), "--play", "--benchmark", "80"});
         ASSERT_TRUE(editor.started());
         ASSERT_TRUE(editor.waitForLine("editor benchmark: ", 120s).has_value()) << editor.stderrText();
         const std::optional<std::string> line = editor.waitForLine("  viewport: ", 10s);
         ASSERT_TRUE(line.has_value()) << editor.stderrText();
         const auto [shed, frames, half] = counts(*line);
-        EXPECT_EQ(frames, 39u) << *line;  // the first frame is left out, as from the times
+        EXPECT_EQ(frames, 79u) << *line;  // the first frame is left out, as from the times
         if (preview) {
             // The pressure rises a level once most of the frames since the last rise are slow
-            // (app/settings.hpp, PressureInput; here at least 2 of 3 over twice the budget, or 5 of 9
-            // over it): one sample from about the fifth frame, the geometry a few frames later, half
-            // resolution a few after that.
-            EXPECT_GE(shed, frames - 6) << *line;
-            EXPECT_GE(half, frames - 20) << *line;
+            // (view/shedding.hpp, PressureInput): within 12 frames (the first three are not told, then
+            // nine slow ones) one sample a pixel, and half resolution two levels later.
+            EXPECT_GE(shed, frames - 12) << *line;
             EXPECT_GT(half, 0u) << *line;
             EXPECT_LT(half, shed) << *line;
         } else {

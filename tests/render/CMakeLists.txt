@@ -6,18 +6,12 @@
 # srgb_encode_test.cpp runs shaders/common.glsl's encodeSrgb on the device through a probe compute shader
 # of its own (shaders/srgb_probe.comp here, compiled like the renderer's), so it links Vulkan itself.
 find_package(Vulkan REQUIRED)
-set(probe_header ${CMAKE_CURRENT_BINARY_DIR}/spv/srgb_probe.comp.h)
-add_custom_command(
-  OUTPUT ${probe_header}
-  COMMAND ${SKETCHFORM_GLSLANG} -V --target-env vulkan1.3 --quiet -I${PROJECT_SOURCE_DIR}/shaders
-          --vn sf_spv_srgb_probe_comp -o ${probe_header} ${CMAKE_CURRENT_SOURCE_DIR}/shaders/srgb_probe.comp
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/srgb_probe.comp ${PROJECT_SOURCE_DIR}/shaders/common.glsl
-  COMMENT "glslangValidator tests/render/shaders/srgb_probe.comp"
-  VERBATIM)
+set(spv_headers)
+sf_compile_shader(shaders/srgb_probe.comp srgb_probe.comp)
 sketchform_test(render_tests
   SOURCES sub_allocator_test.cpp deferred_test.cpp camera_test.cpp png_test.cpp context_test.cpp
           render_target_test.cpp scene_renderer_test.cpp frustum_test.cpp detail_test.cpp picking_test.cpp
-          ring_expander_test.cpp gpu_vertex_pass_test.cpp srgb_encode_test.cpp ${probe_header}
+          ring_expander_test.cpp gpu_vertex_pass_test.cpp srgb_encode_test.cpp ${spv_headers}
   LIBS sf_render sf_io sf_eval sf_pick Vulkan::Vulkan)
 target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/spv)
 

@@ -2,8 +2,8 @@
 // into its UNORM samples, run on lavapipe by a probe compute shader (shaders/srgb_probe.comp here) over
 // 65,536 linear values from 0 to 1, against the exact transfer function of IEC 61966-2-1. The shaders'
 // version is a fitted combination of square roots rather than pow(), so this is what holds it to the
-// curve: every value within 0.05 of one 8-bit level (the fit's own error is 0.008), and so the byte it
-// rounds to is the exact curve's or, right at a rounding boundary, its neighbour.
+// curve: every value within 0.012 of one 8-bit level (the fit's own error is 0.008), and so the byte it
+// rounds to is the exact curve's or, right at a rounding boundary, its neighbour (0.5% of inputs).
 #include <sketchform/render/vulkan_interop.hpp>
 
 #include "render/render_fixture.hpp"
@@ -27,10 +27,13 @@ double exactSrgb(double linear) {
 }
 
 // The probe's results for `count` inputs i / (count - 1), or a failed expectation and an empty vector.
-class SrgbEncodeTest : public testing::RenderTest {
+class SrgbEncodeTest : public testing::SyncValidatedRenderTest {
 protected:
     void TearDown() override {
-        VkDevice device = vulkan::device(context());
+        if (context_) destroy(vulkan::device(context()));
+        testing::SyncValidatedRenderTest::TearDown();
+    }
+    void destroy(VkDevice device) {
         if (pipeline_) vkDestroyPipeline(device, pipeline_, nullptr);
         if (pipelineLayout_) vkDestroyPipelineLayout(device, pipelineLayout_, nullptr);
         if (pool_) vkDestroyDescriptorPool(device, pool_, nullptr);
@@ -38,7 +41,6 @@ protected:
         if (module_) vkDestroyShaderModule(device, module_, nullptr);
         if (buffer_) vkDestroyBuffer(device, buffer_, nullptr);
         if (memory_) vkFreeMemory(device, memory_, nullptr);
-        testing::RenderTest::TearDown();
     }
 
     std::vector<float> probe(std::uint32_t count) {
@@ -79,7 +81,7 @@ protected:
         if (vkCreateShaderModule(device, &moduleInfo, nullptr, &module_) != VK_SUCCESS) return fail("module");
 
         VkDescriptorSetLayoutBinding binding{};
-        binding.binding = 2;
+        binding.binding = 2;  // the probe's; 0 and 1 are common.glsl's blocks (unused by the probe)
         binding.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
         binding.descriptorCount = 1;
         binding.stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
@@ -130,7 +132,7 @@ protected:
         VkWriteDescriptorSet write{};
         write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
         write.dstSet = set;
-        write.dstBinding = 2;
+        write.dstBinding = binding.binding;
         write.descriptorCount = 1;
         write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
         write.pBufferInfo = &target;
@@ -193,16 +195,20 @@ TEST_F(SrgbEncodeTest, TheShadersEncodingIsTheExactCurveWithinAFractionOfALevel)
         if (levels > worst) worst = levels, worstAt = i;
         if (std::lround(double(encoded[i]) * 255.0) != std::lround(exact * 255.0)) ++bytesOff;
     }
-    EXPECT_LT(worst, 0.05) << "at linear " << double(worstAt) / double(kCount - 1) << ": encoded "
-                           << encoded[worstAt] << ", exact " << exactSrgb(double(worstAt) / (kCount - 1));
+    EXPECT_LT(worst, 0.012) << "at linear " << double(worstAt) / double(kCount - 1) << ": encoded "
+                            << encoded[worstAt] << ", exact " << exactSrgb(double(worstAt) / (kCount - 1));
     // Off by one only where the exact value is within the error of a rounding boundary.
-    EXPECT_LT(bytesOff, kCount / 50) << bytesOff << " of " << kCount << " inputs round to another byte";
+    EXPECT_LT(bytesOff, kCount / 100) << bytesOff << " of " << kCount << " inputs round to another byte";
     // The ends and the two segments' junction exactly as the curve has them (as bytes).
     EXPECT_EQ(std::lround(encoded.front() * 255.0f), 0);
     EXPECT_EQ(std::lround(encoded.back() * 255.0f), 255);
+    // Either side of it: the last input on the linear segment and the first on the fitted curve.
     const auto junction = static_cast<std::uint32_t>(0.0031308 * (kCount - 1));
-    EXPECT_EQ(std::lround(encoded[junction] * 255.0f),
-              std::lround(exactSrgb(double(junction) / (kCount - 1)) * 255.0));
+    for (const std::uint32_t k : {junction, junction + 1}) {
+        const double exact = exactSrgb(double(k) / (kCount - 1));
+        EXPECT_LT(std::abs(double(encoded[k]) - exact) * 255.0, 0.012) << "input " << k;
+        EXPECT_EQ(std::lround(encoded[k] * 255.0f), std::lround(exact * 255.0)) << "input " << k;
+    }
 }
 
 }  // namespace
