@@ -45,6 +45,13 @@ public:
                                                       const Camera& camera, glm::vec2 viewport,
                                                       const DetailFrame& frame);
     void frameFinished(float frameMs) { pressure_ = updatePressure(pressure_, frameMs, settings_); }
+    // One pressure level down at once (the editor's PressureInput::relax predicted the level below fits
+    // the budget again); nothing at level 0.
+    void relax() {
+        if (pressure_.level == 0) return;
+        --pressure_.level;
+        pressure_.calmFrames = 0;
+    }
     [[nodiscard]] const DetailPressure& pressure() const { return pressure_; }
     void setSettings(const DetailSettings& settings) { settings_ = settings; }
     [[nodiscard]] const DetailSettings& settings() const { return settings_; }

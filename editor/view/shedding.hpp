@@ -44,8 +44,8 @@ private:
 [[nodiscard]] std::uint8_t geometryPressure(std::uint32_t chosen, bool allowed, std::uint8_t pressure);
 
 // What to tell the pressure of a moving frame, so that it rises only for frames slow for a while:
-// told(frameMs, budgetMs, newTarget) is the time to pass to updatePressure (PreviewDetail::frameFinished),
-// or nothing, for a frame not to be told at all.
+// told(frameMs, budgetMs, newTarget, level) is the time to pass to updatePressure
+// (PreviewDetail::frameFinished), or nothing, for a frame not to be told at all.
 // - A frame that drew into a new viewport target (samples, resolution or size changed: images
 //   allocated, perhaps pipelines compiled) is not told, and the frames counted so far are forgotten.
 // - A frame within budget, or NaN, is told as it is (the calm count that lowers the pressure).
@@ -55,18 +55,43 @@ private:
 //   pressure, and the count starts again. Otherwise it is told as exactly the budget (within budget but
 //   without room: the level holds).
 // Medians of an even count take the lower middle frame (half the frames slow is not most); a NaN counts
-// as the fastest.
+// as the fastest. `level` is the pressure before this frame is told (DetailPressure::level); a change
+// of it since the last call (a rise, or a fall) also starts the count again.
+//
+// relax(budgetMs, level), after told(): whether the level below is predicted to fit the budget again,
+// so that the caller lowers the pressure a level (PreviewDetail::relax). updatePressure lowers it only
+// after 30 frames under half the budget, which a view fast enough at its level but not twice as fast
+// never has, so a stretch of slow frames (a busy machine) would keep the view coarse until it stops.
+// The prediction: the median frame at the level below just before the rise, scaled by how this level's
+// median has changed since its first kPressureMinFrames frames (a busy machine slows both alike); it
+// must be under kRelaxHeadroom of the budget, over a full window of frames at this level. False while
+// `level` is not the one told() last saw, for a level told() did not see rise, or at level 0.
 inline constexpr std::size_t kPressureWindow = 15;
 inline constexpr std::size_t kPressureMinFrames = 9;
 inline constexpr std::size_t kPressureFastFrames = 3;
+inline constexpr float kRelaxHeadroom = 0.8f;
 class PressureInput {
 public:
-    [[nodiscard]] std::optional<float> told(float frameMs, float budgetMs, bool newTarget);
+    [[nodiscard]] std::optional<float> told(float frameMs, float budgetMs, bool newTarget,
+                                            std::uint8_t level);
+    [[nodiscard]] bool relax(float budgetMs, std::uint8_t level) const;
 
 private:
+    [[nodiscard]] float recentMedian(std::size_t n) const;  // of the last n frames (n <= count_)
+
     std::array<float, kPressureWindow> window_{};  // the last frames' times, a ring
-    std::size_t count_ = 0;                        // of them since the last rise or new target
+    std::size_t count_ = 0;                        // of them since the last level change or new target
     std::size_t next_ = 0;                         // where the next one goes
+    // The levels risen through, lowest first: the median that raised each (what the level below cost)
+    // and its own first median (NaN until measured).
+    struct Rise {
+        float below = 0.0f;
+        float at = 0.0f;
+    };
+    std::array<Rise, 8> rises_{};
+    std::size_t risen_ = 0;   // entries of rises_ in use
+    std::uint8_t level_ = 0;  // the level told() last saw
+    float raisedBy_ = 0.0f;   // the median that made told()'s last raising answer
 };
 
 }  // namespace sf

@@ -333,12 +333,15 @@ void App::frame() {
     // Told only of moving frames (render/detail.hpp: a still view keeps its pressure), from the fourth
     // on: the first frames compile pipelines and build every mesh, and say nothing of the steady state;
     // nor does a frame with a new viewport target, nor a lone slow one (view/shedding.hpp).
+    // And a level is given back as soon as the one below is predicted to fit again (after a stretch of
+    // slow frames on a busy machine), not only after 30 frames at half the budget.
     if (moving) {
         const bool ignored = framesDrawn_ < 3 || viewport_.madeTarget();
-        if (const std::optional<float> told =
-                pressureInput_.told(static_cast<float>(frameMs), settings.frameBudgetMs, ignored)) {
+        if (const std::optional<float> told = pressureInput_.told(
+                static_cast<float>(frameMs), settings.frameBudgetMs, ignored, preview_.pressure().level)) {
             preview_.frameFinished(*told);
         }
+        if (pressureInput_.relax(settings.frameBudgetMs, preview_.pressure().level)) preview_.relax();
     }
     ++framesDrawn_;
     if (options_.benchmarkFrames && framesDrawn_ > 1) {  // the first frame builds everything: left out
